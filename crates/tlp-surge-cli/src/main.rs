@@ -1,0 +1,3 @@
+//! The `tlp-surge` command-line tool.
+
+fn main() {}

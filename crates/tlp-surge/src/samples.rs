@@ -1,0 +1,89 @@
+//! Canonical cases shared by tests, benchmarks, examples and the CLI.
+//!
+//! A number in the README and a number in a test come from the same definition here.
+
+use crate::eom::{Duffing, DuffingParams, State};
+
+/// The paper's free-vibration case (Section 5): wn = 1 rad/s, eps = 0.5 1/(m² s²).
+pub fn paper_free() -> Duffing {
+    Duffing::new(DuffingParams::free(1.0, 0.5)).expect("valid canonical parameters")
+}
+
+/// Initial amplitude of the paper's free case: A = 1 m (x(0) = A, x'(0) = 0).
+pub const PAPER_FREE_AMPLITUDE: f64 = 1.0;
+
+/// Initial state of the paper's free case.
+pub fn paper_free_state() -> State {
+    State {
+        x: PAPER_FREE_AMPLITUDE,
+        v: 0.0,
+    }
+}
+
+/// The paper's forced case (Section 5): wn = 1 rad/s, eps = 0.5, f = 1 m/s², W = 2 rad/s, from rest.
+pub fn paper_forced() -> Duffing {
+    Duffing::new(DuffingParams::forced(1.0, 0.5, 1.0, 2.0)).expect("valid canonical parameters")
+}
+
+/// One row of the paper's Table 1 (wn = 1 rad/s): eps, A and the printed alpha [rad/s].
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Table1Row {
+    /// Cubic coefficient eps [1/(m² s²)].
+    pub eps: f64,
+    /// Initial amplitude A [m].
+    pub amplitude: f64,
+    /// alpha as printed in the paper [rad/s], 4 decimals.
+    pub printed: f64,
+}
+
+/// The paper's Table 1 as printed (wn = 1 rad/s).
+pub const TABLE1: [Table1Row; 9] = [
+    Table1Row {
+        eps: 0.01,
+        amplitude: 1.0,
+        printed: 1.0037,
+    },
+    Table1Row {
+        eps: 0.01,
+        amplitude: 2.0,
+        printed: 1.0149,
+    },
+    Table1Row {
+        eps: 0.01,
+        amplitude: 3.0,
+        printed: 1.0333,
+    },
+    Table1Row {
+        eps: 0.05,
+        amplitude: 1.0,
+        printed: 1.0186,
+    },
+    Table1Row {
+        eps: 0.05,
+        amplitude: 2.0,
+        printed: 1.0728,
+    },
+    Table1Row {
+        eps: 0.05,
+        amplitude: 3.0,
+        printed: 1.1580,
+    },
+    Table1Row {
+        eps: 0.1,
+        amplitude: 1.0,
+        printed: 1.0369,
+    },
+    Table1Row {
+        eps: 0.1,
+        amplitude: 2.0,
+        printed: 1.1414,
+    },
+    Table1Row {
+        eps: 0.1,
+        amplitude: 3.0,
+        printed: 1.2984,
+    },
+];
+
+/// Linear natural frequency of Table 1 [rad/s].
+pub const TABLE1_WN: f64 = 1.0;

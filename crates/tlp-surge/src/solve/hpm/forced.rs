@@ -1,0 +1,1 @@
+//! HPM for forced vibration (eqs 19-31).

@@ -1,0 +1,1 @@
+//! HPM for free vibration (eqs 5-18).

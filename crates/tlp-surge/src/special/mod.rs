@@ -1,0 +1,1 @@
+//! Special functions: complete elliptic integrals and Jacobi elliptic functions.
