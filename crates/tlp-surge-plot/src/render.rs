@@ -1,0 +1,812 @@
+//! Validation, layout and drawing of a [`Figure`] with plotters.
+
+use std::collections::HashSet;
+use std::sync::OnceLock;
+
+use plotters::coord::types::RangedCoordf64;
+use plotters::coord::Shift;
+use plotters::element::DashedPathElement;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+use plotters::style::Color as _;
+
+use crate::color::Color;
+use crate::error::{Axis, PlotError};
+use crate::figure::{Figure, LineStyle, Scale, Series};
+use crate::geometry::{clip_polyline, decimate_min_max, dedup_pixels, is_monotone_x, Rect};
+use crate::ticks::{linear_ticks, log_ticks, Ticks};
+
+/// The font family under which the bundled DejaVu Sans is registered with plotters. It is
+/// also written verbatim into the SVG `font-family` attribute, where it reads as a CSS font
+/// list: DejaVu Sans if the viewer has it (same metrics as the layout), else its sans-serif.
+pub const FONT_FAMILY: &str = "DejaVu Sans, sans-serif";
+
+/// On a log axis without an explicit y range, the automatic range reaches at most this many
+/// decades below the largest value, so that round-off noise (1e-16) does not squash the
+/// harmonics of interest; smaller values are clipped at the bottom of the axis.
+pub const LOG_AUTO_MAX_DECADES: f64 = 10.0;
+
+/// Font sizes, in plotters units (the SVG `font-size`, in px, is this / 1.24).
+const TITLE_SIZE: f64 = 27.0;
+const AXIS_DESC_SIZE: f64 = 23.0;
+const TICK_SIZE: f64 = 21.0;
+const LEGEND_SIZE: f64 = 21.0;
+const MARKER_SIZE: f64 = 20.0;
+
+const LINE_WIDTH: u32 = 2;
+const TEXT_COLOR: RGBColor = RGBColor(20, 20, 20);
+const AXIS_COLOR: RGBColor = RGBColor(60, 60, 60);
+const GRID_MAJOR: RGBColor = RGBColor(218, 218, 218);
+const GRID_MINOR: RGBColor = RGBColor(240, 240, 240);
+const MARKER_COLOR: RGBColor = RGBColor(90, 90, 90);
+
+static FONT_BYTES: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
+
+/// Registers the bundled font once per process.
+fn ensure_font() -> Result<(), PlotError> {
+    static REGISTERED: OnceLock<bool> = OnceLock::new();
+    let ok = *REGISTERED.get_or_init(|| {
+        plotters::style::register_font(FONT_FAMILY, FontStyle::Normal, FONT_BYTES).is_ok()
+    });
+    if ok {
+        Ok(())
+    } else {
+        Err(PlotError::Font)
+    }
+}
+
+fn font(size: f64) -> TextStyle<'static> {
+    TextStyle::from((FONT_FAMILY, size).into_font()).color(&TEXT_COLOR)
+}
+
+fn backend_err<E: std::error::Error + Send + Sync>(
+    e: plotters::drawing::DrawingAreaErrorKind<E>,
+) -> PlotError {
+    PlotError::Backend(e.to_string())
+}
+
+/// A series in axis coordinates (x, y or log10 y), split at skipped points.
+struct Prepared<'a> {
+    series: &'a Series,
+    runs: Vec<Vec<(f64, f64)>>,
+}
+
+/// A validated figure: visible ranges in axis coordinates and the prepared series.
+struct Plan<'a> {
+    x: (f64, f64),
+    y: (f64, f64),
+    log: bool,
+    series: Vec<Prepared<'a>>,
+}
+
+fn check_range(axis: Axis, r: Option<(f64, f64)>) -> Result<(), PlotError> {
+    if let Some((min, max)) = r {
+        if !(min.is_finite() && max.is_finite() && min < max) {
+            return Err(PlotError::InvalidRange { axis, min, max });
+        }
+    }
+    Ok(())
+}
+
+/// Widens a degenerate range and adds a relative margin.
+fn pad(lo: f64, hi: f64, margin: f64, degenerate_half_width: f64) -> (f64, f64) {
+    if hi - lo <= f64::EPSILON * (lo.abs() + hi.abs()).max(f64::MIN_POSITIVE) {
+        let h = if lo.abs() > 0.0 {
+            0.1 * lo.abs()
+        } else {
+            degenerate_half_width
+        };
+        (lo - h, hi + h)
+    } else {
+        let m = margin * (hi - lo);
+        (lo - m, hi + m)
+    }
+}
+
+fn plan(fig: &Figure) -> Result<Plan<'_>, PlotError> {
+    if !(200..=8192).contains(&fig.width) || !(150..=8192).contains(&fig.height) {
+        return Err(PlotError::InvalidSize {
+            width: fig.width,
+            height: fig.height,
+        });
+    }
+    check_range(Axis::X, fig.x_range)?;
+    check_range(Axis::Y, fig.y_range)?;
+    let log = matches!(fig.y_scale, Scale::Log10);
+    if let (true, Some((min, max))) = (log, fig.y_range) {
+        if min <= 0.0 || max <= 0.0 {
+            return Err(PlotError::NonPositiveLogRange { min, max });
+        }
+    }
+    for m in &fig.markers {
+        if !m.x.is_finite() {
+            return Err(PlotError::NonFiniteMarker {
+                label: m.label.clone(),
+                x: m.x,
+            });
+        }
+    }
+    let mut total = 0usize;
+    let mut max_y: Option<(f64, &str)> = None;
+    for s in &fig.series {
+        for (index, &(x, y)) in s.points.iter().enumerate() {
+            if !(x.is_finite() && y.is_finite()) {
+                return Err(PlotError::NonFinite {
+                    series: s.label.clone(),
+                    index,
+                    x,
+                    y,
+                });
+            }
+            if max_y.map_or(true, |(m, _)| y > m) {
+                max_y = Some((y, &s.label));
+            }
+        }
+        total += s.points.len();
+    }
+    if total == 0 {
+        return Err(PlotError::Empty {
+            title: fig.title.clone(),
+        });
+    }
+
+    // Axis coordinates, split at points a log axis cannot show.
+    let series: Vec<Prepared<'_>> = fig
+        .series
+        .iter()
+        .map(|s| {
+            let mut runs = vec![];
+            let mut run = vec![];
+            for &(x, y) in &s.points {
+                if log && y <= 0.0 {
+                    if !run.is_empty() {
+                        runs.push(std::mem::take(&mut run));
+                    }
+                } else {
+                    run.push((x, if log { y.log10() } else { y }));
+                }
+            }
+            if !run.is_empty() {
+                runs.push(run);
+            }
+            Prepared { series: s, runs }
+        })
+        .collect();
+
+    let x = match fig.x_range {
+        Some(r) => r,
+        None => {
+            let xs = fig
+                .series
+                .iter()
+                .flat_map(|s| s.points.iter().map(|p| p.0))
+                .chain(fig.markers.iter().map(|m| m.x));
+            let (lo, hi) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                (a.min(v), b.max(v))
+            });
+            pad(lo, hi, 0.02, 1.0)
+        }
+    };
+    let y = match fig.y_range {
+        Some((a, b)) if log => (a.log10(), b.log10()),
+        Some(r) => r,
+        None => {
+            let (mut lo, hi) = series
+                .iter()
+                .flat_map(|p| p.runs.iter().flatten().map(|q| q.1))
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                    (a.min(v), b.max(v))
+                });
+            if lo > hi {
+                // Only possible on a log axis: nothing positive.
+                let (max_y, series) = max_y.unwrap_or((0.0, ""));
+                return Err(PlotError::NoPositiveData {
+                    series: series.to_string(),
+                    max_y,
+                });
+            }
+            if log {
+                lo = lo.max(hi - LOG_AUTO_MAX_DECADES);
+                pad(lo, hi, 0.05, 0.5)
+            } else {
+                let stems = series
+                    .iter()
+                    .any(|p| p.series.style == LineStyle::Stems && !p.runs.is_empty());
+                let (lo, hi) = if stems {
+                    (lo.min(0.0), hi.max(0.0))
+                } else {
+                    (lo, hi)
+                };
+                pad(lo, hi, 0.05, 1.0)
+            }
+        }
+    };
+    Ok(Plan { x, y, log, series })
+}
+
+/// A linear plotters coordinate with our own major (labelled) and minor tick positions.
+struct TickAxis {
+    inner: RangedCoordf64,
+    major: Vec<f64>,
+    minor: Vec<f64>,
+}
+
+impl TickAxis {
+    fn new((lo, hi): (f64, f64), ticks: &Ticks) -> Self {
+        TickAxis {
+            inner: (lo..hi).into(),
+            major: ticks.major.clone(),
+            minor: ticks.minor.clone(),
+        }
+    }
+}
+
+impl Ranged for TickAxis {
+    type FormatOption = plotters::coord::ranged1d::DefaultFormatting;
+    type ValueType = f64;
+
+    fn map(&self, value: &f64, limit: (i32, i32)) -> i32 {
+        self.inner.map(value, limit)
+    }
+
+    fn key_points<Hint: plotters::coord::ranged1d::KeyPointHint>(&self, hint: Hint) -> Vec<f64> {
+        if hint.weight().allow_light_points() {
+            self.minor.clone()
+        } else {
+            self.major.clone()
+        }
+    }
+
+    fn range(&self) -> std::ops::Range<f64> {
+        self.inner.range()
+    }
+}
+
+/// Maps axis coordinates to backend pixels (f64) for one chart.
+#[derive(Clone, Copy)]
+struct PixelMap {
+    x: (f64, f64),
+    y: (f64, f64),
+    px: (f64, f64),
+    py: (f64, f64),
+}
+
+impl PixelMap {
+    fn map(&self, (x, y): (f64, f64)) -> (f64, f64) {
+        (
+            self.px.0 + (x - self.x.0) / (self.x.1 - self.x.0) * (self.px.1 - self.px.0),
+            self.py.0 + (y - self.y.0) / (self.y.1 - self.y.0) * (self.py.1 - self.py.0),
+        )
+    }
+
+    fn rect(&self) -> Rect {
+        Rect {
+            x0: self.px.0.min(self.px.1),
+            x1: self.px.0.max(self.px.1),
+            y0: self.py.0.min(self.py.1),
+            y1: self.py.0.max(self.py.1),
+        }
+    }
+}
+
+fn ipt((x, y): (f64, f64)) -> (i32, i32) {
+    (x.round() as i32, y.round() as i32)
+}
+
+fn line_style(c: Color) -> ShapeStyle {
+    ShapeStyle {
+        color: c.rgb().to_rgba(),
+        filled: false,
+        stroke_width: LINE_WIDTH,
+    }
+}
+
+/// Draws a polyline in one of the line styles.
+fn draw_path<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    pts: &[(f64, f64)],
+    style: LineStyle,
+    color: Color,
+) -> Result<(), PlotError> {
+    let pts: Vec<(i32, i32)> = pts.iter().map(|&p| ipt(p)).collect();
+    let st = line_style(color);
+    match style {
+        LineStyle::Dashed => root
+            .draw(&DashedPathElement::new(pts, 10, 6, st))
+            .map_err(backend_err),
+        LineStyle::Dotted => root
+            .draw(&DashedPathElement::new(pts, 3, 4, st))
+            .map_err(backend_err),
+        _ => root.draw(&PathElement::new(pts, st)).map_err(backend_err),
+    }
+}
+
+/// Samples of pixels covered by drawn data, to place the legend away from them.
+#[derive(Default)]
+struct Occupancy {
+    points: Vec<(f64, f64)>,
+}
+
+impl Occupancy {
+    fn add_segment(&mut self, a: (f64, f64), b: (f64, f64)) {
+        let len = ((b.0 - a.0).powi(2) + (b.1 - a.1).powi(2)).sqrt();
+        let n = (len / 4.0).ceil().max(1.0) as usize;
+        for k in 0..=n {
+            let t = k as f64 / n as f64;
+            self.points
+                .push((a.0 + t * (b.0 - a.0), a.1 + t * (b.1 - a.1)));
+        }
+    }
+
+    fn count_in(&self, r: &Rect) -> usize {
+        self.points.iter().filter(|p| r.contains(**p)).count()
+    }
+}
+
+/// Draws one series; returns nothing but records the drawn pixels.
+fn draw_series<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    p: &Prepared<'_>,
+    map: &PixelMap,
+    log: bool,
+    occ: &mut Occupancy,
+) -> Result<(), PlotError> {
+    let rect = map.rect();
+    let s = p.series;
+    match s.style {
+        LineStyle::Solid | LineStyle::Dashed | LineStyle::Dotted => {
+            for run in &p.runs {
+                let px: Vec<(f64, f64)> = run.iter().map(|&q| map.map(q)).collect();
+                let px = if is_monotone_x(&px) {
+                    decimate_min_max(&px)
+                } else {
+                    dedup_pixels(&px)
+                };
+                for piece in clip_polyline(&px, &rect) {
+                    for w in piece.windows(2) {
+                        occ.add_segment(w[0], w[1]);
+                    }
+                    draw_path(root, &piece, s.style, s.color)?;
+                }
+            }
+        }
+        LineStyle::Points => {
+            let mut seen = HashSet::new();
+            let fill = s.color.rgb().filled();
+            for q in p.runs.iter().flatten() {
+                let q = map.map(*q);
+                if rect.contains(q) && seen.insert(ipt(q)) {
+                    occ.points.push(q);
+                    root.draw(&Circle::new(ipt(q), 4, fill))
+                        .map_err(backend_err)?;
+                }
+            }
+        }
+        LineStyle::Stems => {
+            let base = if log {
+                rect.y1
+            } else {
+                map.map((0.0, 0.0)).1.clamp(rect.y0, rect.y1)
+            };
+            // One stem per pixel column: the one reaching farthest from the base.
+            let mut stems: Vec<(f64, f64)> = p
+                .runs
+                .iter()
+                .flatten()
+                .map(|&q| map.map(q))
+                .filter(|q| q.0 >= rect.x0 && q.0 <= rect.x1)
+                .collect();
+            stems.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let mut kept: Vec<(f64, f64)> = Vec::new();
+            for q in stems {
+                match kept.last_mut() {
+                    Some(last) if last.0.round() as i64 == q.0.round() as i64 => {
+                        if (q.1 - base).abs() > (last.1 - base).abs() {
+                            *last = q;
+                        }
+                    }
+                    _ => kept.push(q),
+                }
+            }
+            let fill = s.color.rgb().filled();
+            for q in kept {
+                let top = q.1.clamp(rect.y0, rect.y1);
+                if (top - base).abs() >= 0.5 {
+                    let a = (q.0, base);
+                    let b = (q.0, top);
+                    occ.add_segment(a, b);
+                    draw_path(root, &[a, b], LineStyle::Solid, s.color)?;
+                }
+                if rect.contains(q) && !(log && (q.1 - rect.y1).abs() < 0.5) {
+                    root.draw(&Circle::new(ipt(q), 4, fill))
+                        .map_err(backend_err)?;
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// A small sample of the series style, for the legend, centred at `(cx, cy)`.
+fn draw_legend_glyph<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    s: &Series,
+    (x0, x1): (f64, f64),
+    cy: f64,
+) -> Result<(), PlotError> {
+    let cx = 0.5 * (x0 + x1);
+    let fill = s.color.rgb().filled();
+    match s.style {
+        LineStyle::Points => root
+            .draw(&Circle::new(ipt((cx, cy)), 4, fill))
+            .map_err(backend_err),
+        LineStyle::Stems => {
+            draw_path(
+                root,
+                &[(cx, cy + 9.0), (cx, cy - 6.0)],
+                LineStyle::Solid,
+                s.color,
+            )?;
+            root.draw(&Circle::new(ipt((cx, cy - 6.0)), 4, fill))
+                .map_err(backend_err)
+        }
+        style => draw_path(root, &[(x0, cy), (x1, cy)], style, s.color),
+    }
+}
+
+fn text_size<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    text: &str,
+    style: &TextStyle<'_>,
+) -> Result<(f64, f64), PlotError> {
+    if text.is_empty() {
+        return Ok((0.0, 0.0));
+    }
+    let (w, h) = root.estimate_text_size(text, style).map_err(backend_err)?;
+    Ok((f64::from(w), f64::from(h)))
+}
+
+fn box_element(r: &Rect, fill: RGBAColor) -> Rectangle<(i32, i32)> {
+    Rectangle::new([ipt((r.x0, r.y0)), ipt((r.x1, r.y1))], fill.filled())
+}
+
+/// Draws the whole figure on a backend.
+fn draw_figure<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    fig: &Figure,
+    plan: &Plan<'_>,
+) -> Result<(), PlotError> {
+    root.fill(&WHITE).map_err(backend_err)?;
+    let (w, h) = (f64::from(fig.width), f64::from(fig.height));
+
+    let tick_font = font(TICK_SIZE);
+    let desc_font = font(AXIS_DESC_SIZE);
+    let (_, tick_h) = text_size(root, "0123456789", &tick_font)?;
+    let (_, desc_h) = text_size(root, "Ag", &desc_font)?;
+
+    // Ticks: about one label per 110 px horizontally and per 70 px vertically.
+    let x_ticks = linear_ticks(plan.x.0, plan.x.1, ((w - 160.0) / 110.0).max(3.0) as usize);
+    let y_ticks: Ticks = if plan.log {
+        log_ticks(plan.y.0, plan.y.1)
+    } else {
+        linear_ticks(plan.y.0, plan.y.1, ((h - 160.0) / 70.0).max(3.0) as usize)
+    };
+    let mut y_label_w: f64 = 0.0;
+    for l in &y_ticks.labels {
+        y_label_w = y_label_w.max(text_size(root, l, &tick_font)?.0);
+    }
+    let y_area = y_label_w
+        + 14.0
+        + if fig.y_label.is_empty() {
+            0.0
+        } else {
+            desc_h + 12.0
+        };
+    let x_area = tick_h
+        + 14.0
+        + if fig.x_label.is_empty() {
+            0.0
+        } else {
+            desc_h + 14.0
+        };
+
+    // Marker labels go in a band above the plot area, centred on their lines and stacked in
+    // rows where they would overlap. The plot's horizontal pixel extent is known before the
+    // chart is built (ChartBuilder: left margin + y label area .. width - right margin).
+    let (margin_left, margin_right) = (12.0, 28.0);
+    let (plot_x0, plot_x1) = (margin_left + y_area.ceil(), w - margin_right);
+    let marker_font = font(MARKER_SIZE).color(&MARKER_COLOR);
+    let visible_markers: Vec<_> = fig
+        .markers
+        .iter()
+        .filter(|m| m.x >= plan.x.0 && m.x <= plan.x.1)
+        .collect();
+    let mut sorted = visible_markers.clone();
+    sorted.sort_by(|a, b| a.x.total_cmp(&b.x));
+    let (_, marker_h) = text_size(root, "Ag", &marker_font)?;
+    let row_h = marker_h + 6.0;
+    // (label, line x, label box x0, x1, row)
+    let mut labels: Vec<(&str, f64, f64, f64, usize)> = Vec::new();
+    for m in sorted.iter().filter(|m| !m.label.is_empty()) {
+        let x = plot_x0 + (m.x - plan.x.0) / (plan.x.1 - plan.x.0) * (plot_x1 - plot_x0);
+        let (tw, _) = text_size(root, &m.label, &marker_font)?;
+        let bw = tw + 8.0;
+        let (lo_bound, hi_bound) = (2.0, w - 2.0);
+        let centred = (x - 0.5 * bw).clamp(lo_bound, (hi_bound - bw).max(lo_bound));
+        let gap = 8.0;
+        let mut row = 0;
+        let x0 = loop {
+            // Labels are placed left to right: the last one of a row is its rightmost.
+            let Some(i) = labels.iter().rposition(|l| l.4 == row) else {
+                break centred;
+            };
+            let x0 = centred.max(labels[i].3 + gap);
+            if x0 <= x - 4.0 && x0 + bw <= hi_bound {
+                break x0;
+            }
+            // Shift the previous label left, as far as it still touches its own line and
+            // clears its own left neighbour.
+            let d = x0 - (x - 4.0).min(hi_bound - bw);
+            let (_, px, p0, p1, _) = labels[i];
+            let floor = labels[..i]
+                .iter()
+                .rev()
+                .find(|l| l.4 == row)
+                .map_or(lo_bound, |l| l.3 + gap);
+            if d > 0.0 && p0 - d >= (px + 4.0 - (p1 - p0)).max(floor) {
+                labels[i].2 -= d;
+                labels[i].3 -= d;
+                break x0 - d;
+            }
+            row += 1;
+        };
+        labels.push((&m.label, x, x0, x0 + bw, row));
+    }
+    let rows = labels.iter().map(|l| l.4 + 1).max().unwrap_or(0);
+    let margin_top = 6.0 + rows as f64 * row_h + if rows > 0 { 4.0 } else { 0.0 };
+
+    let area = if fig.title.is_empty() {
+        root.clone()
+    } else {
+        root.margin(8, 0, 0, 0)
+            .titled(&fig.title, font(TITLE_SIZE))
+            .map_err(backend_err)?
+    };
+    let mut builder = ChartBuilder::on(&area);
+    builder
+        .margin_left(margin_left as u32)
+        .margin_top(margin_top as u32)
+        .margin_bottom(8)
+        .margin_right(margin_right as u32)
+        .x_label_area_size(x_area.ceil() as u32)
+        .y_label_area_size(y_area.ceil() as u32);
+    let mut chart = builder
+        .build_cartesian_2d(
+            TickAxis::new(plan.x, &x_ticks),
+            TickAxis::new(plan.y, &y_ticks),
+        )
+        .map_err(backend_err)?;
+
+    let x_fmt = |v: &f64| x_ticks.label_for(*v);
+    let y_fmt = |v: &f64| y_ticks.label_for(*v);
+    chart
+        .configure_mesh()
+        .x_desc(fig.x_label.as_str())
+        .y_desc(fig.y_label.as_str())
+        .axis_desc_style(desc_font.clone())
+        .label_style(tick_font.clone())
+        .x_label_formatter(&x_fmt)
+        .y_label_formatter(&y_fmt)
+        .bold_line_style(GRID_MAJOR.stroke_width(1))
+        .light_line_style(GRID_MINOR.stroke_width(1))
+        .axis_style(AXIS_COLOR.stroke_width(1))
+        .set_all_tick_mark_size(6)
+        .draw()
+        .map_err(backend_err)?;
+
+    let (ax, ay) = chart.backend_coord(&(plan.x.0, plan.y.0));
+    let (bx, by) = chart.backend_coord(&(plan.x.1, plan.y.1));
+    let map = PixelMap {
+        x: plan.x,
+        y: plan.y,
+        px: (f64::from(ax), f64::from(bx)),
+        py: (f64::from(ay), f64::from(by)),
+    };
+    let rect = map.rect();
+
+    // Marker lines under the data.
+    for m in &visible_markers {
+        let x = map.map((m.x, 0.0)).0;
+        root.draw(&DashedPathElement::new(
+            vec![ipt((x, rect.y0)), ipt((x, rect.y1))],
+            7,
+            5,
+            MARKER_COLOR.stroke_width(2),
+        ))
+        .map_err(backend_err)?;
+    }
+
+    let mut occ = Occupancy::default();
+    for p in &plan.series {
+        draw_series(root, p, &map, plan.log, &mut occ)?;
+    }
+
+    // Frame around the plot area.
+    root.draw(&Rectangle::new(
+        [ipt((rect.x0, rect.y0)), ipt((rect.x1, rect.y1))],
+        AXIS_COLOR.stroke_width(1),
+    ))
+    .map_err(backend_err)?;
+
+    // Marker labels above the plot area; labels of higher rows are joined to their lines by
+    // a thin connector (drawn first, so lower labels cover it).
+    for &(_, x, _, _, row) in &labels {
+        if row > 0 {
+            let y1 = rect.y0 - 4.0 - row as f64 * row_h;
+            root.draw(&PathElement::new(
+                vec![ipt((x, rect.y0)), ipt((x, y1))],
+                RGBColor(170, 170, 170).stroke_width(1),
+            ))
+            .map_err(backend_err)?;
+        }
+    }
+    for &(label, _, x0, x1, row) in &labels {
+        let y1 = rect.y0 - 4.0 - row as f64 * row_h;
+        let b = Rect {
+            x0,
+            x1,
+            y0: y1 - marker_h - 2.0,
+            y1,
+        };
+        root.draw(&box_element(&b, WHITE.mix(1.0)))
+            .map_err(backend_err)?;
+        root.draw(&Text::new(
+            label.to_string(),
+            ipt((0.5 * (b.x0 + b.x1), 0.5 * (b.y0 + b.y1))),
+            marker_font.pos(Pos::new(HPos::Center, VPos::Center)),
+        ))
+        .map_err(backend_err)?;
+    }
+
+    // Legend in the corner of the plot area with the least data under it.
+    let legend_font = font(LEGEND_SIZE);
+    let entries: Vec<&Series> = fig.series.iter().filter(|s| !s.label.is_empty()).collect();
+    if !entries.is_empty() {
+        let mut text_w: f64 = 0.0;
+        let mut text_h: f64 = 0.0;
+        for s in &entries {
+            let (tw, th) = text_size(root, &s.label, &legend_font)?;
+            text_w = text_w.max(tw);
+            text_h = text_h.max(th);
+        }
+        let (pad_x, pad_y, glyph_w, gap) = (12.0, 8.0, 40.0, 10.0);
+        let row_h = text_h.max(16.0) + 8.0;
+        let bw = pad_x + glyph_w + gap + text_w + pad_x;
+        let bh = 2.0 * pad_y + row_h * entries.len() as f64;
+        let inset = 10.0;
+        let candidates = [
+            (rect.x1 - inset - bw, rect.y0 + inset),
+            (rect.x0 + inset, rect.y0 + inset),
+            (rect.x1 - inset - bw, rect.y1 - inset - bh),
+            (rect.x0 + inset, rect.y1 - inset - bh),
+        ];
+        let score = |(x0, y0): (f64, f64)| {
+            let r = Rect {
+                x0,
+                x1: x0 + bw,
+                y0,
+                y1: y0 + bh,
+            };
+            occ.count_in(&r)
+        };
+        let mut best = candidates[0];
+        let mut best_score = score(best);
+        for &c in &candidates[1..] {
+            let sc = score(c);
+            if sc < best_score {
+                best = c;
+                best_score = sc;
+            }
+        }
+        let r = Rect {
+            x0: best.0,
+            x1: best.0 + bw,
+            y0: best.1,
+            y1: best.1 + bh,
+        };
+        root.draw(&box_element(&r, WHITE.mix(0.85)))
+            .map_err(backend_err)?;
+        root.draw(&Rectangle::new(
+            [ipt((r.x0, r.y0)), ipt((r.x1, r.y1))],
+            RGBColor(170, 170, 170).stroke_width(1),
+        ))
+        .map_err(backend_err)?;
+        for (i, s) in entries.iter().enumerate() {
+            let cy = r.y0 + pad_y + (i as f64 + 0.5) * row_h;
+            draw_legend_glyph(root, s, (r.x0 + pad_x, r.x0 + pad_x + glyph_w), cy)?;
+            root.draw(&Text::new(
+                s.label.clone(),
+                ipt((r.x0 + pad_x + glyph_w + gap, cy)),
+                legend_font.pos(Pos::new(HPos::Left, VPos::Center)),
+            ))
+            .map_err(backend_err)?;
+        }
+    }
+    let _ = (w, h);
+    Ok(())
+}
+
+/// Renders a figure as a self-contained SVG document.
+///
+/// The SVG references nothing external: text is SVG `<text>` in the font family
+/// [`FONT_FAMILY`] (laid out with the metrics of the bundled DejaVu Sans), lines are
+/// `<polyline>`s. Long line series are decimated per pixel column (see the crate docs), so a
+/// 10⁵-point time history stays far below 1 MB. Identical figures give identical bytes.
+///
+/// # Errors
+/// [`PlotError::Empty`] if no series has a point; [`PlotError::NonFinite`] /
+/// [`PlotError::NonFiniteMarker`] for NaN or infinite data; [`PlotError::InvalidRange`],
+/// [`PlotError::NonPositiveLogRange`], [`PlotError::NoPositiveData`] for ranges;
+/// [`PlotError::InvalidSize`]; [`PlotError::Backend`] if plotters fails.
+///
+/// ```
+/// use tlp_surge_plot::{render_svg, Figure, LineStyle, Series};
+/// let fig = Figure::new("t", "time [s]", "x [m]")
+///     .with_series(Series::for_method("rk4", LineStyle::Solid, [(0.0, 0.0), (1.0, 1.0)]));
+/// let svg = render_svg(&fig)?;
+/// assert!(svg.starts_with("<svg"));
+/// # Ok::<(), tlp_surge_plot::PlotError>(())
+/// ```
+pub fn render_svg(fig: &Figure) -> Result<String, PlotError> {
+    ensure_font()?;
+    let plan = plan(fig)?;
+    let mut out = String::new();
+    {
+        let root = SVGBackend::with_string(&mut out, (fig.width, fig.height)).into_drawing_area();
+        draw_figure(&root, fig, &plan)?;
+        root.present().map_err(backend_err)?;
+    }
+    Ok(out)
+}
+
+/// Renders a figure as an 8-bit RGB PNG of `fig.width` x `fig.height` pixels.
+///
+/// Text is rasterised from the bundled DejaVu Sans (no system fonts). Deterministic: the
+/// same figure gives the same bytes.
+///
+/// # Errors
+/// As [`render_svg`], plus [`PlotError::Png`] if encoding fails.
+///
+/// ```
+/// use tlp_surge_plot::{render_png, Figure, LineStyle, Series};
+/// let fig = Figure::new("t", "time [s]", "x [m]")
+///     .with_series(Series::for_method("rk4", LineStyle::Solid, [(0.0, 0.0), (1.0, 1.0)]));
+/// let png = render_png(&fig)?;
+/// assert_eq!(&png[1..4], b"PNG");
+/// # Ok::<(), tlp_surge_plot::PlotError>(())
+/// ```
+pub fn render_png(fig: &Figure) -> Result<Vec<u8>, PlotError> {
+    ensure_font()?;
+    let plan = plan(fig)?;
+    let (w, h) = (fig.width, fig.height);
+    let mut buf = vec![255u8; w as usize * h as usize * 3];
+    {
+        let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
+        draw_figure(&root, fig, &plan)?;
+        root.present().map_err(backend_err)?;
+    }
+    let mut out = Vec::new();
+    {
+        let mut enc = png::Encoder::new(&mut out, w, h);
+        enc.set_color(png::ColorType::Rgb);
+        enc.set_depth(png::BitDepth::Eight);
+        let mut writer = enc
+            .write_header()
+            .map_err(|e| PlotError::Png(e.to_string()))?;
+        writer
+            .write_image_data(&buf)
+            .map_err(|e| PlotError::Png(e.to_string()))?;
+        writer.finish().map_err(|e| PlotError::Png(e.to_string()))?;
+    }
+    Ok(out)
+}
