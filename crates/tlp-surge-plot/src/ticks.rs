@@ -76,7 +76,7 @@ pub(crate) fn linear_ticks(lo: f64, hi: f64, target: usize) -> Ticks {
     let labels = major
         .iter()
         .map(|&v| {
-            let s = if v == 0.0 {
+            let s = if scientific && v == 0.0 {
                 "0".to_string()
             } else if scientific {
                 let digits = (v.abs().log10().floor() as i32 - step_exp).max(0) as usize;
@@ -197,7 +197,9 @@ mod tests {
         assert_eq!(t.labels, vec!["0.0", "0.2", "0.4", "0.6", "0.8", "1.0"]);
         let t = linear_ticks(-1.2, 1.2, 6);
         assert_eq!(t.labels[0], "\u{2212}1.0");
-        assert!(t.labels.contains(&"0".to_string()));
+        assert!(t.labels.contains(&"0.0".to_string()));
+        let t = linear_ticks(-3.0, 62.0, 6);
+        assert_eq!(t.labels, vec!["0", "10", "20", "30", "40", "50", "60"]);
         let t = linear_ticks(0.0, 3.0e-4, 6);
         assert_eq!(t.labels[1], "5e-5".replace('-', "\u{2212}"));
     }
