@@ -134,6 +134,24 @@ fn phase_portrait() -> Figure {
         .with_size(640, 560)
 }
 
+/// A small figure with crowded markers: labels stack in rows instead of overlapping.
+fn small_crowded() -> Figure {
+    let line: Vec<(f64, f64)> = (0..=600)
+        .map(|k| {
+            let w = k as f64 * 0.005;
+            (w, 1.0 / (1.0 + ((w - 1.0) / 0.03).powi(2)) + 1e-3)
+        })
+        .collect();
+    Figure::new("Crowded markers", "frequency [rad/s]", "amplitude [m]")
+        .with_series(Series::for_method("he", LineStyle::Solid, line))
+        .with_marker(Marker::new(0.9, "ω₁"))
+        .with_marker(Marker::new(1.0, "Ω"))
+        .with_marker(Marker::new(1.05, "ω₂"))
+        .with_marker(Marker::new(1.1, "ω₃"))
+        .with_y_scale(Scale::Log10)
+        .with_size(520, 360)
+}
+
 fn main() -> Result<(), Box<dyn Error>> {
     let dir = PathBuf::from(
         std::env::args()
@@ -146,5 +164,6 @@ fn main() -> Result<(), Box<dyn Error>> {
     write(&dir, "long_series", &long_series())?;
     write(&dir, "backbone_paper", &comparison_with_paper())?;
     write(&dir, "phase_portrait", &phase_portrait())?;
+    write(&dir, "small_crowded", &small_crowded())?;
     Ok(())
 }

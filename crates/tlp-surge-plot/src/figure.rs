@@ -12,9 +12,9 @@ pub enum LineStyle {
     Solid,
     /// A dashed 2 px line (10 px dashes, 6 px gaps).
     Dashed,
-    /// A dotted 2 px line (2 px dots, 4 px gaps).
+    /// A dotted 2 px line (3 px dots, 4 px gaps).
     Dotted,
-    /// One filled circle (radius 3.5 px) per point, no line.
+    /// One filled circle (radius 4 px) per point, no line.
     Points,
     /// A vertical 2 px line from the base to each point, topped by a dot: for spectral peaks.
     /// The base is y = 0 on a linear axis (clamped into the visible range) and the bottom of

@@ -33,11 +33,12 @@
 //!   column). Polylines whose x goes back and forth (phase portraits) drop consecutive
 //!   points on the same pixel instead; points are drawn once per pixel and stems once per
 //!   pixel column (the tallest). A 10⁵-point time history gives an SVG of a few tens of kB.
-//! - **Layout**: title 22 px, axis labels 18.5 px, tick labels and legend 17 px (SVG
-//!   font-size), 2 px lines, light major/minor grid, frame around the plot area. The legend
-//!   (semi-transparent white box) goes to the corner of the plot area that hides the fewest
-//!   drawn data pixels, preferring upper right; marker labels sit at the top of their lines
-//!   and stack into rows rather than overlap.
+//! - **Layout**: title 22 px, axis labels 18.5 px, tick labels and legend 17 px, marker
+//!   labels 16 px (SVG font-size), 2 px lines, light major/minor grid, a frame around the
+//!   plot area. The legend (semi-transparent white box) goes to the corner of the plot area that hides the fewest
+//!   drawn data pixels, preferring upper right; marker labels sit in a band above the plot
+//!   area, touching their lines, and stack into rows (with a thin connector) rather than
+//!   overlap, so they never hide data.
 //! - **Fonts**: DejaVu Sans is bundled (`include_bytes!`) and registered with plotters'
 //!   `ab_glyph` under [`FONT_FAMILY`]; system fonts are never used.
 //! - **Determinism**: the same figure renders to the same bytes.

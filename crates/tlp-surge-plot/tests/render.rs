@@ -472,3 +472,65 @@ fn method_colors_are_fixed_distinct_and_known() {
     assert!(FALLBACK_COLORS.contains(&unknown));
     assert_eq!(unknown, method_color("Harmonic-Balance"));
 }
+
+#[test]
+fn degenerate_inputs_still_render() {
+    let figs = vec![
+        // one point
+        Figure::new("one", "x", "y").with_series(Series::for_method(
+            "he",
+            LineStyle::Points,
+            [(1.0, 1.0)],
+        )),
+        // constant series, at zero
+        Figure::new("flat", "x", "y").with_series(Series::for_method(
+            "he",
+            LineStyle::Solid,
+            [(0.0, 0.0), (1.0, 0.0)],
+        )),
+        // the smallest figure, no title, no labels, no legend label
+        Figure::new("", "", "")
+            .with_series(Series::new(
+                "",
+                Color(1, 2, 3),
+                LineStyle::Dashed,
+                sine(50, 1.0, 3.0, 0.0),
+            ))
+            .with_size(200, 150),
+        // huge and tiny magnitudes
+        Figure::new("huge", "x", "y").with_series(Series::for_method(
+            "rk4",
+            LineStyle::Solid,
+            [(0.0, 1e300), (1e-300, -1e300)],
+        )),
+        // a single positive value on a log axis; markers outside the x range are not drawn
+        Figure::new("log", "x", "y")
+            .with_series(Series::for_method(
+                "rk4",
+                LineStyle::Stems,
+                [(1.0, 1e-3), (2.0, 0.0)],
+            ))
+            .with_marker(Marker::new(1.5, "in"))
+            .with_marker(Marker::new(50.0, "out"))
+            .with_x_range(0.0, 3.0)
+            .with_y_scale(Scale::Log10),
+        // many markers close together stack instead of overlapping
+        (0..6).fold(
+            Figure::new("markers", "f [rad/s]", "A [m]").with_series(Series::for_method(
+                "he",
+                LineStyle::Solid,
+                sine(100, 10.0, 1.0, 0.0),
+            )),
+            |f, k| f.with_marker(Marker::new(5.0 + 0.1 * k as f64, format!("marker {k}"))),
+        ),
+    ];
+    for fig in figs {
+        let svg = render_svg(&fig).unwrap_or_else(|e| panic!("{}: {e}", fig.title));
+        parse_svg(&svg);
+        render_png(&fig).unwrap_or_else(|e| panic!("{}: {e}", fig.title));
+        if fig.title == "log" {
+            let texts = parse_svg(&svg).0;
+            assert!(texts.iter().any(|t| t == "in") && !texts.iter().any(|t| t == "out"));
+        }
+    }
+}
