@@ -322,7 +322,14 @@ impl Response for ExactFree {
                 (
                     a * j.cn * inv,
                     -a * w * m1 * j.sn * inv * inv,
-                    -a * w * w * m1 * j.cn * (j.dn * j.dn + 2.0 * m * j.sn * j.sn) * inv * inv * inv,
+                    -a * w
+                        * w
+                        * m1
+                        * j.cn
+                        * (j.dn * j.dn + 2.0 * m * j.sn * j.sn)
+                        * inv
+                        * inv
+                        * inv,
                 )
             }
         };

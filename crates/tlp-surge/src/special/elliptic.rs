@@ -24,7 +24,7 @@
 //!   first reduced modulo the real period 4K with an exact floating-point remainder, so accuracy
 //!   holds for large u (|u| = 1e4 loses only the unavoidable n · ulp(4K) phase). c_(n+1) is
 //!   computed as c_n² / (4 a_(n+1)), not (a_n - b_n) / 2, which would cancel for small m.
-//! - m = 1: sn = tanh u, cn = dn = sech u (A&S 16.6).
+//! - m = 0: sin u, cos u, 1 directly; m = 1: sn = tanh u, cn = dn = sech u (A&S 16.6).
 //! - m < 0: the imaginary-modulus transformation (A&S 16.10) with μ = -m / (1 - m) in (0, 1),
 //!   v = u sqrt(1 - m): sn(u|m) = sd(v|μ) / sqrt(1 - m), cn(u|m) = cd(v|μ), dn(u|m) = nd(v|μ).
 //!
@@ -33,8 +33,8 @@
 //! No workspace dependency provides these functions. Of the crates found on docs.rs: `ellip`
 //! (pure Rust, BSD-3, tested against Boost and Wolfram data) gives K, E and Carlson's integrals
 //! but no Jacobi sn/cn/dn; `GSL` (rgsl), `boost` and `special-fun` (cephes) do have them but are
-//! bindings to C/C++ libraries with `unsafe` FFI and a system library to install, which the
-//! workspace forbids (`unsafe_code = "forbid"` and no native dependencies). The algorithms above
+//! `unsafe` FFI bindings that need a C/C++ library installed on the system, which a pure-Rust
+//! workspace should not require for ~150 lines of classical numerics. The algorithms above
 //! are short, classical and tested in `tests/special.rs` against A&S tables, closed forms
 //! (K(1/2) from Γ(1/4), sn(K/2), Legendre's relation) and independent quadrature.
 
@@ -254,6 +254,11 @@ fn jacobi_m1(u: f64) -> Jacobi {
 /// sn, cn, dn for 0 <= m < 1 given the quarter period `kq` = K(m) (precomputed by the caller,
 /// e.g. once per exact solution). No validation: non-finite `u` gives NaN.
 pub(crate) fn jacobi_with_period(u: f64, m: f64, kq: f64) -> Jacobi {
+    if m <= 0.0 {
+        // m = 0: sin, cos, 1; the libm reduction modulo 2π is better than ours by the rounded K.
+        let (sn, cn) = u.sin_cos();
+        return Jacobi { sn, cn, dn: 1.0 };
+    }
     // Exact remainder: r = u - n P for the representable P = 4K, |r| < P, sign of u.
     let period = 4.0 * kq;
     let half = 2.0 * kq;
