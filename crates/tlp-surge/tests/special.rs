@@ -152,6 +152,25 @@ fn k_small_m_series() {
 }
 
 #[test]
+fn k_extreme_parameters_follow_the_logarithmic_limit() {
+    // K(m) = ln(4 / k') + O(k'^2 ln k') as m -> 1 (A&S 17.3.26); for m -> -inf,
+    // K(m) = K(mu) / sqrt(1 - m) with mu = -m/(1 - m) -> 1, so K ~ ln(4 sqrt(1 - m)) / sqrt(1 - m).
+    let m1 = f64::EPSILON;
+    let kp = m1.sqrt();
+    assert_relative_eq!(
+        ellipk(1.0 - m1).unwrap(),
+        (4.0 / kp).ln(),
+        max_relative = 1e-14
+    );
+    let s = (1.0 + 1e300_f64).sqrt();
+    assert_relative_eq!(
+        ellipk(-1e300).unwrap(),
+        (4.0 * s).ln() / s,
+        max_relative = 1e-14
+    );
+}
+
+#[test]
 fn invalid_parameters_are_rejected_with_the_value() {
     for m in [1.0, 1.5, f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
         let e = ellipk(m).unwrap_err();
