@@ -105,11 +105,12 @@ fn polyfit(u: &[f64], y: &[f64], deg: usize) -> Vec<f64> {
             .max_by(|&i, &j| a[i][col].abs().total_cmp(&a[j][col].abs()))
             .unwrap();
         a.swap(col, piv);
-        for r in 0..m {
+        let pivot_row = a[col].clone();
+        for (r, row) in a.iter_mut().enumerate() {
             if r != col {
-                let f = a[r][col] / a[col][col];
-                for c in col..=m {
-                    a[r][c] -= f * a[col][c];
+                let f = row[col] / pivot_row[col];
+                for (v, p) in row.iter_mut().zip(&pivot_row).skip(col) {
+                    *v -= f * p;
                 }
             }
         }
@@ -129,7 +130,10 @@ fn closed_form_cubic_matches_polynomial_fit_of_exact_force() {
         let c = polyfit(&u, &y, 3);
         assert_relative_eq!(c[0], k1, max_relative = tol::LINEAR_FIT);
         assert_relative_eq!(c[1], k3, max_relative = tol::CUBIC_FIT);
-        println!("{name}: k1 = {k1:.9e} fit {:.9e}; k3 = {k3:.9e} fit {:.9e}", c[0], c[1]);
+        println!(
+            "{name}: k1 = {k1:.9e} fit {:.9e}; k3 = {k3:.9e} fit {:.9e}",
+            c[0], c[1]
+        );
     }
 }
 
@@ -149,6 +153,7 @@ fn setdown_coefficient_matches_fit_of_solved_setdown() {
 }
 
 #[test]
+#[allow(clippy::float_cmp)] // exact zeros at x = 0 are intended
 fn force_is_odd_stiffness_and_potential_even() {
     for (name, t, l0) in all_tendons() {
         for f in [0.01, 0.1, 0.3, 0.7] {
@@ -374,14 +379,22 @@ fn energy_is_conserved_by_a_free_run_with_the_exact_force() {
         let order = log_slope(&steps, &drift);
         println!("{m}: energy drift {drift:?}, order {order:.2}");
         // RK4: the energy error of a near-harmonic oscillator falls as h^4 to h^5.
-        assert!((3.5..=5.5).contains(&order), "{m}: order {order}, drift {drift:?}");
+        assert!(
+            (3.5..=5.5).contains(&order),
+            "{m}: order {order}, drift {drift:?}"
+        );
         assert!(drift[2] < 1e-8, "{m}: {drift:?}");
     }
     // The MIT/NREL platform at a 10 m offset, all models.
     let p = mit();
     for m in TendonModel::ALL {
         let g = p.restoring(m).unwrap();
-        let d = rk4_energy_drift(&g, 10.0, p.natural_period_s() / 400.0, 10.0 * p.natural_period_s());
+        let d = rk4_energy_drift(
+            &g,
+            10.0,
+            p.natural_period_s() / 400.0,
+            10.0 * p.natural_period_s(),
+        );
         assert!(d < 2e-8, "{m}: {d}");
     }
 }
@@ -397,12 +410,21 @@ fn per_unit_mass_divides_by_hull_plus_added_mass() {
     let t = p.tendons(TendonModel::SetDown).unwrap();
     let g = p.restoring(TendonModel::SetDown).unwrap();
     assert_relative_eq!(g.restoring(3.0), t.force(3.0) / 80.0, max_relative = 1e-15);
-    assert_relative_eq!(g.tangent(3.0), t.stiffness(3.0) / 80.0, max_relative = 1e-15);
-    assert_relative_eq!(g.potential(3.0), t.potential(3.0) / 80.0, max_relative = 1e-15);
+    assert_relative_eq!(
+        g.tangent(3.0),
+        t.stiffness(3.0) / 80.0,
+        max_relative = 1e-15
+    );
+    assert_relative_eq!(
+        g.potential(3.0),
+        t.potential(3.0) / 80.0,
+        max_relative = 1e-15
+    );
     assert!(t.per_unit_mass(0.0).is_err());
 }
 
 #[test]
+#[allow(clippy::float_cmp)] // exact zeros at x = 0 are intended
 fn mit_nrel_case_reproduces_its_sources() {
     let case = Case::from_path(cases_dir().join("mit-nrel-5mw-tlp.toml")).unwrap();
     let p = case.platform();
@@ -432,7 +454,11 @@ fn mit_nrel_case_reproduces_its_sources() {
         assert_eq!(st.force_n, 0.0);
         assert_eq!(st.setdown_m, 0.0);
         // At a tiny offset the set-down solve still returns T0 to rounding.
-        assert_relative_eq!(t.tension_per_tendon(1e-6), 3_833_338.0, max_relative = 1e-12);
+        assert_relative_eq!(
+            t.tension_per_tendon(1e-6),
+            3_833_338.0,
+            max_relative = 1e-12
+        );
     }
     assert_relative_eq!(case.analysis().amplitude_m().unwrap(), 10.0);
 }
@@ -442,9 +468,20 @@ fn mit_nrel_numbers_for_the_report() {
     let p = mit();
     let m = p.mass_kg();
     let wn = p.natural_frequency_rad_s();
-    println!("mass {m} kg, wn {wn:.6} rad/s, T {:.4} s", p.natural_period_s());
-    assert_relative_eq!(wn, (8.0 * 3_833_338.0 / 152.11 / m).sqrt(), max_relative = 1e-15);
-    assert_relative_eq!(p.natural_period_s() * wn, std::f64::consts::TAU, max_relative = 1e-15);
+    println!(
+        "mass {m} kg, wn {wn:.6} rad/s, T {:.4} s",
+        p.natural_period_s()
+    );
+    assert_relative_eq!(
+        wn,
+        (8.0 * 3_833_338.0 / 152.11 / m).sqrt(),
+        max_relative = 1e-15
+    );
+    assert_relative_eq!(
+        p.natural_period_s() * wn,
+        std::f64::consts::TAU,
+        max_relative = 1e-15
+    );
     let kw = p.waterplane_stiffness_n_m().unwrap();
     let kt = p.axial_stiffness_n_m();
     println!("Kw = {kw:.6e} N/m, kt = {kt:.6e} N/m");
@@ -491,8 +528,15 @@ fn mit_nrel_numbers_for_the_report() {
         max_relative = 1e-9
     );
     // The set-down lies between the small-offset estimate a x² and the pendulum's l0 − √(l0² − x²).
-    let a = p.tendons(TendonModel::SetDown).unwrap().setdown_coefficient();
-    println!("a x^2 = {:.6} m, pendulum {:.6} m", a * 100.0, l0 - (l0 * l0 - 100.0).sqrt());
+    let a = p
+        .tendons(TendonModel::SetDown)
+        .unwrap()
+        .setdown_coefficient();
+    println!(
+        "a x^2 = {:.6} m, pendulum {:.6} m",
+        a * 100.0,
+        l0 - (l0 * l0 - 100.0).sqrt()
+    );
     assert!(sd.setdown_m < l0 - (l0 * l0 - 100.0).sqrt());
 }
 
@@ -511,7 +555,11 @@ fn paper_case_is_the_paper_normalised_duffing() {
         tlp_surge::samples::PAPER_FREE_AMPLITUDE
     );
     // The geometric model's k3 vanishes when EA = T0.
-    let (_, k3) = case.platform().tendons(TendonModel::Geometric).unwrap().cubic();
+    let (_, k3) = case
+        .platform()
+        .tendons(TendonModel::Geometric)
+        .unwrap()
+        .cubic();
     assert!(k3.abs() < 1e-15);
     assert_eq!(
         case.platform().tendons(TendonModel::SetDown).unwrap_err(),
@@ -578,12 +626,7 @@ fn good_case_parses_with_defaults() {
 
 #[test]
 fn missing_keys_are_named() {
-    for key in [
-        "tendons",
-        "pretension_n",
-        "tendon_length_m",
-        "hull_mass_kg",
-    ] {
+    for key in ["tendons", "pretension_n", "tendon_length_m", "hull_mass_kg"] {
         let e = parse(&without(key)).unwrap_err();
         assert!(
             e.to_string().contains(&format!("missing field `{key}`")),
@@ -591,16 +634,34 @@ fn missing_keys_are_named() {
         );
     }
     let e = parse(&without("ea_n")).unwrap_err();
-    assert!(matches!(e.kind(), ModelError::Missing { key: "ea_n", .. }), "{e}");
-    assert!(e.to_string().starts_with("cases/x.toml: missing `ea_n`"), "{e}");
+    assert!(
+        matches!(e.kind(), ModelError::Missing { key: "ea_n", .. }),
+        "{e}"
+    );
+    assert!(
+        e.to_string().starts_with("cases/x.toml: missing `ea_n`"),
+        "{e}"
+    );
     let e = parse(&(without("ea_n") + "tendon_area_m2 = 0.5\n")).unwrap_err();
     assert!(
-        matches!(e.kind(), ModelError::Missing { key: "youngs_modulus_pa", .. }),
+        matches!(
+            e.kind(),
+            ModelError::Missing {
+                key: "youngs_modulus_pa",
+                ..
+            }
+        ),
         "{e}"
     );
     let e = parse(&(without("ea_n") + "youngs_modulus_pa = 2e11\n")).unwrap_err();
     assert!(
-        matches!(e.kind(), ModelError::Missing { key: "tendon_area_m2", .. }),
+        matches!(
+            e.kind(),
+            ModelError::Missing {
+                key: "tendon_area_m2",
+                ..
+            }
+        ),
         "{e}"
     );
     let e = parse(&(GOOD.to_string() + "[wave]\nomega_rad_s = 1.0\n")).unwrap_err();
@@ -623,7 +684,10 @@ fn both_ea_and_area_modulus_is_rejected_naming_both() {
         "{e}"
     );
     let msg = e.to_string();
-    assert!(msg.starts_with("cases/x.toml:7:1: both `ea_n` and `tendon_area_m2`"), "{msg}");
+    assert!(
+        msg.starts_with("cases/x.toml:7:1: both `ea_n` and `tendon_area_m2`"),
+        "{msg}"
+    );
     assert!(msg.contains("youngs_modulus_pa"), "{msg}");
     let e = parse(&(GOOD.to_string() + "youngs_modulus_pa = 1000.0\n")).unwrap_err();
     assert!(
@@ -655,24 +719,92 @@ fn both_ea_and_area_modulus_is_rejected_naming_both() {
 fn invalid_values_are_rejected_with_key_value_range_and_place() {
     // (key, bad value, expected message tail)
     let table: &[(&str, &str, &str)] = &[
-        ("tendons", "0", "invalid tendons = 0: must be an integer from 1"),
-        ("tendons", "-3", "invalid tendons = -3: must be an integer from 1"),
-        ("pretension_n", "-1.0", "invalid pretension_n = -1: must be a finite number > 0 N"),
-        ("pretension_n", "0.0", "invalid pretension_n = 0: must be a finite number > 0 N"),
-        ("pretension_n", "nan", "invalid pretension_n = NaN: must be a finite number > 0 N"),
-        ("tendon_length_m", "0", "invalid tendon_length_m = 0: must be a finite number > 0 m"),
-        ("ea_n", "-5e8", "invalid ea_n = -500000000: must be a finite number > 0 N"),
-        ("ea_n", "inf", "invalid ea_n = inf: must be a finite number > 0 N"),
-        ("hull_mass_kg", "0.0", "invalid hull_mass_kg = 0: must be a finite number > 0 kg"),
-        ("added_mass_kg", "-1.0", "invalid added_mass_kg = -1: must be a finite number >= 0 kg"),
-        ("waterplane_area_m2", "0.0", "invalid waterplane_area_m2 = 0: must be a finite number > 0 m²"),
-        ("water_density_kg_m3", "-1025", "invalid water_density_kg_m3 = -1025: must be a finite number > 0 kg/m³"),
-        ("gravity_m_s2", "0", "invalid gravity_m_s2 = 0: must be a finite number > 0 m/s²"),
-        ("damping_ratio", "1.0", "invalid damping_ratio = 1: must be in [0, 1)"),
-        ("damping_ratio", "-0.1", "invalid damping_ratio = -0.1: must be in [0, 1)"),
-        ("damping_n_s_m", "-2", "invalid damping_n_s_m = -2: must be a finite number >= 0 N s/m"),
+        (
+            "tendons",
+            "0",
+            "invalid tendons = 0: must be an integer from 1",
+        ),
+        (
+            "tendons",
+            "-3",
+            "invalid tendons = -3: must be an integer from 1",
+        ),
+        (
+            "pretension_n",
+            "-1.0",
+            "invalid pretension_n = -1: must be a finite number > 0 N",
+        ),
+        (
+            "pretension_n",
+            "0.0",
+            "invalid pretension_n = 0: must be a finite number > 0 N",
+        ),
+        (
+            "pretension_n",
+            "nan",
+            "invalid pretension_n = NaN: must be a finite number > 0 N",
+        ),
+        (
+            "tendon_length_m",
+            "0",
+            "invalid tendon_length_m = 0: must be a finite number > 0 m",
+        ),
+        (
+            "ea_n",
+            "-5e8",
+            "invalid ea_n = -500000000: must be a finite number > 0 N",
+        ),
+        (
+            "ea_n",
+            "inf",
+            "invalid ea_n = inf: must be a finite number > 0 N",
+        ),
+        (
+            "hull_mass_kg",
+            "0.0",
+            "invalid hull_mass_kg = 0: must be a finite number > 0 kg",
+        ),
+        (
+            "added_mass_kg",
+            "-1.0",
+            "invalid added_mass_kg = -1: must be a finite number >= 0 kg",
+        ),
+        (
+            "waterplane_area_m2",
+            "0.0",
+            "invalid waterplane_area_m2 = 0: must be a finite number > 0 m²",
+        ),
+        (
+            "water_density_kg_m3",
+            "-1025",
+            "invalid water_density_kg_m3 = -1025: must be a finite number > 0 kg/m³",
+        ),
+        (
+            "gravity_m_s2",
+            "0",
+            "invalid gravity_m_s2 = 0: must be a finite number > 0 m/s²",
+        ),
+        (
+            "damping_ratio",
+            "1.0",
+            "invalid damping_ratio = 1: must be in [0, 1)",
+        ),
+        (
+            "damping_ratio",
+            "-0.1",
+            "invalid damping_ratio = -0.1: must be in [0, 1)",
+        ),
+        (
+            "damping_n_s_m",
+            "-2",
+            "invalid damping_n_s_m = -2: must be a finite number >= 0 N s/m",
+        ),
         // critical damping 2 √(k1 M) = 2 √(20 · 50) = 63.2 N s/m
-        ("damping_n_s_m", "64", "invalid damping_n_s_m = 64: must be below critical damping"),
+        (
+            "damping_n_s_m",
+            "64",
+            "invalid damping_n_s_m = 64: must be below critical damping",
+        ),
     ];
     for &(key, value, expected) in table {
         let text = with_line(key, value);
@@ -689,8 +821,9 @@ fn invalid_values_are_rejected_with_key_value_range_and_place() {
     // Sub-tables.
     let e = parse(&(GOOD.to_string() + "[wave]\nforce_n = 1.0\nomega_rad_s = -2.0\n")).unwrap_err();
     assert!(
-        e.to_string()
-            .starts_with("cases/x.toml:9:1: invalid omega_rad_s = -2: must be a finite number > 0 rad/s"),
+        e.to_string().starts_with(
+            "cases/x.toml:9:1: invalid omega_rad_s = -2: must be a finite number > 0 rad/s"
+        ),
         "{e}"
     );
     let e = parse(&(GOOD.to_string() + "[analysis]\nduration_s = 0\n")).unwrap_err();
@@ -699,12 +832,16 @@ fn invalid_values_are_rejected_with_key_value_range_and_place() {
             .starts_with("cases/x.toml:8:1: invalid duration_s = 0: must be a finite number > 0 s"),
         "{e}"
     );
-    let e = parse(&(GOOD.to_string() + "[analysis]\nduration_s = 10\noutput_dt_s = 20\n"))
-        .unwrap_err();
+    let e =
+        parse(&(GOOD.to_string() + "[analysis]\nduration_s = 10\noutput_dt_s = 20\n")).unwrap_err();
     assert!(e.to_string().contains("invalid output_dt_s = 20"), "{e}");
     // Non-integer tendon count: a type error, located.
     let e = parse(&with_line("tendons", "2.5")).unwrap_err();
-    assert!(e.to_string().starts_with("cases/x.toml:1:11: invalid type: floating point `2.5`"), "{e}");
+    assert!(
+        e.to_string()
+            .starts_with("cases/x.toml:1:11: invalid type: floating point `2.5`"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -722,16 +859,21 @@ fn setdown_without_waterplane_is_refused() {
 fn unknown_keys_are_named_with_their_place() {
     let e = parse(&(GOOD.to_string() + "  foo = 1\n")).unwrap_err();
     let msg = e.to_string();
-    assert!(msg.starts_with("cases/x.toml:7:3: unknown field `foo`, expected one of"), "{msg}");
+    assert!(
+        msg.starts_with("cases/x.toml:7:3: unknown field `foo`, expected one of"),
+        "{msg}"
+    );
     assert!(msg.contains("`pretension_n`"), "{msg}");
     let e = parse(&(GOOD.to_string() + "[wave]\nforce_n = 1.0\nbar = 2\n")).unwrap_err();
     assert!(
-        e.to_string().starts_with("cases/x.toml:9:1: unknown field `bar`, expected"),
+        e.to_string()
+            .starts_with("cases/x.toml:9:1: unknown field `bar`, expected"),
         "{e}"
     );
     let e = parse(&(GOOD.to_string() + "[analysis]\n\nbaz = 2\n")).unwrap_err();
     assert!(
-        e.to_string().starts_with("cases/x.toml:9:1: unknown field `baz`, expected"),
+        e.to_string()
+            .starts_with("cases/x.toml:9:1: unknown field `baz`, expected"),
         "{e}"
     );
     let e = parse(&(GOOD.to_string() + "[platform]\n")).unwrap_err();
@@ -745,7 +887,14 @@ fn malformed_toml_reports_line_and_column() {
     match &e {
         ModelError::Toml { location, .. } => {
             // the second '=' of line 2 is at column 16
-            assert_eq!(*location, Some(Location { line: 2, column: 16 }), "{e}");
+            assert_eq!(
+                *location,
+                Some(Location {
+                    line: 2,
+                    column: 16
+                }),
+                "{e}"
+            );
         }
         other => panic!("{other:?}"),
     }
@@ -753,17 +902,31 @@ fn malformed_toml_reports_line_and_column() {
     let e = parse("tendons = 2\n[wave\n").unwrap_err();
     assert!(e.to_string().starts_with("cases/x.toml:2:"), "{e}");
     let e = parse("tendons = \"eight\"\n").unwrap_err();
-    assert!(e.to_string().starts_with("cases/x.toml:1:11: invalid type: string"), "{e}");
+    assert!(
+        e.to_string()
+            .starts_with("cases/x.toml:1:11: invalid type: string"),
+        "{e}"
+    );
     // Columns count characters, not bytes.
-    assert_eq!(Location::of_offset("é = 1\nab", 8), Location { line: 2, column: 2 });
-    assert_eq!(Location::of_offset("éa", 2), Location { line: 1, column: 2 });
+    assert_eq!(
+        Location::of_offset("é = 1\nab", 8),
+        Location { line: 2, column: 2 }
+    );
+    assert_eq!(
+        Location::of_offset("éa", 2),
+        Location { line: 1, column: 2 }
+    );
 }
 
 #[test]
 fn missing_file_is_an_io_error() {
     let e = Case::from_path("/nonexistent/case.toml").unwrap_err();
     assert!(matches!(e, ModelError::Io { .. }), "{e}");
-    assert!(e.to_string().starts_with("cannot read /nonexistent/case.toml"), "{e}");
+    assert!(
+        e.to_string()
+            .starts_with("cannot read /nonexistent/case.toml"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -772,7 +935,10 @@ fn tendon_model_names_round_trip() {
         assert_eq!(m.name().parse::<TendonModel>().unwrap(), m);
         assert_eq!(m.to_string(), m.name());
     }
-    assert_eq!("SetDown".parse::<TendonModel>().unwrap(), TendonModel::SetDown);
+    assert_eq!(
+        "SetDown".parse::<TendonModel>().unwrap(),
+        TendonModel::SetDown
+    );
     let e = "set-down".parse::<TendonModel>().unwrap_err();
     assert_eq!(
         e.to_string(),
@@ -784,7 +950,8 @@ fn tendon_model_names_round_trip() {
 
 #[test]
 fn wave_and_damping_reach_the_equations() {
-    let text = GOOD.to_string() + "damping_ratio = 0.05\n[wave]\nforce_n = 10.0\nomega_rad_s = 0.5\n";
+    let text =
+        GOOD.to_string() + "damping_ratio = 0.05\n[wave]\nforce_n = 10.0\nomega_rad_s = 0.5\n";
     let p = parse(&text).unwrap().platform().clone();
     let d = p.duffing(TendonModel::Geometric).unwrap();
     assert_relative_eq!(d.zeta(), 0.05);
@@ -793,7 +960,11 @@ fn wave_and_damping_reach_the_equations() {
     assert_relative_eq!(d.wn(), (20.0_f64 / 50.0).sqrt(), max_relative = 1e-15);
     let eq = p.equation(TendonModel::SetDown).unwrap();
     assert_relative_eq!(eq.damping(), 2.0 * 0.05 * d.wn(), max_relative = 1e-15);
-    assert_relative_eq!(p.damping_n_s_m(), 0.05 * 2.0 * (20.0_f64 * 50.0).sqrt(), max_relative = 1e-15);
+    assert_relative_eq!(
+        p.damping_n_s_m(),
+        0.05 * 2.0 * (20.0_f64 * 50.0).sqrt(),
+        max_relative = 1e-15
+    );
     // c given instead of zeta.
     let p2 = parse(&(GOOD.to_string() + "damping_n_s_m = 3.1622776601683795\n")).unwrap();
     assert_relative_eq!(p2.platform().damping_ratio(), 0.05, max_relative = 1e-12);
