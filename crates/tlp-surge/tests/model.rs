@@ -983,3 +983,60 @@ fn wave_and_damping_reach_the_equations() {
     let p4 = p3.platform().clone().with_wave(Some(w));
     assert_relative_eq!(p4.duffing(TendonModel::Paper).unwrap().omega(), 0.7);
 }
+
+// ---------------------------------------------------------------- set-down solver, any platform
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig {
+        cases: 256,
+        failure_persistence: None,
+        ..proptest::prelude::ProptestConfig::default()
+    })]
+
+    /// For any platform (EA from 0.2 T0 to 1e5 T0, waterplane stiffness from 1e-3 to 1e3 times
+    /// the tendons' axial stiffness) and offset up to 2 l0, the set-down solve satisfies the
+    /// vertical balance to rounding, the force is finite and has the sign of x, and the
+    /// potential is non-negative.
+    #[test]
+    fn setdown_solve_satisfies_the_vertical_balance(
+        n in 1i64..16,
+        t0 in 1.0e2f64..1.0e7,
+        l0 in 1.0f64..1000.0,
+        ea_ratio_log in -0.7f64..5.0,
+        kw_ratio_log in -3.0f64..3.0,
+        x_frac in -2.0f64..2.0,
+    ) {
+        let ea = t0 * 10f64.powf(ea_ratio_log);
+        let kt = n as f64 * ea / l0;
+        let kw = kt * 10f64.powf(kw_ratio_log);
+        let p = Platform::new(PlatformSpec {
+            tendons: n,
+            pretension_n: t0,
+            tendon_length_m: l0,
+            ea_n: Some(ea),
+            hull_mass_kg: 1.0e6,
+            waterplane_area_m2: Some(kw / (1025.0 * 9.81)),
+            ..Default::default()
+        })
+        .unwrap();
+        let x = x_frac * l0;
+        let st = p.tendons(TendonModel::SetDown).unwrap().at(x);
+        proptest::prop_assert!(st.force_n.is_finite() && st.tension_n.is_finite());
+        proptest::prop_assert!(st.force_n * x >= 0.0);
+        proptest::prop_assert!(st.potential_j >= 0.0);
+        proptest::prop_assert!(st.tension_n > 0.0);
+        let nf = n as f64;
+        let h = l0 - st.setdown_m;
+        let l = (x * x + h * h).sqrt();
+        // n T cos θ = n T0 + Kw s
+        let lhs = nf * st.tension_n * h / l;
+        let rhs = nf * t0 + kw * st.setdown_m;
+        proptest::prop_assert!(
+            (lhs - rhs).abs() <= 1e-9 * (nf * st.tension_n + kw * st.setdown_m.abs()),
+            "{lhs} vs {rhs}"
+        );
+        // The tension law T = T0 + EA (L - l0) / l0 holds.
+        let t_law = t0 + ea * (l - l0) / l0;
+        proptest::prop_assert!((st.tension_n - t_law).abs() <= 1e-9 * st.tension_n.max(ea * (x * x / l0 / l0)));
+    }
+}
