@@ -37,7 +37,9 @@ mod platform;
 mod tendon;
 
 pub use case::{Analysis, AnalysisSpec, Case, Location};
-pub use platform::{Platform, PlatformSpec, Wave, WaveSpec};
+pub use platform::{
+    Platform, PlatformSpec, Wave, WaveSpec, DEFAULT_GRAVITY_M_S2, DEFAULT_WATER_DENSITY_KG_M3,
+};
 pub use tendon::{PerUnitMass, TendonModel, TendonState, Tendons};
 
 use thiserror::Error;
