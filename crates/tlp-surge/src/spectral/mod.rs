@@ -1,4 +1,76 @@
-//! Amplitude spectra of displacement, velocity and acceleration.
+//! Amplitude spectra of displacement, velocity and acceleration, and their dominant peaks, for
+//! comparing solution methods as Section 5 (Figs 6-12) of Tabeshpour & Shoghi (2014) does.
+//!
+//! # Conventions
+//!
+//! * **Amplitude spectrum, not a PSD.** For N samples x_n spaced dt seconds and a window w_n
+//!   with coherent gain `G = mean(w)`, bin k = 0..=N/2 holds
+//!   `A_k = c_k |X_k| / (N G)`, `X_k = sum_n w_n x_n exp(-i 2 pi k n / N)`, with `c_k = 2` except
+//!   `c_0 = 1` and, for even N, `c_{N/2} = 1` (DC and Nyquist are not doubled). A sinusoid
+//!   `A cos(omega_k t + phi)` exactly on an interior bin reads `A`; a constant `c` reads `|c|` at
+//!   bin 0. Units are those of the series (m, m/s, m/s²), not units²/(rad/s).
+//! * **Window correction by coherent gain** ([`Window::coherent_gain`]: 1 rectangular, 1/2
+//!   periodic Hann), exact for on-bin tones. It is not an energy (noise-bandwidth) correction.
+//! * **Frequency in rad/s** everywhere: `omega_k = k * resolution`, `resolution = 2 pi / (N dt)`
+//!   rad/s (the DFT period N dt is one dt longer than the span of the samples). Divide by 2 pi
+//!   for Hz.
+//! * **Parseval** (rectangular window): `(1/N) sum x_n^2 = A_0^2 + A_{N/2}^2 + (1/2) sum A_k^2`,
+//!   the last sum over the interior bins 0 < k < N/2, and the `A_{N/2}` term only for even N:
+//!   the mean square is the DC power plus A²/2 for each sinusoid.
+//! * **The mean is not removed** by [`SpectrumAnalyzer::amplitude_spectrum`]. With the
+//!   rectangular window an offset only affects bin 0; with the Hann window it also shows at bin 1.
+//!   [`Procedure::Accurate`] removes the mean before looking for peaks (and fits a constant).
+//!
+//! # How the bin spacing limits the paper's procedure
+//!
+//! The paper does not state its record length, sampling or window. Read from a plotted FFT, a
+//! peak is a bin: its frequency is a multiple of `2 pi / T` (T = N dt) and the true frequency
+//! can lie up to half a bin away, with an amplitude up to 36 % low for the rectangular window
+//! (the scalloping loss `sinc(1/2) = 0.637`). For the free case (wn = 1, eps = 0.5, A = 1) the
+//! exact frequency is `pi sqrt(wn^2 + eps A^2) / (2 K(m))`, `m = eps A^2 / (2 (wn^2 + eps A^2))
+//! = 1/6`, i.e. 1.17078 rad/s. Then:
+//!
+//! | T [s] | bin 2 pi / T [rad/s] | bins around 1.1708 rad/s [rad/s] |
+//! |------:|---------------------:|:---------------------------------|
+//! |    50 | 0.1257               | 1.1310 (k = 9), 1.2566 (k = 10)  |
+//! |   100 | 0.0628               | 1.1310 (k = 18), **1.1938** (k = 19) |
+//! |   102 | 0.0616               | **1.1704** (k = 19)              |
+//! |   200 | 0.0314               | 1.1624 (k = 37), **1.1938** (k = 38) |
+//! |   400 | 0.0157               | 1.1624 (k = 74), 1.1781 (k = 75) |
+//!
+//! So the paper's MEM reading of 1.19 rad/s is what a 100 s or 200 s record gives for a tone at
+//! 1.171 rad/s, and its 1.68 % difference between 1.17 (HPM) and 1.19 (MEM) is a third of a
+//! bin at T = 100 s: the readings cannot resolve it. [`Procedure::Accurate`] gives
+//! resolution-independent values (Hann window, peak interpolation and a least-squares fit of
+//! the sinusoids).
+//!
+//! # Example
+//!
+//! ```
+//! use tlp_surge::spectral::{Procedure, SpectrumAnalyzer};
+//! // A tone at 1.1708 rad/s over N dt = 100 s: the paper's reading is bin 19, 1.1938 rad/s.
+//! let (n, dt) = (2000, 0.05);
+//! let x: Vec<f64> = (0..n).map(|k| 0.97 * (1.17078 * k as f64 * dt).cos()).collect();
+//! let mut analyzer = SpectrumAnalyzer::new();
+//! let paper = analyzer.series_peaks(&x, dt, Procedure::Paper, 1).unwrap();
+//! assert!((paper[0].frequency - 19.0 * std::f64::consts::TAU / 100.0).abs() < 1e-12);
+//! let accurate = analyzer.series_peaks(&x, dt, Procedure::Accurate, 1).unwrap();
+//! assert!((accurate[0].frequency - 1.17078).abs() < 1e-9);
+//! assert!((accurate[0].amplitude - 0.97).abs() < 1e-9);
+//! ```
+
+mod fft;
+mod fit;
+mod peaks;
+mod procedure;
+mod window;
+
+pub use fft::{Spectrum, SpectrumAnalyzer, MIN_SAMPLES};
+pub use peaks::{find_peaks, Peak};
+pub use procedure::{
+    Peaks, Procedure, MAX_DRIFT_BINS, MAX_FIT_COMPONENTS, MIN_SEPARATION_BINS, RELATIVE_THRESHOLD,
+};
+pub use window::Window;
 
 use thiserror::Error;
 
@@ -6,7 +78,53 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 #[non_exhaustive]
 pub enum SpectralError {
-    /// A parameter outside its valid range.
+    /// A parameter outside its valid range (e.g. `dt`, `max_peaks`).
     #[error(transparent)]
     Invalid(#[from] crate::error::InvalidParameter),
+    /// Too few samples for a spectrum.
+    #[error("{name} has {len} samples: at least {min} are needed")]
+    TooShort {
+        /// Name of the series (`series`, `x`, `v` or `a`).
+        name: &'static str,
+        /// Its number of samples.
+        len: usize,
+        /// The minimum.
+        min: usize,
+    },
+    /// A NaN or infinite sample.
+    #[error("{name} contains {value} at index {index}: samples must be finite")]
+    NonFinite {
+        /// Name of the series (`series`, `x`, `v` or `a`).
+        name: &'static str,
+        /// Index of the first offending sample.
+        index: usize,
+        /// Its value.
+        value: f64,
+    },
+    /// Vectors of one trajectory with different lengths.
+    #[error("trajectory field {name} has {len} samples but x has {expected}")]
+    LengthMismatch {
+        /// The field (`t`, `v` or `a`).
+        name: &'static str,
+        /// Its length.
+        len: usize,
+        /// The length of `x`.
+        expected: usize,
+    },
+    /// A name that does not parse.
+    #[error("unknown {what} '{given}': expected {expected}")]
+    UnknownName {
+        /// What was being parsed (`window`, `procedure`).
+        what: &'static str,
+        /// The input.
+        given: String,
+        /// The accepted names.
+        expected: &'static str,
+    },
+    /// The FFT library rejected its buffers (an internal error; please report it).
+    #[error("FFT failed: {message}")]
+    Fft {
+        /// The library's message.
+        message: String,
+    },
 }

@@ -1,0 +1,317 @@
+//! Dominant peaks of displacement, velocity and acceleration: the paper's reading and an
+//! accurate, resolution-independent estimate.
+
+use super::fft::check_series;
+use super::fit::fit_sinusoids;
+use super::peaks::{find_peaks, hann_interpolate, screened_maxima};
+use super::{Peak, SpectralError, SpectrumAnalyzer, Window};
+use crate::error::{positive, InvalidParameter};
+use crate::solve::Trajectory;
+use serde::{Deserialize, Serialize};
+use std::fmt;
+use std::str::FromStr;
+
+/// Peaks weaker than this fraction of the largest are ignored by [`Procedure::Accurate`].
+pub const RELATIVE_THRESHOLD: f64 = 1e-4;
+/// [`Procedure::Accurate`] takes a local maximum for a tone only this many bins or more from
+/// every larger one (the Hann main lobe is 4 bins wide, 2 on each side).
+pub const MIN_SEPARATION_BINS: usize = 3;
+/// Largest number of sinusoids fitted jointly by [`Procedure::Accurate`] (more when
+/// `max_peaks` asks for more).
+pub const MAX_FIT_COMPONENTS: usize = 16;
+/// A fitted frequency may move at most this many bins from its interpolated start; a component
+/// that wanders further is taken for a spurious one and dropped.
+pub const MAX_DRIFT_BINS: f64 = 1.5;
+
+/// How peaks are estimated.
+///
+/// ```
+/// use tlp_surge::spectral::Procedure;
+/// assert_eq!("accurate".parse::<Procedure>().unwrap(), Procedure::Accurate);
+/// assert!("fast".parse::<Procedure>().unwrap_err().to_string().contains("'paper' or 'accurate'"));
+/// assert_eq!(serde_json::to_string(&Procedure::Paper).unwrap(), "\"paper\"");
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+#[non_exhaustive]
+pub enum Procedure {
+    /// As Section 5 of Tabeshpour & Shoghi (2014) reads Figs 6-12: rectangular window over the
+    /// whole record, the largest local maxima of the displacement spectrum (DC excluded) at bin
+    /// frequency and bin amplitude; velocity and acceleration peaks are `omega A` and
+    /// `omega^2 A` of the displacement peaks (their 1.17 x 0.97 = 1.13 m/s). Frequencies are
+    /// multiples of the bin spacing 2 pi / (N dt), so the error is up to half a bin in frequency
+    /// and up to 36 % (scalloping loss) in amplitude.
+    Paper,
+    /// Each quantity's own Hann spectrum (mean removed), screened local maxima, Hann
+    /// interpolation, then a joint nonlinear least-squares fit of all the detected sinusoids
+    /// plus a constant to the raw series: accurate to the limit of the data, independent of the
+    /// bin spacing.
+    #[default]
+    Accurate,
+}
+
+impl Procedure {
+    /// The lowercase name used by serde and [`FromStr`].
+    pub fn name(self) -> &'static str {
+        match self {
+            Procedure::Paper => "paper",
+            Procedure::Accurate => "accurate",
+        }
+    }
+}
+
+impl fmt::Display for Procedure {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for Procedure {
+    type Err = SpectralError;
+
+    /// Parses `paper` or `accurate` (case-insensitive).
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s.trim().to_ascii_lowercase().as_str() {
+            "paper" => Ok(Procedure::Paper),
+            "accurate" => Ok(Procedure::Accurate),
+            _ => Err(SpectralError::UnknownName {
+                what: "procedure",
+                given: s.to_string(),
+                expected: "'paper' or 'accurate'",
+            }),
+        }
+    }
+}
+
+/// Peaks of displacement [m], velocity [m/s] and acceleration [m/s²], each largest amplitude
+/// first; frequencies in rad/s.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct Peaks {
+    /// Displacement peaks (amplitude in m).
+    pub displacement: Vec<Peak>,
+    /// Velocity peaks (amplitude in m/s).
+    pub velocity: Vec<Peak>,
+    /// Acceleration peaks (amplitude in m/s²).
+    pub acceleration: Vec<Peak>,
+}
+
+fn check_max_peaks(max_peaks: usize) -> Result<(), SpectralError> {
+    if max_peaks == 0 {
+        return Err(InvalidParameter::new("max_peaks", 0.0, "an integer >= 1").into());
+    }
+    Ok(())
+}
+
+fn sort_largest_first(peaks: &mut [Peak]) {
+    peaks.sort_by(|p, q| {
+        q.amplitude
+            .total_cmp(&p.amplitude)
+            .then(p.frequency.total_cmp(&q.frequency))
+    });
+}
+
+impl SpectrumAnalyzer {
+    /// Peaks of the displacement, velocity and acceleration of `trajectory` (sampled every
+    /// `trajectory.output_dt` s), at most `max_peaks` each, largest first.
+    ///
+    /// With [`Procedure::Paper`] only `x` is analysed and the velocity and acceleration peaks
+    /// are `omega A` and `omega^2 A` of the displacement peaks; with [`Procedure::Accurate`]
+    /// `x`, `v` and `a` are each analysed on their own.
+    ///
+    /// ```
+    /// use tlp_surge::solve::{CosineSeries, OutputGrid, Response, Term};
+    /// use tlp_surge::spectral::{Procedure, SpectrumAnalyzer};
+    /// let series = CosineSeries::new(vec![Term { frequency: 1.1734, amplitude: 0.97 }]);
+    /// let traj = series.trajectory(&OutputGrid::new(200.0, 0.05).unwrap());
+    /// let mut analyzer = SpectrumAnalyzer::new();
+    /// let p = analyzer.peaks(&traj, Procedure::Accurate, 1).unwrap();
+    /// assert!((p.displacement[0].frequency - 1.1734).abs() < 1e-9);
+    /// assert!((p.velocity[0].amplitude - 1.1734 * 0.97).abs() < 1e-9);
+    /// ```
+    ///
+    /// # Errors
+    /// As [`SpectrumAnalyzer::series_peaks`], naming `x`, `v` or `a`;
+    /// [`SpectralError::LengthMismatch`] when `t`, `x`, `v` and `a` differ in length.
+    pub fn peaks(
+        &mut self,
+        trajectory: &Trajectory,
+        procedure: Procedure,
+        max_peaks: usize,
+    ) -> Result<Peaks, SpectralError> {
+        let n = trajectory.x.len();
+        for (name, len) in [
+            ("t", trajectory.t.len()),
+            ("v", trajectory.v.len()),
+            ("a", trajectory.a.len()),
+        ] {
+            if len != n {
+                return Err(SpectralError::LengthMismatch {
+                    name,
+                    len,
+                    expected: n,
+                });
+            }
+        }
+        let dt = trajectory.output_dt;
+        match procedure {
+            Procedure::Paper => {
+                let displacement = self.named_peaks("x", &trajectory.x, dt, procedure, max_peaks)?;
+                check_series("v", &trajectory.v)?;
+                check_series("a", &trajectory.a)?;
+                let scaled = |power: i32| -> Vec<Peak> {
+                    displacement
+                        .iter()
+                        .map(|p| Peak {
+                            frequency: p.frequency,
+                            amplitude: p.frequency.powi(power) * p.amplitude,
+                        })
+                        .collect()
+                };
+                let (velocity, acceleration) = (scaled(1), scaled(2));
+                Ok(Peaks {
+                    displacement,
+                    velocity,
+                    acceleration,
+                })
+            }
+            Procedure::Accurate => Ok(Peaks {
+                displacement: self.named_peaks("x", &trajectory.x, dt, procedure, max_peaks)?,
+                velocity: self.named_peaks("v", &trajectory.v, dt, procedure, max_peaks)?,
+                acceleration: self.named_peaks("a", &trajectory.a, dt, procedure, max_peaks)?,
+            }),
+        }
+    }
+
+    /// Peaks of one series sampled every `dt` seconds, at most `max_peaks`, largest first
+    /// (see [`Procedure`]). A series without any local maximum (e.g. a constant) has no peaks.
+    ///
+    /// ```
+    /// use tlp_surge::spectral::{Procedure, SpectrumAnalyzer};
+    /// // Two tones, off-bin, in a 200 s record (bins of 0.0314 rad/s).
+    /// let dt = 0.05;
+    /// let x: Vec<f64> = (0..4000)
+    ///     .map(|k| {
+    ///         let t = k as f64 * dt;
+    ///         (1.1734 * t).cos() + 0.05 * (3.5202 * t + 0.3).cos()
+    ///     })
+    ///     .collect();
+    /// let mut analyzer = SpectrumAnalyzer::new();
+    /// let p = analyzer.series_peaks(&x, dt, Procedure::Accurate, 2).unwrap();
+    /// assert!((p[1].frequency - 3.5202).abs() < 1e-9 && (p[1].amplitude - 0.05).abs() < 1e-9);
+    /// let q = analyzer.series_peaks(&x, dt, Procedure::Paper, 1).unwrap();
+    /// assert!((q[0].frequency - 1.1734).abs() <= 0.5 * std::f64::consts::TAU / 200.0);
+    /// ```
+    ///
+    /// # Errors
+    /// [`SpectralError::TooShort`] for fewer than 4 samples, [`SpectralError::NonFinite`] for a
+    /// NaN or infinite sample, [`SpectralError::Invalid`] for `dt` not finite and > 0 or
+    /// `max_peaks` = 0.
+    pub fn series_peaks(
+        &mut self,
+        series: &[f64],
+        dt: f64,
+        procedure: Procedure,
+        max_peaks: usize,
+    ) -> Result<Vec<Peak>, SpectralError> {
+        self.named_peaks("series", series, dt, procedure, max_peaks)
+    }
+
+    fn named_peaks(
+        &mut self,
+        name: &'static str,
+        series: &[f64],
+        dt: f64,
+        procedure: Procedure,
+        max_peaks: usize,
+    ) -> Result<Vec<Peak>, SpectralError> {
+        check_series(name, series)?;
+        positive("dt", dt, "a finite number > 0 s")?;
+        check_max_peaks(max_peaks)?;
+        match procedure {
+            Procedure::Paper => {
+                let spectrum = self.amplitude_spectrum(series, dt, Window::Rectangular)?;
+                Ok(find_peaks(&spectrum, max_peaks))
+            }
+            Procedure::Accurate => self.accurate_peaks(series, dt, max_peaks),
+        }
+    }
+
+    fn accurate_peaks(
+        &mut self,
+        series: &[f64],
+        dt: f64,
+        max_peaks: usize,
+    ) -> Result<Vec<Peak>, SpectralError> {
+        let mean = series.iter().sum::<f64>() / series.len() as f64;
+        let centred: Vec<f64> = series.iter().map(|x| x - mean).collect();
+        let spectrum = self.amplitude_spectrum(&centred, dt, Window::Hann)?;
+        let bins = screened_maxima(
+            &spectrum.amplitude,
+            RELATIVE_THRESHOLD,
+            MIN_SEPARATION_BINS,
+            MAX_FIT_COMPONENTS.max(max_peaks),
+        );
+        let starts: Vec<Peak> = bins
+            .iter()
+            .map(|&k| hann_interpolate(&spectrum, k))
+            .collect();
+        let mut peaks = refine(series, dt, spectrum.resolution, &starts).unwrap_or(starts);
+        sort_largest_first(&mut peaks);
+        peaks.truncate(max_peaks);
+        Ok(peaks)
+    }
+}
+
+/// Least-squares refinement of the interpolated `starts`, dropping components that the fit
+/// shows to be spurious (singular problem, frequency outside (0, Nyquist), drift over
+/// [`MAX_DRIFT_BINS`] from the start, amplitude under [`RELATIVE_THRESHOLD`] of the largest,
+/// or within half a bin of a larger one) and refitting the rest. `None` when nothing survives.
+fn refine(series: &[f64], dt: f64, resolution: f64, starts: &[Peak]) -> Option<Vec<Peak>> {
+    let nyquist = std::f64::consts::PI / dt;
+    let mut kept: Vec<Peak> = starts.to_vec();
+    while !kept.is_empty() {
+        let start: Vec<f64> = kept.iter().map(|p| p.frequency).collect();
+        let Some(fit) = fit_sinusoids(series, dt, &start) else {
+            // Singular: drop the weakest start and try again.
+            kept.pop();
+            continue;
+        };
+        let largest = fit.iter().fold(0.0_f64, |m, c| m.max(c.amplitude));
+        let mut good = vec![true; fit.len()];
+        for (i, c) in fit.iter().enumerate() {
+            let drift = (c.frequency - start[i]).abs() / resolution;
+            good[i] = c.frequency > 0.0
+                && c.frequency < nyquist
+                && drift <= MAX_DRIFT_BINS
+                && c.amplitude >= RELATIVE_THRESHOLD * largest;
+        }
+        for i in 0..fit.len() {
+            for j in 0..fit.len() {
+                if i != j
+                    && good[i]
+                    && good[j]
+                    && (fit[i].frequency - fit[j].frequency).abs() < 0.5 * resolution
+                    && fit[i].amplitude < fit[j].amplitude
+                {
+                    good[i] = false;
+                }
+            }
+        }
+        if good.iter().all(|&g| g) {
+            return Some(
+                fit.iter()
+                    .map(|c| Peak {
+                        frequency: c.frequency,
+                        amplitude: c.amplitude,
+                    })
+                    .collect(),
+            );
+        }
+        kept = kept
+            .into_iter()
+            .zip(good)
+            .filter_map(|(p, g)| g.then_some(p))
+            .collect();
+    }
+    None
+}
