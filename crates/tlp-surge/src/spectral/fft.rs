@@ -184,7 +184,9 @@ impl SpectrumAnalyzer {
         match window {
             Window::Rectangular => plan.input.copy_from_slice(series),
             Window::Hann => {
-                let w = plan.hann.get_or_insert_with(|| Window::Hann.coefficients(n));
+                let w = plan
+                    .hann
+                    .get_or_insert_with(|| Window::Hann.coefficients(n));
                 for ((dst, &x), &wk) in plan.input.iter_mut().zip(series).zip(w.iter()) {
                     *dst = x * wk;
                 }

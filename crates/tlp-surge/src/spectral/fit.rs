@@ -6,7 +6,8 @@
 //! solved for exactly; the frequencies are then moved by the frequency part of the full
 //! Gauss-Newton step taken at those linear-optimal amplitudes (Kaufman's variable-projection
 //! step, Golub & Pereyra 2003, "Separable nonlinear least squares"), with step halving until the
-//! sum of squares decreases. Least-squares problems are solved by Givens QR row by row, so memory
+//! sum of squares decreases; it stops when the phase change over the record or the relative
+//! decrease of the sum of squares becomes negligible. Least-squares problems are solved by Givens QR row by row, so memory
 //! is O(p^2) whatever the record length, and the normal equations (which square the condition
 //! number) are never formed.
 
@@ -16,6 +17,10 @@ const MAX_ITERATIONS: usize = 100;
 const MAX_STEP_BINS: f64 = 0.5;
 /// Converged when the largest phase change over the half record, |dw| * T/2, is below this [rad].
 const PHASE_TOLERANCE: f64 = 1e-11;
+/// Converged when the sum of squares falls by less than this fraction in one step (the
+/// residual is then noise or unmodelled content: the frequency is settled far below its
+/// statistical uncertainty).
+const SSR_TOLERANCE: f64 = 1e-12;
 /// A column whose QR diagonal falls below this fraction of its norm makes the problem singular.
 const RANK_TOLERANCE: f64 = 1e-11;
 
@@ -52,15 +57,14 @@ impl RowQr {
             if x == 0.0 {
                 continue;
             }
-            let rjj = self.r[j * p + j];
-            let h = rjj.hypot(x);
-            let (c, s) = (rjj / h, x / h);
-            self.r[j * p + j] = h;
-            for l in j + 1..p {
-                let a = self.r[j * p + l];
-                let b = row[l];
-                self.r[j * p + l] = c * a + s * b;
-                row[l] = c * b - s * a;
+            let r_row = &mut self.r[j * p..(j + 1) * p];
+            let h = r_row[j].hypot(x);
+            let (c, s) = (r_row[j] / h, x / h);
+            r_row[j] = h;
+            for (a, b) in r_row[j + 1..].iter_mut().zip(row[j + 1..].iter_mut()) {
+                let (ra, rb) = (*a, *b);
+                *a = c * ra + s * rb;
+                *b = c * rb - s * ra;
             }
             let a = self.qtb[j];
             self.qtb[j] = c * a + s * rhs;
@@ -73,15 +77,18 @@ impl RowQr {
         let p = self.p;
         let mut x = vec![0.0; p];
         for j in (0..p).rev() {
-            let d = self.r[j * p + j];
-            if !(d.abs() > RANK_TOLERANCE * self.column_sq[j].sqrt()) {
+            let r_row = &self.r[j * p..(j + 1) * p];
+            let d = r_row[j];
+            let singular = d.abs() <= RANK_TOLERANCE * self.column_sq[j].sqrt();
+            if singular || !d.is_finite() {
                 return None;
             }
-            let mut s = self.qtb[j];
-            for l in j + 1..p {
-                s -= self.r[j * p + l] * x[l];
-            }
-            x[j] = s / d;
+            let tail: f64 = r_row[j + 1..]
+                .iter()
+                .zip(&x[j + 1..])
+                .map(|(r, x)| r * x)
+                .sum();
+            x[j] = (self.qtb[j] - tail) / d;
         }
         x.iter().all(|v| v.is_finite()).then_some(x)
     }
@@ -205,6 +212,7 @@ pub(crate) fn fit_sinusoids(y: &[f64], dt: f64, start: &[f64]) -> Option<Vec<Com
         } else {
             1.0
         };
+        let previous = ssr;
         let mut accepted = false;
         for _ in 0..40 {
             let trial: Vec<f64> = w.iter().zip(&dw).map(|(wi, d)| wi + lambda * d).collect();
@@ -221,7 +229,10 @@ pub(crate) fn fit_sinusoids(y: &[f64], dt: f64, start: &[f64]) -> Option<Vec<Com
             }
             lambda *= 0.5;
         }
-        if !accepted || lambda * largest * half_span < PHASE_TOLERANCE {
+        if !accepted
+            || lambda * largest * half_span < PHASE_TOLERANCE
+            || previous - ssr <= SSR_TOLERANCE * previous
+        {
             break;
         }
     }

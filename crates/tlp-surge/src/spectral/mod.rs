@@ -32,15 +32,16 @@
 //!
 //! | T [s] | bin 2 pi / T [rad/s] | bins around 1.1708 rad/s [rad/s] |
 //! |------:|---------------------:|:---------------------------------|
-//! |    50 | 0.1257               | 1.1310 (k = 9), 1.2566 (k = 10)  |
+//! |    50 | 0.1257               | **1.1310** (k = 9), 1.2566 (k = 10)  |
 //! |   100 | 0.0628               | 1.1310 (k = 18), **1.1938** (k = 19) |
 //! |   102 | 0.0616               | **1.1704** (k = 19)              |
-//! |   200 | 0.0314               | 1.1624 (k = 37), **1.1938** (k = 38) |
-//! |   400 | 0.0157               | 1.1624 (k = 74), 1.1781 (k = 75) |
+//! |   200 | 0.0314               | **1.1624** (k = 37), 1.1938 (k = 38) |
+//! |   400 | 0.0157               | 1.1624 (k = 74), **1.1781** (k = 75) |
 //!
-//! So the paper's MEM reading of 1.19 rad/s is what a 100 s or 200 s record gives for a tone at
-//! 1.171 rad/s, and its 1.68 % difference between 1.17 (HPM) and 1.19 (MEM) is a third of a
-//! bin at T = 100 s: the readings cannot resolve it. [`Procedure::Accurate`] gives
+//! (bold: the bin a rectangular-window reading returns, the one nearest the tone). So the
+//! paper's MEM reading of 1.19 rad/s is what a 100 s record gives for a tone at 1.171 rad/s,
+//! a 200 s record would read 1.16, and its 1.68 % difference between 1.17 (HPM) and 1.19 (MEM)
+//! is a third of a bin at T = 100 s: such readings cannot resolve it. [`Procedure::Accurate`] gives
 //! resolution-independent values (Hann window, peak interpolation and a least-squares fit of
 //! the sinusoids).
 //!
@@ -68,7 +69,8 @@ mod window;
 pub use fft::{Spectrum, SpectrumAnalyzer, MIN_SAMPLES};
 pub use peaks::{find_peaks, Peak};
 pub use procedure::{
-    Peaks, Procedure, MAX_DRIFT_BINS, MAX_FIT_COMPONENTS, MIN_SEPARATION_BINS, RELATIVE_THRESHOLD,
+    Peaks, Procedure, MAX_DRIFT_BINS, MAX_FIT_COMPONENTS, MIN_SEPARATION_BINS, NOISE_FLOOR_FACTOR,
+    RELATIVE_THRESHOLD,
 };
 pub use window::Window;
 

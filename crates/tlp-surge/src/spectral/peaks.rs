@@ -19,7 +19,9 @@ pub struct Peak {
 pub(crate) fn local_maxima(amplitude: &[f64]) -> Vec<usize> {
     let n = amplitude.len();
     let mut bins: Vec<usize> = (1..n)
-        .filter(|&k| amplitude[k] > amplitude[k - 1] && (k + 1 == n || amplitude[k] >= amplitude[k + 1]))
+        .filter(|&k| {
+            amplitude[k] > amplitude[k - 1] && (k + 1 == n || amplitude[k] >= amplitude[k + 1])
+        })
         .collect();
     bins.sort_by(|&i, &j| amplitude[j].total_cmp(&amplitude[i]).then(i.cmp(&j)));
     bins
@@ -55,11 +57,13 @@ pub fn find_peaks(spectrum: &Spectrum, max_peaks: usize) -> Vec<Peak> {
 }
 
 /// Local maxima screened for the accurate procedure: at least `min_relative` times the
-/// largest, and at least `min_separation` bins from every larger accepted peak (so the skirts and
-/// side lobes of a strong peak are not taken for tones), at most `max_count`, largest first.
+/// largest and `above_median` times the median bin (a noise-floor estimate), and at least
+/// `min_separation` bins from every larger accepted peak (so the skirts and side lobes of a
+/// strong peak are not taken for tones), at most `max_count`, largest first.
 pub(crate) fn screened_maxima(
     amplitude: &[f64],
     min_relative: f64,
+    above_median: f64,
     min_separation: usize,
     max_count: usize,
 ) -> Vec<usize> {
@@ -67,7 +71,10 @@ pub(crate) fn screened_maxima(
     let Some(&first) = maxima.first() else {
         return Vec::new();
     };
-    let floor = min_relative * amplitude[first];
+    let mut sorted = amplitude.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    let median = sorted[sorted.len() / 2];
+    let floor = (min_relative * amplitude[first]).max(above_median * median);
     let mut accepted: Vec<usize> = Vec::new();
     for k in maxima {
         if accepted.len() == max_count || amplitude[k] < floor {

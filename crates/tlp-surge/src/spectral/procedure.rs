@@ -13,6 +13,10 @@ use std::str::FromStr;
 
 /// Peaks weaker than this fraction of the largest are ignored by [`Procedure::Accurate`].
 pub const RELATIVE_THRESHOLD: f64 = 1e-4;
+/// [`Procedure::Accurate`] also ignores peaks below this multiple of the median bin of the
+/// spectrum, an estimate of the noise floor (noise alone exceeds 10 times its median amplitude
+/// with probability about e^-69 per bin for Gaussian noise, so noise maxima are not fitted).
+pub const NOISE_FLOOR_FACTOR: f64 = 10.0;
 /// [`Procedure::Accurate`] takes a local maximum for a tone only this many bins or more from
 /// every larger one (the Hann main lobe is 4 bins wide, 2 on each side).
 pub const MIN_SEPARATION_BINS: usize = 3;
@@ -42,7 +46,8 @@ pub enum Procedure {
     /// multiples of the bin spacing 2 pi / (N dt), so the error is up to half a bin in frequency
     /// and up to 36 % (scalloping loss) in amplitude.
     Paper,
-    /// Each quantity's own Hann spectrum (mean removed), screened local maxima, Hann
+    /// Each quantity's own Hann spectrum (mean removed), local maxima screened by
+    /// [`RELATIVE_THRESHOLD`], [`NOISE_FLOOR_FACTOR`] and [`MIN_SEPARATION_BINS`], Hann
     /// interpolation, then a joint nonlinear least-squares fit of all the detected sinusoids
     /// plus a constant to the raw series: accurate to the limit of the data, independent of the
     /// bin spacing.
@@ -155,7 +160,8 @@ impl SpectrumAnalyzer {
         let dt = trajectory.output_dt;
         match procedure {
             Procedure::Paper => {
-                let displacement = self.named_peaks("x", &trajectory.x, dt, procedure, max_peaks)?;
+                let displacement =
+                    self.named_peaks("x", &trajectory.x, dt, procedure, max_peaks)?;
                 check_series("v", &trajectory.v)?;
                 check_series("a", &trajectory.a)?;
                 let scaled = |power: i32| -> Vec<Peak> {
@@ -248,6 +254,7 @@ impl SpectrumAnalyzer {
         let bins = screened_maxima(
             &spectrum.amplitude,
             RELATIVE_THRESHOLD,
+            NOISE_FLOOR_FACTOR,
             MIN_SEPARATION_BINS,
             MAX_FIT_COMPONENTS.max(max_peaks),
         );

@@ -1,0 +1,708 @@
+//! Tests of the spectral module against independent oracles: a naive O(N^2) DFT, closed-form
+//! tones, Parseval's theorem, and the Fourier series of the exact elliptic solution of the paper's
+//! free case (integrated here with a test-local RK4).
+
+use approx::assert_relative_eq;
+use proptest::prelude::*;
+use proptest::test_runner::{FileFailurePersistence, RngSeed};
+use std::f64::consts::{PI, TAU};
+use tlp_surge::solve::{CosineSeries, OutputGrid, Response, Term, Trajectory};
+use tlp_surge::spectral::{
+    find_peaks, Peak, Peaks, Procedure, SpectralError, Spectrum, SpectrumAnalyzer, Window,
+};
+
+/// Tolerances, in one place.
+mod tol {
+    /// FFT against the naive DFT, relative to the largest amplitude.
+    pub const DFT: f64 = 1e-12;
+    /// On-bin tone amplitude.
+    pub const ON_BIN: f64 = 1e-12;
+    /// Accurate procedure on noiseless tones: relative frequency and amplitude errors.
+    pub const ACCURATE: f64 = 1e-6;
+}
+
+/// splitmix64: a fixed-seed generator so the "random" series are reproducible.
+struct Rng(u64);
+impl Rng {
+    fn next_f64(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        (z >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    }
+    fn series(&mut self, n: usize) -> Vec<f64> {
+        (0..n).map(|_| self.next_f64()).collect()
+    }
+}
+
+/// Periodic Hann window written independently of the library.
+fn hann(n: usize) -> Vec<f64> {
+    (0..n)
+        .map(|k| (PI * k as f64 / n as f64).sin().powi(2))
+        .collect()
+}
+
+/// One-sided amplitude spectrum by the naive DFT, with the documented normalisation.
+fn naive_amplitude(x: &[f64], window: Window) -> Vec<f64> {
+    let n = x.len();
+    let w = match window {
+        Window::Rectangular => vec![1.0; n],
+        _ => hann(n),
+    };
+    let gain = w.iter().sum::<f64>() / n as f64;
+    (0..=n / 2)
+        .map(|k| {
+            let (mut re, mut im) = (0.0, 0.0);
+            for (j, (&xj, &wj)) in x.iter().zip(&w).enumerate() {
+                // Reduce k j mod n exactly before forming the angle.
+                let phase = -TAU * ((k * j) % n) as f64 / n as f64;
+                re += wj * xj * phase.cos();
+                im += wj * xj * phase.sin();
+            }
+            let c = if k == 0 || (n % 2 == 0 && k == n / 2) {
+                1.0
+            } else {
+                2.0
+            };
+            c * re.hypot(im) / (n as f64 * gain)
+        })
+        .collect()
+}
+
+fn tone(n: usize, dt: f64, terms: &[(f64, f64, f64)]) -> Vec<f64> {
+    (0..n)
+        .map(|k| {
+            let t = k as f64 * dt;
+            terms
+                .iter()
+                .map(|&(w, a, phi)| a * (w * t + phi).cos())
+                .sum()
+        })
+        .collect()
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
+
+#[test]
+fn fft_matches_naive_dft_even_and_odd_lengths_both_windows() {
+    let mut rng = Rng(20140912);
+    let dt = 0.07;
+    for n in [4, 5, 6, 7, 16, 17, 100, 101, 243, 256, 257, 1000, 1001] {
+        let x = rng.series(n);
+        for window in [Window::Rectangular, Window::Hann] {
+            let mut analyzer = SpectrumAnalyzer::new();
+            let s = analyzer.amplitude_spectrum(&x, dt, window).unwrap();
+            let reference = naive_amplitude(&x, window);
+            assert_eq!(s.len(), n / 2 + 1);
+            assert_eq!(s.window, window);
+            assert_relative_eq!(s.resolution, TAU / (n as f64 * dt), max_relative = 1e-15);
+            let scale = reference.iter().fold(0.0_f64, |m, a| m.max(*a));
+            for (k, (&got, &want)) in s.amplitude.iter().zip(&reference).enumerate() {
+                assert!(
+                    (got - want).abs() <= tol::DFT * scale,
+                    "n = {n}, {window}, bin {k}: {got} vs {want}"
+                );
+                assert_relative_eq!(s.omega[k], k as f64 * s.resolution, max_relative = 1e-15);
+            }
+        }
+    }
+}
+
+#[test]
+fn on_bin_tone_reads_its_amplitude_exactly_and_dc_nyquist_are_not_doubled() {
+    let mut analyzer = SpectrumAnalyzer::new();
+    for (n, k) in [(1000, 37), (999, 37), (64, 1), (65, 31)] {
+        let dt = 0.1;
+        let w = k as f64 * TAU / (n as f64 * dt);
+        let x = tone(n, dt, &[(w, 1.7, 0.4)]);
+        for window in [Window::Rectangular, Window::Hann] {
+            let s = analyzer.amplitude_spectrum(&x, dt, window).unwrap();
+            assert!(
+                (s.amplitude[k] - 1.7).abs() < tol::ON_BIN,
+                "n = {n}, k = {k}, {window}: {}",
+                s.amplitude[k]
+            );
+            assert!((s.omega[k] - w).abs() < 1e-12 * w);
+        }
+        let paper = analyzer.series_peaks(&x, dt, Procedure::Paper, 1).unwrap();
+        assert!((paper[0].frequency - w).abs() < 1e-12 * w);
+        assert!((paper[0].amplitude - 1.7).abs() < tol::ON_BIN);
+    }
+    // A constant reads |c| at DC (not doubled); with the mean kept, Hann shows it at bin 1 too.
+    let c = vec![-0.3; 50];
+    let s = analyzer
+        .amplitude_spectrum(&c, 1.0, Window::Rectangular)
+        .unwrap();
+    assert!((s.amplitude[0] - 0.3).abs() < 1e-15 && s.amplitude[1].abs() < 1e-15);
+    let s = analyzer.amplitude_spectrum(&c, 1.0, Window::Hann).unwrap();
+    assert!((s.amplitude[0] - 0.3).abs() < 1e-15 && (s.amplitude[1] - 0.3).abs() < 1e-15);
+    // Nyquist (even N): A cos(pi n) reads A at bin N/2, not 2A.
+    let x: Vec<f64> = (0..64)
+        .map(|k| if k % 2 == 0 { 0.8 } else { -0.8 })
+        .collect();
+    let s = analyzer
+        .amplitude_spectrum(&x, 0.5, Window::Rectangular)
+        .unwrap();
+    assert!((s.amplitude[32] - 0.8).abs() < 1e-14);
+    assert!((s.omega[32] - PI / 0.5).abs() < 1e-12);
+}
+
+#[test]
+fn parseval_rectangular() {
+    // (1/N) sum x^2 = A_0^2 + A_{N/2}^2 (even N only) + (1/2) sum_{0<k<N/2} A_k^2.
+    let mut rng = Rng(7);
+    let mut analyzer = SpectrumAnalyzer::new();
+    for n in [4, 5, 128, 129, 1000, 1001] {
+        let x: Vec<f64> = rng.series(n).iter().map(|v| v + 0.25).collect();
+        let s = analyzer
+            .amplitude_spectrum(&x, 0.01, Window::Rectangular)
+            .unwrap();
+        let mean_square = x.iter().map(|v| v * v).sum::<f64>() / n as f64;
+        let last = s.len() - 1;
+        let mut sum = s.amplitude[0].powi(2);
+        for k in 1..=last {
+            let a2 = s.amplitude[k].powi(2);
+            sum += if n % 2 == 0 && k == last {
+                a2
+            } else {
+                0.5 * a2
+            };
+        }
+        assert_relative_eq!(sum, mean_square, max_relative = 1e-12);
+    }
+}
+
+#[test]
+fn off_bin_single_tone_accurate_and_paper() {
+    let (w, amp) = (1.1734, 0.97);
+    let dt = 0.05;
+    let n = 4000; // 200 s
+    let x = tone(n, dt, &[(w, amp, 0.7)]);
+    let mut analyzer = SpectrumAnalyzer::new();
+    let bin = TAU / (n as f64 * dt);
+    let acc = analyzer
+        .series_peaks(&x, dt, Procedure::Accurate, 3)
+        .unwrap();
+    assert_eq!(acc.len(), 1, "{acc:?}");
+    eprintln!(
+        "single off-bin tone, T = 200 s: accurate rel errors: frequency {:.2e}, amplitude {:.2e}",
+        rel(acc[0].frequency, w),
+        rel(acc[0].amplitude, amp)
+    );
+    assert!(rel(acc[0].frequency, w) < tol::ACCURATE);
+    assert!(rel(acc[0].amplitude, amp) < tol::ACCURATE);
+
+    let paper = analyzer.series_peaks(&x, dt, Procedure::Paper, 1).unwrap();
+    let err = (paper[0].frequency - w).abs();
+    eprintln!(
+        "paper: frequency {} (error {:.4} rad/s = {:.3} bin), amplitude {} (error {:.2} %)",
+        paper[0].frequency,
+        err,
+        err / bin,
+        paper[0].amplitude,
+        100.0 * rel(paper[0].amplitude, amp)
+    );
+    // A bin frequency within half a bin of the tone: w / bin = 37.35, so bin 37.
+    assert!(err <= 0.5 * bin + 1e-12);
+    assert!((paper[0].frequency - 37.0 * bin).abs() < 1e-12);
+    // Amplitude between the worst-case scalloping A sinc(1/2) = 0.637 A and A.
+    assert!(paper[0].amplitude <= amp * 1.001 && paper[0].amplitude >= amp * 2.0 / PI * 0.99);
+}
+
+#[test]
+fn paper_frequency_error_bounded_by_half_the_bin_spacing_for_many_record_lengths() {
+    let w = 1.1734;
+    let dt = 0.05;
+    let mut analyzer = SpectrumAnalyzer::new();
+    let mut worst: f64 = 0.0;
+    for n in (1000..=8000).step_by(250) {
+        let x = tone(n, dt, &[(w, 1.0, 0.0)]);
+        let bin = TAU / (n as f64 * dt);
+        let p = analyzer.series_peaks(&x, dt, Procedure::Paper, 1).unwrap();
+        let err = (p[0].frequency - w).abs();
+        assert!(
+            err <= 0.5 * bin + 1e-12,
+            "n = {n}: error {err} > half bin {bin}"
+        );
+        worst = worst.max(err / bin);
+        let a = analyzer
+            .series_peaks(&x, dt, Procedure::Accurate, 1)
+            .unwrap();
+        assert!(rel(a[0].frequency, w) < tol::ACCURATE);
+    }
+    eprintln!("paper: worst frequency error over T = 50..400 s: {worst:.3} bin");
+}
+
+#[test]
+fn two_off_bin_tones() {
+    let dt = 0.05;
+    let n = 4000;
+    let terms = [(1.1734, 1.0, 0.3), (2.0517, 0.3, -1.1)];
+    let x = tone(n, dt, &terms);
+    let mut analyzer = SpectrumAnalyzer::new();
+    let acc = analyzer
+        .series_peaks(&x, dt, Procedure::Accurate, 2)
+        .unwrap();
+    for (p, &(w, a, _)) in acc.iter().zip(&terms) {
+        eprintln!(
+            "two tones: accurate rel errors at {w}: frequency {:.2e}, amplitude {:.2e}",
+            rel(p.frequency, w),
+            rel(p.amplitude, a)
+        );
+        assert!(rel(p.frequency, w) < tol::ACCURATE);
+        assert!(rel(p.amplitude, a) < tol::ACCURATE);
+    }
+    let bin = TAU / (n as f64 * dt);
+    let paper = analyzer.series_peaks(&x, dt, Procedure::Paper, 2).unwrap();
+    for (p, &(w, _, _)) in paper.iter().zip(&terms) {
+        assert!((p.frequency - w).abs() <= 0.5 * bin + 1e-12, "{p:?}");
+    }
+}
+
+#[test]
+fn weak_second_tone_ratio_one_to_0_05_is_found() {
+    let dt = 0.05;
+    let n = 4000;
+    let terms = [(1.1734, 1.0, 0.0), (1.6123, 0.05, 0.9)];
+    let x = tone(n, dt, &terms);
+    let mut analyzer = SpectrumAnalyzer::new();
+    // Ask for one peak: the weak tone is still fitted jointly, so the strong one is unbiased.
+    let one = analyzer
+        .series_peaks(&x, dt, Procedure::Accurate, 1)
+        .unwrap();
+    assert_eq!(one.len(), 1);
+    assert!(rel(one[0].frequency, 1.1734) < tol::ACCURATE);
+    let two = analyzer
+        .series_peaks(&x, dt, Procedure::Accurate, 5)
+        .unwrap();
+    assert_eq!(two.len(), 2, "{two:?}");
+    for (p, &(w, a, _)) in two.iter().zip(&terms) {
+        eprintln!(
+            "1 : 0.05 tones: accurate rel errors at {w}: frequency {:.2e}, amplitude {:.2e}",
+            rel(p.frequency, w),
+            rel(p.amplitude, a)
+        );
+        assert!(rel(p.frequency, w) < tol::ACCURATE);
+        assert!(rel(p.amplitude, a) < tol::ACCURATE);
+    }
+}
+
+#[test]
+fn accurate_ignores_a_mean_offset() {
+    let dt = 0.05;
+    let x: Vec<f64> = tone(3000, dt, &[(0.9, 0.5, 0.2)])
+        .iter()
+        .map(|v| v + 2.0)
+        .collect();
+    let mut analyzer = SpectrumAnalyzer::new();
+    let p = analyzer
+        .series_peaks(&x, dt, Procedure::Accurate, 4)
+        .unwrap();
+    assert_eq!(p.len(), 1, "{p:?}");
+    assert!(rel(p[0].frequency, 0.9) < tol::ACCURATE && rel(p[0].amplitude, 0.5) < tol::ACCURATE);
+}
+
+#[test]
+fn noisy_tone_frequency_error_near_the_cramer_rao_bound() {
+    // Tone of amplitude 1 plus uniform noise of standard deviation s = 0.01/sqrt(3). For one
+    // sinusoid in white noise the least-squares frequency has standard deviation
+    // sqrt(12 s^2 / (A^2 N^3 dt^2)) (Rife & Boorstyn 1974), here 1.6e-6 rad/s.
+    let (n, dt, w) = (4000, 0.05, 1.1734);
+    let mut rng = Rng(3);
+    let x: Vec<f64> = tone(n, dt, &[(w, 1.0, 0.2)])
+        .iter()
+        .map(|v| v + 0.01 * rng.next_f64())
+        .collect();
+    let sigma = 0.01 / 3f64.sqrt();
+    let bound = (12.0 * sigma * sigma / ((n as f64).powi(3) * dt * dt)).sqrt();
+    let mut analyzer = SpectrumAnalyzer::new();
+    let p = analyzer
+        .series_peaks(&x, dt, Procedure::Accurate, 3)
+        .unwrap();
+    let err = (p[0].frequency - w).abs();
+    eprintln!(
+        "noisy tone: frequency error {err:.2e} rad/s (CRB sigma {bound:.2e}), amplitude error {:.2e}",
+        (p[0].amplitude - 1.0).abs()
+    );
+    assert!(err < 6.0 * bound);
+    assert!((p[0].amplitude - 1.0).abs() < 1e-3);
+    assert!(p.iter().skip(1).all(|q| q.amplitude < 1e-3), "{p:?}");
+}
+
+fn trajectory(terms: Vec<Term>, duration: f64, dt: f64) -> Trajectory {
+    CosineSeries::new(terms).trajectory(&OutputGrid::new(duration, dt).unwrap())
+}
+
+#[test]
+fn paper_velocity_and_acceleration_are_omega_and_omega_squared_times_displacement() {
+    let traj = trajectory(
+        vec![Term {
+            frequency: 1.1734,
+            amplitude: 0.97,
+        }],
+        100.0,
+        0.05,
+    );
+    let mut analyzer = SpectrumAnalyzer::new();
+    let Peaks {
+        displacement,
+        velocity,
+        acceleration,
+    } = analyzer.peaks(&traj, Procedure::Paper, 1).unwrap();
+    let (d, v, a) = (displacement[0], velocity[0], acceleration[0]);
+    assert!((v.frequency - d.frequency).abs() < 1e-15 && (a.frequency - d.frequency).abs() < 1e-15);
+    assert_relative_eq!(v.amplitude, d.frequency * d.amplitude, max_relative = 1e-15);
+    assert_relative_eq!(
+        a.amplitude,
+        d.frequency * d.frequency * d.amplitude,
+        max_relative = 1e-15
+    );
+    // The paper's own arithmetic: 1.17 x 0.97 = 1.13 m/s, 1.17 x 1.13 = 1.32 m/s².
+    let p = analyzer
+        .peaks(
+            &trajectory(
+                vec![Term {
+                    frequency: 1.17,
+                    amplitude: 0.97,
+                }],
+                // 1.17 rad/s is bin 23 when N dt = 23 * 2 pi / 1.17; N = 12000 samples.
+                11999.0 * (23.0 * TAU / 1.17 / 12000.0),
+                23.0 * TAU / 1.17 / 12000.0,
+            ),
+            Procedure::Paper,
+            1,
+        )
+        .unwrap();
+    assert!((p.displacement[0].frequency - 1.17).abs() < 1e-9);
+    assert!((p.velocity[0].amplitude - 1.1349).abs() < 1e-6);
+    assert!((p.acceleration[0].amplitude - 1.17 * 1.1349).abs() < 1e-6);
+}
+
+#[test]
+fn duffing_like_signal_velocity_and_acceleration_follow_the_derivative() {
+    let w = 1.1734;
+    let traj = trajectory(
+        vec![
+            Term {
+                frequency: w,
+                amplitude: 1.0,
+            },
+            Term {
+                frequency: 3.0 * w,
+                amplitude: 0.05,
+            },
+        ],
+        200.0,
+        0.05,
+    );
+    let mut analyzer = SpectrumAnalyzer::new();
+    let p = analyzer.peaks(&traj, Procedure::Accurate, 4).unwrap();
+    let expect = |peaks: &[Peak], power: i32, what: &str| {
+        assert_eq!(peaks.len(), 2, "{what}: {peaks:?}");
+        for (p, (f, a)) in peaks.iter().zip([(w, 1.0), (3.0 * w, 0.05)]) {
+            let amplitude = a * f.powi(power);
+            eprintln!(
+                "duffing-like {what} at {f:.4}: rel errors frequency {:.2e}, amplitude {:.2e}",
+                rel(p.frequency, f),
+                rel(p.amplitude, amplitude)
+            );
+            assert!(rel(p.frequency, f) < tol::ACCURATE, "{what}: {p:?}");
+            assert!(rel(p.amplitude, amplitude) < tol::ACCURATE, "{what}: {p:?}");
+        }
+    };
+    expect(&p.displacement, 0, "displacement");
+    expect(&p.velocity, 1, "velocity");
+    expect(&p.acceleration, 2, "acceleration");
+}
+
+/// Complete elliptic integral of the first kind K(m) by the arithmetic-geometric mean.
+fn ellip_k(m: f64) -> f64 {
+    let (mut a, mut b) = (1.0_f64, (1.0 - m).sqrt());
+    for _ in 0..40 {
+        (a, b) = (0.5 * (a + b), (a * b).sqrt());
+    }
+    PI / (2.0 * a)
+}
+
+/// x'' + wn^2 x + eps x^3 = 0 from (x0, 0) by classical RK4 with step h, sampled every
+/// `every` steps.
+fn duffing_rk4(wn: f64, eps: f64, x0: f64, h: f64, steps: usize, every: usize) -> Vec<[f64; 3]> {
+    let f = |x: f64| -wn * wn * x - eps * x * x * x;
+    let (mut x, mut v) = (x0, 0.0);
+    let mut out = Vec::new();
+    for k in 0..=steps {
+        if k % every == 0 {
+            out.push([x, v, f(x)]);
+        }
+        let (k1x, k1v) = (v, f(x));
+        let (k2x, k2v) = (v + 0.5 * h * k1v, f(x + 0.5 * h * k1x));
+        let (k3x, k3v) = (v + 0.5 * h * k2v, f(x + 0.5 * h * k2x));
+        let (k4x, k4v) = (v + h * k3v, f(x + h * k3x));
+        x += h / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
+        v += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+    }
+    out
+}
+
+#[test]
+fn paper_free_case_against_the_fourier_series_of_the_exact_solution() {
+    // x = A cn(w0 t, m), w0^2 = wn^2 + eps A^2, m = eps A^2 / (2 w0^2); frequency
+    // w = pi w0 / (2 K(m)); cn's Fourier series gives the harmonic amplitudes
+    // A (2 pi / (sqrt(m) K)) q^{j+1/2} / (1 + q^{2j+1}) at (2j+1) w, q = exp(-pi K(1-m)/K(m)).
+    let (wn, eps, amp) = (1.0_f64, 0.5_f64, 1.0_f64);
+    let w0 = (wn * wn + eps * amp * amp).sqrt();
+    let m = eps * amp * amp / (2.0 * w0 * w0);
+    let (k, kp) = (ellip_k(m), ellip_k(1.0 - m));
+    let q = (-PI * kp / k).exp();
+    let w = PI * w0 / (2.0 * k);
+    let harmonic =
+        |j: i32| amp * TAU / (m.sqrt() * k) * q.powf(j as f64 + 0.5) / (1.0 + q.powi(2 * j + 1));
+    assert!((w - 1.170781).abs() < 1e-6);
+
+    let (h, every) = (0.005, 10); // output dt = 0.05 s
+    let samples = duffing_rk4(wn, eps, amp, h, 40_000, every); // 200 s
+    let dt = h * every as f64;
+    let mut traj = Trajectory::with_capacity(dt, samples.len());
+    for (i, s) in samples.iter().enumerate() {
+        traj.push(tlp_surge::solve::Sample {
+            t: i as f64 * dt,
+            x: s[0],
+            v: s[1],
+            a: s[2],
+        });
+    }
+    let mut analyzer = SpectrumAnalyzer::new();
+    let p = analyzer.peaks(&traj, Procedure::Accurate, 3).unwrap();
+    let fundamental = p.displacement[0];
+    eprintln!(
+        "exact free case: w = {w:.9}, a1 = {:.9}, a3 = {:.3e}; accurate: w = {:.9}, a1 = {:.9}, \
+         a3 = {:.3e} at {:.6}",
+        harmonic(0),
+        harmonic(1),
+        fundamental.frequency,
+        fundamental.amplitude,
+        p.displacement[1].amplitude,
+        p.displacement[1].frequency
+    );
+    assert!(rel(fundamental.frequency, w) < tol::ACCURATE);
+    assert!(rel(fundamental.amplitude, harmonic(0)) < tol::ACCURATE);
+    assert!(rel(p.displacement[1].frequency, 3.0 * w) < tol::ACCURATE);
+    assert!(rel(p.displacement[1].amplitude, harmonic(1)) < 1e-4);
+    assert!(rel(p.velocity[0].amplitude, w * harmonic(0)) < tol::ACCURATE);
+    assert!(rel(p.acceleration[0].amplitude, w * w * harmonic(0)) < tol::ACCURATE);
+
+    // The paper's reading of the same motion over T = 100 s: bin 19 = 1.1938 rad/s (their
+    // "1.19 rad/s"), while the exact value is 1.1708.
+    let short: Vec<f64> = traj.x[..2000].to_vec();
+    let paper = analyzer
+        .series_peaks(&short, dt, Procedure::Paper, 1)
+        .unwrap();
+    eprintln!(
+        "rel errors: w {:.2e}, a1 {:.2e}, a3 {:.2e}; paper reading over 100 s: {:?}",
+        rel(fundamental.frequency, w),
+        rel(fundamental.amplitude, harmonic(0)),
+        rel(p.displacement[1].amplitude, harmonic(1)),
+        paper[0]
+    );
+    assert!((paper[0].frequency - 19.0 * TAU / 100.0).abs() < 1e-12);
+}
+
+#[test]
+fn record_length_table_in_the_module_doc() {
+    // Bins nearest the exact 1.170781 rad/s, computed independently (Python) for the doc table.
+    let w = 1.170781465960041;
+    let dt = 0.05;
+    let mut analyzer = SpectrumAnalyzer::new();
+    for (t, bin_freq) in [
+        (50.0, 1.1309733552923256),
+        (100.0, 1.1938052083641215),
+        (102.0, 1.1703972631020798),
+        (200.0, 1.1623892818282235),
+        (400.0, 1.1780972450961724),
+    ] {
+        let n = (t / dt) as usize;
+        let x = tone(n, dt, &[(w, 1.0, 0.0)]);
+        let p = analyzer.series_peaks(&x, dt, Procedure::Paper, 1).unwrap();
+        assert!(
+            (p[0].frequency - bin_freq).abs() < 1e-9,
+            "T = {t}: {:?}",
+            p[0]
+        );
+    }
+}
+
+#[test]
+fn bad_input_gives_specific_errors() {
+    let mut analyzer = SpectrumAnalyzer::new();
+    let good = tone(64, 0.1, &[(1.0, 1.0, 0.0)]);
+    let short = [1.0, 2.0, 3.0];
+    let err = analyzer
+        .amplitude_spectrum(&short, 0.1, Window::Hann)
+        .unwrap_err();
+    assert!(matches!(
+        err,
+        SpectralError::TooShort { len: 3, min: 4, .. }
+    ));
+    assert_eq!(
+        err.to_string(),
+        "series has 3 samples: at least 4 are needed"
+    );
+
+    let mut nan = good.clone();
+    nan[5] = f64::NAN;
+    let err = analyzer
+        .amplitude_spectrum(&nan, 0.1, Window::Rectangular)
+        .unwrap_err();
+    assert!(
+        err.to_string()
+            .starts_with("series contains NaN at index 5"),
+        "{err}"
+    );
+    let mut inf = good.clone();
+    inf[63] = f64::NEG_INFINITY;
+    let err = analyzer
+        .series_peaks(&inf, 0.1, Procedure::Accurate, 1)
+        .unwrap_err();
+    assert!(
+        err.to_string()
+            .starts_with("series contains -inf at index 63"),
+        "{err}"
+    );
+
+    for dt in [0.0, -0.1, f64::NAN, f64::INFINITY] {
+        let err = analyzer
+            .amplitude_spectrum(&good, dt, Window::Hann)
+            .unwrap_err();
+        assert!(
+            matches!(&err, SpectralError::Invalid(p) if p.name == "dt"),
+            "{err}"
+        );
+        assert!(err.to_string().starts_with("invalid dt = "), "{err}");
+    }
+    let err = analyzer
+        .series_peaks(&good, 0.1, Procedure::Paper, 0)
+        .unwrap_err();
+    assert!(err.to_string().contains("max_peaks"), "{err}");
+
+    let mut traj = trajectory(
+        vec![Term {
+            frequency: 1.0,
+            amplitude: 1.0,
+        }],
+        10.0,
+        0.1,
+    );
+    traj.v.pop();
+    let err = analyzer.peaks(&traj, Procedure::Accurate, 1).unwrap_err();
+    assert!(
+        matches!(err, SpectralError::LengthMismatch { name: "v", .. }),
+        "{err}"
+    );
+    traj.v.push(0.0);
+    traj.a[2] = f64::NAN;
+    let err = analyzer.peaks(&traj, Procedure::Paper, 1).unwrap_err();
+    assert!(
+        err.to_string().starts_with("a contains NaN at index 2"),
+        "{err}"
+    );
+    traj.output_dt = -1.0;
+    traj.a[2] = 0.0;
+    let err = analyzer.peaks(&traj, Procedure::Accurate, 1).unwrap_err();
+    assert!(err.to_string().starts_with("invalid dt = -1"), "{err}");
+
+    assert_eq!(
+        "spline".parse::<Procedure>().unwrap_err().to_string(),
+        "unknown procedure 'spline': expected 'paper' or 'accurate'"
+    );
+    assert_eq!("Paper".parse::<Procedure>().unwrap(), Procedure::Paper);
+    assert!("hamming".parse::<Window>().is_err());
+}
+
+#[test]
+fn serde_names() {
+    assert_eq!(serde_json::to_string(&Window::Hann).unwrap(), "\"hann\"");
+    assert_eq!(
+        serde_json::from_str::<Procedure>("\"accurate\"").unwrap(),
+        Procedure::Accurate
+    );
+    let peaks = Peaks {
+        displacement: vec![Peak {
+            frequency: 1.17,
+            amplitude: 0.97,
+        }],
+        ..Peaks::default()
+    };
+    let json = serde_json::to_string(&peaks).unwrap();
+    assert_eq!(serde_json::from_str::<Peaks>(&json).unwrap(), peaks);
+}
+
+#[test]
+fn plans_are_reused_across_lengths() {
+    let mut rng = Rng(99);
+    let (x, y) = (rng.series(1000), rng.series(777));
+    let mut analyzer = SpectrumAnalyzer::new();
+    let first = analyzer.amplitude_spectrum(&x, 0.1, Window::Hann).unwrap();
+    let other = analyzer.amplitude_spectrum(&y, 0.1, Window::Hann).unwrap();
+    let again = analyzer.amplitude_spectrum(&x, 0.1, Window::Hann).unwrap();
+    assert_eq!(first, again);
+    assert_eq!(analyzer.cached_lengths(), vec![777, 1000]);
+    let fresh = SpectrumAnalyzer::new()
+        .amplitude_spectrum(&y, 0.1, Window::Hann)
+        .unwrap();
+    assert_eq!(other, fresh);
+    let rect = analyzer
+        .amplitude_spectrum(&x, 0.1, Window::Rectangular)
+        .unwrap();
+    let rect_fresh = SpectrumAnalyzer::new()
+        .amplitude_spectrum(&x, 0.1, Window::Rectangular)
+        .unwrap();
+    assert_eq!(rect, rect_fresh);
+}
+
+#[test]
+fn find_peaks_on_a_spectrum() {
+    let s = Spectrum {
+        omega: (0..8).map(|k| k as f64 * 0.5).collect(),
+        amplitude: vec![9.0, 0.1, 0.4, 0.2, 0.2, 0.7, 0.3, 0.5],
+        resolution: 0.5,
+        window: Window::Rectangular,
+    };
+    let p = find_peaks(&s, 10);
+    let freqs: Vec<f64> = p.iter().map(|p| p.frequency).collect();
+    assert_eq!(freqs, vec![2.5, 3.5, 1.0]);
+    assert_eq!(find_peaks(&s, 1).len(), 1);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig {
+        rng_seed: RngSeed::Fixed(2014),
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
+        ..ProptestConfig::default()
+    })]
+    #[test]
+    fn random_on_bin_tone_amplitude(
+        n in 8usize..600,
+        kfrac in 0.0f64..1.0,
+        amp in 0.01f64..100.0,
+        phase in -PI..PI,
+        dt in 0.001f64..1.0,
+        hann_window in any::<bool>(),
+    ) {
+        // Bins 1..=top: below Nyquist and, for the Hann window, clear of the
+        // negative-frequency image (bin n - k is next to bin k when k = (n - 1) / 2).
+        let top = n / 2 - 1;
+        let k = 1 + ((top - 1) as f64 * kfrac).round() as usize;
+        let w = k as f64 * TAU / (n as f64 * dt);
+        let x = tone(n, dt, &[(w, amp, phase)]);
+        let window = if hann_window { Window::Hann } else { Window::Rectangular };
+        let mut analyzer = SpectrumAnalyzer::new();
+        let s = analyzer.amplitude_spectrum(&x, dt, window).unwrap();
+        prop_assert!((s.amplitude[k] - amp).abs() <= 1e-11 * amp, "bin {} read {}", k, s.amplitude[k]);
+        let p = analyzer.series_peaks(&x, dt, Procedure::Paper, 1).unwrap();
+        prop_assert!((p[0].frequency - w).abs() <= 1e-9 * w);
+    }
+}
