@@ -325,12 +325,67 @@ fn noisy_tone_frequency_error_near_the_cramer_rao_bound() {
         .unwrap();
     let err = (p[0].frequency - w).abs();
     eprintln!(
-        "noisy tone: frequency error {err:.2e} rad/s (CRB sigma {bound:.2e}), amplitude error {:.2e}",
+        "noisy tone: frequency error {err:.2e} rad/s (CRB sigma {bound:.2e}), \
+         amplitude error {:.2e}",
         (p[0].amplitude - 1.0).abs()
     );
     assert!(err < 6.0 * bound);
     assert!((p[0].amplitude - 1.0).abs() < 1e-3);
     assert!(p.iter().skip(1).all(|q| q.amplitude < 1e-3), "{p:?}");
+}
+
+#[test]
+fn accurate_is_robust_on_awkward_inputs() {
+    let mut rng = Rng(11);
+    let dt = 0.1;
+    let damped: Vec<f64> = (0..2000)
+        .map(|k| {
+            let t = k as f64 * dt;
+            (-0.05 * t).exp() * (1.3 * t).cos()
+        })
+        .collect();
+    let chirp: Vec<f64> = (0..2000)
+        .map(|k| {
+            let t = k as f64 * dt;
+            (0.5 * t + 0.002 * t * t).cos()
+        })
+        .collect();
+    let damped_copy = damped.clone();
+    let cases: Vec<(&str, Vec<f64>)> = vec![
+        ("four samples", rng.series(4)),
+        ("five samples", rng.series(5)),
+        ("constant", vec![1.5; 100]),
+        ("ramp", (0..100).map(|k| k as f64).collect()),
+        ("noise", rng.series(1000)),
+        ("damped", damped),
+        ("chirp", chirp),
+    ];
+    let mut analyzer = SpectrumAnalyzer::new();
+    for (name, x) in cases {
+        for procedure in [Procedure::Paper, Procedure::Accurate] {
+            let p = analyzer.series_peaks(&x, dt, procedure, 5).unwrap();
+            assert!(p.len() <= 5);
+            for q in &p {
+                assert!(
+                    q.frequency > 0.0 && q.frequency <= PI / dt + 1e-12,
+                    "{name}, {procedure}: {q:?}"
+                );
+                assert!(
+                    q.amplitude.is_finite() && q.amplitude >= 0.0,
+                    "{name}: {q:?}"
+                );
+            }
+            assert!(
+                p.windows(2).all(|w| w[0].amplitude >= w[1].amplitude),
+                "{name}"
+            );
+        }
+    }
+    // The decaying tone: the decay only broadens the line; the fit stays within a bin of 1.3.
+    let p = analyzer
+        .series_peaks(&damped_copy, dt, Procedure::Accurate, 1)
+        .unwrap();
+    assert!((p[0].frequency - 1.3).abs() < TAU / 200.0, "{p:?}");
 }
 
 fn trajectory(terms: Vec<Term>, duration: f64, dt: f64) -> Trajectory {
@@ -680,7 +735,9 @@ fn find_peaks_on_a_spectrum() {
 proptest! {
     #![proptest_config(ProptestConfig {
         rng_seed: RngSeed::Fixed(2014),
-        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource(
+            "proptest-regressions",
+        ))),
         ..ProptestConfig::default()
     })]
     #[test]
@@ -701,7 +758,8 @@ proptest! {
         let window = if hann_window { Window::Hann } else { Window::Rectangular };
         let mut analyzer = SpectrumAnalyzer::new();
         let s = analyzer.amplitude_spectrum(&x, dt, window).unwrap();
-        prop_assert!((s.amplitude[k] - amp).abs() <= 1e-11 * amp, "bin {} read {}", k, s.amplitude[k]);
+        let read = s.amplitude[k];
+        prop_assert!((read - amp).abs() <= 1e-11 * amp, "bin {} read {}", k, read);
         let p = analyzer.series_peaks(&x, dt, Procedure::Paper, 1).unwrap();
         prop_assert!((p[0].frequency - w).abs() <= 1e-9 * w);
     }

@@ -7,9 +7,9 @@
 //! Gauss-Newton step taken at those linear-optimal amplitudes (Kaufman's variable-projection
 //! step, Golub & Pereyra 2003, "Separable nonlinear least squares"), with step halving until the
 //! sum of squares decreases; it stops when the phase change over the record or the relative
-//! decrease of the sum of squares becomes negligible. Least-squares problems are solved by Givens QR row by row, so memory
-//! is O(p^2) whatever the record length, and the normal equations (which square the condition
-//! number) are never formed.
+//! decrease of the sum of squares becomes negligible. Least-squares problems are solved by
+//! Givens QR row by row, so memory is O(p^2) whatever the record length, and the normal
+//! equations (which square the condition number) are never formed.
 
 /// Largest number of Gauss-Newton iterations.
 const MAX_ITERATIONS: usize = 100;

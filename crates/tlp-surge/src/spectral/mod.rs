@@ -30,7 +30,7 @@
 //! exact frequency is `pi sqrt(wn^2 + eps A^2) / (2 K(m))`, `m = eps A^2 / (2 (wn^2 + eps A^2))
 //! = 1/6`, i.e. 1.17078 rad/s. Then:
 //!
-//! | T [s] | bin 2 pi / T [rad/s] | bins around 1.1708 rad/s [rad/s] |
+//! | T (s) | bin 2 pi / T (rad/s) | bins around 1.1708 rad/s (rad/s) |
 //! |------:|---------------------:|:---------------------------------|
 //! |    50 | 0.1257               | **1.1310** (k = 9), 1.2566 (k = 10)  |
 //! |   100 | 0.0628               | 1.1310 (k = 18), **1.1938** (k = 19) |
@@ -38,13 +38,24 @@
 //! |   200 | 0.0314               | **1.1624** (k = 37), 1.1938 (k = 38) |
 //! |   400 | 0.0157               | 1.1624 (k = 74), **1.1781** (k = 75) |
 //!
-//! (bold: the bin a rectangular-window reading returns, the one nearest the tone). So the
-//! paper's MEM reading of 1.19 rad/s is what a 100 s record gives for a tone at 1.171 rad/s,
-//! a 200 s record would read 1.16, and its 1.68 % difference between 1.17 (HPM) and 1.19 (MEM)
-//! is a third of a bin at T = 100 s: such readings cannot resolve it. [`Procedure::Accurate`] gives
-//! resolution-independent values (Hann window, peak interpolation and a least-squares fit of
-//! the sinusoids).
+//! (bold: the bin a rectangular-window reading returns, here the one nearest the tone; the
+//! table is checked by a test). So the paper's MEM reading of 1.19 rad/s is what a 100 s record
+//! gives for a tone at 1.171 rad/s, a 200 s record would read 1.16, and its 1.68 % difference
+//! between 1.17 (HPM) and 1.19 (MEM), 0.02 rad/s, is a third of a bin at T = 100 s: such readings
+//! cannot resolve it. [`Procedure::Accurate`] gives resolution-independent values.
 //!
+//! # Measured accuracy of [`Procedure::Accurate`] (tests/spectral.rs)
+//!
+//! * Noiseless off-bin tones (one, two, and 1 : 0.05), 200 s at dt = 0.05 s: frequency exact to
+//!   the last bit in these cases, amplitude to 1e-14 relative; the Hann interpolation alone that
+//!   starts the fit is good to about 3e-8 relative in frequency for an isolated tone and 5e-5
+//!   for the weak tone of the 1 : 0.05 pair.
+//! * The paper's free case integrated by RK4 (h = 0.005 s, 200 s), against the Fourier series of
+//!   the exact cn solution: fundamental frequency 3e-12, its amplitude 3e-10, third harmonic
+//!   amplitude 5e-8 relative (the RK4 error).
+//! * A unit tone in uniform noise of standard deviation 0.0058: frequency error 1.1e-6 rad/s,
+//!   within the Cramer-Rao standard deviation 1.6e-6 rad/s.
+
 //! # Example
 //!
 //! ```

@@ -88,7 +88,7 @@ impl FromStr for Procedure {
     }
 }
 
-/// Peaks of displacement [m], velocity [m/s] and acceleration [m/s²], each largest amplitude
+/// Peaks of displacement (m), velocity (m/s) and acceleration (m/s²), each largest amplitude
 /// first; frequencies in rad/s.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct Peaks {

@@ -44,7 +44,7 @@ impl Window {
     /// ```
     /// use tlp_surge::spectral::Window;
     /// let w = Window::Hann.coefficients(4);
-    /// assert!((w[0] - 0.0).abs() < 1e-15 && (w[1] - 0.5).abs() < 1e-15 && (w[2] - 1.0).abs() < 1e-15);
+    /// assert!(w[0].abs() < 1e-15 && (w[1] - 0.5).abs() < 1e-15 && (w[2] - 1.0).abs() < 1e-15);
     /// ```
     pub fn coefficients(self, n: usize) -> Vec<f64> {
         match self {
