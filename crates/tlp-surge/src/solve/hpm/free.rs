@@ -37,10 +37,14 @@
 //! a3 = c3/(wn² - 9 alpha²) = eps A³ / (4 (9 alpha² - wn²)) and, because v1(0) = 0 at the root,
 //! a1 = A - a3 (computed this way: the equivalent 3 eps A³ / (4 (alpha² - wn²)) is 0/0 as
 //! eps -> 0). The paper's eq (18), with 4 wn⁴ in the denominator, is
+//!
+//! ```text
 //! x = A cos(alpha t) - A [36 (alpha² - 3 eps A²/4 - wn²)(alpha² - wn²/9) cos(alpha t)
-//! - eps A² (alpha² - wn²) cos(3 alpha t)] / (4 wn⁴ - 40 alpha² wn² + 36 alpha⁴); since
-//! 4 wn⁴ - 40 alpha² wn² + 36 alpha⁴ = 4 (9 alpha² - wn²)(alpha² - wn²) it reduces to the same
-//! a1 = 3 eps A³ / (4 (alpha² - wn²)) and a3 (the tests check this).
+//!                         - eps A² (alpha² - wn²) cos(3 alpha t)] / (4 wn⁴ - 40 alpha² wn² + 36 alpha⁴)
+//! ```
+//!
+//! and since 4 wn⁴ - 40 alpha² wn² + 36 alpha⁴ = 4 (9 alpha² - wn²)(alpha² - wn²) it reduces to
+//! the same a1 = 3 eps A³ / (4 (alpha² - wn²)) and a3 (the tests check this).
 
 use super::HpmError;
 use crate::eom::Duffing;

@@ -96,9 +96,11 @@ pub enum HpmError {
     /// eps (a fold, where it meets another root and both disappear, or a singular start).
     #[error(
         "no root of the frequency condition continues from alpha(0) = wn to eps = {target_eps}: \
-         branch lost at eps = {eps} (alpha = {alpha} rad/s)"
+         branch lost at eps = {eps} (alpha = {alpha} rad/s): {reason}"
     )]
     NoContinuation {
+        /// Why the branch was lost.
+        reason: &'static str,
         /// Where the branch was lost [1/(m² s²)].
         eps: f64,
         /// The last alpha on the branch [rad/s].
