@@ -7,7 +7,7 @@ use approx::assert_abs_diff_eq;
 use tlp_surge::eom::{Duffing, DuffingParams};
 use tlp_surge::samples::paper_forced;
 use tlp_surge::solve::hpm::forced::{
-    frequency_condition, frequency_condition_scale, HpmForced, RootSearch,
+    condition_roots, frequency_condition, frequency_condition_scale, HpmForced, RootSearch,
 };
 use tlp_surge::solve::hpm::HpmError;
 use tlp_surge::solve::linear::Linear;
@@ -151,6 +151,10 @@ fn log_slope(x: &[f64], y: &[f64]) -> f64 {
 fn paper_case_alpha_and_roots() {
     let d = paper_forced();
     let h = solve(&d).unwrap();
+    assert_eq!(
+        condition_roots(&d, &RootSearch::for_duffing(&d)).unwrap(),
+        h.roots()
+    );
     eprintln!("paper forced case: alpha = {:.15}", h.alpha());
     eprintln!(
         "all roots in {:?}: {:?}",
@@ -380,7 +384,11 @@ fn zero_eps_is_the_linear_solution() {
 /// just below and just above the eps where the continuation reports it lost.
 #[test]
 fn fold_is_reported_where_the_roots_disappear() {
-    for (wn, eps, f, om) in [(1.0, 0.5, 1.0, 1.1), (1.0, 0.5, 3.0, 2.0)] {
+    for (wn, eps, f, om) in [
+        (1.0, 0.5, 1.0, 1.1),
+        (1.0, 0.5, 3.0, 2.0),
+        (1.0, 0.5, 1.0, 1.001),
+    ] {
         let err = solve(&forced(wn, eps, f, om)).unwrap_err();
         eprintln!("{err}");
         let HpmError::NoContinuation {
@@ -394,7 +402,6 @@ fn fold_is_reported_where_the_roots_disappear() {
         };
         assert_abs_diff_eq!(target_eps, eps, epsilon = 0.0);
         let window = |e: f64| {
-            let d = forced(wn, e, f, om);
             let search = RootSearch {
                 lo: alpha - 0.05,
                 hi: alpha + 0.05,
@@ -408,7 +415,6 @@ fn fold_is_reported_where_the_roots_disappear() {
                     frequency_condition(wn, e, f, om, a)
                 })
                 .collect();
-            let _ = d;
             g.windows(2)
                 .filter(|p| (p[0] > 0.0) != (p[1] > 0.0))
                 .count()
@@ -420,6 +426,22 @@ fn fold_is_reported_where_the_roots_disappear() {
             above + 2,
             "roots near alpha = {alpha}: {below} below, {above} above the fold"
         );
+        // at the eps where it was lost the two roots (nearly) touch: the scan reports them,
+        // by a sign change or as a tangency (on a grid fine enough for the 1.001 case, whose
+        // fold is 2e-3 rad/s wide: the default 2000-point grid cannot resolve it)
+        let d = forced(wn, lost, f, om);
+        let fine = RootSearch {
+            lo: 0.99 * alpha,
+            hi: 1.01 * alpha,
+            samples: 20001,
+        };
+        let roots = condition_roots(&d, &fine).unwrap();
+        let nearest = roots
+            .iter()
+            .map(|r| (r - alpha).abs())
+            .fold(f64::INFINITY, f64::min);
+        eprintln!("fold at eps = {lost:e}, alpha = {alpha}: nearest scanned root {nearest:e} away");
+        assert!(nearest < 1e-5 * alpha, "{roots:?}");
     }
 }
 

@@ -345,6 +345,34 @@ fn all_roots(wn: f64, eps: f64, force: f64, omega: f64, search: &RootSearch) -> 
     roots
 }
 
+/// Every real root alpha [rad/s] of the frequency condition (eq 29a, in the form
+/// [`frequency_condition`]) for the parameters of `duffing` inside `search`, increasing: sign
+/// changes on the grid refined by Brent's method to full precision, plus tangencies (double
+/// roots, found to about half precision) where |g| has a grid minimum that refines to
+/// |g| <= 1e-12 [`frequency_condition_scale`]. Zeros of g at resonant denominators (where two
+/// poles of Σ r_i coincide and g vanishes although Σ r_i does not) are dropped.
+///
+/// ```
+/// use tlp_surge::samples::paper_forced;
+/// use tlp_surge::solve::hpm::forced::{condition_roots, RootSearch};
+/// let d = paper_forced();
+/// let roots = condition_roots(&d, &RootSearch::for_duffing(&d)).unwrap();
+/// assert_eq!(roots.len(), 6);
+/// ```
+///
+/// # Errors
+/// [`HpmError::Invalid`] for a bad `search`.
+pub fn condition_roots(duffing: &Duffing, search: &RootSearch) -> Result<Vec<f64>, HpmError> {
+    search.validate()?;
+    Ok(all_roots(
+        duffing.wn(),
+        duffing.eps(),
+        duffing.force(),
+        duffing.omega(),
+        search,
+    ))
+}
+
 /// d g / d alpha by a central difference.
 fn dg_dalpha(wn: f64, eps: f64, force: f64, omega: f64, a: f64) -> f64 {
     let h = 1e-6 * a.abs().max(1e-3 * wn);
@@ -662,9 +690,9 @@ fn build_series(
         frequency: wn,
         amplitude: c2,
     });
-    if terms.iter().any(|t| !t.amplitude.is_finite()) {
+    if let Some(bad) = terms.iter().find(|t| !t.amplitude.is_finite()) {
         return Err(HpmError::ResonantTerm {
-            frequency: f64::NAN,
+            frequency: bad.frequency,
             wn,
             alpha,
         });
