@@ -1,5 +1,72 @@
 //! Numerical integration: Heun (the paper's modified Euler), RK4, DOP853 and a symplectic method.
+//!
+//! The problem is a scalar second-order [`EquationOfMotion`] x'' = a(t, x, v), integrated as
+//! the first-order system y = (x, v), y' = (v, a(t, x, v)). Users choose a [`Method`] in an
+//! [`IntegratorConfig`] and call [`integrate`], which returns a [`Solution`]: a [`Trajectory`]
+//! sampled on an [`OutputGrid`] and the [`Stats`] of the run.
+//!
+//! # Layout
+//!
+//! One driver (`driver.rs`) owns the time loop, step-size control, output sampling and
+//! statistics for every method; each method is one file implementing a small internal stepper
+//! trait: `heun.rs`, `rk4.rs`, `symplectic.rs` (velocity Verlet), `dop853.rs`.
+//!
+//! # Output sampling
+//!
+//! The output grid is independent of the step:
+//!
+//! - **Fixed-step methods** (Heun, RK4, Verlet) step with `dt` from t = 0, the n-th step ending
+//!   at exactly `n * dt` (no accumulated time). A grid time within `1e-9 * dt` of a step end
+//!   takes the step-end values directly, so when `output_dt` is a multiple of `dt` the output is
+//!   the raw step sequence. Other grid times are filled by the quintic Hermite interpolant of
+//!   (x, v, a) at both ends of the step that contains them; its error is O(h⁶) in x and O(h⁵) in
+//!   v, below the global error of every fixed-step method here (at most O(h⁴)), so it does not
+//!   degrade the observed order (tested in `tests/integrate.rs`).
+//! - **DOP853** uses its own 7th-order continuous extension (three extra stages, computed only
+//!   for steps that contain a grid time) and steps exactly onto the last grid time.
+//!
+//! The acceleration column is `eom.acceleration(t, x, v)` evaluated at the sampled (x, v), so it
+//! is consistent with the equation of motion at every sample.
+//!
+//! # Cost
+//!
+//! Memory is the preallocated [`Trajectory`]; nothing is allocated per step. Every method reuses
+//! the acceleration at the end of a step as the first stage of the next (FSAL), so
+//! [`Stats::rhs_evaluations`] is `1 + k * steps + interpolated samples` with k = 2 (Heun),
+//! 4 (RK4), 1 (Verlet); DOP853 uses 11 evaluations per attempted step, 1 more per accepted step,
+//! 3 more per accepted step that contains an interior grid time, and 1 for its initial step
+//! estimate.
+//!
+//! ```
+//! use tlp_surge::solve::integrate::{integrate, IntegratorConfig, Method};
+//! use tlp_surge::solve::OutputGrid;
+//! use tlp_surge::eom::{Duffing, DuffingParams, State};
+//!
+//! // Linear oscillator x'' + x = 0 from x = 1: x(t) = cos t.
+//! let eom = Duffing::new(DuffingParams::free(1.0, 0.0)).unwrap().equation();
+//! let grid = OutputGrid::new(10.0, 0.1).unwrap();
+//! let config = IntegratorConfig { method: Method::Rk4, dt: 0.01, ..Default::default() };
+//! let sol = integrate(&eom, State::new(1.0, 0.0).unwrap(), &grid, &config).unwrap();
+//! assert!((sol.trajectory.x[100] - 10.0_f64.cos()).abs() < 1e-8);
+//! assert_eq!(sol.stats.steps, 1000);
+//! ```
+//!
+//! [`Trajectory`]: crate::solve::Trajectory
+//! [`OutputGrid`]: crate::solve::OutputGrid
 
+mod dop853;
+mod driver;
+mod hermite;
+mod heun;
+mod rk4;
+mod symplectic;
+
+use crate::eom::{EquationOfMotion, State};
+use crate::error::{positive, InvalidParameter};
+use crate::solve::{OutputGrid, Trajectory};
+use serde::{Deserialize, Serialize};
+use std::fmt;
+use std::str::FromStr;
 use thiserror::Error;
 
 /// Errors of the integrators.
@@ -9,4 +76,238 @@ pub enum IntegrateError {
     /// A parameter outside its valid range.
     #[error(transparent)]
     Invalid(#[from] crate::error::InvalidParameter),
+    /// The adaptive step size fell below 1e-14 max(1, |t|) (the solution is probably singular
+    /// or the tolerances are unreachable).
+    #[error("DOP853 step size underflow at t = {t} s (h = {h:e} s)")]
+    StepSizeUnderflow {
+        /// Time reached [s].
+        t: f64,
+        /// The step size that was too small [s].
+        h: f64,
+    },
+    /// The state or the acceleration became NaN or infinite (the motion blew up).
+    #[error("non-finite state at t = {t} s (the solution diverged)")]
+    NonFinite {
+        /// Time of the first non-finite value [s].
+        t: f64,
+    },
+    /// The step limit was reached before the end of the output grid.
+    #[error("maximum number of steps ({max_steps}) reached at t = {t} s")]
+    MaxSteps {
+        /// The configured limit.
+        max_steps: u64,
+        /// Time reached [s].
+        t: f64,
+    },
+    /// The symplectic method was given an equation whose acceleration depends on the velocity.
+    #[error(
+        "the symplectic method needs an undamped equation (acceleration independent of the \
+         velocity); use rk4 or dop853 for damped motion"
+    )]
+    SymplecticNeedsUndamped,
+}
+
+/// The integration method.
+///
+/// ```
+/// use tlp_surge::solve::integrate::Method;
+/// let m: Method = "dop853".parse().unwrap();
+/// assert_eq!(m, Method::Dop853);
+/// assert_eq!(m.name(), "dop853");
+/// assert!("euler".parse::<Method>().is_err());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+#[non_exhaustive]
+pub enum Method {
+    /// Heun's method, the paper's modified Euler method (eqs 32-37 of Tabeshpour & Shoghi
+    /// 2014): y_{m+1} = y_m + h/2 (f(t, y_m) + f(t + h, y_m + h f(t, y_m))). Order 2, fixed step.
+    Heun,
+    /// The classical fourth-order Runge-Kutta method (Hairer, Norsett & Wanner, Solving ODEs I,
+    /// II.1). Fixed step.
+    Rk4,
+    /// Dormand-Prince 8(5,3) with step-size control and 7th-order dense output (Hairer, Norsett
+    /// & Wanner, Solving ODEs I, II.5 and II.10). Adaptive step, `rtol`/`atol`.
+    Dop853,
+    /// Velocity Verlet (Störmer-Verlet), symplectic and of order 2 (Hairer, Lubich & Wanner,
+    /// Geometric Numerical Integration, I.1.4). Fixed step; undamped equations only.
+    Symplectic,
+}
+
+impl Method {
+    /// Every method, in declaration order.
+    pub const ALL: [Method; 4] = [
+        Method::Heun,
+        Method::Rk4,
+        Method::Dop853,
+        Method::Symplectic,
+    ];
+
+    /// The lowercase name used by the CLI, case files and serde.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Method::Heun => "heun",
+            Method::Rk4 => "rk4",
+            Method::Dop853 => "dop853",
+            Method::Symplectic => "symplectic",
+        }
+    }
+
+    /// True for the methods that step with a fixed `dt` (all but DOP853).
+    pub fn is_fixed_step(&self) -> bool {
+        !matches!(self, Method::Dop853)
+    }
+}
+
+impl fmt::Display for Method {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// An unknown method name: names the value and the allowed list.
+#[derive(Debug, Clone, PartialEq, Eq, Error)]
+#[error("unknown integration method {value:?}: expected one of heun, rk4, dop853, symplectic")]
+pub struct ParseMethodError {
+    /// The rejected text.
+    pub value: String,
+}
+
+impl FromStr for Method {
+    type Err = ParseMethodError;
+
+    /// Parses a lowercase name (case-insensitive, surrounding whitespace ignored).
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        let t = s.trim();
+        Method::ALL
+            .into_iter()
+            .find(|m| m.name().eq_ignore_ascii_case(t))
+            .ok_or_else(|| ParseMethodError {
+                value: s.to_string(),
+            })
+    }
+}
+
+/// Configuration of [`integrate`]. Defaults: RK4, `dt` = 0.01 s, `rtol` = 1e-10,
+/// `atol` = 1e-12, `max_steps` = 1e10.
+///
+/// `dt` is used by the fixed-step methods only; `rtol` and `atol` by DOP853 only.
+///
+/// ```
+/// use tlp_surge::solve::integrate::{IntegratorConfig, Method};
+/// let c = IntegratorConfig::default();
+/// assert_eq!(c.method, Method::Rk4);
+/// assert!(c.validate().is_ok());
+/// let bad = IntegratorConfig { dt: -1.0, ..c };
+/// assert_eq!(
+///     bad.validate().unwrap_err().to_string(),
+///     "invalid dt = -1: must be a finite number > 0 s"
+/// );
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct IntegratorConfig {
+    /// The method.
+    pub method: Method,
+    /// Fixed step of Heun, RK4 and Verlet [s].
+    pub dt: f64,
+    /// Relative tolerance of DOP853 [-].
+    pub rtol: f64,
+    /// Absolute tolerance of DOP853 [m for x, m/s for v].
+    pub atol: f64,
+    /// Maximum number of steps (accepted plus rejected) before [`IntegrateError::MaxSteps`].
+    pub max_steps: u64,
+}
+
+impl Default for IntegratorConfig {
+    fn default() -> Self {
+        Self {
+            method: Method::Rk4,
+            dt: 0.01,
+            rtol: 1e-10,
+            atol: 1e-12,
+            max_steps: 10_000_000_000,
+        }
+    }
+}
+
+impl IntegratorConfig {
+    /// Checks the parameters.
+    ///
+    /// # Errors
+    /// [`IntegrateError::Invalid`] naming `dt` (finite and > 0), `rtol` (finite, > 0 and
+    /// < 1), `atol` (finite and >= 0) or `max_steps` (>= 1). All fields are checked whatever
+    /// the method, so a configuration stays valid when only the method changes.
+    pub fn validate(&self) -> Result<(), IntegrateError> {
+        positive("dt", self.dt, "a finite number > 0 s")?;
+        if !(self.rtol.is_finite() && self.rtol > 0.0 && self.rtol < 1.0) {
+            return Err(
+                InvalidParameter::new("rtol", self.rtol, "a finite number in (0, 1)").into(),
+            );
+        }
+        if !(self.atol.is_finite() && self.atol >= 0.0) {
+            return Err(InvalidParameter::new("atol", self.atol, "a finite number >= 0").into());
+        }
+        if self.max_steps == 0 {
+            return Err(InvalidParameter::new("max_steps", 0.0, "at least 1").into());
+        }
+        Ok(())
+    }
+}
+
+/// Statistics of a run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+pub struct Stats {
+    /// Steps attempted (accepted plus rejected).
+    pub steps: u64,
+    /// Steps accepted (all of them for fixed-step methods).
+    pub accepted_steps: u64,
+    /// Steps rejected by the error control (always 0 for fixed-step methods).
+    pub rejected_steps: u64,
+    /// Evaluations of `eom.acceleration`, including those of the output samples.
+    pub rhs_evaluations: u64,
+}
+
+/// The result of [`integrate`]: the sampled trajectory and the run statistics.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Solution {
+    /// Samples t, x, v, a on the output grid.
+    pub trajectory: Trajectory,
+    /// Step and evaluation counts.
+    pub stats: Stats,
+}
+
+/// Integrates `eom` from `initial` at t = 0 over `grid` with the method of `config`.
+///
+/// The returned trajectory has exactly `grid.len()` samples at t_k = k * output_dt; see the
+/// module documentation for how grid values are produced.
+///
+/// # Errors
+/// - [`IntegrateError::Invalid`] for an invalid `config` or a non-finite initial state (`x0`,
+///   `v0`);
+/// - [`IntegrateError::SymplecticNeedsUndamped`] for [`Method::Symplectic`] on an equation with
+///   `is_velocity_independent() == false`;
+/// - [`IntegrateError::NonFinite`] when the motion blows up;
+/// - [`IntegrateError::StepSizeUnderflow`] (DOP853) when the step size collapses;
+/// - [`IntegrateError::MaxSteps`] when `config.max_steps` is reached first.
+pub fn integrate<E: EquationOfMotion + ?Sized>(
+    eom: &E,
+    initial: State,
+    grid: &OutputGrid,
+    config: &IntegratorConfig,
+) -> Result<Solution, IntegrateError> {
+    config.validate()?;
+    crate::error::finite("x0", initial.x)?;
+    crate::error::finite("v0", initial.v)?;
+    match config.method {
+        Method::Heun => driver::run(eom, initial, grid, config, heun::Heun),
+        Method::Rk4 => driver::run(eom, initial, grid, config, rk4::Rk4),
+        Method::Symplectic => {
+            if !eom.is_velocity_independent() {
+                return Err(IntegrateError::SymplecticNeedsUndamped);
+            }
+            driver::run(eom, initial, grid, config, symplectic::Verlet)
+        }
+        Method::Dop853 => driver::run(eom, initial, grid, config, dop853::Dop853::default()),
+    }
 }

@@ -1,0 +1,228 @@
+//! The one time loop shared by every method: step-size control, output sampling, statistics.
+//!
+//! A method implements [`Stepper`]: it attempts one step and, on request, evaluates its
+//! continuous extension inside the last accepted step. The driver decides the step sizes
+//! (fixed `dt`, or the standard controller of Hairer, Norsett & Wanner, Solving ODEs I, II.4,
+//! for adaptive methods), checks the state, writes the output grid and counts everything.
+
+use super::{IntegrateError, IntegratorConfig, Solution, Stats};
+use crate::eom::{EquationOfMotion, State};
+use crate::solve::{OutputGrid, Sample, Trajectory};
+
+/// Safety factor of the step-size controller.
+const SAFETY: f64 = 0.9;
+/// Smallest ratio new step / old step.
+const MIN_FACTOR: f64 = 0.333;
+/// Largest ratio new step / old step.
+const MAX_FACTOR: f64 = 6.0;
+/// An adaptive step below `UNDERFLOW * max(1, |t|)` is an error.
+const UNDERFLOW: f64 = 1e-14;
+/// A grid time within `SNAP * max(|t1|, h)` of a step end takes the step-end values.
+const SNAP: f64 = 1e-13;
+
+/// The outcome of one attempted step.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Trial {
+    /// Candidate end of the step, with `a = eom.acceleration(t1, x1, v1)`.
+    pub end: Sample,
+    /// Weighted error norm (accept when <= 1); 0 for fixed-step methods.
+    pub err: f64,
+    /// Acceleration evaluations used by the attempt.
+    pub evals: u64,
+}
+
+/// One integration method, as seen by the driver.
+pub(super) trait Stepper {
+    /// True when the method estimates its error and the driver must control the step.
+    const ADAPTIVE: bool;
+    /// Order used by the step-size controller (exponent 1/ORDER) and the initial-step
+    /// heuristic; unused by fixed-step methods.
+    const ORDER: i32;
+
+    /// Attempts a step of size `h` from `y0` (whose `a` is the acceleration at `y0`), ending at
+    /// time `t1` (= y0.t + h up to rounding). Must not allocate.
+    fn attempt<E: EquationOfMotion + ?Sized>(
+        &mut self,
+        eom: &E,
+        y0: &Sample,
+        h: f64,
+        t1: f64,
+        rtol: f64,
+        atol: f64,
+    ) -> Trial;
+
+    /// (x, v) at `y0.t + theta h`, 0 < theta < 1, inside the step just accepted from `y0` to
+    /// `y1`, and the acceleration evaluations it cost. Default: quintic Hermite.
+    fn dense<E: EquationOfMotion + ?Sized>(
+        &mut self,
+        eom: &E,
+        y0: &Sample,
+        y1: &Sample,
+        h: f64,
+        theta: f64,
+    ) -> (f64, f64, u64) {
+        let _ = eom;
+        let (x, v) = super::hermite::quintic(y0, y1, h, theta);
+        (x, v, 0)
+    }
+}
+
+#[inline]
+fn is_finite(s: &Sample) -> bool {
+    s.x.is_finite() && s.v.is_finite() && s.a.is_finite()
+}
+
+/// Runs `stepper` over `grid`. `config` has been validated and `initial` is finite.
+pub(super) fn run<E: EquationOfMotion + ?Sized, S: Stepper>(
+    eom: &E,
+    initial: State,
+    grid: &OutputGrid,
+    config: &IntegratorConfig,
+    mut stepper: S,
+) -> Result<Solution, IntegrateError> {
+    let n_out = grid.len();
+    let mut trajectory = Trajectory::with_capacity(grid.output_dt(), n_out);
+    let mut stats = Stats::default();
+
+    let mut cur = Sample {
+        t: 0.0,
+        x: initial.x,
+        v: initial.v,
+        a: eom.acceleration(0.0, initial.x, initial.v),
+    };
+    stats.rhs_evaluations = 1;
+    if !is_finite(&cur) {
+        return Err(IntegrateError::NonFinite { t: 0.0 });
+    }
+    trajectory.push(cur);
+
+    let t_end = grid.time(n_out - 1);
+    let mut k = 1usize;
+    let mut next_t = grid.time(k);
+    let mut h = if S::ADAPTIVE {
+        stats.rhs_evaluations += 1;
+        initial_step(eom, &cur, S::ORDER, t_end, config.rtol, config.atol)
+    } else {
+        config.dt
+    };
+    let expo = 1.0 / f64::from(S::ORDER);
+    let mut last_rejected = false;
+
+    while k < n_out {
+        if stats.steps >= config.max_steps {
+            return Err(IntegrateError::MaxSteps {
+                max_steps: config.max_steps,
+                t: cur.t,
+            });
+        }
+        let (h_try, t1) = if S::ADAPTIVE {
+            if h < UNDERFLOW * cur.t.abs().max(1.0) {
+                return Err(IntegrateError::StepSizeUnderflow { t: cur.t, h });
+            }
+            if cur.t + 1.01 * h >= t_end {
+                (t_end - cur.t, t_end)
+            } else {
+                (h, cur.t + h)
+            }
+        } else {
+            // The n-th step ends at exactly n dt: no accumulated rounding in time.
+            (config.dt, (stats.accepted_steps + 1) as f64 * config.dt)
+        };
+
+        let trial = stepper.attempt(eom, &cur, h_try, t1, config.rtol, config.atol);
+        stats.steps += 1;
+        stats.rhs_evaluations += trial.evals;
+        let end = trial.end;
+
+        if S::ADAPTIVE {
+            let ok = trial.err.is_finite() && is_finite(&end);
+            if !ok || trial.err > 1.0 {
+                // Reject: shrink by err^(1/order)/safety, at most by MIN_FACTOR.
+                let shrink = if ok {
+                    (trial.err.powf(expo) / SAFETY).min(1.0 / MIN_FACTOR)
+                } else {
+                    1.0 / MIN_FACTOR
+                };
+                h = h_try / shrink;
+                stats.rejected_steps += 1;
+                last_rejected = true;
+                continue;
+            }
+            let fac = (trial.err.powf(expo) / SAFETY).clamp(1.0 / MAX_FACTOR, 1.0 / MIN_FACTOR);
+            let mut h_new = h_try / fac;
+            if last_rejected {
+                h_new = h_new.min(h_try);
+            }
+            last_rejected = false;
+            h = h_new;
+        } else if !is_finite(&end) {
+            return Err(IntegrateError::NonFinite { t: t1 });
+        }
+
+        // Grid times in (t0, t1]: step-end values when (up to rounding) at the end, else the
+        // method's continuous extension.
+        let snap = SNAP * t1.abs().max(h_try);
+        while k < n_out && next_t <= t1 + snap {
+            if (t1 - next_t).abs() <= snap {
+                trajectory.push(Sample { t: next_t, ..end });
+            } else {
+                let theta = (next_t - cur.t) / h_try;
+                let (x, v, evals) = stepper.dense(eom, &cur, &end, h_try, theta);
+                let a = eom.acceleration(next_t, x, v);
+                stats.rhs_evaluations += evals + 1;
+                let s = Sample { t: next_t, x, v, a };
+                if !is_finite(&s) {
+                    return Err(IntegrateError::NonFinite { t: next_t });
+                }
+                trajectory.push(s);
+            }
+            k += 1;
+            next_t = grid.time(k);
+        }
+        stats.accepted_steps += 1;
+        cur = end;
+    }
+    Ok(Solution { trajectory, stats })
+}
+
+/// Initial step size by the heuristic of Hairer, Norsett & Wanner (Solving ODEs I, II.4,
+/// "Starting step size"; routine HINIT of DOP853), for the system y = (x, v), f = (v, a).
+/// Costs one acceleration evaluation. The result is at most `t_end`.
+fn initial_step<E: EquationOfMotion + ?Sized>(
+    eom: &E,
+    y0: &Sample,
+    order: i32,
+    t_end: f64,
+    rtol: f64,
+    atol: f64,
+) -> f64 {
+    let hmax = t_end;
+    let sx = atol + rtol * y0.x.abs();
+    let sv = atol + rtol * y0.v.abs();
+    let sq = |p: f64, q: f64| p * p + q * q;
+    let dnf = sq(y0.v / sx, y0.a / sv);
+    let dny = sq(y0.x / sx, y0.v / sv);
+    let mut h = if dnf <= 1e-10 || dny <= 1e-10 {
+        1e-6
+    } else {
+        (dny / dnf).sqrt() * 0.01
+    };
+    h = h.min(hmax);
+    // One explicit Euler step, then estimate the second derivative.
+    let x1 = y0.x + h * y0.v;
+    let v1 = y0.v + h * y0.a;
+    let a1 = eom.acceleration(y0.t + h, x1, v1);
+    let der2 = sq((v1 - y0.v) / sx, (a1 - y0.a) / sv).sqrt() / h;
+    let der12 = der2.abs().max(dnf.sqrt());
+    let h1 = if der12.is_finite() && der12 > 1e-15 {
+        (0.01 / der12).powf(1.0 / f64::from(order))
+    } else {
+        (h * 1e-3).max(1e-6)
+    };
+    let h = (100.0 * h).min(h1).min(hmax);
+    if h.is_finite() && h > 0.0 {
+        h
+    } else {
+        1e-6_f64.min(hmax)
+    }
+}
