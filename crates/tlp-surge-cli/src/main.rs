@@ -1,3 +1,63 @@
-//! The `tlp-surge` command-line tool.
+//! The `tlp-surge` command-line tool: a thin layer over the `tlp-surge` library.
+//!
+//! Exit status: 0 on success, 2 for usage errors (bad flags, invalid values, refused output
+//! folders), 1 for failures of a computation or of the file system.
 
-fn main() {}
+mod args;
+mod commands;
+mod output;
+
+use clap::Parser;
+use std::process::ExitCode;
+
+/// An error in what the user asked for (exit status 2), as opposed to a failure (exit status 1).
+#[derive(Debug)]
+pub struct UsageError(pub String);
+
+impl std::fmt::Display for UsageError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for UsageError {}
+
+fn main() -> ExitCode {
+    let cli = match args::Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            // clap prints help/version to stdout (exit 0) and usage errors to stderr (exit 2).
+            let code = e.exit_code();
+            let _ = e.print();
+            return ExitCode::from(code.clamp(0, 255) as u8);
+        }
+    };
+    match commands::run(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(err) => {
+            let code = exit_code(&err);
+            eprintln!("error: {err:#}");
+            ExitCode::from(code)
+        }
+    }
+}
+
+/// 2 when the error chain holds a usage error or a library error caused by invalid input,
+/// 1 otherwise.
+fn exit_code(err: &anyhow::Error) -> u8 {
+    for cause in err.chain() {
+        if cause.downcast_ref::<UsageError>().is_some() {
+            return 2;
+        }
+        if let Some(e) = cause.downcast_ref::<tlp_surge::Error>() {
+            return if commands::is_usage(e) { 2 } else { 1 };
+        }
+        if cause
+            .downcast_ref::<tlp_surge::InvalidParameter>()
+            .is_some()
+        {
+            return 2;
+        }
+    }
+    1
+}

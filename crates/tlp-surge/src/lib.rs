@@ -6,6 +6,47 @@
 //!
 //! The surge of a TLP reduces to a Duffing oscillator
 //! `x'' + 2 zeta wn x' + wn^2 x + eps x^3 = f cos(W t)`; see [`eom`] for the symbol table.
+//!
+//! ## Quick start
+//!
+//! ```
+//! use tlp_surge::samples;
+//! use tlp_surge::solve::exact::ExactFree;
+//! use tlp_surge::solve::hpm::free::HpmFree;
+//!
+//! // The paper's free case: wn = 1 rad/s, eps = 0.5, A = 1 m.
+//! let case = samples::paper_free();
+//! let exact = ExactFree::new(&case, 1.0)?;
+//! let hpm = HpmFree::new(&case, 1.0)?;
+//! assert!((exact.frequency() - 1.1708).abs() < 1e-4); // rad/s, from K(m)
+//! assert!((hpm.alpha() - 1.1744).abs() < 1e-4); // eq (17)
+//! # Ok::<(), tlp_surge::Error>(())
+//! ```
+//!
+//! ## Modules
+//!
+//! | module | what |
+//! |---|---|
+//! | [`eom`] | the equation of motion, restoring forces, the validated [`eom::Duffing`] parameters |
+//! | [`model`] | physical platforms in SI units, tendon models `paper`, `geometric`, `setdown`, case files |
+//! | [`solve::exact`] | exact free solution x = A cn(ω t \| m) (and its softening form), period, harmonics |
+//! | [`solve::hpm`] | HPM free (eqs 5-18) and forced (eqs 19-31), He's and Lindstedt's frequencies |
+//! | [`solve::linear`] | the linear ("ordinary differential method") solution, damped and forced |
+//! | [`solve::integrate`] | Heun (the paper's modified Euler), RK4, DOP853, Störmer-Verlet, one driver |
+//! | [`spectral`] | one-sided amplitude spectra, windows, peaks, the `paper` and `accurate` procedures |
+//! | [`report`] | analyses of several methods on one case, comparison tables, the paper reproduction |
+//! | [`samples`] | the canonical cases: the paper's free and forced cases, Table 1 |
+//! | [`special`] | complete elliptic integral K(m), Jacobi sn, cn, dn |
+//!
+//! ## Conventions
+//!
+//! - **Units**: SI. Frequencies are angular, rad/s, everywhere (Hz only where a name says so).
+//!   The normalised equation is per unit mass: eps in 1/(m² s²), f in m/s².
+//! - **Spectra** are one-sided *amplitude* spectra, not power spectral densities: a sinusoid
+//!   A cos(ω t) on a bin reads A. Windowed spectra are divided by the window's coherent gain
+//!   (its mean), so the on-bin amplitude is preserved under the Hann window too.
+//! - **Percent differences** are 100 (method − reference) / reference: negative means less.
+//! - **Errors** name the field, its value and the valid range.
 #![deny(clippy::float_cmp)]
 
 pub mod eom;

@@ -1,1 +1,15 @@
-//! Comparison tables and export.
+//! Analyses and comparison tables built from the solvers: what the CLI prints and the paper
+//! report shows.
+//!
+//! - [`frequency`]: free-vibration frequencies by every formula against the exact one, Table 1.
+//! - [`analysis`]: run a set of methods on one case, sample them on one grid, take spectra.
+//! - [`compare`]: the paper-style tables of dominant peaks and percent differences.
+
+pub mod analysis;
+pub mod compare;
+pub mod frequency;
+pub mod paper;
+
+pub use analysis::{run_analysis, Analysis, AnalysisConfig, HpmSummary, MethodResult, Solver};
+pub use compare::{compare_peaks, ComparisonRow, Quantity};
+pub use frequency::{table1, FrequencyComparison, Table1Entry};

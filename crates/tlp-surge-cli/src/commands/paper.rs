@@ -1,0 +1,1029 @@
+//! `tlp-surge paper`: the whole paper reproduced as a report (HTML, Markdown, SVG/PNG figures,
+//! CSV tables and results.json), built in a temporary folder and renamed into place.
+
+use super::print_json;
+use crate::args::PaperArgs;
+use crate::output::{Csv, OutputDir};
+use anyhow::{Context, Result};
+use indicatif::{ProgressBar, ProgressStyle};
+use serde_json::{json, Value};
+use std::fmt::Write as _;
+use std::time::Duration;
+use tlp_surge::report::paper::{paper_results, PaperResults, Percentage, HISTORY};
+use tlp_surge::report::Solver;
+use tlp_surge_plot::{
+    method_color, render_png, render_svg, Figure, LineStyle, Marker, Scale, Series,
+};
+
+/// A finding: a headline and the sentences that back it, with numbers.
+struct Finding {
+    key: &'static str,
+    title: &'static str,
+    text: String,
+    numbers: Value,
+}
+
+/// One figure of the report.
+struct Fig {
+    file: &'static str,
+    caption: String,
+    figure: Figure,
+}
+
+pub fn run(a: PaperArgs) -> Result<()> {
+    let out = OutputDir::create(&a.out, a.force)?;
+    let bar = ProgressBar::new_spinner();
+    bar.set_style(ProgressStyle::with_template("{spinner} {msg} ({elapsed})").expect("template"));
+    bar.enable_steady_tick(Duration::from_millis(120));
+    let results = paper_results(|step| bar.set_message(format!("computing {step}")))?;
+    bar.set_message("drawing figures");
+    let findings = findings(&results);
+    let figures = figures(&results);
+    for f in &figures {
+        let svg = render_svg(&f.figure).with_context(|| format!("drawing {}", f.file))?;
+        out.write(&format!("figures/{}.svg", f.file), svg)?;
+        let png = render_png(&f.figure).with_context(|| format!("drawing {}", f.file))?;
+        out.write(&format!("figures/{}.png", f.file), png)?;
+    }
+    bar.set_message("writing tables and report");
+    for (name, csv) in tables(&results) {
+        out.write(&format!("tables/{name}.csv"), csv)?;
+    }
+    let doc = results_json(&results, &findings)?;
+    let json_text = serde_json::to_string_pretty(&doc)? + "\n";
+    out.write("results.json", &json_text)?;
+    let (md, html) = documents(&results, &findings, &figures);
+    out.write("report.md", md)?;
+    out.write("index.html", html)?;
+    let path = out.commit()?;
+    bar.finish_and_clear();
+    if a.json {
+        return print_json(&doc);
+    }
+    println!(
+        "Reproduction of Tabeshpour & Shoghi (2014) written to {}",
+        path.display()
+    );
+    println!(
+        "  open {}/index.html in a browser (or read report.md)",
+        path.display()
+    );
+    println!("\nFindings:");
+    for f in &findings {
+        println!("- {}", f.title);
+    }
+    Ok(())
+}
+
+fn results_json(r: &PaperResults, findings: &[Finding]) -> Result<Value> {
+    let mut doc = serde_json::to_value(r)?;
+    let mut f = serde_json::Map::new();
+    for x in findings {
+        f.insert(
+            x.key.to_string(),
+            json!({"title": x.title, "text": x.text, "numbers": x.numbers}),
+        );
+    }
+    doc["findings"] = Value::Object(f);
+    doc["paper"] = json!({
+        "citation": "Tabeshpour, M.R. & Shoghi, R. (2014). Nonlinear dynamic analysis of TLP surge motion using homotopy perturbation method. Ships and Offshore Structures 9(6), 569-577. doi:10.1080/17445302.2014.912045",
+    });
+    doc["units"] = json!({"frequency": "rad/s", "time": "s", "x": "m", "v": "m/s", "a": "m/s^2"});
+    Ok(doc)
+}
+
+fn label(s: Solver) -> &'static str {
+    match s {
+        Solver::Exact => "exact (elliptic)",
+        Solver::Hpm => "HPM",
+        Solver::Linear => "linear (ODM)",
+        Solver::Heun => "modified Euler (Heun)",
+        Solver::Rk4 => "RK4",
+        Solver::Dop853 => "DOP853 (converged)",
+        Solver::Symplectic => "Störmer-Verlet",
+        _ => "other",
+    }
+}
+
+fn style(s: Solver) -> LineStyle {
+    match s {
+        Solver::Exact => LineStyle::Solid,
+        Solver::Hpm => LineStyle::Dashed,
+        Solver::Linear => LineStyle::Dotted,
+        Solver::Dop853 => LineStyle::Dotted,
+        _ => LineStyle::Solid,
+    }
+}
+
+fn series(name: &str, color_key: &str, style: LineStyle, xs: &[f64], ys: &[f64]) -> Series {
+    Series {
+        label: name.to_string(),
+        color: method_color(color_key),
+        style,
+        points: xs.iter().copied().zip(ys.iter().copied()).collect(),
+    }
+}
+
+fn figure(title: &str, x_label: &str, y_label: &str) -> Figure {
+    Figure::new(title, x_label, y_label)
+}
+
+fn figures(r: &PaperResults) -> Vec<Fig> {
+    let mut figs = Vec::new();
+    // Figures 2 and 3.
+    for (curve, file, title, xl) in [
+        (
+            &r.figure2,
+            "fig2-alpha-vs-amplitude",
+            "Fig. 2: perturbed frequency against initial amplitude (wn = 1 rad/s, eps = 0.1)",
+            "initial amplitude A [m]",
+        ),
+        (
+            &r.figure3,
+            "fig3-alpha-vs-eps",
+            "Fig. 3: perturbed frequency against eps (wn = 1 rad/s, A = 1 m)",
+            "eps [1/(m² s²)]",
+        ),
+    ] {
+        let mut f = figure(title, xl, "frequency [rad/s]");
+        f.series = vec![
+            series(
+                "exact (elliptic)",
+                "exact",
+                LineStyle::Solid,
+                &curve.values,
+                &curve.exact,
+            ),
+            series(
+                "HPM, eq (17)",
+                "hpm",
+                LineStyle::Dashed,
+                &curve.values,
+                &curve.hpm,
+            ),
+            series(
+                "He's HPM √(wn² + 3εA²/4)",
+                "he",
+                LineStyle::Dotted,
+                &curve.values,
+                &curve.he,
+            ),
+        ];
+        figs.push(Fig {
+            file,
+            caption: format!(
+                "{title}. The paper's eq (17), He's classic first-order HPM and the exact frequency; \
+                 the range reaches eps A²/wn² = 100 so the curves part."
+            ),
+            figure: f,
+        });
+    }
+    let acc = &r.accuracy;
+    let mut f = figure(
+        "Accuracy of the frequency formulas against the exact frequency",
+        "eps A² / wn²",
+        "|relative error|",
+    );
+    f.y_scale = Scale::Log10;
+    let abs = |v: &[f64]| v.iter().map(|e| e.abs()).collect::<Vec<_>>();
+    let lx: Vec<f64> = acc.nonlinearity.iter().map(|l| l.log10()).collect();
+    f.x_label = "log10(eps A² / wn²)".to_string();
+    f.series = vec![
+        series(
+            "HPM, eq (17)",
+            "hpm",
+            LineStyle::Dashed,
+            &lx,
+            &abs(&acc.hpm),
+        ),
+        series("He's HPM", "he", LineStyle::Dotted, &lx, &abs(&acc.he)),
+        series(
+            "Lindstedt-Poincaré, 1st order",
+            "lindstedt",
+            LineStyle::Solid,
+            &lx,
+            &abs(&acc.lindstedt),
+        ),
+    ];
+    figs.push(Fig {
+        file: "frequency-accuracy",
+        caption: "Relative error of each frequency formula against the exact elliptic frequency, \
+                  over five decades of the nonlinearity eps A²/wn²."
+            .into(),
+        figure: f,
+    });
+
+    // Free vibration.
+    let mut f = figure(
+        "Free vibration x(t): wn = 1 rad/s, eps = 0.5, A = 1 m",
+        "time t [s]",
+        "displacement x [m]",
+    );
+    for (s, tr) in &r.free.histories {
+        f.series
+            .push(series(label(*s), s.name(), style(*s), &tr.t, &tr.x));
+    }
+    figs.push(Fig {
+        file: "free-history",
+        caption: format!("Free vibration, first {HISTORY} s of the 1000 s records: the linear solution runs at wn = 1 rad/s and drifts out of phase; HPM, Heun (dt = 0.01 s) and DOP853 lie on the exact solution."),
+        figure: f,
+    });
+    let markers_free = vec![Marker {
+        x: r.free.exact_frequency,
+        label: format!("exact {:.4} rad/s", r.free.exact_frequency),
+    }];
+    for (file, title, yl, pick) in [
+        (
+            "fig6-free-displacement-fft",
+            "Fig. 6: FFT of displacement, free vibration",
+            "amplitude [m]",
+            0,
+        ),
+        (
+            "fig7-free-velocity-from-displacement",
+            "Fig. 7: velocity spectrum as ω × displacement FFT, free vibration",
+            "amplitude [m/s]",
+            3,
+        ),
+        (
+            "fig8-free-velocity-fft",
+            "Fig. 8: FFT of velocity, free vibration",
+            "amplitude [m/s]",
+            1,
+        ),
+        (
+            "fig9-free-acceleration-fft",
+            "Fig. 9: FFT of acceleration, free vibration",
+            "amplitude [m/s²]",
+            2,
+        ),
+    ] {
+        let mut f = figure(title, "frequency ω [rad/s]", yl);
+        f.y_scale = Scale::Log10;
+        f.markers = markers_free.clone();
+        for s in &r.free.spectra {
+            if s.method == Solver::Exact || s.method == Solver::Dop853 {
+                continue;
+            }
+            let ys = match pick {
+                0 => &s.displacement,
+                1 => &s.velocity,
+                2 => &s.acceleration,
+                _ => &s.velocity_from_displacement,
+            };
+            f.series.push(series(
+                label(s.method),
+                s.method.name(),
+                style(s.method),
+                &s.omega,
+                ys,
+            ));
+        }
+        f.y_range = Some((1e-7, 10.0));
+        figs.push(Fig {
+            file,
+            caption: format!("{title}: HPM, the numerical method (modified Euler) and the linear solution; 1000 s record sampled at 0.01 s, Hann window, amplitude spectrum (a sinusoid of amplitude A reads A)."),
+            figure: f,
+        });
+    }
+
+    // Forced vibration.
+    let mut f = figure(
+        "Forced vibration x(t): wn = 1, eps = 0.5, f = 1, W = 2 rad/s, from rest",
+        "time t [s]",
+        "displacement x [m]",
+    );
+    for (s, tr) in &r.forced.histories {
+        f.series
+            .push(series(label(*s), s.name(), style(*s), &tr.t, &tr.x));
+    }
+    figs.push(Fig {
+        file: "forced-history",
+        caption: format!("Forced vibration, first {HISTORY} s."),
+        figure: f,
+    });
+    let markers_forced = vec![
+        Marker {
+            x: r.forced.hpm_alpha,
+            label: format!("HPM α = {:.4}", r.forced.hpm_alpha),
+        },
+        Marker {
+            x: r.forced.measured_perturbed,
+            label: format!("measured {:.4}", r.forced.measured_perturbed),
+        },
+        Marker {
+            x: r.forced.excitation,
+            label: format!("excitation Ω = {}", r.forced.excitation),
+        },
+    ];
+    for (file, title, yl, pick) in [
+        (
+            "fig10-forced-displacement-fft",
+            "Fig. 10: FFT of displacement, forced vibration",
+            "amplitude [m]",
+            0,
+        ),
+        (
+            "fig11-forced-velocity-fft",
+            "Fig. 11: FFT of velocity, forced vibration",
+            "amplitude [m/s]",
+            1,
+        ),
+        (
+            "fig12-forced-acceleration-fft",
+            "Fig. 12: FFT of acceleration, forced vibration",
+            "amplitude [m/s²]",
+            2,
+        ),
+    ] {
+        let mut f = figure(title, "frequency ω [rad/s]", yl);
+        f.y_scale = Scale::Log10;
+        f.markers = markers_forced.clone();
+        for s in &r.forced.spectra {
+            if s.method == Solver::Dop853 {
+                continue;
+            }
+            let ys = match pick {
+                0 => &s.displacement,
+                1 => &s.velocity,
+                _ => &s.acceleration,
+            };
+            f.series.push(series(
+                label(s.method),
+                s.method.name(),
+                style(s.method),
+                &s.omega,
+                ys,
+            ));
+        }
+        f.y_range = Some((1e-6, 10.0));
+        figs.push(Fig {
+            file,
+            caption: format!("{title}, with the HPM perturbed frequency α, the perturbed frequency measured on the converged response and the excitation frequency marked; 1000 s record, Hann window."),
+            figure: f,
+        });
+    }
+    figs
+}
+
+fn findings(r: &PaperResults) -> Vec<Finding> {
+    let mut out = Vec::new();
+    let worst_t1 = r
+        .table1
+        .iter()
+        .map(|e| e.alpha_error.abs())
+        .fold(0.0, f64::max);
+    let printed_ok = r
+        .table1
+        .iter()
+        .all(|e| (e.alpha - e.printed).abs() <= 0.5e-4 + 1e-12);
+    let acc = &r.accuracy;
+    let paper_case = r.free.hpm_alpha / r.free.exact_frequency - 1.0;
+    let he_case = r.free.he_frequency / r.free.exact_frequency - 1.0;
+    out.push(Finding {
+        key: "eq17_accuracy",
+        title: "Eq (17) is a good frequency formula for weak nonlinearity, and a few percent high when strong",
+        text: format!(
+            "Eq (17), read with its outer square root, reproduces all nine printed values of Table 1 {}. \
+             Against the exact elliptic frequency its error is at most {:.3}% over Table 1 (eps A²/wn² ≤ 0.9). \
+             For the paper's free case (eps A²/wn² = 0.5) eq (17) gives {:.6} rad/s against the exact {:.6} rad/s \
+             ({:+.3}%), He's classic formula {:.6} rad/s ({:+.3}%). Over eps A²/wn² from 1e-3 to 100 the largest \
+             error of eq (17) is {:+.3}% (at eps A²/wn² = {:.3}) and of He's formula {:+.3}% (at {:.3}); as \
+             eps A²/wn² → ∞ they tend to {:+.3}% and {:+.3}%. First-order Lindstedt-Poincaré is only good for weak \
+             nonlinearity (its error grows without bound).",
+            if printed_ok { "to the 4 printed decimals" } else { "only partly (see Table 1)" },
+            100.0 * worst_t1,
+            r.free.hpm_alpha,
+            r.free.exact_frequency,
+            100.0 * paper_case,
+            r.free.he_frequency,
+            100.0 * he_case,
+            100.0 * acc.hpm_max.0,
+            acc.hpm_max.1,
+            100.0 * acc.he_max.0,
+            acc.he_max.1,
+            100.0 * acc.large_limit.0,
+            100.0 * acc.large_limit.1,
+        ),
+        numbers: json!({
+            "table1_reproduced": printed_ok, "table1_max_error": worst_t1,
+            "paper_case_error": paper_case, "he_paper_case_error": he_case,
+            "hpm_max": acc.hpm_max, "he_max": acc.he_max, "large_limit": acc.large_limit,
+        }),
+    });
+
+    let mut lines = String::new();
+    for h in &r.free.heun_steps {
+        let _ = write!(
+            lines,
+            " dt = {} s: energy {:+.3e} at 100 s and {:+.3e} at 1000 s; frequency over the first 100 s {:.5} rad/s (accurate), largest bin {:.4} rad/s;",
+            h.dt, h.energy_change_100, h.energy_change_1000, h.frequency_accurate, h.frequency_paper
+        );
+    }
+    out.push(Finding {
+        key: "heun_step",
+        title: "The modified Euler method gains energy; its step size sets the drift, not the first digits of the frequency",
+        text: format!(
+            "Heun's method (the paper's MEM) is second order and not energy-conserving: for the free case its \
+             energy grows steadily, and a hardening oscillator that gains energy speeds up. The exact frequency is \
+             {:.6} rad/s.{} The paper does not give its step; at any step up to 0.2 s the measured frequency stays \
+             well within a bin of the exact one, so MEM's 1.19 rad/s is not explained by the integrator but by \
+             reading the spectrum (next finding).",
+            r.free.exact_frequency,
+            lines.trim_end_matches(';')
+        ),
+        numbers: serde_json::to_value(&r.free.heun_steps).unwrap_or(Value::Null),
+    });
+
+    let mut lines = String::new();
+    for b in &r.free.bins {
+        let _ = write!(
+            lines,
+            " T = {} s: bins {:.4} rad/s apart, largest bin at {:.4} rad/s with amplitude {:.4} m;",
+            b.record, b.resolution, b.frequency, b.amplitude
+        );
+    }
+    let (f1, a1) = r.free.exact_harmonics[0];
+    out.push(Finding {
+        key: "fft_bins",
+        title: "The printed 1.17 and 1.19 rad/s and the 0.97 peak are FFT-bin readings",
+        text: format!(
+            "The exact response is a Fourier series with fundamental {:.6} rad/s and amplitude {:.6} m \
+             (third harmonic {:.3e} m). A rectangular-window FFT can only report a bin k·2π/T, and an off-bin \
+             tone loses amplitude to scalloping.{} Two methods whose frequencies differ by less than a bin can \
+             read as different bins, so a 1.7% frequency difference (1.17 vs 1.19) is below the resolution of a \
+             ~100 s record, and a peak of 0.97 m is what a bin slightly off the fundamental of a ≈{:.3} m tone \
+             shows. The accurate procedure (Hann window, interpolation, least-squares fit) removes both effects.",
+            f1,
+            a1,
+            r.free.exact_harmonics.get(1).map_or(0.0, |h| h.1),
+            lines.trim_end_matches(';'),
+            a1
+        ),
+        numbers: json!({"bins": r.free.bins, "exact_fundamental": [f1, a1]}),
+    });
+
+    let rel = r.forced.hpm_alpha / r.forced.measured_perturbed - 1.0;
+    let roots: Vec<String> = r
+        .forced
+        .hpm_roots
+        .iter()
+        .map(|x| format!("{x:.6}"))
+        .collect();
+    out.push(Finding {
+        key: "forced_alpha",
+        title: "The forced HPM's alpha against the perturbed frequency of the converged response",
+        text: format!(
+            "For the forced case (wn = 1, eps = 0.5, f = 1, W = 2, from rest) the frequency condition (29a) has \
+             the real roots {} rad/s in the search interval; continuation in eps from alpha(0) = wn selects \
+             alpha = {:.6} rad/s. The perturbed (free-oscillation) peak of the DOP853 response, by the accurate \
+             procedure over 1000 s, is at {:.6} rad/s: alpha is {:+.2}% off.",
+            roots.join(", "),
+            r.forced.hpm_alpha,
+            r.forced.measured_perturbed,
+            100.0 * rel
+        ),
+        numbers: json!({"alpha": r.forced.hpm_alpha, "roots": r.forced.hpm_roots,
+                        "measured": r.forced.measured_perturbed, "relative_difference": rel}),
+    });
+
+    let n = r.percentages.len();
+    let within = r
+        .percentages
+        .iter()
+        .filter(|p| {
+            p.paper_procedure
+                .is_some_and(|v| (v - p.printed).abs() <= 1.0)
+        })
+        .count();
+    out.push(Finding {
+        key: "percentages",
+        title: "The paper's percentages depend on how the spectra were read",
+        text: format!(
+            "Of the {n} printed percentages, {within} are matched within one percentage point by our paper-style \
+             procedure ({} s record at {} s, rectangular window, largest bin, Heun dt = {} s); the accurate \
+             procedure and the exact solution give the resolution-independent values in the table. Frequencies \
+             read off bins move in steps of {:.4} rad/s, i.e. {:.1}% at 1.17 rad/s.",
+            r.paper_settings.record,
+            r.paper_settings.output_dt,
+            r.paper_settings.heun_dt,
+            r.paper_settings.resolution,
+            100.0 * r.paper_settings.resolution / 1.17
+        ),
+        numbers: json!({"printed": n, "matched_within_1pp": within}),
+    });
+
+    out.push(Finding {
+        key: "misprints",
+        title: "Misprints in the paper's equations",
+        text: MISPRINTS
+            .iter()
+            .enumerate()
+            .map(|(i, m)| format!("{}. {m}", i + 1))
+            .collect::<Vec<_>>()
+            .join(" "),
+        numbers: json!(MISPRINTS),
+    });
+    out
+}
+
+const MISPRINTS: [&str; 6] = [
+    "Eq (5): the initial velocity condition lost its dot: x'(0) = 0, not x(0) = 0.",
+    "Eq (17): the outer square root over the whole bracket is needed; Table 1 is only reproduced with it: alpha = sqrt((20 wn² + 14 eps A² + 2 sqrt(64 wn⁴ + 104 wn² eps A² + 49 eps² A⁴)) / 36).",
+    "Eq (18): A cos(alpha) should read A cos(alpha t).",
+    "Eq (18): the denominator 4 wn² − 40 alpha² wn² + 36 alpha⁴ should read 4 wn⁴ − 40 alpha² wn² + 36 alpha⁴ (the printed form is dimensionally wrong and differs whenever wn ≠ 1).",
+    "Eqs (29b), (30), (31): the second term's 9R³/4 lacks its eps: 9 eps R³/4 (compare eq 25b).",
+    "Eqs (30), (31) omit C2 cos(wn t); that is consistent only at a root of eq (29).",
+];
+
+fn opt(v: Option<f64>, digits: usize) -> String {
+    v.map_or("–".to_string(), |x| format!("{x:+.digits$}"))
+}
+
+fn percentage_label(p: &Percentage) -> String {
+    format!(
+        "{} {}, {} {} peak, {}",
+        p.case,
+        p.quantity,
+        p.measure,
+        p.peak,
+        if p.method == Solver::Hpm {
+            "HPM"
+        } else {
+            "ODM (linear)"
+        }
+    )
+}
+
+fn tables(r: &PaperResults) -> Vec<(&'static str, String)> {
+    let mut out = Vec::new();
+    let mut t = Csv::new(&[
+        "eps [1/(m^2 s^2)]",
+        "A [m]",
+        "printed alpha [rad/s]",
+        "eq17 alpha [rad/s]",
+        "exact [rad/s]",
+        "he [rad/s]",
+        "eq17 relative error",
+        "he relative error",
+    ]);
+    for e in &r.table1 {
+        t.row(&[
+            e.eps,
+            e.amplitude,
+            e.printed,
+            e.alpha,
+            e.exact,
+            e.he,
+            e.alpha_error,
+            e.he_error,
+        ]);
+    }
+    out.push(("table1", t.into_string()));
+    for (name, c) in [("figure2", &r.figure2), ("figure3", &r.figure3)] {
+        let unit = if c.parameter == "amplitude" {
+            "A [m]"
+        } else {
+            "eps [1/(m^2 s^2)]"
+        };
+        let mut t = Csv::new(&[
+            unit,
+            "exact [rad/s]",
+            "eq17 [rad/s]",
+            "he [rad/s]",
+            "lindstedt [rad/s]",
+        ]);
+        for i in 0..c.values.len() {
+            t.row(&[c.values[i], c.exact[i], c.hpm[i], c.he[i], c.lindstedt[i]]);
+        }
+        out.push((name, t.into_string()));
+    }
+    let mut t = Csv::new(&[
+        "eps A^2/wn^2",
+        "eq17 relative error",
+        "he relative error",
+        "lindstedt relative error",
+    ]);
+    for i in 0..r.accuracy.nonlinearity.len() {
+        t.row(&[
+            r.accuracy.nonlinearity[i],
+            r.accuracy.hpm[i],
+            r.accuracy.he[i],
+            r.accuracy.lindstedt[i],
+        ]);
+    }
+    out.push(("frequency_accuracy", t.into_string()));
+    let mut t = Csv::new(&[
+        "case",
+        "quantity",
+        "measure",
+        "peak",
+        "method",
+        "printed [%]",
+        "paper procedure [%]",
+        "accurate procedure [%]",
+        "exact [%]",
+    ]);
+    for p in &r.percentages {
+        let f = |v: Option<f64>| v.map_or(String::new(), |x| x.to_string());
+        t.row_text(&[
+            p.case.into(),
+            p.quantity.into(),
+            p.measure.into(),
+            p.peak.into(),
+            p.method.name().into(),
+            p.printed.to_string(),
+            f(p.paper_procedure),
+            f(p.accurate_procedure),
+            f(p.exact),
+        ]);
+    }
+    out.push(("percentages", t.into_string()));
+    let mut t = Csv::new(&[
+        "dt [s]",
+        "energy change at 100 s",
+        "energy change at 1000 s",
+        "frequency accurate [rad/s]",
+        "frequency paper [rad/s]",
+        "amplitude paper [m]",
+    ]);
+    for h in &r.free.heun_steps {
+        t.row(&[
+            h.dt,
+            h.energy_change_100,
+            h.energy_change_1000,
+            h.frequency_accurate,
+            h.frequency_paper,
+            h.amplitude_paper,
+        ]);
+    }
+    out.push(("heun_steps", t.into_string()));
+    let mut t = Csv::new(&[
+        "record [s]",
+        "bin spacing [rad/s]",
+        "largest bin [rad/s]",
+        "amplitude [m]",
+    ]);
+    for b in &r.free.bins {
+        t.row(&[b.record, b.resolution, b.frequency, b.amplitude]);
+    }
+    out.push(("fft_bins", t.into_string()));
+    for (name, peaks) in [
+        ("free_peaks", &r.free.peaks),
+        ("forced_peaks", &r.forced.peaks),
+    ] {
+        let mut t = Csv::new(&[
+            "method",
+            "procedure",
+            "quantity",
+            "rank",
+            "frequency [rad/s]",
+            "amplitude [m, m/s, m/s^2]",
+        ]);
+        for p in peaks {
+            for (proc_name, set) in [("paper", &p.paper), ("accurate", &p.accurate)] {
+                for (q, list) in ["displacement", "velocity", "acceleration"]
+                    .iter()
+                    .zip(set.iter())
+                {
+                    for (k, pk) in list.iter().enumerate() {
+                        t.row_text(&[
+                            p.method.name().into(),
+                            proc_name.into(),
+                            (*q).into(),
+                            k.to_string(),
+                            pk.frequency.to_string(),
+                            pk.amplitude.to_string(),
+                        ]);
+                    }
+                }
+            }
+        }
+        out.push((name, t.into_string()));
+    }
+    let mut t = Csv::new(&["method", "max |x - x_exact| over 1000 s [m]"]);
+    for (s, e) in &r.free.max_error {
+        t.row_text(&[s.name().into(), e.to_string()]);
+    }
+    out.push(("free_errors", t.into_string()));
+    out
+}
+
+/// A piece of the report, rendered both to Markdown and to HTML.
+enum Block {
+    Heading(u8, String),
+    Para(String),
+    Table(Vec<String>, Vec<Vec<String>>),
+    Figure(&'static str, String),
+    List(Vec<String>),
+}
+
+fn blocks(r: &PaperResults, findings: &[Finding], figs: &[Fig]) -> Vec<Block> {
+    use Block::*;
+    let fig = |file: &str| {
+        let f = figs.iter().find(|f| f.file == file).expect("figure exists");
+        Figure(f.file, f.caption.clone())
+    };
+    let mut b = vec![
+        Heading(1, "Tabeshpour & Shoghi (2014), reproduced by tlp-surge".into()),
+        Para("M.R. Tabeshpour and R. Shoghi, “Nonlinear dynamic analysis of TLP surge motion using homotopy perturbation method”, Ships and Offshore Structures 9(6), 569–577 (2014). The paper reduces TLP surge to the Duffing oscillator x'' + wn² x + eps x³ = f cos(W t). Every number below is recomputed by the tlp-surge library and shown beside what the paper printed and the exact (elliptic) or converged (DOP853, rtol 1e-10) answer. Frequencies are angular, in rad/s.".into()),
+        Heading(2, "Findings".into()),
+        List(findings.iter().map(|f| format!("**{}.** {}", f.title, f.text)).collect()),
+        Heading(2, "Table 1: perturbed frequency alpha (wn = 1 rad/s)".into()),
+    ];
+    b.push(Table(
+        [
+            "eps",
+            "A [m]",
+            "printed",
+            "eq (17), ours",
+            "exact",
+            "He's HPM",
+            "eq (17) vs exact",
+            "He vs exact",
+        ]
+        .map(String::from)
+        .to_vec(),
+        r.table1
+            .iter()
+            .map(|e| {
+                vec![
+                    e.eps.to_string(),
+                    e.amplitude.to_string(),
+                    format!("{:.4}", e.printed),
+                    format!("{:.6}", e.alpha),
+                    format!("{:.6}", e.exact),
+                    format!("{:.6}", e.he),
+                    format!("{:+.4}%", 100.0 * e.alpha_error),
+                    format!("{:+.4}%", 100.0 * e.he_error),
+                ]
+            })
+            .collect(),
+    ));
+    b.push(Heading(
+        2,
+        "Figures 2 and 3: frequency against amplitude and against eps".into(),
+    ));
+    b.push(fig("fig2-alpha-vs-amplitude"));
+    b.push(fig("fig3-alpha-vs-eps"));
+    b.push(fig("frequency-accuracy"));
+    b.push(Heading(
+        2,
+        "Free vibration (wn = 1 rad/s, eps = 0.5, A = 1 m)".into(),
+    ));
+    b.push(Para(format!(
+        "Exact frequency {:.6} rad/s; eq (17) alpha {:.6} rad/s; He {:.6} rad/s. Largest |x − x_exact| over 1000 s: {}.",
+        r.free.exact_frequency,
+        r.free.hpm_alpha,
+        r.free.he_frequency,
+        r.free
+            .max_error
+            .iter()
+            .map(|(s, e)| format!("{} {:.3e} m", label(*s), e))
+            .collect::<Vec<_>>()
+            .join(", ")
+    )));
+    b.push(fig("free-history"));
+    for f in [
+        "fig6-free-displacement-fft",
+        "fig7-free-velocity-from-displacement",
+        "fig8-free-velocity-fft",
+        "fig9-free-acceleration-fft",
+    ] {
+        b.push(fig(f));
+    }
+    b.push(peaks_table(&r.free.peaks));
+    b.push(Heading(
+        2,
+        "Forced vibration (wn = 1, eps = 0.5, f = 1, W = 2 rad/s, from rest)".into(),
+    ));
+    b.push(Para(format!(
+        "HPM alpha = {:.6} rad/s (roots of eq 29a in the search interval: {}); perturbed frequency of the converged response {:.6} rad/s; excitation {} rad/s.",
+        r.forced.hpm_alpha,
+        r.forced.hpm_roots.iter().map(|x| format!("{x:.6}")).collect::<Vec<_>>().join(", "),
+        r.forced.measured_perturbed,
+        r.forced.excitation
+    )));
+    b.push(fig("forced-history"));
+    for f in [
+        "fig10-forced-displacement-fft",
+        "fig11-forced-velocity-fft",
+        "fig12-forced-acceleration-fft",
+    ] {
+        b.push(fig(f));
+    }
+    b.push(peaks_table(&r.forced.peaks));
+    b.push(Heading(2, "The paper's percentages, re-measured".into()));
+    let ps = &r.paper_settings;
+    let acs = &r.accurate_settings;
+    b.push(Para(format!(
+        "Each row is one of the paper's sentences “the … from HPM and ODM is x% and y% less than numerical”; the numerical method is the modified Euler (Heun) method with dt = {} s. Percent difference = 100 (method − numerical) / numerical. Columns: printed; paper procedure ({} s record sampled every {} s, N = {} samples, rectangular window, largest bin, bin spacing {:.4} rad/s, velocity and acceleration peaks as ω and ω² times the displacement peak); accurate procedure ({} s record every {} s, Hann window, interpolated peak refined by a least-squares sinusoid fit, each quantity's own spectrum); exact (free case only: against the exact solution's fundamental harmonic instead of Heun).",
+        ps.heun_dt, ps.record, ps.output_dt, (ps.record / ps.output_dt).round() as u64 + 1, ps.resolution, acs.record, acs.output_dt
+    )));
+    b.push(Table(
+        [
+            "sentence",
+            "printed",
+            "paper procedure",
+            "accurate procedure",
+            "exact",
+        ]
+        .map(String::from)
+        .to_vec(),
+        r.percentages
+            .iter()
+            .map(|p| {
+                vec![
+                    percentage_label(p),
+                    format!("{:+.2}%", p.printed),
+                    opt(p.paper_procedure, 2) + "%",
+                    opt(p.accurate_procedure, 2) + "%",
+                    p.exact.map_or("–".into(), |v| format!("{v:+.2}%")),
+                ]
+            })
+            .collect(),
+    ));
+    b.push(Heading(2, "Modified Euler step size and FFT bins".into()));
+    b.push(Table(
+        [
+            "dt [s]",
+            "energy change at 100 s",
+            "at 1000 s",
+            "frequency (accurate) [rad/s]",
+            "largest bin [rad/s]",
+            "bin amplitude [m]",
+        ]
+        .map(String::from)
+        .to_vec(),
+        r.free
+            .heun_steps
+            .iter()
+            .map(|h| {
+                vec![
+                    h.dt.to_string(),
+                    format!("{:+.3e}", h.energy_change_100),
+                    format!("{:+.3e}", h.energy_change_1000),
+                    format!("{:.6}", h.frequency_accurate),
+                    format!("{:.4}", h.frequency_paper),
+                    format!("{:.4}", h.amplitude_paper),
+                ]
+            })
+            .collect(),
+    ));
+    b.push(Table(
+        [
+            "record T [s]",
+            "bin spacing [rad/s]",
+            "largest bin [rad/s]",
+            "amplitude [m]",
+        ]
+        .map(String::from)
+        .to_vec(),
+        r.free
+            .bins
+            .iter()
+            .map(|x| {
+                vec![
+                    x.record.to_string(),
+                    format!("{:.5}", x.resolution),
+                    format!("{:.5}", x.frequency),
+                    format!("{:.5}", x.amplitude),
+                ]
+            })
+            .collect(),
+    ));
+    b.push(Heading(2, "Files".into()));
+    b.push(Para("figures/*.svg and *.png (each figure), tables/*.csv (each table), results.json (every number above), report.md (this report in Markdown). Regenerate with `tlp-surge paper --force`.".into()));
+    b
+}
+
+fn peaks_table(peaks: &[tlp_surge::report::paper::PeakTable]) -> Block {
+    let mut rows = Vec::new();
+    for p in peaks {
+        for (name, set) in [("paper", &p.paper), ("accurate", &p.accurate)] {
+            let cell = |k: usize| {
+                set[k]
+                    .iter()
+                    .take(3)
+                    .map(|pk| format!("{:.4} @ {:.4}", pk.amplitude, pk.frequency))
+                    .collect::<Vec<_>>()
+                    .join("; ")
+            };
+            rows.push(vec![
+                label(p.method).to_string(),
+                name.to_string(),
+                cell(0),
+                cell(1),
+                cell(2),
+            ]);
+        }
+    }
+    Block::Table(
+        [
+            "method",
+            "procedure",
+            "x peaks: amplitude [m] @ rad/s",
+            "v peaks [m/s]",
+            "a peaks [m/s²]",
+        ]
+        .map(String::from)
+        .to_vec(),
+        rows,
+    )
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+/// Minimal inline Markdown for HTML: **bold** and `code`.
+fn inline_html(s: &str) -> String {
+    let mut out = String::new();
+    let e = escape(s);
+    let mut bold = false;
+    let mut code = false;
+    let mut chars = e.chars().peekable();
+    while let Some(c) = chars.next() {
+        if c == '*' && chars.peek() == Some(&'*') {
+            chars.next();
+            out.push_str(if bold { "</strong>" } else { "<strong>" });
+            bold = !bold;
+        } else if c == '`' {
+            out.push_str(if code { "</code>" } else { "<code>" });
+            code = !code;
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+const CSS: &str = "body{font-family:-apple-system,Segoe UI,Helvetica,Arial,sans-serif;max-width:1000px;margin:2em auto;padding:0 1em;color:#222;line-height:1.5}\
+h1{font-size:1.7em;border-bottom:2px solid #ccc}h2{margin-top:2em;border-bottom:1px solid #ddd}\
+table{border-collapse:collapse;margin:1em 0;font-size:0.9em}th,td{border:1px solid #ccc;padding:4px 8px;text-align:right}\
+th{background:#f3f3f3}td:first-child{text-align:left}figure{margin:1.5em 0}figure img{width:100%;max-width:900px;border:1px solid #eee}\
+figcaption{font-size:0.9em;color:#555}code{background:#f4f4f4;padding:0 3px}li{margin:0.5em 0}";
+
+fn documents(r: &PaperResults, findings: &[Finding], figs: &[Fig]) -> (String, String) {
+    let mut md = String::new();
+    let mut html = format!(
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>tlp-surge: Tabeshpour &amp; Shoghi (2014) reproduced</title><style>{CSS}</style></head><body>\n"
+    );
+    for block in blocks(r, findings, figs) {
+        match block {
+            Block::Heading(level, text) => {
+                let _ = writeln!(md, "{} {text}\n", "#".repeat(level as usize));
+                let _ = writeln!(html, "<h{level}>{}</h{level}>", escape(&text));
+            }
+            Block::Para(text) => {
+                let _ = writeln!(md, "{text}\n");
+                let _ = writeln!(html, "<p>{}</p>", inline_html(&text));
+            }
+            Block::List(items) => {
+                html.push_str("<ul>\n");
+                for i in items {
+                    let _ = writeln!(md, "- {i}");
+                    let _ = writeln!(html, "<li>{}</li>", inline_html(&i));
+                }
+                md.push('\n');
+                html.push_str("</ul>\n");
+            }
+            Block::Table(header, rows) => {
+                let _ = writeln!(md, "| {} |", header.join(" | "));
+                let _ = writeln!(md, "|{}", "---|".repeat(header.len()));
+                html.push_str("<table><thead><tr>");
+                for h in &header {
+                    let _ = write!(html, "<th>{}</th>", escape(h));
+                }
+                html.push_str("</tr></thead><tbody>\n");
+                for row in rows {
+                    let _ = writeln!(md, "| {} |", row.join(" | "));
+                    html.push_str("<tr>");
+                    for c in &row {
+                        let _ = write!(html, "<td>{}</td>", escape(c));
+                    }
+                    html.push_str("</tr>\n");
+                }
+                md.push('\n');
+                html.push_str("</tbody></table>\n");
+            }
+            Block::Figure(file, caption) => {
+                let _ = writeln!(
+                    md,
+                    "![{}](figures/{file}.svg)\n\n*{}*\n",
+                    escape(&caption),
+                    caption
+                );
+                let _ = writeln!(
+                    html,
+                    "<figure><img src=\"figures/{file}.svg\" alt=\"{0}\"><figcaption>{0} (<a href=\"figures/{file}.png\">PNG</a>)</figcaption></figure>",
+                    escape(&caption)
+                );
+            }
+        }
+    }
+    html.push_str("<hr><p><small>Generated by tlp-surge. Every number is also in results.json.</small></p></body></html>\n");
+    (md, html)
+}

@@ -1,0 +1,299 @@
+//! `tlp-surge platform`, and the physical case behind `free --case` and `forced --case`.
+
+use super::{fmt, print_json};
+use crate::args::PlatformArgs;
+use crate::output::TextTable;
+use anyhow::{Context, Result};
+use serde_json::{json, Map, Value};
+use std::path::{Path, PathBuf};
+use tlp_surge::eom::{Duffing, DuffingParams, EquationOfMotion, SurgeEquation};
+use tlp_surge::error::InvalidParameter;
+use tlp_surge::model::{Case, PerUnitMass, Platform, TendonModel, Tendons, Wave};
+use tlp_surge::solve::Trajectory;
+
+/// A platform case resolved for one tendon model: the normalised Duffing equation of its cubic
+/// expansion (for exact, HPM and linear) and its exact restoring force (for the integrators).
+pub struct PhysicalCase {
+    pub path: PathBuf,
+    pub name: Option<String>,
+    pub platform: Platform,
+    pub model: TendonModel,
+    pub tendons: Tendons,
+    pub duffing: Duffing,
+    pub eom: Box<dyn EquationOfMotion>,
+    pub amplitude: Option<f64>,
+    pub duration: Option<f64>,
+    pub output_dt: Option<f64>,
+}
+
+fn parse_model(s: &str) -> Result<TendonModel> {
+    s.parse::<TendonModel>()
+        .map_err(|e| crate::UsageError(format!("invalid tendon = {s:?}: {e}")).into())
+}
+
+fn load_case(path: &Path) -> Result<Case> {
+    Ok(Case::from_path(path).map_err(tlp_surge::Error::from)?)
+}
+
+impl PhysicalCase {
+    /// Loads `path` for tendon model `tendon`; `zeta` overrides the case's damping ratio,
+    /// `amplitude` (free runs) the case's `[analysis] amplitude_m`. Free runs drop the wave.
+    pub fn load(
+        path: &Path,
+        tendon: &str,
+        zeta: Option<f64>,
+        amplitude: Option<Option<f64>>,
+        forced: bool,
+    ) -> Result<Self> {
+        let model = parse_model(tendon)?;
+        let case = load_case(path)?;
+        let (name, platform, analysis) = case.into_parts();
+        let platform = if forced {
+            if platform.wave().is_none() {
+                return Err(crate::UsageError(format!(
+                    "{}: a forced run needs a [wave] table with force_n and omega_rad_s",
+                    path.display()
+                ))
+                .into());
+            }
+            platform
+        } else {
+            platform.with_wave(None::<Wave>)
+        };
+        let tendons = platform.tendons(model).map_err(tlp_surge::Error::from)?;
+        let base = platform.duffing(model).map_err(tlp_surge::Error::from)?;
+        let zeta = zeta.unwrap_or(base.zeta());
+        let duffing = Duffing::new(DuffingParams {
+            zeta,
+            ..DuffingParams {
+                wn: base.wn(),
+                eps: base.eps(),
+                zeta: base.zeta(),
+                force: base.force(),
+                omega: base.omega(),
+            }
+        })?;
+        let restoring: PerUnitMass = platform.restoring(model).map_err(tlp_surge::Error::from)?;
+        let eom = SurgeEquation::new(
+            restoring,
+            duffing.damping(),
+            duffing.force(),
+            duffing.omega(),
+        )?;
+        let amplitude = match amplitude {
+            Some(Some(a)) => Some(a),
+            Some(None) => Some(analysis.amplitude_m().ok_or_else(|| {
+                crate::UsageError(format!(
+                    "{}: a free run needs --amplitude or [analysis] amplitude_m",
+                    path.display()
+                ))
+            })?),
+            None => None,
+        };
+        Ok(Self {
+            path: path.to_path_buf(),
+            name,
+            platform,
+            model,
+            tendons,
+            duffing,
+            eom: Box::new(eom),
+            amplitude,
+            duration: analysis.duration_s(),
+            output_dt: analysis.output_dt_s(),
+        })
+    }
+
+    /// One line describing the case.
+    pub fn describe(&self) -> String {
+        let (k1, k3) = self.tendons.cubic();
+        format!(
+            "Platform {} ({}), tendon model `{}`: mass {} kg, k1 = {} N/m, k3 = {} N/m^3, natural period {} s.\n\
+             Integrators use the model's exact restoring force; exact, HPM and linear use its cubic expansion (k1, k3).",
+            self.name.as_deref().unwrap_or("(unnamed)"),
+            self.path.display(),
+            self.model.name(),
+            fmt(self.platform.mass_kg(), 0),
+            fmt(k1, 1),
+            fmt(k3, 4),
+            fmt(self.platform.natural_period_s(), 3)
+        )
+    }
+
+    /// Tendon tension statistics of a response: the tension per tendon at each sample.
+    pub fn tension_summary(&self, tr: &Trajectory) -> Value {
+        let t0 = self.platform.pretension_n();
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for &x in &tr.x {
+            let t = self.tendons.tension_per_tendon(x);
+            lo = lo.min(t);
+            hi = hi.max(t);
+        }
+        json!({"pretension_n": t0, "min_n": lo, "max_n": hi, "max_rise_n": hi - t0})
+    }
+
+    /// Tension per tendon at displacement `x` [m], in N.
+    pub fn tension(&self, x: f64) -> f64 {
+        self.tendons.tension_per_tendon(x)
+    }
+
+    /// The platform and model in JSON.
+    pub fn summary_json(&self) -> Value {
+        let (k1, k3) = self.tendons.cubic();
+        json!({
+            "case": self.path.display().to_string(), "name": self.name,
+            "tendon_model": self.model.name(), "mass": self.platform.mass_kg(),
+            "k1": k1, "k3": k3, "natural_period": self.platform.natural_period_s(),
+            "closed_forms_use": "cubic expansion (k1, k3)", "integrators_use": "exact restoring force",
+        })
+    }
+}
+
+pub fn run(a: PlatformArgs) -> Result<()> {
+    let headline = parse_model(&a.tendon)?;
+    let case = load_case(&a.case)?;
+    let platform = case.platform();
+    let amplitude = match a.amplitude {
+        Some(v) if !(v.is_finite() && v >= 0.0) => {
+            return Err(InvalidParameter::new("amplitude", v, "a finite number >= 0 m").into())
+        }
+        Some(v) => v,
+        None => case.analysis().amplitude_m().unwrap_or(10.0),
+    };
+    for &x in &a.offsets {
+        if !x.is_finite() {
+            return Err(InvalidParameter::new("offsets", x, "finite numbers [m]").into());
+        }
+    }
+    let offsets = if a.offsets.is_empty() {
+        vec![0.0, 2.0, 5.0, 10.0, 15.0, 20.0, 30.0]
+    } else {
+        a.offsets.clone()
+    };
+    // The models this case supports (set-down needs the waterplane area).
+    let mut models = Vec::new();
+    for m in TendonModel::ALL {
+        match platform.tendons(m) {
+            Ok(t) => models.push((m, t)),
+            Err(e) if m == headline => {
+                return Err(anyhow::Error::from(tlp_surge::Error::from(e)))
+                    .with_context(|| format!("{}: tendon model {}", a.case.display(), m.name()))
+            }
+            Err(_) => {}
+        }
+    }
+    let mass = platform.mass_kg();
+    let mut model_json = Map::new();
+    for (m, t) in &models {
+        let (k1, k3) = t.cubic();
+        let wn = (k1 / mass).sqrt();
+        let eps = k3 / mass;
+        model_json.insert(
+            m.name().to_string(),
+            json!({
+                "k1": k1, "k3": k3, "wn": wn, "natural_period": 2.0 * std::f64::consts::PI / wn,
+                "eps": eps, "nonlinearity": eps * amplitude * amplitude / (wn * wn),
+                "setdown_coefficient": t.setdown_coefficient(),
+                "tension_rise_at_amplitude": t.tension_per_tendon(amplitude) - platform.pretension_n(),
+            }),
+        );
+    }
+    let rows: Vec<Value> = offsets
+        .iter()
+        .map(|&x| {
+            let mut row = Map::new();
+            row.insert("x".into(), json!(x));
+            for (m, t) in &models {
+                let s = t.at(x);
+                row.insert(
+                    m.name().into(),
+                    json!({"force": s.force_n, "tension_per_tendon": s.tension_n, "setdown": s.setdown_m,
+                           "stiffness": s.stiffness_n_m}),
+                );
+            }
+            Value::Object(row)
+        })
+        .collect();
+    if a.json {
+        return print_json(&json!({
+            "case": a.case.display().to_string(), "name": case.name(),
+            "mass": mass, "hull_mass": platform.hull_mass_kg(), "added_mass": platform.added_mass_kg(),
+            "tendons": platform.tendon_count(), "pretension": platform.pretension_n(),
+            "tendon_length": platform.tendon_length_m(), "ea": platform.ea_n(),
+            "waterplane_stiffness": platform.waterplane_stiffness_n_m(),
+            "amplitude": amplitude, "headline_model": headline.name(),
+            "units": {"mass": "kg", "k1": "N/m", "k3": "N/m^3", "wn": "rad/s", "natural_period": "s",
+                      "eps": "1/(m^2 s^2)", "x": "m", "force": "N", "tension_per_tendon": "N", "setdown": "m"},
+            "models": model_json, "offsets": rows,
+        }));
+    }
+    println!(
+        "{} ({})",
+        case.name().unwrap_or("(unnamed platform)"),
+        a.case.display()
+    );
+    println!(
+        "mass used {} kg (hull {} + added {}), {} tendons, T0 = {} N, l0 = {} m, EA = {} N, waterplane stiffness {}",
+        fmt(mass, 0),
+        fmt(platform.hull_mass_kg(), 0),
+        fmt(platform.added_mass_kg(), 0),
+        platform.tendon_count(),
+        fmt(platform.pretension_n(), 0),
+        platform.tendon_length_m(),
+        platform.ea_n(),
+        platform
+            .waterplane_stiffness_n_m()
+            .map_or("not given".into(), |k| format!("{} N/m", fmt(k, 0)))
+    );
+    println!();
+    let mut t = TextTable::new(&[
+        "model",
+        "k1 [N/m]",
+        "k3 [N/m^3]",
+        "wn [rad/s]",
+        "period [s]",
+        "eps",
+        &format!("eps A^2/wn^2 at {amplitude} m"),
+        &format!("tension rise at {amplitude} m [N]"),
+    ]);
+    for (m, _) in &models {
+        let v = &model_json[m.name()];
+        let mark = if *m == headline { " *" } else { "" };
+        t.row(vec![
+            format!("{}{mark}", m.name()),
+            format!("{:.6e}", v["k1"].as_f64().unwrap_or(f64::NAN)),
+            format!("{:.6e}", v["k3"].as_f64().unwrap_or(f64::NAN)),
+            fmt(v["wn"].as_f64().unwrap_or(f64::NAN), 6),
+            fmt(v["natural_period"].as_f64().unwrap_or(f64::NAN), 3),
+            format!("{:.4e}", v["eps"].as_f64().unwrap_or(f64::NAN)),
+            format!("{:.4e}", v["nonlinearity"].as_f64().unwrap_or(f64::NAN)),
+            format!(
+                "{:.6e}",
+                v["tension_rise_at_amplitude"].as_f64().unwrap_or(f64::NAN)
+            ),
+        ]);
+    }
+    print!("{}", t.render());
+    println!("(* headline model; k1 is n T0 / l0 in every model)\n");
+    let mut header = vec!["x [m]".to_string()];
+    for (m, _) in &models {
+        header.push(format!("{} F [N]", m.name()));
+        header.push(format!("{} T [N]", m.name()));
+        header.push(format!("{} set-down [m]", m.name()));
+    }
+    let refs: Vec<&str> = header.iter().map(String::as_str).collect();
+    let mut t = TextTable::new(&refs);
+    for &x in &offsets {
+        let mut row = vec![fmt(x, 2)];
+        for (_, td) in &models {
+            let s = td.at(x);
+            row.push(format!("{:.6e}", s.force_n));
+            row.push(format!("{:.6e}", s.tension_n));
+            row.push(fmt(s.setdown_m, 6));
+        }
+        t.row(row);
+    }
+    println!("Restoring force F, tension per tendon T and set-down against surge offset:");
+    print!("{}", t.render());
+    Ok(())
+}

@@ -1,0 +1,521 @@
+//! `tlp-surge free` and `tlp-surge forced`: every method on one case, spectra, comparisons.
+
+use super::{fmt, print_json};
+use crate::args::{ForcedArgs, FreeArgs, RunArgs};
+use crate::output::{Csv, OutputDir, TextTable};
+use crate::UsageError;
+use anyhow::{Context, Result};
+use serde_json::{json, Map, Value};
+use tlp_surge::eom::{Duffing, DuffingParams, EquationOfMotion, State};
+use tlp_surge::error::InvalidParameter;
+use tlp_surge::report::{compare_peaks, run_analysis, Analysis, AnalysisConfig, Solver};
+use tlp_surge::solve::hpm::forced::RootSearch;
+use tlp_surge::solve::integrate::IntegratorConfig;
+use tlp_surge::solve::OutputGrid;
+use tlp_surge::spectral::{Procedure, SpectrumAnalyzer, Window};
+
+use super::platform::PhysicalCase;
+
+/// Which kind of run.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Kind {
+    Free,
+    Forced,
+}
+
+pub fn free(a: FreeArgs) -> Result<()> {
+    if let Some(path) = &a.case {
+        let case = PhysicalCase::load(path, &a.tendon, a.zeta, Some(a.amplitude), false)?;
+        let initial = State::new(case.amplitude.unwrap_or(0.0), 0.0)?;
+        return execute(
+            case.duffing,
+            initial,
+            Some(&*case.eom),
+            a.run,
+            Kind::Free,
+            None,
+            Some(&case),
+        );
+    }
+    let duffing = Duffing::new(DuffingParams {
+        wn: a.wn.unwrap_or(1.0),
+        eps: a.eps.unwrap_or(0.5),
+        zeta: a.zeta.unwrap_or(0.0),
+        force: 0.0,
+        omega: 0.0,
+    })?;
+    let initial = State::new(a.amplitude.unwrap_or(1.0), 0.0)?;
+    execute(duffing, initial, None, a.run, Kind::Free, None, None)
+}
+
+pub fn forced(a: ForcedArgs) -> Result<()> {
+    let initial = State::new(a.x0, a.v0)?;
+    if let Some(path) = &a.case {
+        let case = PhysicalCase::load(path, &a.tendon, a.zeta, None, true)?;
+        let search = root_search(a.alpha_min, a.alpha_max, &case.duffing)?;
+        return execute(
+            case.duffing,
+            initial,
+            Some(&*case.eom),
+            a.run,
+            Kind::Forced,
+            search,
+            Some(&case),
+        );
+    }
+    let duffing = Duffing::new(DuffingParams {
+        wn: a.wn.unwrap_or(1.0),
+        eps: a.eps.unwrap_or(0.5),
+        zeta: a.zeta.unwrap_or(0.0),
+        force: a.force.unwrap_or(1.0),
+        omega: a.omega.unwrap_or(2.0),
+    })?;
+    if duffing.force() == 0.0 {
+        return Err(InvalidParameter::new(
+            "force",
+            0.0,
+            "non-zero for a forced run (use `tlp-surge free` for free vibration)",
+        )
+        .into());
+    }
+    let search = root_search(a.alpha_min, a.alpha_max, &duffing)?;
+    execute(duffing, initial, None, a.run, Kind::Forced, search, None)
+}
+
+fn root_search(lo: Option<f64>, hi: Option<f64>, duffing: &Duffing) -> Result<Option<RootSearch>> {
+    if lo.is_none() && hi.is_none() {
+        return Ok(None);
+    }
+    let d = RootSearch::for_duffing(duffing);
+    let s = RootSearch {
+        lo: lo.unwrap_or(d.lo),
+        hi: hi.unwrap_or(d.hi),
+        ..d
+    };
+    if !(s.lo.is_finite() && s.lo > 0.0) {
+        return Err(InvalidParameter::new("alpha-min", s.lo, "a finite number > 0 rad/s").into());
+    }
+    if !(s.hi.is_finite() && s.hi > s.lo) {
+        return Err(
+            InvalidParameter::new("alpha-max", s.hi, "finite and > alpha-min rad/s").into(),
+        );
+    }
+    Ok(Some(s))
+}
+
+fn execute(
+    duffing: Duffing,
+    initial: State,
+    eom: Option<&dyn EquationOfMotion>,
+    run: RunArgs,
+    kind: Kind,
+    search: Option<RootSearch>,
+    case: Option<&PhysicalCase>,
+) -> Result<()> {
+    // Validate everything before computing anything.
+    let grid = OutputGrid::new(
+        run.duration
+            .or(case.and_then(|c| c.duration))
+            .unwrap_or(1000.0),
+        run.output_dt
+            .or(case.and_then(|c| c.output_dt))
+            .unwrap_or(0.01),
+    )?;
+    let integrator = IntegratorConfig {
+        dt: run.dt,
+        rtol: run.rtol,
+        atol: run.atol,
+        ..IntegratorConfig::default()
+    };
+    integrator.validate()?;
+    let procedure: Procedure = run
+        .spectrum
+        .parse()
+        .map_err(|e| UsageError(format!("{e}")))?;
+    let solvers = run
+        .method
+        .iter()
+        .map(|m| m.parse::<Solver>())
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| UsageError(e.to_string()))?;
+    let reference = match &run.reference {
+        Some(r) => Some(r.parse::<Solver>().map_err(|e| UsageError(e.to_string()))?),
+        None => None,
+    };
+    let last = grid.time(grid.len() - 1);
+    for &t in &run.at {
+        if !(t.is_finite() && t >= 0.0 && t <= last) {
+            return Err(UsageError(format!(
+                "invalid at = {t}: must be within [0, {last}] s (the duration on the output grid)"
+            ))
+            .into());
+        }
+    }
+    if run.peaks == 0 {
+        return Err(UsageError("invalid peaks = 0: must be at least 1".into()).into());
+    }
+    let out = match &run.out {
+        Some(dir) => Some(OutputDir::create(dir, run.overwrite)?),
+        None => None,
+    };
+
+    let mut config = AnalysisConfig::new(grid);
+    config.solvers = solvers;
+    config.integrator = integrator;
+    config.procedure = procedure;
+    config.max_peaks = run.peaks;
+    config.ignore_damping = run.ignore_damping;
+    config.root_search = search;
+    let analysis = run_analysis(&duffing, initial, eom, &config)?;
+
+    let reference = reference.unwrap_or_else(|| {
+        [Solver::Exact, Solver::Dop853, Solver::Rk4]
+            .into_iter()
+            .find(|s| analysis.method(*s).is_some())
+            .unwrap_or(analysis.methods[0].solver)
+    });
+    if analysis.method(reference).is_none() {
+        return Err(UsageError(format!(
+            "invalid reference = {reference}: it is not among the methods run"
+        ))
+        .into());
+    }
+    let at: Vec<f64> = if run.at.is_empty() {
+        vec![0.0, last]
+    } else {
+        run.at.clone()
+    };
+    let summary = summary_json(&analysis, &config, kind, reference, &at, case);
+
+    if let Some(out) = out {
+        write_outputs(&out, &analysis, &summary, procedure, case)?;
+        let path = out.commit()?;
+        if !run.json {
+            eprintln!("wrote {}", path.display());
+        }
+    }
+    if run.json {
+        print_json(&summary)
+    } else {
+        print_text(&analysis, &config, kind, reference, &at, case);
+        Ok(())
+    }
+}
+
+fn summary_json(
+    analysis: &Analysis,
+    config: &AnalysisConfig,
+    kind: Kind,
+    reference: Solver,
+    at: &[f64],
+    case: Option<&PhysicalCase>,
+) -> Value {
+    let d = &analysis.duffing;
+    let mut methods = Map::new();
+    for m in &analysis.methods {
+        let samples: Vec<Value> = at
+            .iter()
+            .filter_map(|&t| m.trajectory.at(t))
+            .map(|s| json!({"t": s.t, "x": s.x, "v": s.v, "a": s.a}))
+            .collect();
+        let mut entry = json!({
+            "samples": samples,
+            "peaks": m.peaks,
+            "stats": m.stats,
+            "notes": m.notes,
+        });
+        if let Some(case) = case {
+            entry["tension"] = case.tension_summary(&m.trajectory);
+        }
+        methods.insert(m.solver.name().to_string(), entry);
+    }
+    let rows = compare_peaks(analysis, reference, 2, 0.1 * d.wn());
+    let mut doc = json!({
+        "kind": if kind == Kind::Free { "free" } else { "forced" },
+        "case": {
+            "wn": d.wn(), "eps": d.eps(), "zeta": d.zeta(), "force": d.force(), "omega": d.omega(),
+            "x0": analysis.initial.x, "v0": analysis.initial.v,
+        },
+        "units": {"t": "s", "x": "m", "v": "m/s", "a": "m/s^2", "frequency": "rad/s"},
+        "settings": {
+            "duration": config.grid.duration(), "output_dt": config.grid.output_dt(),
+            "dt": config.integrator.dt, "rtol": config.integrator.rtol, "atol": config.integrator.atol,
+            "spectrum": config.procedure, "peaks": config.max_peaks,
+        },
+        "methods": methods,
+        "comparison": {"reference": reference, "rows": rows},
+    });
+    if let Some(h) = &analysis.hpm {
+        doc["hpm"] = if kind == Kind::Forced {
+            json!({"alpha": h.alpha, "roots": h.roots, "coefficients": h.coefficients})
+        } else {
+            json!({"alpha": h.alpha, "coefficients": h.coefficients})
+        };
+    }
+    if let Some(case) = case {
+        doc["platform"] = case.summary_json();
+        doc["tendon_models"] = Value::Array(model_comparison(case, analysis, config));
+    }
+    doc
+}
+
+/// Runs DOP853 with every tendon model's exact force from the same initial state: how much the
+/// choice of model changes frequency, amplitude and tension.
+fn model_comparison(
+    case: &PhysicalCase,
+    analysis: &Analysis,
+    config: &AnalysisConfig,
+) -> Vec<Value> {
+    let mut out = Vec::new();
+    let mut analyzer = SpectrumAnalyzer::new();
+    for model in tlp_surge::model::TendonModel::ALL {
+        let Ok(tendons) = case.platform.tendons(model) else {
+            continue;
+        };
+        let Ok(g) = tendons.per_unit_mass(case.platform.mass_kg()) else {
+            continue;
+        };
+        let d = &analysis.duffing;
+        let Ok(eom) = tlp_surge::eom::SurgeEquation::new(g, d.damping(), d.force(), d.omega())
+        else {
+            continue;
+        };
+        let cfg = IntegratorConfig {
+            method: tlp_surge::solve::integrate::Method::Dop853,
+            ..config.integrator.clone()
+        };
+        let Ok(sol) =
+            tlp_surge::solve::integrate::integrate(&eom, analysis.initial, &config.grid, &cfg)
+        else {
+            continue;
+        };
+        let peak = analyzer
+            .series_peaks(
+                &sol.trajectory.x,
+                sol.trajectory.output_dt,
+                config.procedure,
+                1,
+            )
+            .ok()
+            .and_then(|p| p.first().copied());
+        let max_t = sol
+            .trajectory
+            .x
+            .iter()
+            .map(|&x| tendons.tension_per_tendon(x))
+            .fold(f64::NEG_INFINITY, f64::max);
+        out.push(json!({
+            "model": model.name(), "k3": tendons.cubic().1,
+            "frequency": peak.map(|p| p.frequency), "amplitude": peak.map(|p| p.amplitude),
+            "max_tension": max_t, "max_rise": max_t - case.platform.pretension_n(),
+        }));
+    }
+    out
+}
+
+fn print_text(
+    analysis: &Analysis,
+    config: &AnalysisConfig,
+    kind: Kind,
+    reference: Solver,
+    at: &[f64],
+    case: Option<&PhysicalCase>,
+) {
+    let d = &analysis.duffing;
+    match kind {
+        Kind::Free => println!(
+            "Free vibration: wn = {} rad/s, eps = {}, zeta = {}, x(0) = {} m, x'(0) = {} m/s",
+            d.wn(), d.eps(), d.zeta(), analysis.initial.x, analysis.initial.v
+        ),
+        Kind::Forced => println!(
+            "Forced vibration: wn = {} rad/s, eps = {}, zeta = {}, f = {} m/s^2, W = {} rad/s, x(0) = {} m, x'(0) = {} m/s",
+            d.wn(), d.eps(), d.zeta(), d.force(), d.omega(), analysis.initial.x, analysis.initial.v
+        ),
+    }
+    if let Some(case) = case {
+        println!("{}", case.describe());
+        let rows = model_comparison(case, analysis, config);
+        if !rows.is_empty() {
+            println!("\nTendon model comparison (DOP853 on each model's exact force, same initial state):");
+            let mut t = TextTable::new(&[
+                "model",
+                "k3 [N/m^3]",
+                "x peak [rad/s]",
+                "x amplitude [m]",
+                "max tension [N]",
+                "max rise [N]",
+            ]);
+            for r in rows {
+                let g = |k: &str| r[k].as_f64().unwrap_or(f64::NAN);
+                t.row(vec![
+                    r["model"].as_str().unwrap_or("?").to_string(),
+                    format!("{:.6e}", g("k3")),
+                    fmt(g("frequency"), 6),
+                    fmt(g("amplitude"), 6),
+                    format!("{:.6e}", g("max_tension")),
+                    format!("{:.6e}", g("max_rise")),
+                ]);
+            }
+            print!("{}", t.render());
+        }
+    }
+    if let Some(h) = &analysis.hpm {
+        println!("HPM perturbed frequency alpha = {} rad/s", fmt(h.alpha, 10));
+        if kind == Kind::Forced && h.roots.len() > 1 {
+            let roots: Vec<String> = h.roots.iter().map(|r| fmt(*r, 6)).collect();
+            println!(
+                "  all roots of the frequency condition: {}",
+                roots.join(", ")
+            );
+        }
+    }
+    println!();
+    let mut t = TextTable::new(&[
+        "method",
+        "x peak [rad/s]",
+        "x amp [m]",
+        "v amp [m/s]",
+        "a amp [m/s^2]",
+        "steps",
+        "rhs evals",
+    ]);
+    for m in &analysis.methods {
+        let p = |v: &[tlp_surge::spectral::Peak]| v.first().copied();
+        let x = p(&m.peaks.displacement);
+        let v = p(&m.peaks.velocity);
+        let a = p(&m.peaks.acceleration);
+        t.row(vec![
+            m.solver.name().to_string(),
+            x.map_or("-".into(), |p| fmt(p.frequency, 6)),
+            x.map_or("-".into(), |p| fmt(p.amplitude, 6)),
+            v.map_or("-".into(), |p| fmt(p.amplitude, 6)),
+            a.map_or("-".into(), |p| fmt(p.amplitude, 6)),
+            m.stats.as_ref().map_or("-".into(), |s| s.steps.to_string()),
+            m.stats
+                .as_ref()
+                .map_or("-".into(), |s| s.rhs_evaluations.to_string()),
+        ]);
+    }
+    print!("{}", t.render());
+    for m in &analysis.methods {
+        for n in &m.notes {
+            println!("note: {n}");
+        }
+    }
+    println!("\nSamples:");
+    let mut s = TextTable::new(&["method", "t [s]", "x [m]", "v [m/s]", "a [m/s^2]"]);
+    for m in &analysis.methods {
+        for &time in at {
+            if let Some(p) = m.trajectory.at(time) {
+                s.row(vec![
+                    m.solver.name().to_string(),
+                    fmt(p.t, 4),
+                    fmt(p.x, 10),
+                    fmt(p.v, 10),
+                    fmt(p.a, 10),
+                ]);
+            }
+        }
+    }
+    print!("{}", s.render());
+    let rows = compare_peaks(analysis, reference, 2, 0.1 * d.wn());
+    if !rows.is_empty() {
+        println!("\nPeaks against {reference} (percent difference = 100 (method - reference) / reference):");
+        let mut c = TextTable::new(&[
+            "quantity",
+            "ref peak [rad/s]",
+            "method",
+            "frequency",
+            "freq diff",
+            "amplitude",
+            "amp diff",
+        ]);
+        for r in rows {
+            c.row(vec![
+                r.quantity.name().to_string(),
+                fmt(r.reference_peak.frequency, 5),
+                r.method.name().to_string(),
+                r.peak.map_or("-".into(), |p| fmt(p.frequency, 5)),
+                r.frequency_diff_percent
+                    .map_or("-".into(), |v| format!("{v:+.3}%")),
+                r.peak.map_or("-".into(), |p| fmt(p.amplitude, 5)),
+                r.amplitude_diff_percent
+                    .map_or("-".into(), |v| format!("{v:+.3}%")),
+            ]);
+        }
+        print!("{}", c.render());
+    }
+}
+
+fn write_outputs(
+    out: &OutputDir,
+    analysis: &Analysis,
+    summary: &Value,
+    procedure: Procedure,
+    case: Option<&PhysicalCase>,
+) -> Result<()> {
+    let first = &analysis.methods[0].trajectory;
+    let mut header = vec!["t [s]".to_string()];
+    for m in &analysis.methods {
+        let n = m.solver.name();
+        header.push(format!("{n} x [m]"));
+        header.push(format!("{n} v [m/s]"));
+        header.push(format!("{n} a [m/s^2]"));
+        if case.is_some() {
+            header.push(format!("{n} tension per tendon [N]"));
+        }
+    }
+    let refs: Vec<&str> = header.iter().map(String::as_str).collect();
+    let mut series = Csv::new(&refs);
+    let mut row = Vec::with_capacity(header.len());
+    for k in 0..first.len() {
+        row.clear();
+        row.push(first.t[k]);
+        for m in &analysis.methods {
+            row.extend([m.trajectory.x[k], m.trajectory.v[k], m.trajectory.a[k]]);
+            if let Some(c) = case {
+                row.push(c.tension(m.trajectory.x[k]));
+            }
+        }
+        series.row(&row);
+    }
+    out.write("series.csv", series.into_string())?;
+
+    let window = match procedure {
+        Procedure::Paper => Window::Rectangular,
+        _ => Window::Hann,
+    };
+    let mut analyzer = SpectrumAnalyzer::new();
+    let mut spectra = Vec::new();
+    let mut header = vec!["omega [rad/s]".to_string()];
+    for m in &analysis.methods {
+        let n = m.solver.name();
+        let tr = &m.trajectory;
+        for (q, unit, data) in [
+            ("x", "m", &tr.x),
+            ("v", "m/s", &tr.v),
+            ("a", "m/s^2", &tr.a),
+        ] {
+            spectra.push(
+                analyzer
+                    .amplitude_spectrum(data, tr.output_dt, window)
+                    .context("spectrum for spectra.csv")?,
+            );
+            header.push(format!("{n} {q} amplitude [{unit}]"));
+        }
+    }
+    let refs: Vec<&str> = header.iter().map(String::as_str).collect();
+    let mut csv = Csv::new(&refs);
+    for k in 0..spectra[0].omega.len() {
+        row.clear();
+        row.push(spectra[0].omega[k]);
+        row.extend(spectra.iter().map(|s| s.amplitude[k]));
+        csv.row(&row);
+    }
+    out.write("spectra.csv", csv.into_string())?;
+    out.write(
+        "summary.json",
+        serde_json::to_string_pretty(summary)? + "\n",
+    )?;
+    Ok(())
+}
