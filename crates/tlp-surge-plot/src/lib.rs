@@ -39,8 +39,13 @@
 //!   drawn data pixels, preferring upper right; marker labels sit in a band above the plot
 //!   area, touching their lines, and stack into rows (with a thin connector) rather than
 //!   overlap, so they never hide data.
-//! - **Fonts**: DejaVu Sans is bundled (`include_bytes!`) and registered with plotters'
-//!   `ab_glyph` under [`FONT_FAMILY`]; system fonts are never used.
+//! - **Fonts**: DejaVu Sans is bundled (`include_bytes!`); system fonts are never used.
+//!   All text is laid out by this crate with `ab_glyph` (advance widths, `kern` table
+//!   kerning, fractional pen positions) at the em size of the SVG `font-size`; the same
+//!   layout sizes the legend and label boxes. The SVG names [`FONT_FAMILY`]; the PNG
+//!   rasterises the glyph outlines (side bearings kept, sub-pixel positioned,
+//!   anti-aliased) itself, anchored as the SVG is, rather than through plotters' bitmap
+//!   text, whose letter spacing is uneven.
 //! - **Determinism**: the same figure renders to the same bytes.
 
 #![forbid(unsafe_code)]
@@ -50,6 +55,7 @@ mod error;
 mod figure;
 mod geometry;
 mod render;
+mod text;
 mod ticks;
 
 pub use color::{method_color, Color, FALLBACK_COLORS, METHOD_COLORS};

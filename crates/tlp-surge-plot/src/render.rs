@@ -9,11 +9,13 @@ use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use plotters::style::Color as _;
+use plotters::style::FontTransform;
 
 use crate::color::Color;
 use crate::error::{Axis, PlotError};
 use crate::figure::{Figure, LineStyle, Scale, Series};
 use crate::geometry::{clip_polyline, decimate_min_max, dedup_pixels, is_monotone_x, Rect};
+use crate::text::{self, TextOp, FONT_BYTES};
 use crate::ticks::{linear_ticks, log_ticks, Ticks};
 
 /// The font family under which the bundled DejaVu Sans is registered with plotters. It is
@@ -40,10 +42,10 @@ const GRID_MAJOR: RGBColor = RGBColor(218, 218, 218);
 const GRID_MINOR: RGBColor = RGBColor(240, 240, 240);
 const MARKER_COLOR: RGBColor = RGBColor(90, 90, 90);
 
-static FONT_BYTES: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
-
-/// Registers the bundled font once per process.
+/// Parses the bundled font for our own text layout and registers it with plotters, once per
+/// process.
 fn ensure_font() -> Result<(), PlotError> {
+    text::font()?;
     static REGISTERED: OnceLock<bool> = OnceLock::new();
     let ok = *REGISTERED.get_or_init(|| {
         plotters::style::register_font(FONT_FAMILY, FontStyle::Normal, FONT_BYTES).is_ok()
@@ -454,16 +456,58 @@ fn draw_legend_glyph<DB: DrawingBackend>(
     }
 }
 
-fn text_size<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    text: &str,
-    style: &TextStyle<'_>,
-) -> Result<(f64, f64), PlotError> {
-    if text.is_empty() {
-        return Ok((0.0, 0.0));
+/// Where the text of a figure goes.
+///
+/// SVG: straight to plotters as `<text>` elements, in drawing order. PNG: collected, then
+/// rasterised by [`text::blend`] into the finished bitmap (plotters' own bitmap text has
+/// uneven letter spacing). Text is drawn after everything it overlaps (legend and marker
+/// label boxes), so the later blending keeps the stacking order.
+struct Texts {
+    svg: bool,
+    ops: Vec<TextOp>,
+}
+
+impl Texts {
+    #[allow(clippy::too_many_arguments)]
+    fn put<DB: DrawingBackend>(
+        &mut self,
+        root: &DrawingArea<DB, Shift>,
+        text: &str,
+        size: f64,
+        color: RGBColor,
+        pos: (f64, f64),
+        (h, v): (HPos, VPos),
+        rotated: bool,
+    ) -> Result<(), PlotError> {
+        if text.is_empty() {
+            return Ok(());
+        }
+        if self.svg {
+            let mut style = font(size).color(&color).pos(Pos::new(h, v));
+            if rotated {
+                style = style.transform(FontTransform::Rotate270);
+            }
+            root.draw(&Text::new(text.to_string(), ipt(pos), style))
+                .map_err(backend_err)
+        } else {
+            self.ops.push(TextOp {
+                text: text.to_string(),
+                size,
+                color: (color.0, color.1, color.2),
+                pos,
+                h,
+                v,
+                rotated,
+            });
+            Ok(())
+        }
     }
-    let (w, h) = root.estimate_text_size(text, style).map_err(backend_err)?;
-    Ok((f64::from(w), f64::from(h)))
+}
+
+/// Width and height (one em) of `text` in the font size of `style`, pixels: the layout the
+/// PNG draws and the advance width SVG's `text-anchor` uses.
+fn text_size(text: &str, style: &TextStyle<'_>) -> Result<(f64, f64), PlotError> {
+    text::measure(text, style.font.get_size())
 }
 
 fn box_element(r: &Rect, fill: RGBAColor) -> Rectangle<(i32, i32)> {
@@ -475,14 +519,15 @@ fn draw_figure<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     fig: &Figure,
     plan: &Plan<'_>,
+    texts: &mut Texts,
 ) -> Result<(), PlotError> {
     root.fill(&WHITE).map_err(backend_err)?;
     let (w, h) = (f64::from(fig.width), f64::from(fig.height));
 
     let tick_font = font(TICK_SIZE);
     let desc_font = font(AXIS_DESC_SIZE);
-    let (_, tick_h) = text_size(root, "0123456789", &tick_font)?;
-    let (_, desc_h) = text_size(root, "Ag", &desc_font)?;
+    let (_, tick_h) = text_size("0123456789", &tick_font)?;
+    let (_, desc_h) = text_size("Ag", &desc_font)?;
 
     // Ticks: about one label per 110 px horizontally and per 70 px vertically.
     let x_ticks = linear_ticks(plan.x.0, plan.x.1, ((w - 160.0) / 110.0).max(3.0) as usize);
@@ -493,7 +538,7 @@ fn draw_figure<DB: DrawingBackend>(
     };
     let mut y_label_w: f64 = 0.0;
     for l in &y_ticks.labels {
-        y_label_w = y_label_w.max(text_size(root, l, &tick_font)?.0);
+        y_label_w = y_label_w.max(text_size(l, &tick_font)?.0);
     }
     let y_area = y_label_w
         + 14.0
@@ -523,13 +568,13 @@ fn draw_figure<DB: DrawingBackend>(
         .collect();
     let mut sorted = visible_markers.clone();
     sorted.sort_by(|a, b| a.x.total_cmp(&b.x));
-    let (_, marker_h) = text_size(root, "Ag", &marker_font)?;
+    let (_, marker_h) = text_size("Ag", &marker_font)?;
     let row_h = marker_h + 6.0;
     // (label, line x, label box x0, x1, row)
     let mut labels: Vec<(&str, f64, f64, f64, usize)> = Vec::new();
     for m in sorted.iter().filter(|m| !m.label.is_empty()) {
         let x = plot_x0 + (m.x - plan.x.0) / (plan.x.1 - plan.x.0) * (plot_x1 - plot_x0);
-        let (tw, _) = text_size(root, &m.label, &marker_font)?;
+        let (tw, _) = text_size(&m.label, &marker_font)?;
         let bw = tw + 8.0;
         let (lo_bound, hi_bound) = (2.0, w - 2.0);
         let centred = (x - 0.5 * bw).clamp(lo_bound, (hi_bound - bw).max(lo_bound));
@@ -565,12 +610,22 @@ fn draw_figure<DB: DrawingBackend>(
     let rows = labels.iter().map(|l| l.4 + 1).max().unwrap_or(0);
     let margin_top = 6.0 + rows as f64 * row_h + if rows > 0 { 4.0 } else { 0.0 };
 
+    // The title band: as plotters' `titled` (5 px above and below the text, one em high).
     let area = if fig.title.is_empty() {
         root.clone()
     } else {
-        root.margin(8, 0, 0, 0)
-            .titled(&fig.title, font(TITLE_SIZE))
-            .map_err(backend_err)?
+        let (_, title_h) = text_size(&fig.title, &font(TITLE_SIZE))?;
+        let (top, pad) = (8.0, 5.0);
+        texts.put(
+            root,
+            &fig.title,
+            TITLE_SIZE,
+            TEXT_COLOR,
+            (0.5 * w, top + pad),
+            (HPos::Center, VPos::Top),
+            false,
+        )?;
+        root.margin((top + 2.0 * pad + title_h.round()) as i32, 0, 0, 0)
     };
     let mut builder = ChartBuilder::on(&area);
     builder
@@ -587,16 +642,11 @@ fn draw_figure<DB: DrawingBackend>(
         )
         .map_err(backend_err)?;
 
-    let x_fmt = |v: &f64| x_ticks.label_for(*v);
-    let y_fmt = |v: &f64| y_ticks.label_for(*v);
+    // plotters draws grid, axes and tick marks; the labels are ours (see `Texts`), so its
+    // own are made transparent (its backends skip fully transparent text).
     chart
         .configure_mesh()
-        .x_desc(fig.x_label.as_str())
-        .y_desc(fig.y_label.as_str())
-        .axis_desc_style(desc_font.clone())
-        .label_style(tick_font.clone())
-        .x_label_formatter(&x_fmt)
-        .y_label_formatter(&y_fmt)
+        .label_style(font(TICK_SIZE).color(&TRANSPARENT))
         .bold_line_style(GRID_MAJOR.stroke_width(1))
         .light_line_style(GRID_MINOR.stroke_width(1))
         .axis_style(AXIS_COLOR.stroke_width(1))
@@ -613,6 +663,61 @@ fn draw_figure<DB: DrawingBackend>(
         py: (f64::from(ay), f64::from(by)),
     };
     let rect = map.rect();
+
+    // Tick labels and axis descriptions where plotters' mesh puts them: 12 px (twice the
+    // tick mark) from the axis; the x description at the bottom of the x label area, the y
+    // description (turned to read bottom to top) at the left edge of the y label area.
+    let in_range = |v: f64, (a, b): (f64, f64)| {
+        let tol = 1e-9 * (b - a);
+        v >= a - tol && v <= b + tol
+    };
+    for &v in x_ticks.major.iter().filter(|&&v| in_range(v, plan.x)) {
+        let p = (map.map((v, plan.y.0)).0.round(), rect.y1 + 1.0 + 12.0);
+        let l = x_ticks.label_for(v);
+        texts.put(
+            root,
+            &l,
+            TICK_SIZE,
+            TEXT_COLOR,
+            p,
+            (HPos::Center, VPos::Top),
+            false,
+        )?;
+    }
+    for &v in y_ticks.major.iter().filter(|&&v| in_range(v, plan.y)) {
+        let p = (rect.x0 - 12.0, map.map((plan.x.0, v)).1.round());
+        let l = y_ticks.label_for(v);
+        texts.put(
+            root,
+            &l,
+            TICK_SIZE,
+            TEXT_COLOR,
+            p,
+            (HPos::Right, VPos::Center),
+            false,
+        )?;
+    }
+    texts.put(
+        root,
+        &fig.x_label,
+        AXIS_DESC_SIZE,
+        TEXT_COLOR,
+        (
+            (0.5 * (rect.x0 + rect.x1)).round(),
+            rect.y1 + 1.0 + x_area.ceil(),
+        ),
+        (HPos::Center, VPos::Bottom),
+        false,
+    )?;
+    texts.put(
+        root,
+        &fig.y_label,
+        AXIS_DESC_SIZE,
+        TEXT_COLOR,
+        (margin_left, (0.5 * (rect.y0 + rect.y1)).round()),
+        (HPos::Center, VPos::Top),
+        true,
+    )?;
 
     // Marker lines under the data.
     for m in &visible_markers {
@@ -660,12 +765,15 @@ fn draw_figure<DB: DrawingBackend>(
         };
         root.draw(&box_element(&b, WHITE.mix(1.0)))
             .map_err(backend_err)?;
-        root.draw(&Text::new(
-            label.to_string(),
-            ipt((0.5 * (b.x0 + b.x1), 0.5 * (b.y0 + b.y1))),
-            marker_font.pos(Pos::new(HPos::Center, VPos::Center)),
-        ))
-        .map_err(backend_err)?;
+        texts.put(
+            root,
+            label,
+            MARKER_SIZE,
+            MARKER_COLOR,
+            (0.5 * (b.x0 + b.x1), 0.5 * (b.y0 + b.y1)),
+            (HPos::Center, VPos::Center),
+            false,
+        )?;
     }
 
     // Legend in the corner of the plot area with the least data under it.
@@ -675,7 +783,7 @@ fn draw_figure<DB: DrawingBackend>(
         let mut text_w: f64 = 0.0;
         let mut text_h: f64 = 0.0;
         for s in &entries {
-            let (tw, th) = text_size(root, &s.label, &legend_font)?;
+            let (tw, th) = text_size(&s.label, &legend_font)?;
             text_w = text_w.max(tw);
             text_h = text_h.max(th);
         }
@@ -724,12 +832,15 @@ fn draw_figure<DB: DrawingBackend>(
         for (i, s) in entries.iter().enumerate() {
             let cy = r.y0 + pad_y + (i as f64 + 0.5) * row_h;
             draw_legend_glyph(root, s, (r.x0 + pad_x, r.x0 + pad_x + glyph_w), cy)?;
-            root.draw(&Text::new(
-                s.label.clone(),
-                ipt((r.x0 + pad_x + glyph_w + gap, cy)),
-                legend_font.pos(Pos::new(HPos::Left, VPos::Center)),
-            ))
-            .map_err(backend_err)?;
+            texts.put(
+                root,
+                &s.label,
+                LEGEND_SIZE,
+                TEXT_COLOR,
+                (r.x0 + pad_x + glyph_w + gap, cy),
+                (HPos::Left, VPos::Center),
+                false,
+            )?;
         }
     }
     let _ = (w, h);
@@ -763,7 +874,11 @@ pub fn render_svg(fig: &Figure) -> Result<String, PlotError> {
     let mut out = String::new();
     {
         let root = SVGBackend::with_string(&mut out, (fig.width, fig.height)).into_drawing_area();
-        draw_figure(&root, fig, &plan)?;
+        let mut texts = Texts {
+            svg: true,
+            ops: Vec::new(),
+        };
+        draw_figure(&root, fig, &plan, &mut texts)?;
         root.present().map_err(backend_err)?;
     }
     Ok(out)
@@ -771,8 +886,10 @@ pub fn render_svg(fig: &Figure) -> Result<String, PlotError> {
 
 /// Renders a figure as an 8-bit RGB PNG of `fig.width` x `fig.height` pixels.
 ///
-/// Text is rasterised from the bundled DejaVu Sans (no system fonts). Deterministic: the
-/// same figure gives the same bytes.
+/// Text is rasterised from the bundled DejaVu Sans (no system fonts) by this crate: glyph
+/// outlines at sub-pixel pen positions (advances and kerning of the font), anti-aliased
+/// and blended into the image, at the same size and anchoring as the SVG text.
+/// Deterministic: the same figure gives the same bytes.
 ///
 /// # Errors
 /// As [`render_svg`], plus [`PlotError::Png`] if encoding fails.
@@ -790,10 +907,17 @@ pub fn render_png(fig: &Figure) -> Result<Vec<u8>, PlotError> {
     let plan = plan(fig)?;
     let (w, h) = (fig.width, fig.height);
     let mut buf = vec![255u8; w as usize * h as usize * 3];
+    let mut texts = Texts {
+        svg: false,
+        ops: Vec::new(),
+    };
     {
         let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
-        draw_figure(&root, fig, &plan)?;
+        draw_figure(&root, fig, &plan, &mut texts)?;
         root.present().map_err(backend_err)?;
+    }
+    for op in &texts.ops {
+        text::blend(&mut buf, w, h, op)?;
     }
     let mut out = Vec::new();
     {

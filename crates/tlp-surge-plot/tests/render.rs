@@ -534,3 +534,88 @@ fn degenerate_inputs_still_render() {
         }
     }
 }
+
+/// The ink extent `[left, right)` in pixels that DejaVu Sans at `em` pixels per em gives a
+/// line of text whose pen starts at x = 0, from the font tables alone (advances, `kern`
+/// pairs, first glyph's left side bearing, last glyph's right ink edge), and its advance.
+fn font_ink_extent(text: &str, em: f32) -> (f64, f64, f64) {
+    use ab_glyph::{Font, FontRef};
+    let font = FontRef::try_from_slice(include_bytes!("../assets/DejaVuSans.ttf")).unwrap();
+    let k = em / font.units_per_em().unwrap();
+    let ids: Vec<_> = text.chars().map(|c| font.glyph_id(c)).collect();
+    let mut pen = 0.0f32;
+    let mut pens = vec![];
+    for (i, &id) in ids.iter().enumerate() {
+        if i > 0 {
+            pen += k * font.kern_unscaled(ids[i - 1], id);
+        }
+        pens.push(pen);
+        pen += k * font.h_advance_unscaled(id);
+    }
+    let first = font.outline(ids[0]).unwrap().bounds;
+    let last = font.outline(*ids.last().unwrap()).unwrap().bounds;
+    let left = k * first.min.x;
+    let right = pens.last().unwrap() + k * last.max.x;
+    (f64::from(left), f64::from(right), f64::from(pen))
+}
+
+/// The columns `[first, last + 1)` holding text ink in rows `rows` of a decoded RGB image.
+fn ink_columns(px: &[u8], width: usize, rows: std::ops::Range<usize>) -> (f64, f64) {
+    // Ink: at least 10 % of the way from white to the text colour (20, 20, 20).
+    let inked = |x: usize| {
+        rows.clone().any(|y| {
+            px[3 * (y * width + x)..3 * (y * width + x) + 3]
+                .iter()
+                .any(|&v| v < 231)
+        })
+    };
+    let first = (0..width).find(|&x| inked(x)).expect("some ink");
+    let last = (0..width).rev().find(|&x| inked(x)).expect("some ink");
+    (first as f64, last as f64 + 1.0)
+}
+
+#[test]
+fn png_title_ink_matches_the_font_layout() {
+    // Uneven spacing (lost side bearings, whole-pixel pen positions) or a text size that
+    // differs from the SVG's font-size moves the ink edges of a long title by several
+    // pixels; correct layout puts them within about a pixel of the font's own numbers.
+    let title = "Free surge: exact vs approximations";
+    let fig = Figure::new(title, "", "")
+        .with_series(Series::for_method(
+            "exact",
+            LineStyle::Solid,
+            [(0.0, 0.0), (1.0, 1.0)],
+        ))
+        .with_size(900, 400);
+    // The em size of the title as the SVG states it.
+    let svg = render_svg(&fig).unwrap();
+    let tag = svg
+        .split("<text")
+        .find(|t| t.contains(title))
+        .expect("title text");
+    let em: f32 = tag
+        .split("font-size=\"")
+        .nth(1)
+        .and_then(|t| t.split('"').next())
+        .and_then(|s| s.parse().ok())
+        .expect("font-size");
+    assert!((em - 21.77).abs() < 0.01, "title font-size {em}");
+    let (left, right, advance) = font_ink_extent(title, em);
+    // Centred on the figure (text-anchor middle at x = width / 2).
+    let x0 = 450.0 - 0.5 * advance;
+    let (exp_left, exp_right) = (x0 + left, x0 + right);
+
+    let bytes = render_png(&fig).unwrap();
+    let mut reader = png::Decoder::new(std::io::Cursor::new(&bytes))
+        .read_info()
+        .unwrap();
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    // The title band: above the plot frame (which starts about 46 px down).
+    let (ink_left, ink_right) = ink_columns(&buf[..info.buffer_size()], 900, 0..40);
+    assert!(
+        (ink_left - exp_left).abs() <= 1.5 && (ink_right - exp_right).abs() <= 1.5,
+        "title ink {ink_left}..{ink_right}, font layout {exp_left:.2}..{exp_right:.2}"
+    );
+    assert!(((ink_right - ink_left) - (exp_right - exp_left)).abs() <= 1.5);
+}
