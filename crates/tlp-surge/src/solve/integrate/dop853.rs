@@ -343,7 +343,7 @@ impl Stepper for Dop853 {
     fn attempt<E: EquationOfMotion + ?Sized>(
         &mut self,
         eom: &E,
-        y0: &Sample,
+        y0: Sample,
         h: f64,
         t1: f64,
         rtol: f64,
@@ -353,7 +353,7 @@ impl Stepper for Dop853 {
         self.kx[0] = y0.v;
         self.kv[0] = y0.a;
         for i in 1..12 {
-            self.stage(eom, y0, h, i);
+            self.stage(eom, &y0, h, i);
         }
         let mut bx = 0.0;
         let mut bv = 0.0;
@@ -391,14 +391,14 @@ impl Stepper for Dop853 {
     fn dense<E: EquationOfMotion + ?Sized>(
         &mut self,
         eom: &E,
-        y0: &Sample,
-        y1: &Sample,
+        y0: Sample,
+        y1: Sample,
         h: f64,
         theta: f64,
     ) -> (f64, f64, u64) {
         let mut evals = 0;
         if !self.dense_ready {
-            self.prepare_dense(eom, y0, y1, h);
+            self.prepare_dense(eom, &y0, &y1, h);
             evals = 3;
         }
         (contd8(&self.rx, theta), contd8(&self.rv, theta), evals)
@@ -535,9 +535,9 @@ mod tests {
                 v: 0.0,
                 a: -1.0,
             };
-            let tr = st.attempt(&Harmonic, &y0, h, h, 1e-10, 1e-12);
+            let tr = st.attempt(&Harmonic, y0, h, h, 1e-10, 1e-12);
             e_end.push((tr.end.x - h.cos()).abs() + (tr.end.v + h.sin()).abs());
-            let (x, v, evals) = st.dense(&Harmonic, &y0, &tr.end, h, theta);
+            let (x, v, evals) = st.dense(&Harmonic, y0, tr.end, h, theta);
             assert_eq!(evals, 3);
             let t = theta * h;
             e_mid.push((x - t.cos()).abs() + (v + t.sin()).abs());

@@ -44,7 +44,7 @@ pub(super) trait Stepper {
     fn attempt<E: EquationOfMotion + ?Sized>(
         &mut self,
         eom: &E,
-        y0: &Sample,
+        y0: Sample,
         h: f64,
         t1: f64,
         rtol: f64,
@@ -56,13 +56,13 @@ pub(super) trait Stepper {
     fn dense<E: EquationOfMotion + ?Sized>(
         &mut self,
         eom: &E,
-        y0: &Sample,
-        y1: &Sample,
+        y0: Sample,
+        y1: Sample,
         h: f64,
         theta: f64,
     ) -> (f64, f64, u64) {
         let _ = eom;
-        let (x, v) = super::hermite::quintic(y0, y1, h, theta);
+        let (x, v) = super::hermite::quintic(&y0, &y1, h, theta);
         (x, v, 0)
     }
 }
@@ -129,7 +129,7 @@ pub(super) fn run<E: EquationOfMotion + ?Sized, S: Stepper>(
             (config.dt, (stats.accepted_steps + 1) as f64 * config.dt)
         };
 
-        let trial = stepper.attempt(eom, &cur, h_try, t1, config.rtol, config.atol);
+        let trial = stepper.attempt(eom, cur, h_try, t1, config.rtol, config.atol);
         stats.steps += 1;
         stats.rhs_evaluations += trial.evals;
         let end = trial.end;
@@ -160,29 +160,57 @@ pub(super) fn run<E: EquationOfMotion + ?Sized, S: Stepper>(
         }
 
         // Grid times in (t0, t1]: step-end values when (up to rounding) at the end, else the
-        // method's continuous extension.
+        // method's continuous extension. Rare compared with steps, so kept out of line.
         let snap = SNAP * t1.abs().max(h_try);
-        while k < n_out && next_t <= t1 + snap {
-            if (t1 - next_t).abs() <= snap {
-                trajectory.push(Sample { t: next_t, ..end });
-            } else {
-                let theta = (next_t - cur.t) / h_try;
-                let (x, v, evals) = stepper.dense(eom, &cur, &end, h_try, theta);
-                let a = eom.acceleration(next_t, x, v);
-                stats.rhs_evaluations += evals + 1;
-                let s = Sample { t: next_t, x, v, a };
-                if !is_finite(&s) {
-                    return Err(IntegrateError::NonFinite { t: next_t });
-                }
-                trajectory.push(s);
-            }
-            k += 1;
-            next_t = grid.time(k);
+        if next_t <= t1 + snap {
+            stats.rhs_evaluations += emit(
+                &mut stepper,
+                eom,
+                grid,
+                (cur, end, h_try, snap),
+                &mut trajectory,
+                &mut k,
+                &mut next_t,
+            )?;
         }
         stats.accepted_steps += 1;
         cur = end;
     }
     Ok(Solution { trajectory, stats })
+}
+
+/// Writes the grid samples in (y0.t, y1.t + snap] of the accepted step `y0 -> y1` of size `h`,
+/// advancing `k` and `next_t`; returns the acceleration evaluations used.
+#[inline(never)]
+fn emit<E: EquationOfMotion + ?Sized, S: Stepper>(
+    stepper: &mut S,
+    eom: &E,
+    grid: &OutputGrid,
+    (y0, y1, h, snap): (Sample, Sample, f64, f64),
+    trajectory: &mut Trajectory,
+    k: &mut usize,
+    next_t: &mut f64,
+) -> Result<u64, IntegrateError> {
+    let mut evals = 0;
+    while *k < grid.len() && *next_t <= y1.t + snap {
+        let t = *next_t;
+        if (y1.t - t).abs() <= snap {
+            trajectory.push(Sample { t, ..y1 });
+        } else {
+            let theta = (t - y0.t) / h;
+            let (x, v, e) = stepper.dense(eom, y0, y1, h, theta);
+            let a = eom.acceleration(t, x, v);
+            evals += e + 1;
+            let s = Sample { t, x, v, a };
+            if !is_finite(&s) {
+                return Err(IntegrateError::NonFinite { t });
+            }
+            trajectory.push(s);
+        }
+        *k += 1;
+        *next_t = grid.time(*k);
+    }
+    Ok(evals)
 }
 
 /// Initial step size by the heuristic of Hairer, Norsett & Wanner (Solving ODEs I, II.4,

@@ -19,7 +19,7 @@ impl Stepper for Heun {
     fn attempt<E: EquationOfMotion + ?Sized>(
         &mut self,
         eom: &E,
-        y0: &Sample,
+        y0: Sample,
         h: f64,
         t1: f64,
         _rtol: f64,

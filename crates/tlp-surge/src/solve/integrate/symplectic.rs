@@ -27,7 +27,7 @@ impl Stepper for Verlet {
     fn attempt<E: EquationOfMotion + ?Sized>(
         &mut self,
         eom: &E,
-        y0: &Sample,
+        y0: Sample,
         h: f64,
         t1: f64,
         _rtol: f64,
