@@ -210,6 +210,33 @@ fn verlet_is_second_order() {
     }
 }
 
+#[test]
+fn yoshida4_is_fourth_order() {
+    let coarse = [0.2, 0.1, 0.05, 0.025];
+    let eom = duffing(DuffingParams::free(1.0, 0.0));
+    let reference = |t| linear_free(1.0, 0.0, 1.0, t);
+    let (p, errs) = observed_order(&eom, Method::Yoshida4, &coarse, 0.2, 20.0, reference);
+    assert!(
+        (p - 4.0).abs() < ORDER_BAND_4,
+        "Yoshida4 order {p} (errors {errs:?})"
+    );
+    // Interpolated output (dt does not divide 0.2 s).
+    let unaligned = [0.14, 0.07, 0.035, 0.0175];
+    let (p, errs) = observed_order(&eom, Method::Yoshida4, &unaligned, 0.2, 20.0, reference);
+    assert!(
+        (p - 4.0).abs() < ORDER_BAND_4,
+        "Yoshida4 interpolated order {p} ({errs:?})"
+    );
+    // Forced: explicit time dependence through the substeps.
+    let eom = duffing(DuffingParams::forced(1.0, 0.0, 1.0, 2.0));
+    let reference = |t| linear_forced(1.0, 1.0, 2.0, t);
+    let (p, errs) = observed_order(&eom, Method::Yoshida4, &coarse, 0.2, 20.0, reference);
+    assert!(
+        (p - 4.0).abs() < ORDER_BAND_4,
+        "Yoshida4 forced order {p} ({errs:?})"
+    );
+}
+
 /// The quintic Hermite dense output does not degrade the order of RK4 (the most accurate
 /// fixed-step method): with every sample interpolated the slope is still 4, and the error is
 /// no larger than a small multiple of the step-end error.
@@ -338,12 +365,15 @@ fn energy_errors<E: EquationOfMotion>(eom: &E, tr: &Trajectory) -> Vec<f64> {
         .collect()
 }
 
-/// Verlet over 1e5 periods of the paper's Duffing oscillator (6e6 steps, under a second in a
-/// debug build) and Heun over 100 periods, both at h = T / 60: Verlet's energy error stays
-/// bounded and does not drift, Heun's grows.
+/// Verlet (h = T / 60) and Yoshida4 (h = T / 30) over 1e5 periods of the paper's Duffing
+/// oscillator (6e6 and 3e6 steps, about a second in a debug build) and Heun over 100 periods at
+/// h = T / 60: the symplectic energy errors stay bounded and do not drift (measured max |dE/E|
+/// 2.6e-3 and 6.7e-4, the same in the first and the last 1% of the run), Heun's grows
+/// (5.6e-2 after 25 periods, 0.26 after 100).
 #[test]
 fn verlet_energy_bounded_heun_drifts() {
-    verlet_energy_check(1e5);
+    symplectic_energy_check(Method::Symplectic, 60.0, 1e5, 5e-3);
+    symplectic_energy_check(Method::Yoshida4, 30.0, 1e5, 1e-3);
 
     let eom = duffing(DuffingParams::free(1.0, 0.5));
     let period = duffing_period();
@@ -379,16 +409,18 @@ fn duffing_period() -> f64 {
     4.0 * std::f64::consts::FRAC_PI_2 / a / w
 }
 
-fn verlet_energy_check(periods: f64) {
+/// Energy of `method` at h = T / `steps_per_period` over `periods` periods of the paper's
+/// Duffing case: bounded by `bound` (relative) and not drifting.
+fn symplectic_energy_check(method: Method, steps_per_period: f64, periods: f64, bound: f64) {
     let eom = duffing(DuffingParams::free(1.0, 0.5));
     let period = duffing_period();
-    let dt = period / 60.0;
+    let dt = period / steps_per_period;
     let sol = run(
         &eom,
         1.0,
         periods * period,
         0.37 * period,
-        fixed(Method::Symplectic, dt),
+        fixed(method, dt),
     );
     let de = energy_errors(&eom, &sol.trajectory);
     let n = de.len();
@@ -397,14 +429,14 @@ fn verlet_energy_check(periods: f64) {
     let last = window(n - n / 100..n);
     let all = window(0..n);
     eprintln!(
-        "Verlet, {periods:e} periods, {} steps: max |dE/E| {all:.3e}, first 1% {first:.3e}, last 1% {last:.3e}",
+        "{method}, {periods:e} periods, {} steps: max |dE/E| {all:.3e}, first 1% {first:.3e}, last 1% {last:.3e}",
         sol.stats.steps
     );
-    // Bounded: O(h^2) with h = T/60, and the late oscillation is no larger than the early one.
-    assert!(all < 5e-3, "Verlet energy error {all}");
+    // Bounded, and the late oscillation is no larger than the early one.
+    assert!(all < bound, "{method} energy error {all}");
     assert!(
         last < 1.2 * first,
-        "Verlet energy drift: first {first}, last {last}"
+        "{method} energy drift: first {first}, last {last}"
     );
 }
 
@@ -415,7 +447,12 @@ fn verlet_energy_check(periods: f64) {
 fn stats_are_consistent() {
     let eom = duffing(DuffingParams::free(1.0, 0.5));
     // Output on multiples of dt: no interpolation, rhs = 1 + k steps.
-    for (method, k) in [(Method::Heun, 2), (Method::Rk4, 4), (Method::Symplectic, 1)] {
+    for (method, k) in [
+        (Method::Heun, 2),
+        (Method::Rk4, 4),
+        (Method::Symplectic, 1),
+        (Method::Yoshida4, 3),
+    ] {
         let sol = run(&eom, 1.0, 10.0, 0.1, fixed(method, 0.01));
         let s = sol.stats;
         assert_eq!(s.steps, 1000, "{method}");
@@ -535,13 +572,17 @@ fn invalid_configs_name_the_field() {
 fn symplectic_refuses_damped_equations() {
     let eom = duffing(DuffingParams::free(1.0, 0.5).with_zeta(0.05));
     let grid = OutputGrid::new(1.0, 0.1).unwrap();
-    let config = fixed(Method::Symplectic, 0.01);
-    let err = integrate(&eom, State::new(1.0, 0.0).unwrap(), &grid, &config).unwrap_err();
-    assert_eq!(err, IntegrateError::SymplecticNeedsUndamped);
-    assert!(err.to_string().contains("undamped"));
-    // The undamped forced case is accepted.
-    let eom = duffing(DuffingParams::forced(1.0, 0.5, 1.0, 2.0));
-    assert!(integrate(&eom, State::rest(), &grid, &config).is_ok());
+    let forced = duffing(DuffingParams::forced(1.0, 0.5, 1.0, 2.0));
+    for method in [Method::Symplectic, Method::Yoshida4] {
+        assert!(method.is_symplectic());
+        let config = fixed(method, 0.01);
+        let err = integrate(&eom, State::new(1.0, 0.0).unwrap(), &grid, &config).unwrap_err();
+        assert_eq!(err, IntegrateError::SymplecticNeedsUndamped);
+        assert!(err.to_string().contains("undamped"));
+        // The undamped forced case is accepted.
+        assert!(integrate(&forced, State::rest(), &grid, &config).is_ok());
+    }
+    assert!(!Method::Rk4.is_symplectic());
 }
 
 #[test]
@@ -620,7 +661,7 @@ fn method_names_parse_and_serialize() {
     assert_eq!(" RK4 ".parse::<Method>().unwrap(), Method::Rk4);
     let err = "euler".parse::<Method>().unwrap_err().to_string();
     assert!(
-        err.contains("\"euler\"") && err.contains("heun, rk4, dop853, symplectic"),
+        err.contains("\"euler\"") && err.contains("heun, rk4, dop853, symplectic, yoshida4"),
         "{err}"
     );
 }

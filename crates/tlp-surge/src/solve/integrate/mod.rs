@@ -9,21 +9,23 @@
 //!
 //! One driver (`driver.rs`) owns the time loop, step-size control, output sampling and
 //! statistics for every method; each method is one file implementing a small internal stepper
-//! trait: `heun.rs`, `rk4.rs`, `symplectic.rs` (velocity Verlet), `dop853.rs`.
+//! trait: `heun.rs`, `rk4.rs`, `symplectic.rs` (velocity Verlet and Yoshida's 4th-order
+//! composition), `dop853.rs`.
 //!
 //! # Output sampling
 //!
 //! The output grid is independent of the step:
 //!
-//! - **Fixed-step methods** (Heun, RK4, Verlet) step with `dt` from t = 0, the n-th step ending
-//!   at exactly `n * dt` (no accumulated time). A grid time within `1e-9 * dt` of a step end
-//!   takes the step-end values directly, so when `output_dt` is a multiple of `dt` the output is
-//!   the raw step sequence. Other grid times are filled by the quintic Hermite interpolant of
-//!   (x, v, a) at both ends of the step that contains them; its error is O(h⁶) in x and O(h⁵) in
-//!   v, below the global error of every fixed-step method here (at most O(h⁴)), so it does not
-//!   degrade the observed order (tested in `tests/integrate.rs`).
+//! - **Fixed-step methods** (Heun, RK4, Verlet, Yoshida4) step with `dt` from t = 0, the n-th
+//!   step ending at exactly `n * dt` (no accumulated time). A grid time within rounding
+//!   (`1e-13 * max(t, dt)`) of a step end takes the step-end values directly, so when
+//!   `output_dt` is a multiple of `dt` the output is the raw step sequence. Other grid times are
+//!   filled by the quintic Hermite interpolant of (x, v, a) at both ends of the step that
+//!   contains them; its error is O(h⁶) in x and O(h⁵) in v, below the global error of every
+//!   fixed-step method here (at most O(h⁴)), so it does not degrade the observed order (tested
+//!   in `tests/integrate.rs`).
 //! - **DOP853** uses its own 7th-order continuous extension (three extra stages, computed only
-//!   for steps that contain a grid time) and steps exactly onto the last grid time.
+//!   for steps that contain an interior grid time) and steps exactly onto the last grid time.
 //!
 //! The acceleration column is `eom.acceleration(t, x, v)` evaluated at the sampled (x, v), so it
 //! is consistent with the equation of motion at every sample.
@@ -33,9 +35,10 @@
 //! Memory is the preallocated [`Trajectory`]; nothing is allocated per step. Every method reuses
 //! the acceleration at the end of a step as the first stage of the next (FSAL), so
 //! [`Stats::rhs_evaluations`] is `1 + k * steps + interpolated samples` with k = 2 (Heun),
-//! 4 (RK4), 1 (Verlet); DOP853 uses 11 evaluations per attempted step, 1 more per accepted step,
-//! 3 more per accepted step that contains an interior grid time, and 1 for its initial step
-//! estimate.
+//! 4 (RK4), 1 (Verlet), 3 (Yoshida4). DOP853 uses 12 evaluations per attempted step (11 stages
+//! and the end acceleration), 3 more per accepted step that contains an interior grid time, one
+//! per interpolated sample, and 2 at the start (initial acceleration and initial step
+//! estimate).
 //!
 //! ```
 //! use tlp_surge::solve::integrate::{integrate, IntegratorConfig, Method};
@@ -80,15 +83,15 @@ pub enum IntegrateError {
     /// or the tolerances are unreachable).
     #[error("DOP853 step size underflow at t = {t} s (h = {h:e} s)")]
     StepSizeUnderflow {
-        /// Time reached [s].
+        /// Time reached \[s\].
         t: f64,
-        /// The step size that was too small [s].
+        /// The step size that was too small \[s\].
         h: f64,
     },
     /// The state or the acceleration became NaN or infinite (the motion blew up).
     #[error("non-finite state at t = {t} s (the solution diverged)")]
     NonFinite {
-        /// Time of the first non-finite value [s].
+        /// Time of the first non-finite value \[s\].
         t: f64,
     },
     /// The step limit was reached before the end of the output grid.
@@ -96,10 +99,11 @@ pub enum IntegrateError {
     MaxSteps {
         /// The configured limit.
         max_steps: u64,
-        /// Time reached [s].
+        /// Time reached \[s\].
         t: f64,
     },
-    /// The symplectic method was given an equation whose acceleration depends on the velocity.
+    /// A symplectic method (Verlet, Yoshida4) was given an equation whose acceleration depends
+    /// on the velocity.
     #[error(
         "the symplectic method needs an undamped equation (acceleration independent of the \
          velocity); use rk4 or dop853 for damped motion"
@@ -132,15 +136,19 @@ pub enum Method {
     /// Velocity Verlet (Störmer-Verlet), symplectic and of order 2 (Hairer, Lubich & Wanner,
     /// Geometric Numerical Integration, I.1.4). Fixed step; undamped equations only.
     Symplectic,
+    /// Yoshida's 4th-order symplectic composition of three velocity Verlet substeps (Yoshida
+    /// 1990; Hairer, Lubich & Wanner, II.4). Fixed step; undamped equations only.
+    Yoshida4,
 }
 
 impl Method {
     /// Every method, in declaration order.
-    pub const ALL: [Method; 4] = [
+    pub const ALL: [Method; 5] = [
         Method::Heun,
         Method::Rk4,
         Method::Dop853,
         Method::Symplectic,
+        Method::Yoshida4,
     ];
 
     /// The lowercase name used by the CLI, case files and serde.
@@ -150,12 +158,18 @@ impl Method {
             Method::Rk4 => "rk4",
             Method::Dop853 => "dop853",
             Method::Symplectic => "symplectic",
+            Method::Yoshida4 => "yoshida4",
         }
     }
 
     /// True for the methods that step with a fixed `dt` (all but DOP853).
     pub fn is_fixed_step(&self) -> bool {
         !matches!(self, Method::Dop853)
+    }
+
+    /// True for the symplectic methods (Verlet, Yoshida4), which need an undamped equation.
+    pub fn is_symplectic(&self) -> bool {
+        matches!(self, Method::Symplectic | Method::Yoshida4)
     }
 }
 
@@ -167,7 +181,9 @@ impl fmt::Display for Method {
 
 /// An unknown method name: names the value and the allowed list.
 #[derive(Debug, Clone, PartialEq, Eq, Error)]
-#[error("unknown integration method {value:?}: expected one of heun, rk4, dop853, symplectic")]
+#[error(
+    "unknown integration method {value:?}: expected one of heun, rk4, dop853, symplectic, yoshida4"
+)]
 pub struct ParseMethodError {
     /// The rejected text.
     pub value: String,
@@ -209,7 +225,7 @@ impl FromStr for Method {
 pub struct IntegratorConfig {
     /// The method.
     pub method: Method,
-    /// Fixed step of Heun, RK4 and Verlet [s].
+    /// Fixed step of Heun, RK4, Verlet and Yoshida4 \[s\].
     pub dt: f64,
     /// Relative tolerance of DOP853 [-].
     pub rtol: f64,
@@ -285,7 +301,8 @@ pub struct Solution {
 /// # Errors
 /// - [`IntegrateError::Invalid`] for an invalid `config` or a non-finite initial state (`x0`,
 ///   `v0`);
-/// - [`IntegrateError::SymplecticNeedsUndamped`] for [`Method::Symplectic`] on an equation with
+/// - [`IntegrateError::SymplecticNeedsUndamped`] for [`Method::Symplectic`] and
+///   [`Method::Yoshida4`] on an equation with
 ///   `is_velocity_independent() == false`;
 /// - [`IntegrateError::NonFinite`] when the motion blows up;
 /// - [`IntegrateError::StepSizeUnderflow`] (DOP853) when the step size collapses;
@@ -302,12 +319,11 @@ pub fn integrate<E: EquationOfMotion + ?Sized>(
     match config.method {
         Method::Heun => driver::run(eom, initial, grid, config, heun::Heun),
         Method::Rk4 => driver::run(eom, initial, grid, config, rk4::Rk4),
-        Method::Symplectic => {
-            if !eom.is_velocity_independent() {
-                return Err(IntegrateError::SymplecticNeedsUndamped);
-            }
-            driver::run(eom, initial, grid, config, symplectic::Verlet)
+        Method::Symplectic | Method::Yoshida4 if !eom.is_velocity_independent() => {
+            Err(IntegrateError::SymplecticNeedsUndamped)
         }
+        Method::Symplectic => driver::run(eom, initial, grid, config, symplectic::Verlet),
+        Method::Yoshida4 => driver::run(eom, initial, grid, config, symplectic::Yoshida4),
         Method::Dop853 => driver::run(eom, initial, grid, config, dop853::Dop853::default()),
     }
 }
