@@ -49,14 +49,8 @@ fn exit_code(err: &anyhow::Error) -> u8 {
         if cause.downcast_ref::<UsageError>().is_some() {
             return 2;
         }
-        if let Some(e) = cause.downcast_ref::<tlp_surge::Error>() {
-            return if commands::is_usage(e) { 2 } else { 1 };
-        }
-        if cause
-            .downcast_ref::<tlp_surge::InvalidParameter>()
-            .is_some()
-        {
-            return 2;
+        if let Some(usage) = commands::classify(cause) {
+            return if usage { 2 } else { 1 };
         }
     }
     1

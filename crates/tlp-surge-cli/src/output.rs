@@ -13,14 +13,15 @@ pub struct OutputDir {
     target: PathBuf,
     staging: PathBuf,
     force: bool,
+    flag: &'static str,
     committed: bool,
 }
 
 impl OutputDir {
     /// Prepares to write `target`. Refuses an existing non-empty folder (or a file) unless
-    /// `force`; the check is repeated at commit time.
-    pub fn create(target: &Path, force: bool) -> Result<Self> {
-        check_target(target, force)?;
+    /// `force` (the flag named `flag` in messages); the check is repeated at commit time.
+    pub fn create(target: &Path, force: bool, flag: &'static str) -> Result<Self> {
+        check_target(target, force, flag)?;
         let name = target
             .file_name()
             .map(|n| n.to_string_lossy().into_owned())
@@ -47,6 +48,7 @@ impl OutputDir {
             target: target.to_path_buf(),
             staging,
             force,
+            flag,
             committed: false,
         })
     }
@@ -62,7 +64,7 @@ impl OutputDir {
 
     /// Moves the finished folder into place, replacing an old one only when forced.
     pub fn commit(mut self) -> Result<PathBuf> {
-        check_target(&self.target, self.force)?;
+        check_target(&self.target, self.force, self.flag)?;
         if self.target.exists() {
             let old = self.staging.with_extension("old");
             fs::rename(&self.target, &old)
@@ -91,10 +93,10 @@ impl Drop for OutputDir {
     }
 }
 
-fn check_target(target: &Path, force: bool) -> Result<()> {
+fn check_target(target: &Path, force: bool, flag: &str) -> Result<()> {
     if target.is_file() && !force {
         bail!(UsageError(format!(
-            "invalid --out = {}: it is a file; pass --force to replace it",
+            "invalid --out = {}: it is a file; pass {flag} to replace it",
             target.display()
         )));
     }
@@ -105,7 +107,7 @@ fn check_target(target: &Path, force: bool) -> Result<()> {
             .is_some();
         if non_empty {
             bail!(UsageError(format!(
-                "invalid --out = {}: folder exists and is not empty; pass --force to replace it",
+                "invalid --out = {}: folder exists and is not empty; pass {flag} to replace it",
                 target.display()
             )));
         }

@@ -166,7 +166,7 @@ fn bad_input_gives_one_clear_line_and_the_right_status() {
         ),
         (&["forced", "--omega", "0"], 2, "omega = 0"),
         (&["forced", "--omega", "-2"], 2, "omega = -2"),
-        (&["forced", "--method", "exact"], 2, "forced"),
+        (&["forced", "--method", "exact"], 2, "free vibration only"),
         (
             &["free", "--rtol", "0", "--method", "dop853"],
             2,

@@ -21,30 +21,72 @@ pub fn run(cli: Cli) -> Result<()> {
     }
 }
 
-/// True when a library error is caused by what the user asked for (exit status 2).
-pub fn is_usage(e: &tlp_surge::Error) -> bool {
+/// Whether a library error in an error chain is caused by what the user asked for (Some(true):
+/// exit status 2) or is a failure of the computation (Some(false): 1); None for other errors.
+pub fn classify(cause: &(dyn std::error::Error + 'static)) -> Option<bool> {
+    use tlp_surge::model::ModelError;
     use tlp_surge::solve::exact::ExactError;
     use tlp_surge::solve::hpm::HpmError;
     use tlp_surge::solve::integrate::IntegrateError;
+    use tlp_surge::solve::linear::LinearError;
+    use tlp_surge::spectral::SpectralError;
     use tlp_surge::Error as E;
-    match e {
-        E::Invalid(_) | E::Model(_) => true,
-        E::Exact(ExactError::Invalid(_))
-        | E::Exact(ExactError::Forced { .. })
-        | E::Exact(ExactError::Damped { .. })
-        | E::Exact(ExactError::Unbounded { .. }) => true,
-        E::Hpm(HpmError::Invalid(_))
-        | E::Hpm(HpmError::Forced { .. })
-        | E::Hpm(HpmError::Damped { .. })
-        | E::Hpm(HpmError::NotForced { .. }) => true,
-        E::Integrate(IntegrateError::Invalid(_))
-        | E::Integrate(IntegrateError::SymplecticNeedsUndamped { .. }) => true,
-        E::Linear(_) | E::Spectral(_) => matches!(
+    let integrate = |e: &IntegrateError| {
+        matches!(
             e,
-            E::Linear(tlp_surge::solve::linear::LinearError::Invalid(_))
-        ),
-        _ => false,
+            IntegrateError::Invalid(_) | IntegrateError::SymplecticNeedsUndamped
+        )
+    };
+    let hpm = |e: &HpmError| {
+        !matches!(
+            e,
+            HpmError::NoContinuation { .. }
+                | HpmError::ResonantTerm { .. }
+                | HpmError::OutsideSearch { .. }
+        )
+    };
+    let model = |e: &ModelError| !matches!(e.kind(), ModelError::SetDownNoConvergence { .. });
+    if let Some(e) = cause.downcast_ref::<E>() {
+        return Some(match e {
+            E::Invalid(_) => true,
+            E::Exact(_) => true,
+            E::Hpm(h) => hpm(h),
+            E::Linear(_) => true,
+            E::Integrate(i) => integrate(i),
+            E::Spectral(s) => matches!(
+                s,
+                SpectralError::Invalid(_) | SpectralError::UnknownName { .. }
+            ),
+            E::Model(m) => model(m),
+            _ => false,
+        });
     }
+    if cause
+        .downcast_ref::<tlp_surge::InvalidParameter>()
+        .is_some()
+    {
+        return Some(true);
+    }
+    if let Some(e) = cause.downcast_ref::<IntegrateError>() {
+        return Some(integrate(e));
+    }
+    if let Some(e) = cause.downcast_ref::<HpmError>() {
+        return Some(hpm(e));
+    }
+    if let Some(e) = cause.downcast_ref::<ModelError>() {
+        return Some(model(e));
+    }
+    if cause.downcast_ref::<ExactError>().is_some() || cause.downcast_ref::<LinearError>().is_some()
+    {
+        return Some(true);
+    }
+    if let Some(e) = cause.downcast_ref::<SpectralError>() {
+        return Some(matches!(
+            e,
+            SpectralError::Invalid(_) | SpectralError::UnknownName { .. }
+        ));
+    }
+    None
 }
 
 /// Prints a JSON document on stdout.

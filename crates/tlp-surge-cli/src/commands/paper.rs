@@ -31,7 +31,7 @@ struct Fig {
 }
 
 pub fn run(a: PaperArgs) -> Result<()> {
-    let out = OutputDir::create(&a.out, a.force)?;
+    let out = OutputDir::create(&a.out, a.force, "--force")?;
     let bar = ProgressBar::new_spinner();
     bar.set_style(ProgressStyle::with_template("{spinner} {msg} ({elapsed})").expect("template"));
     bar.enable_steady_tick(Duration::from_millis(120));
@@ -279,7 +279,7 @@ fn figures(r: &PaperResults) -> Vec<Fig> {
                 ys,
             ));
         }
-        f.y_range = Some((1e-7, 10.0));
+        f.y_range = Some((1e-7, 3.0));
         figs.push(Fig {
             file,
             caption: format!("{title}: HPM, the numerical method (modified Euler) and the linear solution; 1000 s record sampled at 0.01 s, Hann window, amplitude spectrum (a sinusoid of amplitude A reads A)."),
@@ -356,7 +356,7 @@ fn figures(r: &PaperResults) -> Vec<Fig> {
                 ys,
             ));
         }
-        f.y_range = Some((1e-6, 10.0));
+        f.y_range = Some((1e-6, 3.0));
         figs.push(Fig {
             file,
             caption: format!("{title}, with the HPM perturbed frequency α, the perturbed frequency measured on the converged response and the excitation frequency marked; 1000 s record, Hann window."),
@@ -426,11 +426,19 @@ fn findings(r: &PaperResults) -> Vec<Finding> {
         text: format!(
             "Heun's method (the paper's MEM) is second order and not energy-conserving: for the free case its \
              energy grows steadily, and a hardening oscillator that gains energy speeds up. The exact frequency is \
-             {:.6} rad/s.{} The paper does not give its step; at any step up to 0.2 s the measured frequency stays \
-             well within a bin of the exact one, so MEM's 1.19 rad/s is not explained by the integrator but by \
-             reading the spectrum (next finding).",
+             {:.6} rad/s.{}. The paper does not give its step; at every step up to {} s the frequency measured \
+             over 100 s is within {:.2}% of the exact one, far less than a 100 s record's bin ({:.4} rad/s), so \
+             MEM's 1.19 rad/s is not explained by the integrator but by reading the spectrum (next finding). \
+             At dt = 0.2 s the method diverges before 300 s.",
             r.free.exact_frequency,
-            lines.trim_end_matches(';')
+            lines.trim_end_matches(';'),
+            r.free.heun_steps.last().map_or(f64::NAN, |h| h.dt),
+            r.free
+                .heun_steps
+                .iter()
+                .map(|h| 100.0 * (h.frequency_accurate / r.free.exact_frequency - 1.0).abs())
+                .fold(0.0, f64::max),
+            r.paper_settings.resolution
         ),
         numbers: serde_json::to_value(&r.free.heun_steps).unwrap_or(Value::Null),
     });
@@ -452,13 +460,15 @@ fn findings(r: &PaperResults) -> Vec<Finding> {
              (third harmonic {:.3e} m). A rectangular-window FFT can only report a bin k·2π/T, and an off-bin \
              tone loses amplitude to scalloping.{} Two methods whose frequencies differ by less than a bin can \
              read as different bins, so a 1.7% frequency difference (1.17 vs 1.19) is below the resolution of a \
-             ~100 s record, and a peak of 0.97 m is what a bin slightly off the fundamental of a ≈{:.3} m tone \
-             shows. The accurate procedure (Hann window, interpolation, least-squares fit) removes both effects.",
+             ~100 s record. A rectangular window reads a tone that lies d bin-widths from a bin at \
+             |sin(pi d)/(pi d)| of its amplitude, so the printed 0.97 m peak of the {:.4} m fundamental is what \
+             a bin d = {:.3} bin-widths away from it reads. The accurate procedure (Hann window, interpolation, least-squares fit) removes both effects.",
             f1,
             a1,
             r.free.exact_harmonics.get(1).map_or(0.0, |h| h.1),
             lines.trim_end_matches(';'),
-            a1
+            a1,
+            sinc_offset(0.97 / a1),
         ),
         numbers: json!({"bins": r.free.bins, "exact_fundamental": [f1, a1]}),
     });
@@ -525,6 +535,28 @@ fn findings(r: &PaperResults) -> Vec<Finding> {
         numbers: json!(MISPRINTS),
     });
     out
+}
+
+/// The offset d in bin widths, 0 <= d <= 1/2, at which a rectangular window reads a fraction
+/// `ratio` of a tone's amplitude: |sin(pi d) / (pi d)| = ratio (bisection; sinc falls on [0, 1/2]).
+fn sinc_offset(ratio: f64) -> f64 {
+    let sinc = |d: f64| {
+        if d == 0.0 {
+            1.0
+        } else {
+            (std::f64::consts::PI * d).sin() / (std::f64::consts::PI * d)
+        }
+    };
+    let (mut lo, mut hi) = (0.0, 0.5);
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if sinc(mid) > ratio {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
 }
 
 const MISPRINTS: [&str; 6] = [

@@ -155,7 +155,7 @@ fn execute(
         return Err(UsageError("invalid peaks = 0: must be at least 1".into()).into());
     }
     let out = match &run.out {
-        Some(dir) => Some(OutputDir::create(dir, run.overwrite)?),
+        Some(dir) => Some(OutputDir::create(dir, run.overwrite, "--overwrite")?),
         None => None,
     };
 
@@ -282,7 +282,7 @@ fn model_comparison(
         };
         let cfg = IntegratorConfig {
             method: tlp_surge::solve::integrate::Method::Dop853,
-            ..config.integrator.clone()
+            ..config.integrator
         };
         let Ok(sol) =
             tlp_surge::solve::integrate::integrate(&eom, analysis.initial, &config.grid, &cfg)

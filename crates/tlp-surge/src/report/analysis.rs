@@ -275,7 +275,6 @@ pub fn run_analysis(
                     }
                     let search = config
                         .root_search
-                        .clone()
                         .unwrap_or_else(|| RootSearch::for_duffing(closed_form_case));
                     let h = HpmForced::new(closed_form_case, &search)?;
                     hpm = Some(HpmSummary {
@@ -294,7 +293,7 @@ pub fn run_analysis(
                 let method = solver.integrator().expect("numerical solver");
                 let cfg = IntegratorConfig {
                     method,
-                    ..config.integrator.clone()
+                    ..config.integrator
                 };
                 let sol = integrate(eom, initial, &config.grid, &cfg)?;
                 (sol.trajectory, Some(sol.stats))

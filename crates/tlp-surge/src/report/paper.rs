@@ -541,7 +541,7 @@ pub fn paper_results(mut progress: impl FnMut(&str)) -> Result<PaperResults, Err
         .peaks
         .displacement
         .iter()
-        .filter(|p| (p.frequency - w).abs() > 0.1 && p.frequency < w)
+        .filter(|p| p.frequency > 0.5 * wn && p.frequency < w - 0.1 * wn)
         .max_by(|a, b| a.amplitude.total_cmp(&b.amplitude))
         .map_or(f64::NAN, |p| p.frequency);
     let mut spectra = Vec::new();

@@ -162,7 +162,7 @@ impl Trajectory {
     /// O(output_dt⁶) in x). None outside [0, last time].
     pub fn at(&self, t: f64) -> Option<Sample> {
         let n = self.len();
-        if n == 0 || !(t >= 0.0) || t > self.t[n - 1] * (1.0 + 1e-12) + 1e-12 {
+        if n == 0 || t.is_nan() || t < 0.0 || t > self.t[n - 1] * (1.0 + 1e-12) + 1e-12 {
             return None;
         }
         let h = self.output_dt;
