@@ -31,8 +31,11 @@ fn parse_model(s: &str) -> Result<TendonModel> {
         .map_err(|e| crate::UsageError(format!("invalid tendon = {s:?}: {e}")).into())
 }
 
+/// Reads and validates a case file. Every failure is the user's input (exit status 2). The
+/// message is taken whole: `ModelError::Case` both prints its inner error and exposes it as its
+/// `source()`, so passing the typed error on would print the message twice in the `{:#}` chain.
 fn load_case(path: &Path) -> Result<Case> {
-    Ok(Case::from_path(path).map_err(tlp_surge::Error::from)?)
+    Case::from_path(path).map_err(|e| crate::UsageError(e.to_string()).into())
 }
 
 impl PhysicalCase {
@@ -60,8 +63,15 @@ impl PhysicalCase {
         } else {
             platform.with_wave(None::<Wave>)
         };
-        let tendons = platform.tendons(model).map_err(tlp_surge::Error::from)?;
-        let base = platform.duffing(model).map_err(tlp_surge::Error::from)?;
+        let in_case = || path.display().to_string();
+        let tendons = platform
+            .tendons(model)
+            .map_err(tlp_surge::Error::from)
+            .with_context(in_case)?;
+        let base = platform
+            .duffing(model)
+            .map_err(tlp_surge::Error::from)
+            .with_context(in_case)?;
         let zeta = zeta.unwrap_or(base.zeta());
         let duffing = Duffing::new(DuffingParams {
             zeta,
@@ -73,7 +83,10 @@ impl PhysicalCase {
                 omega: base.omega(),
             }
         })?;
-        let restoring: PerUnitMass = platform.restoring(model).map_err(tlp_surge::Error::from)?;
+        let restoring: PerUnitMass = platform
+            .restoring(model)
+            .map_err(tlp_surge::Error::from)
+            .with_context(in_case)?;
         let eom = SurgeEquation::new(
             restoring,
             duffing.damping(),
@@ -177,7 +190,7 @@ pub fn run(a: PlatformArgs) -> Result<()> {
             Ok(t) => models.push((m, t)),
             Err(e) if m == headline => {
                 return Err(anyhow::Error::from(tlp_surge::Error::from(e)))
-                    .with_context(|| format!("{}: tendon model {}", a.case.display(), m.name()))
+                    .with_context(|| a.case.display().to_string())
             }
             Err(_) => {}
         }
@@ -233,7 +246,7 @@ pub fn run(a: PlatformArgs) -> Result<()> {
         a.case.display()
     );
     println!(
-        "mass used {} kg (hull {} + added {}), {} tendons, T0 = {} N, l0 = {} m, EA = {} N, waterplane stiffness {}",
+        "mass used {} kg (hull {} + added {}), {} tendons, T0 = {} N, l0 = {} m, EA = {:.6e} N, waterplane stiffness {}",
         fmt(mass, 0),
         fmt(platform.hull_mass_kg(), 0),
         fmt(platform.added_mass_kg(), 0),
@@ -252,7 +265,7 @@ pub fn run(a: PlatformArgs) -> Result<()> {
         "k3 [N/m^3]",
         "wn [rad/s]",
         "period [s]",
-        "eps",
+        "eps [1/(m^2 s^2)]",
         &format!("eps A^2/wn^2 at {amplitude} m"),
         &format!("tension rise at {amplitude} m [N]"),
     ]);
@@ -274,26 +287,40 @@ pub fn run(a: PlatformArgs) -> Result<()> {
         ]);
     }
     print!("{}", t.render());
-    println!("(* headline model; k1 is n T0 / l0 in every model)\n");
+    println!("(* headline model; k1 is n T0 / l0 in every model)");
+    println!("  paper:     the paper's cubic k1 x + k3 x^3 (eq 3e), heave fixed");
+    println!("  geometric: exact force n T x / L of straight elastic tendons, heave fixed");
+    println!("  setdown:   exact force with the hull sinking (set-down) against the waterplane stiffness\n");
+    // One table per quantity, the models side by side, so each stays narrow.
+    type Pick = fn(&tlp_surge::model::TendonState) -> String;
+    let quantities: [(&str, Pick); 3] = [
+        ("Horizontal restoring force F [N] (all tendons)", |s| {
+            format!("{:.6e}", s.force_n)
+        }),
+        ("Tension per tendon T [N]", |s| {
+            format!("{:.6e}", s.tension_n)
+        }),
+        ("Set-down s [m] (0 in the constant-heave models)", |s| {
+            fmt(s.setdown_m, 6)
+        }),
+    ];
     let mut header = vec!["x [m]".to_string()];
-    for (m, _) in &models {
-        header.push(format!("{} F [N]", m.name()));
-        header.push(format!("{} T [N]", m.name()));
-        header.push(format!("{} set-down [m]", m.name()));
-    }
+    header.extend(models.iter().map(|(m, _)| m.name().to_string()));
     let refs: Vec<&str> = header.iter().map(String::as_str).collect();
-    let mut t = TextTable::new(&refs);
-    for &x in &offsets {
-        let mut row = vec![fmt(x, 2)];
-        for (_, td) in &models {
-            let s = td.at(x);
-            row.push(format!("{:.6e}", s.force_n));
-            row.push(format!("{:.6e}", s.tension_n));
-            row.push(fmt(s.setdown_m, 6));
+    let states: Vec<Vec<_>> = offsets
+        .iter()
+        .map(|&x| models.iter().map(|(_, td)| td.at(x)).collect())
+        .collect();
+    for (title, pick) in quantities {
+        let mut t = TextTable::new(&refs);
+        for (&x, row_states) in offsets.iter().zip(&states) {
+            let mut row = vec![fmt(x, 2)];
+            row.extend(row_states.iter().map(pick));
+            t.row(row);
         }
-        t.row(row);
+        println!("{title} against surge offset x:");
+        print!("{}", t.render());
+        println!();
     }
-    println!("Restoring force F, tension per tendon T and set-down against surge offset:");
-    print!("{}", t.render());
     Ok(())
 }

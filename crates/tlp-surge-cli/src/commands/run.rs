@@ -142,6 +142,17 @@ fn execute(
         Some(r) => Some(r.parse::<Solver>().map_err(|e| UsageError(e.to_string()))?),
         None => None,
     };
+    // Exact and HPM cannot carry damping: refuse them on a damped case unless asked to drop it.
+    if duffing.is_damped() && !run.ignore_damping {
+        if let Some(s) = solvers.iter().find(|s| s.ignores_damping()) {
+            return Err(UsageError(format!(
+                "{s} cannot carry damping (zeta = {}): drop it from --method, or pass \
+                 --ignore-damping to run it on the undamped equation",
+                duffing.zeta()
+            ))
+            .into());
+        }
+    }
     let last = grid.time(grid.len() - 1);
     for &t in &run.at {
         if !(t.is_finite() && t >= 0.0 && t <= last) {
@@ -166,7 +177,20 @@ fn execute(
     config.max_peaks = run.peaks;
     config.ignore_damping = run.ignore_damping;
     config.root_search = search;
-    let analysis = run_analysis(&duffing, initial, eom, &config)?;
+    let mut analysis = run_analysis(&duffing, initial, eom, &config)?;
+    if let Some(case) = case {
+        let (k1, k3) = case.tendons.cubic();
+        for m in &mut analysis.methods {
+            if m.solver.integrator().is_none() {
+                m.notes.push(format!(
+                    "{} uses the cubic expansion of the `{}` tendon model (k1 = {k1:.6e} N/m, \
+                     k3 = {k3:.6e} N/m^3), not its exact force",
+                    m.solver,
+                    case.model.name()
+                ));
+            }
+        }
+    }
 
     let reference = reference.unwrap_or_else(|| {
         [Solver::Exact, Solver::Dop853, Solver::Rk4]
@@ -370,7 +394,7 @@ fn print_text(
         }
     }
     println!();
-    let mut t = TextTable::new(&[
+    let mut header = vec![
         "method",
         "x peak [rad/s]",
         "x amp [m]",
@@ -378,13 +402,17 @@ fn print_text(
         "a amp [m/s^2]",
         "steps",
         "rhs evals",
-    ]);
+    ];
+    if case.is_some() {
+        header.extend(["min T per tendon [N]", "max T per tendon [N]"]);
+    }
+    let mut t = TextTable::new(&header);
     for m in &analysis.methods {
         let p = |v: &[tlp_surge::spectral::Peak]| v.first().copied();
         let x = p(&m.peaks.displacement);
         let v = p(&m.peaks.velocity);
         let a = p(&m.peaks.acceleration);
-        t.row(vec![
+        let mut row = vec![
             m.solver.name().to_string(),
             x.map_or("-".into(), |p| fmt(p.frequency, 6)),
             x.map_or("-".into(), |p| fmt(p.amplitude, 6)),
@@ -394,7 +422,14 @@ fn print_text(
             m.stats
                 .as_ref()
                 .map_or("-".into(), |s| s.rhs_evaluations.to_string()),
-        ]);
+        ];
+        if let Some(c) = case {
+            let tension = c.tension_summary(&m.trajectory);
+            let g = |k: &str| tension[k].as_f64().unwrap_or(f64::NAN);
+            row.push(format!("{:.6e}", g("min_n")));
+            row.push(format!("{:.6e}", g("max_n")));
+        }
+        t.row(row);
     }
     print!("{}", t.render());
     for m in &analysis.methods {
