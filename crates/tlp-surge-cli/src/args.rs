@@ -201,9 +201,10 @@ pub struct PlatformArgs {
     /// The case file (TOML; keys documented in cases/README.md).
     #[arg(value_name = "CASE.toml")]
     pub case: PathBuf,
-    /// Tendon model for the headline figures (all three are tabulated).
-    #[arg(long, default_value = "setdown")]
-    pub tendon: String,
+    /// Tendon model marked as the headline (all the case supports are tabulated): paper,
+    /// geometric or setdown [default: setdown when the case gives waterplane_area_m2, else paper].
+    #[arg(long)]
+    pub tendon: Option<String>,
     /// Surge offsets [m] for the force / tension / set-down tables, comma-separated.
     #[arg(
         long,

@@ -30,7 +30,10 @@ const TABLES: [(&str, &str); 10] = [
     ("figure2", "A [m],exact [rad/s]"),
     ("figure3", "eps [1/(m^2 s^2)],exact [rad/s]"),
     ("frequency_accuracy", "eps A^2/wn^2,"),
-    ("percentages", "case,quantity,measure,peak,method,printed [%]"),
+    (
+        "percentages",
+        "case,quantity,measure,peak,method,printed [%]",
+    ),
     ("heun_steps", "dt [s],energy change at 100 s"),
     ("fft_bins", "record [s],bin spacing [rad/s]"),
     ("free_peaks", "method,procedure,quantity,rank"),
@@ -52,7 +55,11 @@ fn check_svg(path: &Path) {
             Err(e) => panic!("{}: not XML: {e}", path.display()),
         }
     }
-    assert!(elements > 50, "{}: only {elements} elements", path.display());
+    assert!(
+        elements > 50,
+        "{}: only {elements} elements",
+        path.display()
+    );
 }
 
 fn check_png(path: &Path) {
@@ -60,9 +67,16 @@ fn check_png(path: &Path) {
     let mut reader = decoder.read_info().unwrap();
     let mut buf = vec![0; reader.output_buffer_size()];
     let info = reader.next_frame(&mut buf).unwrap();
-    assert!(info.width >= 600 && info.height >= 400, "{}", path.display());
+    assert!(
+        info.width >= 600 && info.height >= 400,
+        "{}",
+        path.display()
+    );
     let bytes = &buf[..info.buffer_size()];
-    let distinct = bytes.iter().collect::<std::collections::BTreeSet<_>>().len();
+    let distinct = bytes
+        .iter()
+        .collect::<std::collections::BTreeSet<_>>()
+        .len();
     assert!(distinct > 20, "{}: looks blank", path.display());
 }
 
@@ -78,21 +92,39 @@ fn paper_writes_a_complete_deterministic_report() {
     }
     for (name, header) in TABLES {
         let text = std::fs::read_to_string(dir.join(format!("tables/{name}.csv"))).unwrap();
-        assert!(text.starts_with(header), "{name}: {}", text.lines().next().unwrap());
+        assert!(
+            text.starts_with(header),
+            "{name}: {}",
+            text.lines().next().unwrap()
+        );
         assert!(text.lines().count() > 1, "{name} has no rows");
     }
     let html = std::fs::read_to_string(dir.join("index.html")).unwrap();
     assert!(html.starts_with("<!DOCTYPE html>") && html.contains("<style>"));
-    assert!(!html.contains("http://") && !html.contains("https://"), "no network");
+    assert!(
+        !html.contains("http://") && !html.contains("https://"),
+        "no network"
+    );
     for f in FIGURES {
-        assert!(html.contains(&format!("figures/{f}.svg")), "{f} not in index.html");
+        assert!(
+            html.contains(&format!("figures/{f}.svg")),
+            "{f} not in index.html"
+        );
     }
     let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
     assert!(md.contains("## Findings") && md.contains("Table 1"));
 
     let text = std::fs::read_to_string(dir.join("results.json")).unwrap();
     let v: Value = serde_json::from_str(&text).unwrap();
-    for key in ["table1", "free", "forced", "findings", "percentages", "figure2", "figure3"] {
+    for key in [
+        "table1",
+        "free",
+        "forced",
+        "findings",
+        "percentages",
+        "figure2",
+        "figure3",
+    ] {
         assert!(v.get(key).is_some(), "results.json lacks {key}");
     }
     assert!(!text.contains("NaN"));
@@ -122,18 +154,32 @@ fn paper_writes_a_complete_deterministic_report() {
     // on the DOP853 response are within 1%.
     let alpha = v["forced"]["hpm_alpha"].as_f64().unwrap();
     let measured = v["forced"]["measured_perturbed"].as_f64().unwrap();
-    assert!((alpha / measured - 1.0).abs() < 0.01, "{alpha} vs {measured}");
+    assert!(
+        (alpha / measured - 1.0).abs() < 0.01,
+        "{alpha} vs {measured}"
+    );
 
     // Deterministic: a second run gives byte-identical results.json.
     let again = tmp.path().join("again");
-    cmd().arg("paper").arg("--out").arg(&again).assert().success();
-    assert_eq!(text, std::fs::read_to_string(again.join("results.json")).unwrap());
+    cmd()
+        .arg("paper")
+        .arg("--out")
+        .arg(&again)
+        .assert()
+        .success();
+    assert_eq!(
+        text,
+        std::fs::read_to_string(again.join("results.json")).unwrap()
+    );
 
     // An existing non-empty folder is refused (exit 2) and left alone; --force replaces it.
     let out = cmd().arg("paper").arg("--out").arg(&dir).output().unwrap();
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--force"));
-    assert_eq!(text, std::fs::read_to_string(dir.join("results.json")).unwrap());
+    assert_eq!(
+        text,
+        std::fs::read_to_string(dir.join("results.json")).unwrap()
+    );
     let names: Vec<_> = std::fs::read_dir(tmp.path()).unwrap().collect();
     assert_eq!(names.len(), 2, "no temporary folders left behind");
 }
@@ -146,7 +192,12 @@ fn paper_refuses_bad_flags() {
     }
     let tmp = tempfile::tempdir().unwrap();
     let missing_parent = tmp.path().join("no/such/dir");
-    let out = cmd().arg("paper").arg("--out").arg(&missing_parent).output().unwrap();
+    let out = cmd()
+        .arg("paper")
+        .arg("--out")
+        .arg(&missing_parent)
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(2));
     assert!(!missing_parent.exists());
 }

@@ -163,9 +163,14 @@ impl PhysicalCase {
 }
 
 pub fn run(a: PlatformArgs) -> Result<()> {
-    let headline = parse_model(&a.tendon)?;
+    let explicit = a.tendon.as_deref().map(parse_model).transpose()?;
     let case = load_case(&a.case)?;
     let platform = case.platform();
+    let headline = explicit.unwrap_or(if platform.waterplane_area_m2().is_some() {
+        TendonModel::SetDown
+    } else {
+        TendonModel::Paper
+    });
     let amplitude = match a.amplitude {
         Some(v) if !(v.is_finite() && v >= 0.0) => {
             return Err(InvalidParameter::new("amplitude", v, "a finite number >= 0 m").into())
