@@ -63,7 +63,10 @@ fn interpolation_error_is_order_six_in_x_five_in_v_four_in_a() {
         let (ex, ev, ea) = max_errors(&traj);
         println!("h = {h}: max err x {ex:.3e}, v {ev:.3e}, a {ea:.3e}");
         // The a priori bound of the module doc (|sin⁽⁶⁾| <= 1), for x.
-        assert!(ex <= h.powi(6) / (64.0 * 720.0) * 1.0001 + 1e-15, "h = {h}: {ex:e}");
+        assert!(
+            ex <= h.powi(6) / (64.0 * 720.0) * 1.0001 + 1e-15,
+            "h = {h}: {ex:e}"
+        );
         errs.0.push(ex);
         errs.1.push(ev);
         errs.2.push(ea);
