@@ -54,7 +54,7 @@ impl TendonModel {
 
 impl fmt::Display for TendonModel {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
+        f.pad(self.name())
     }
 }
 
