@@ -80,8 +80,8 @@ mod window;
 pub use fft::{Spectrum, SpectrumAnalyzer, MIN_SAMPLES};
 pub use peaks::{find_peaks, Peak};
 pub use procedure::{
-    Peaks, Procedure, MAX_DRIFT_BINS, MAX_FIT_COMPONENTS, MIN_SEPARATION_BINS, NOISE_FLOOR_FACTOR,
-    RELATIVE_THRESHOLD,
+    Peaks, Procedure, EXTRA_FIT_COMPONENTS, MAX_DRIFT_BINS, MAX_FIT_COMPONENTS, MIN_FREQUENCY_BINS,
+    MIN_SEPARATION_BINS, NOISE_FLOOR_FACTOR, RELATIVE_THRESHOLD,
 };
 pub use window::Window;
 

@@ -23,6 +23,15 @@ pub const MIN_SEPARATION_BINS: usize = 3;
 /// Largest number of sinusoids fitted jointly by [`Procedure::Accurate`] (more when
 /// `max_peaks` asks for more).
 pub const MAX_FIT_COMPONENTS: usize = 16;
+/// [`Procedure::Accurate`] fits jointly the `max_peaks + EXTRA_FIT_COMPONENTS` strongest
+/// detected tones (at most [`MAX_FIT_COMPONENTS`] unless `max_peaks` is larger), so that the
+/// strongest weaker neighbours do not bias the reported ones; weaker tones are left in the
+/// residual.
+pub const EXTRA_FIT_COMPONENTS: usize = 4;
+/// [`Procedure::Accurate`] ignores tones below this many bins (frequency below
+/// `MIN_FREQUENCY_BINS * 2 pi / (N dt)` rad/s): within a bin of DC a sinusoid cannot be told
+/// from the constant and a slow drift over the record, and its fitted amplitude is meaningless.
+pub const MIN_FREQUENCY_BINS: f64 = 1.0;
 /// A fitted frequency may move at most this many bins from its interpolated start; a component
 /// that wanders further is taken for a spurious one and dropped.
 pub const MAX_DRIFT_BINS: f64 = 1.5;
@@ -47,10 +56,12 @@ pub enum Procedure {
     /// and up to 36 % (scalloping loss) in amplitude.
     Paper,
     /// Each quantity's own Hann spectrum (mean removed), local maxima screened by
-    /// [`RELATIVE_THRESHOLD`], [`NOISE_FLOOR_FACTOR`] and [`MIN_SEPARATION_BINS`], Hann
-    /// interpolation, then a joint nonlinear least-squares fit of all the detected sinusoids
-    /// plus a constant to the raw series: accurate to the limit of the data, independent of the
-    /// bin spacing.
+    /// [`RELATIVE_THRESHOLD`], [`NOISE_FLOOR_FACTOR`], [`MIN_SEPARATION_BINS`] and
+    /// [`MIN_FREQUENCY_BINS`], Hann interpolation, then a joint nonlinear least-squares fit of
+    /// the strongest `max_peaks + `[`EXTRA_FIT_COMPONENTS`] detected sinusoids plus a constant
+    /// to the raw series: accurate to the limit of the data, independent of the bin spacing.
+    /// The fit costs O(N K) per Gauss-Newton iteration for N samples and K tones (a few
+    /// iterations from the interpolated start).
     #[default]
     Accurate,
 }
@@ -251,16 +262,20 @@ impl SpectrumAnalyzer {
         let mean = series.iter().sum::<f64>() / series.len() as f64;
         let centred: Vec<f64> = series.iter().map(|x| x - mean).collect();
         let spectrum = self.amplitude_spectrum(&centred, dt, Window::Hann)?;
+        let count = (max_peaks + EXTRA_FIT_COMPONENTS).min(MAX_FIT_COMPONENTS.max(max_peaks));
+        let lowest = MIN_FREQUENCY_BINS * spectrum.resolution;
         let bins = screened_maxima(
             &spectrum.amplitude,
             RELATIVE_THRESHOLD,
             NOISE_FLOOR_FACTOR,
             MIN_SEPARATION_BINS,
-            MAX_FIT_COMPONENTS.max(max_peaks),
+            count + 1,
         );
         let starts: Vec<Peak> = bins
             .iter()
             .map(|&k| hann_interpolate(&spectrum, k))
+            .filter(|p| p.frequency >= lowest)
+            .take(count)
             .collect();
         let mut peaks = refine(series, dt, spectrum.resolution, &starts).unwrap_or(starts);
         sort_largest_first(&mut peaks);
@@ -270,7 +285,8 @@ impl SpectrumAnalyzer {
 }
 
 /// Least-squares refinement of the interpolated `starts`, dropping components that the fit
-/// shows to be spurious (singular problem, frequency outside (0, Nyquist), drift over
+/// shows to be spurious (singular problem, frequency below [`MIN_FREQUENCY_BINS`] or above
+/// Nyquist, drift over
 /// [`MAX_DRIFT_BINS`] from the start, amplitude under [`RELATIVE_THRESHOLD`] of the largest,
 /// or within half a bin of a larger one) and refitting the rest. `None` when nothing survives.
 fn refine(series: &[f64], dt: f64, resolution: f64, starts: &[Peak]) -> Option<Vec<Peak>> {
@@ -287,7 +303,7 @@ fn refine(series: &[f64], dt: f64, resolution: f64, starts: &[Peak]) -> Option<V
         let mut good = vec![true; fit.len()];
         for (i, c) in fit.iter().enumerate() {
             let drift = (c.frequency - start[i]).abs() / resolution;
-            good[i] = c.frequency > 0.0
+            good[i] = c.frequency >= MIN_FREQUENCY_BINS * resolution
                 && c.frequency < nyquist
                 && drift <= MAX_DRIFT_BINS
                 && c.amplitude >= RELATIVE_THRESHOLD * largest;
