@@ -764,3 +764,135 @@ proptest! {
         prop_assert!((p[0].frequency - w).abs() <= 1e-9 * w);
     }
 }
+
+/// The paper's forced case (wn = 1, eps = 0.5, f = 1, W = 2 rad/s, from rest) by DOP853 over
+/// 1000 s at dt = 0.01 s.
+fn paper_forced_trajectory() -> Trajectory {
+    use tlp_surge::eom::State;
+    use tlp_surge::solve::integrate::{integrate, IntegratorConfig, Method};
+    let duffing = tlp_surge::samples::paper_forced();
+    let config = IntegratorConfig {
+        method: Method::Dop853,
+        ..IntegratorConfig::default()
+    };
+    let grid = OutputGrid::new(1000.0, 0.01).unwrap();
+    integrate(
+        &duffing.equation(),
+        State { x: 0.0, v: 0.0 },
+        &grid,
+        &config,
+    )
+    .unwrap()
+    .trajectory
+}
+
+/// Test-local Hann reading of a peak near `omega`: the largest bin within 2 bins of it, and the
+/// ratio interpolation for the Hann main lobe, r = a[k+1]/a[k] = (1 + d)/(2 - d), amplitude
+/// a[k] (1 - d^2) pi d / sin(pi d).
+fn hann_reading(s: &Spectrum, omega: f64) -> Peak {
+    let centre = (omega / s.resolution).round() as usize;
+    let k = (centre - 2..=centre + 2)
+        .max_by(|&i, &j| s.amplitude[i].total_cmp(&s.amplitude[j]))
+        .unwrap();
+    let (l, c, r) = (s.amplitude[k - 1], s.amplitude[k], s.amplitude[k + 1]);
+    let (ratio, sign) = if r >= l { (r / c, 1.0) } else { (l / c, -1.0) };
+    let d: f64 = sign * (2.0 * ratio - 1.0) / (ratio + 1.0);
+    let gain = if d.abs() < 1e-12 {
+        1.0
+    } else {
+        (PI * d).sin() / (PI * d) / (1.0 - d * d)
+    };
+    Peak {
+        frequency: (k as f64 + d) * s.resolution,
+        amplitude: c / gain,
+    }
+}
+
+#[test]
+fn paper_forced_case_peaks_are_sane() {
+    use tlp_surge::solve::hpm::forced::{HpmForced, RootSearch};
+    let duffing = tlp_surge::samples::paper_forced();
+    let alpha = HpmForced::new(&duffing, &RootSearch::for_duffing(&duffing))
+        .unwrap()
+        .alpha();
+    assert!((alpha - 1.0707).abs() < 1e-3, "HPM alpha {alpha}");
+    let traj = paper_forced_trajectory();
+    let dt = traj.output_dt;
+    let bin = TAU / (traj.x.len() as f64 * dt);
+    let mut analyzer = SpectrumAnalyzer::new();
+    let p = analyzer.peaks(&traj, Procedure::Accurate, 6).unwrap();
+    for (name, series, peaks) in [
+        ("x", &traj.x, &p.displacement),
+        ("v", &traj.v, &p.velocity),
+        ("a", &traj.a, &p.acceleration),
+    ] {
+        assert_eq!(peaks.len(), 6, "{name}: {peaks:?}");
+        let mean = series.iter().sum::<f64>() / series.len() as f64;
+        let centred: Vec<f64> = series.iter().map(|v| v - mean).collect();
+        let swing = centred.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        let spectrum = analyzer
+            .amplitude_spectrum(&centred, dt, Window::Hann)
+            .unwrap();
+        for q in peaks.iter() {
+            let h = hann_reading(&spectrum, q.frequency);
+            eprintln!(
+                "forced {name}: accurate {:.6} rad/s {:.6e}; Hann {:.6} rad/s {:.6e}",
+                q.frequency, q.amplitude, h.frequency, h.amplitude
+            );
+            // No spurious component near DC, and no amplitude beyond the motion's own swing.
+            assert!(q.frequency > bin, "{name}: near-DC peak {q:?}");
+            assert!(
+                q.amplitude <= swing,
+                "{name}: {q:?} exceeds the swing {swing}"
+            );
+            // The fit agrees with the Hann reading of the same peak (the weak tones are
+            // perturbed by the leakage of the strong ones at the 1e-4 level).
+            assert!(
+                (q.frequency - h.frequency).abs() < 0.01 * bin,
+                "{name}: {q:?} vs Hann {h:?}"
+            );
+            assert!(
+                rel(q.amplitude, h.amplitude) < 1e-3,
+                "{name}: {q:?} vs Hann {h:?}"
+            );
+        }
+        // The two strongest tones: the forcing frequency W = 2 rad/s exactly (an undamped
+        // linear-in-forcing response locks to it) and the perturbed free frequency, near the
+        // HPM alpha (the HPM is a first-order approximation: within a few percent).
+        let mut top: Vec<Peak> = peaks[..2].to_vec();
+        top.sort_by(|a, b| a.frequency.total_cmp(&b.frequency));
+        assert!((top[1].frequency - 2.0).abs() < 1e-5, "{name}: {top:?}");
+        assert!(rel(top[0].frequency, alpha) < 0.02, "{name}: {top:?}");
+        // Combination tones of the cubic, at their own frequencies (2 alpha - W ~ 0.13 rad/s
+        // is not taken for DC).
+        let perturbed = top[0].frequency;
+        let combination = 2.0 * perturbed - 2.0;
+        assert!(
+            peaks
+                .iter()
+                .any(|q| (q.frequency - (4.0 - perturbed)).abs() < 1e-3 * bin),
+            "{name}: no 2W - alpha tone in {peaks:?}"
+        );
+        if name != "a" {
+            assert!(
+                peaks
+                    .iter()
+                    .any(|q| (q.frequency - combination).abs() < 1e-3 * bin),
+                "{name}: no 2 alpha - W tone in {peaks:?}"
+            );
+        }
+    }
+    // Velocity and acceleration peaks are the displacement's times omega and omega^2.
+    for (power, peaks) in [(1, &p.velocity), (2, &p.acceleration)] {
+        for d in &p.displacement[..2] {
+            let q = peaks
+                .iter()
+                .find(|q| (q.frequency - d.frequency).abs() < 1e-3 * bin)
+                .unwrap();
+            assert!(
+                rel(q.amplitude, d.frequency.powi(power) * d.amplitude) < 1e-4,
+                "{q:?} vs {d:?}"
+            );
+        }
+    }
+}

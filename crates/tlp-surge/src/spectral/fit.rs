@@ -5,8 +5,8 @@
 //! keeps the frequency columns of the Jacobian small and centred, and makes half of the moments
 //! below vanish). The amplitudes are first solved for linearly at the starting frequencies, then
 //! all parameters (c, a_i, b_i, w_i) are moved together by Gauss-Newton steps, halved only when
-//! the sum of squares increases; it stops when the phase change over the half record becomes
-//! negligible.
+//! the sum of squares increases; it stops when the phase change over the half record, or the
+//! decrease of the sum of squares the step promises, becomes negligible.
 //!
 //! # Cost: O(N K) per iteration
 //!
@@ -39,6 +39,10 @@ const MAX_HALVINGS: usize = 30;
 const MAX_STEP_BINS: f64 = 0.5;
 /// Converged when the largest phase change over the half record, |dw| * T/2, is below this [rad].
 const PHASE_TOLERANCE: f64 = 1e-10;
+/// Converged when the step is predicted to lower the sum of squares by less than this
+/// fraction (the residual is then noise or unmodelled content, and the frequencies are settled
+/// far below their statistical uncertainty).
+const SSR_TOLERANCE: f64 = 1e-12;
 /// A scaled Cholesky pivot below this makes the problem singular (condition number ~1e10).
 const PIVOT_TOLERANCE: f64 = 1e-10;
 /// Samples between exact re-seedings of the sine/cosine recurrence.
@@ -221,7 +225,11 @@ impl Problem<'_> {
             h[i * p + j] = v;
             h[j * p + i] = v;
         };
-        let (ai, bi, wi) = (|i: usize| 1 + 2 * i, |i: usize| 2 + 2 * i, |i: usize| 1 + 2 * k + i);
+        let (ai, bi, wi) = (
+            |i: usize| 1 + 2 * i,
+            |i: usize| 2 + 2 * i,
+            |i: usize| 1 + 2 * k + i,
+        );
         set(0, 0, n as f64);
         for i in 0..k {
             let m = moments(n, self.dt, w[i]);
@@ -323,8 +331,10 @@ pub(crate) fn fit_sinusoids(y: &[f64], dt: f64, start: &[f64]) -> Option<Vec<Com
             delta.iter_mut().for_each(|d| *d *= shrink);
         }
         apply(&best_w, &best_coef, &delta, &mut w, &mut coef);
+        // The decrease of the sum of squares the linearised model predicts for this step.
+        let predicted: f64 = grad.iter().zip(&delta).map(|(g, d)| g * d).sum();
         step = delta;
-        if largest * half_span < PHASE_TOLERANCE {
+        if largest * half_span < PHASE_TOLERANCE || predicted <= SSR_TOLERANCE * ssr {
             // Converged: the last (tiny) step is a second-order correction, kept.
             best_w.clone_from(&w);
             best_coef.clone_from(&coef);
