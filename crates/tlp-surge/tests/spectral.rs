@@ -836,7 +836,7 @@ fn paper_forced_case_peaks_are_sane() {
         for q in peaks.iter() {
             let h = hann_reading(&spectrum, q.frequency);
             eprintln!(
-                "forced {name}: accurate {:.6} rad/s {:.6e}; Hann {:.6} rad/s {:.6e}",
+                "forced {name}: accurate {:.9} rad/s {:.9e}; Hann {:.9} rad/s {:.9e}",
                 q.frequency, q.amplitude, h.frequency, h.amplitude
             );
             // No spurious component near DC, and no amplitude beyond the motion's own swing.

@@ -125,7 +125,7 @@ fn solve_spd(h: &[f64], g: &[f64], p: usize) -> Option<Vec<f64>> {
         for k in 0..j {
             d -= l[j * p + k] * l[j * p + k];
         }
-        if !(d > PIVOT_TOLERANCE) {
+        if d.is_nan() || d <= PIVOT_TOLERANCE {
             return None;
         }
         let d = d.sqrt();
@@ -307,7 +307,7 @@ pub(crate) fn fit_sinusoids(y: &[f64], dt: f64, start: &[f64]) -> Option<Vec<Com
         } else {
             f64::INFINITY
         };
-        if !(ssr <= best_ssr * (1.0 + 1e-12)) {
+        if !ssr.is_finite() || ssr > best_ssr * (1.0 + 1e-12) {
             // Worse (or not finite): go back and take half the step.
             halvings += 1;
             if halvings > MAX_HALVINGS || step.is_empty() {
@@ -322,9 +322,7 @@ pub(crate) fn fit_sinusoids(y: &[f64], dt: f64, start: &[f64]) -> Option<Vec<Com
         best_w.clone_from(&w);
         best_coef.clone_from(&coef);
         let h = problem.gram(&w, &coef);
-        let Some(mut delta) = solve_spd(&h, &grad, p) else {
-            return None;
-        };
+        let mut delta = solve_spd(&h, &grad, p)?;
         let largest = delta[q..].iter().fold(0.0_f64, |m, d| m.max(d.abs()));
         if largest > MAX_STEP_BINS * bin {
             let shrink = MAX_STEP_BINS * bin / largest;

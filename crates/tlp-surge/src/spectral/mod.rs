@@ -55,6 +55,13 @@
 //!   amplitude 5e-8 relative (the RK4 error).
 //! * A unit tone in uniform noise of standard deviation 0.0058: frequency error 1.1e-6 rad/s,
 //!   within the Cramer-Rao standard deviation 1.6e-6 rad/s.
+//! * The paper's forced case (W = 2 rad/s from rest, DOP853, 1000 s at dt = 0.01 s, 100001
+//!   samples): displacement tones at 2.000000 (0.3481 m), 1.062753 (0.3314 m, the perturbed
+//!   free frequency, 0.7 % below the HPM alpha 1.0707) and 2 alpha - W = 0.125506 rad/s
+//!   (0.0127 m), then 2W - 3 alpha, 2W - alpha, 2 alpha + W; against the Hann reading the two
+//!   strongest agree to 4e-6 bin in frequency and 1e-6 in amplitude, all six to 1e-3 bin and
+//!   2e-4; no component within a bin of DC. The fit of 10 tones to the three series takes
+//!   about 50 ms (release build).
 
 //! # Example
 //!
