@@ -16,12 +16,15 @@ fi
 if ! command -v chromium >/dev/null 2>&1; then
   apt-get install -y chromium >/dev/null || { apt-get update >/dev/null && apt-get install -y chromium >/dev/null; }
 fi
+abs() { case "$1" in /*) echo "$1" ;; *) echo "$PWD/$1" ;; esac; }
+shot=$(abs "$shot")
+dir=$(abs "$dir")
 profile=$(mktemp -d)
 trap 'rm -rf "$profile"' EXIT
 chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
   --disable-background-networking --disable-component-update --disable-sync \
   --user-data-dir="$profile" --hide-scrollbars --window-size=1200,4000 \
-  --screenshot="$PWD/$shot" "file://$PWD/$dir/index.html" 2>/dev/null
+  --screenshot="$shot" "file://$dir/index.html" 2>/dev/null
 python3 - "$shot" <<'PY'
 import struct, sys, zlib
 data = open(sys.argv[1], 'rb').read()

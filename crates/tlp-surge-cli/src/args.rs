@@ -76,8 +76,9 @@ pub struct FrequencyArgs {
 /// Flags shared by `free` and `forced`: methods, integration, sampling, spectra and output.
 #[derive(Debug, Args)]
 pub struct RunArgs {
-    /// Methods to run, comma-separated: exact, hpm, linear, heun, rk4, dop853, symplectic
-    /// [default: all that apply to the case].
+    /// Methods to run, comma-separated: exact, hpm, linear, heun, rk4, dop853, symplectic,
+    /// yoshida4 [default: all that apply to the case: exact only for free vibration; exact, hpm,
+    /// symplectic and yoshida4 only without damping].
     #[arg(long, value_delimiter = ',', value_name = "M,...")]
     pub method: Vec<String>,
     /// Fixed step of heun, rk4 and symplectic [s].

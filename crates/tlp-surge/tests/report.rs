@@ -162,8 +162,8 @@ fn compare_peaks_percent_differences_by_hand() {
     let reference = Solver::Dop853;
     let tolerance = 0.05;
     let rows = compare_peaks(&analysis, reference, 2, tolerance);
-    // 3 quantities x 2 ranks x 6 other methods.
-    assert_eq!(rows.len(), 3 * 2 * 6);
+    // 3 quantities x 2 ranks x the other methods.
+    assert_eq!(rows.len(), 3 * 2 * (Solver::ALL.len() - 1));
     let peaks_of = |s: Solver, q: Quantity| -> Vec<Peak> {
         let m = analysis.method(s).unwrap();
         match q {

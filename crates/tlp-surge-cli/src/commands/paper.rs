@@ -101,6 +101,7 @@ fn label(s: Solver) -> &'static str {
         Solver::Rk4 => "RK4",
         Solver::Dop853 => "DOP853 (converged)",
         Solver::Symplectic => "Störmer-Verlet",
+        Solver::Yoshida4 => "Yoshida 4",
         _ => "other",
     }
 }
@@ -559,8 +560,7 @@ fn sinc_offset(ratio: f64) -> f64 {
     0.5 * (lo + hi)
 }
 
-const MISPRINTS: [&str; 6] = [
-    "Eq (5): the initial velocity condition lost its dot: x'(0) = 0, not x(0) = 0.",
+const MISPRINTS: [&str; 5] = [
     "Eq (17): the outer square root over the whole bracket is needed; Table 1 is only reproduced with it: alpha = sqrt((20 wn² + 14 eps A² + 2 sqrt(64 wn⁴ + 104 wn² eps A² + 49 eps² A⁴)) / 36).",
     "Eq (18): A cos(alpha) should read A cos(alpha t).",
     "Eq (18): the denominator 4 wn² − 40 alpha² wn² + 36 alpha⁴ should read 4 wn⁴ − 40 alpha² wn² + 36 alpha⁴ (the printed form is dimensionally wrong and differs whenever wn ≠ 1).",

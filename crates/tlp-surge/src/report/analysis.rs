@@ -33,11 +33,13 @@ pub enum Solver {
     Dop853,
     /// Störmer-Verlet (undamped only).
     Symplectic,
+    /// Yoshida's fourth-order composition of Störmer-Verlet (undamped only).
+    Yoshida4,
 }
 
 impl Solver {
     /// All solvers, in the order they are reported.
-    pub const ALL: [Solver; 7] = [
+    pub const ALL: [Solver; 8] = [
         Solver::Exact,
         Solver::Hpm,
         Solver::Linear,
@@ -45,6 +47,7 @@ impl Solver {
         Solver::Rk4,
         Solver::Dop853,
         Solver::Symplectic,
+        Solver::Yoshida4,
     ];
 
     /// The name used in the CLI and in JSON keys.
@@ -57,6 +60,7 @@ impl Solver {
             Solver::Rk4 => "rk4",
             Solver::Dop853 => "dop853",
             Solver::Symplectic => "symplectic",
+            Solver::Yoshida4 => "yoshida4",
         }
     }
 
@@ -67,6 +71,7 @@ impl Solver {
             Solver::Rk4 => Some(Method::Rk4),
             Solver::Dop853 => Some(Method::Dop853),
             Solver::Symplectic => Some(Method::Symplectic),
+            Solver::Yoshida4 => Some(Method::Yoshida4),
             _ => None,
         }
     }
@@ -83,7 +88,7 @@ impl Solver {
             .into_iter()
             .filter(|s| match s {
                 Solver::Exact => duffing.is_free() && !duffing.is_damped(),
-                Solver::Hpm | Solver::Symplectic => !duffing.is_damped(),
+                Solver::Hpm | Solver::Symplectic | Solver::Yoshida4 => !duffing.is_damped(),
                 _ => true,
             })
             .collect()
@@ -98,7 +103,9 @@ impl fmt::Display for Solver {
 
 /// An unknown method name.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("invalid method = {0:?}: must be one of exact, hpm, linear, heun, rk4, dop853, symplectic")]
+#[error(
+    "invalid method = {0:?}: must be one of exact, hpm, linear, heun, rk4, dop853, symplectic, yoshida4"
+)]
 pub struct UnknownSolver(pub String);
 
 impl FromStr for Solver {
