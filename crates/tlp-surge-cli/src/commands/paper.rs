@@ -224,9 +224,14 @@ fn figures(r: &PaperResults) -> Vec<Fig> {
         f.series
             .push(series(label(*s), s.name(), style(*s), &tr.t, &tr.x));
     }
+    // Head-room above the curves for the legend.
+    f.y_range = Some((-1.15, 2.2));
     figs.push(Fig {
         file: "free-history",
-        caption: format!("Free vibration, first {HISTORY} s of the 1000 s records: the linear solution runs at wn = 1 rad/s and drifts out of phase; HPM, Heun (dt = 0.01 s) and DOP853 lie on the exact solution."),
+        caption: format!(
+            "Free vibration, first {HISTORY} s of the 1000 s records: the linear solution runs at wn = 1 rad/s and is soon out of phase; HPM runs {:+.2}% fast (alpha against the exact frequency) and drifts ahead slowly; Heun (dt = 0.01 s) and DOP853 lie on the exact solution.",
+            100.0 * (r.free.hpm_alpha / r.free.exact_frequency - 1.0)
+        ),
         figure: f,
     });
     let markers_free = vec![Marker {
@@ -294,13 +299,39 @@ fn figures(r: &PaperResults) -> Vec<Fig> {
         "time t [s]",
         "displacement x [m]",
     );
+    let mut top = 0.0f64;
     for (s, tr) in &r.forced.histories {
+        top = tr.x.iter().fold(top, |m, x| m.max(x.abs()));
         f.series
             .push(series(label(*s), s.name(), style(*s), &tr.t, &tr.x));
     }
+    f.y_range = Some((-1.1 * top, 2.0 * top));
     figs.push(Fig {
         file: "forced-history",
-        caption: format!("Forced vibration, first {HISTORY} s."),
+        caption: {
+            let x_of = |m: Solver| {
+                r.forced
+                    .histories
+                    .iter()
+                    .find(|(s, _)| *s == m)
+                    .map(|(_, tr)| tr)
+            };
+            let gap = |until: f64| match (x_of(Solver::Hpm), x_of(Solver::Dop853)) {
+                (Some(h), Some(d)) => h
+                    .t
+                    .iter()
+                    .zip(h.x.iter().zip(&d.x))
+                    .take_while(|(t, _)| **t <= until)
+                    .map(|(_, (a, b))| (a - b).abs())
+                    .fold(0.0, f64::max),
+                _ => f64::NAN,
+            };
+            format!(
+                "Forced vibration, first {HISTORY} s. The first-order HPM response stays within {:.3} m of the converged one over the first 10 s and within {:.3} m over {HISTORY} s; the linear solution misses the nonlinear frequency shift.",
+                gap(10.0),
+                gap(HISTORY)
+            )
+        },
         figure: f,
     });
     let markers_forced = vec![
@@ -413,14 +444,21 @@ fn findings(r: &PaperResults) -> Vec<Finding> {
         }),
     });
 
-    let mut lines = String::new();
-    for h in &r.free.heun_steps {
-        let _ = write!(
-            lines,
-            " dt = {} s: energy {:+.3e} at 100 s and {:+.3e} at 1000 s; frequency over the first 100 s {:.5} rad/s (accurate), largest bin {:.4} rad/s;",
-            h.dt, h.energy_change_100, h.energy_change_1000, h.frequency_accurate, h.frequency_paper
-        );
-    }
+    let steps = &r.free.heun_steps;
+    let (first, last) = (&steps[0], &steps[steps.len() - 1]);
+    let lines = format!(
+        " Its relative energy change over 1000 s grows from {:+.2e} at dt = {} s to {:+.2e} at dt = {} s \
+         (as dt^{:.2} between the two smallest steps: the energy error per unit time of a second-order \
+         method whose per-step amplification is 1 + O(dt⁴)), and the frequency it shows over the first \
+         100 s from {:.6} to {:.6} rad/s",
+        first.energy_change_1000,
+        first.dt,
+        last.energy_change_1000,
+        last.dt,
+        (steps[1].energy_change_1000 / first.energy_change_1000).ln() / (steps[1].dt / first.dt).ln(),
+        first.frequency_accurate,
+        last.frequency_accurate
+    );
     out.push(Finding {
         key: "heun_step",
         title: "The modified Euler method gains energy; its step size sets the drift, not the first digits of the frequency",
@@ -444,14 +482,18 @@ fn findings(r: &PaperResults) -> Vec<Finding> {
         numbers: serde_json::to_value(&r.free.heun_steps).unwrap_or(Value::Null),
     });
 
-    let mut lines = String::new();
-    for b in &r.free.bins {
-        let _ = write!(
-            lines,
-            " T = {} s: bins {:.4} rad/s apart, largest bin at {:.4} rad/s with amplitude {:.4} m;",
-            b.record, b.resolution, b.frequency, b.amplitude
-        );
-    }
+    let lines = r
+        .free
+        .bins
+        .iter()
+        .find(|b| (b.record - 100.0).abs() < 1e-9)
+        .map_or(String::new(), |b| {
+            format!(
+                " With a 100 s record the bins are {:.4} rad/s apart and the largest one is at {:.4} rad/s \
+                 (amplitude {:.4} m): the paper's 1.19; other record lengths read other bins (table below).",
+                b.resolution, b.frequency, b.amplitude
+            )
+        });
     let (f1, a1) = r.free.exact_harmonics[0];
     out.push(Finding {
         key: "fft_bins",
