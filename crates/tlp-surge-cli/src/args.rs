@@ -81,14 +81,14 @@ pub struct RunArgs {
     /// symplectic and yoshida4 only without damping].
     #[arg(long, value_delimiter = ',', value_name = "M,...")]
     pub method: Vec<String>,
-    /// Fixed step of heun, rk4 and symplectic [s].
+    /// Fixed step of heun, rk4, symplectic and yoshida4 [s].
     #[arg(long, default_value_t = 0.01, allow_negative_numbers = true)]
     pub dt: f64,
     /// Relative tolerance of dop853.
-    #[arg(long, default_value_t = 1e-10, allow_negative_numbers = true)]
+    #[arg(long, default_value = "1e-10", allow_negative_numbers = true)]
     pub rtol: f64,
     /// Absolute tolerance of dop853 [m, m/s].
-    #[arg(long, default_value_t = 1e-12, allow_negative_numbers = true)]
+    #[arg(long, default_value = "1e-12", allow_negative_numbers = true)]
     pub atol: f64,
     /// Length of the record [s] [default: 1000, or the case file's duration_s].
     #[arg(long, allow_negative_numbers = true)]
@@ -138,10 +138,10 @@ pub struct FreeArgs {
     /// Cubic coefficient eps [1/(m^2 s^2)] [default: 0.5].
     #[arg(long, allow_negative_numbers = true)]
     pub eps: Option<f64>,
-    /// Initial amplitude A [m] [default: 1].
+    /// Initial amplitude A [m] [default: 1, or the case file's amplitude_m with --case].
     #[arg(long, allow_negative_numbers = true)]
     pub amplitude: Option<f64>,
-    /// Damping ratio zeta in [0, 1) [default: 0].
+    /// Damping ratio zeta in [0, 1) [default: 0, or the case file's damping with --case].
     #[arg(long, allow_negative_numbers = true)]
     pub zeta: Option<f64>,
     /// A platform case file (TOML) instead of --wn/--eps: physical units (m, s, N).
@@ -176,7 +176,7 @@ pub struct ForcedArgs {
     /// Initial velocity [m/s] [default: 0].
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     pub v0: f64,
-    /// Damping ratio zeta in [0, 1) [default: 0].
+    /// Damping ratio zeta in [0, 1) [default: 0, or the case file's damping with --case].
     #[arg(long, allow_negative_numbers = true)]
     pub zeta: Option<f64>,
     /// Lower end of the HPM root search for alpha [rad/s].
