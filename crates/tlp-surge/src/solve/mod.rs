@@ -5,6 +5,7 @@
 //! spectra and comparisons treat all methods alike.
 
 pub mod exact;
+mod hermite;
 pub mod hpm;
 pub mod integrate;
 pub mod linear;
@@ -172,33 +173,8 @@ impl Trajectory {
             return Some(self.get((k as usize).min(n - 1)));
         }
         let i = (pos.floor() as usize).min(n - 2);
-        let s = (t - self.t[i]) / h;
-        let (x0, v0, a0) = (self.x[i], self.v[i] * h, self.a[i] * h * h);
-        let (x1, v1, a1) = (self.x[i + 1], self.v[i + 1] * h, self.a[i + 1] * h * h);
-        // Quintic Hermite basis on [0, 1] for value, first and second derivative at both ends.
-        let s2 = s * s;
-        let s3 = s2 * s;
-        let s4 = s3 * s;
-        let s5 = s4 * s;
-        let h00 = 1.0 - 10.0 * s3 + 15.0 * s4 - 6.0 * s5;
-        let h10 = s - 6.0 * s3 + 8.0 * s4 - 3.0 * s5;
-        let h20 = 0.5 * (s2 - 3.0 * s3 + 3.0 * s4 - s5);
-        let h01 = 10.0 * s3 - 15.0 * s4 + 6.0 * s5;
-        let h11 = -4.0 * s3 + 7.0 * s4 - 3.0 * s5;
-        let h21 = 0.5 * (s3 - 2.0 * s4 + s5);
-        let d00 = -30.0 * s2 + 60.0 * s3 - 30.0 * s4;
-        let d10 = 1.0 - 18.0 * s2 + 32.0 * s3 - 15.0 * s4;
-        let d20 = 0.5 * (2.0 * s - 9.0 * s2 + 12.0 * s3 - 5.0 * s4);
-        let d11 = -12.0 * s2 + 28.0 * s3 - 15.0 * s4;
-        let d21 = 0.5 * (3.0 * s2 - 8.0 * s3 + 5.0 * s4);
-        let e00 = -60.0 * s + 180.0 * s2 - 120.0 * s3;
-        let e10 = -36.0 * s + 96.0 * s2 - 60.0 * s3;
-        let e20 = 0.5 * (2.0 - 18.0 * s + 36.0 * s2 - 20.0 * s3);
-        let e11 = -24.0 * s + 84.0 * s2 - 60.0 * s3;
-        let e21 = 0.5 * (6.0 * s - 24.0 * s2 + 20.0 * s3);
-        let x = h00 * x0 + h10 * v0 + h20 * a0 + h01 * x1 + h11 * v1 + h21 * a1;
-        let v = (d00 * x0 + d10 * v0 + d20 * a0 - d00 * x1 + d11 * v1 + d21 * a1) / h;
-        let a = (e00 * x0 + e10 * v0 + e20 * a0 - e00 * x1 + e11 * v1 + e21 * a1) / (h * h);
+        let theta = (t - self.t[i]) / h;
+        let (x, v, a) = hermite::quintic(&self.get(i), &self.get(i + 1), h, theta);
         Some(Sample { t, x, v, a })
     }
 

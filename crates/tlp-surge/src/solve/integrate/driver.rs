@@ -62,7 +62,7 @@ pub(super) trait Stepper {
         theta: f64,
     ) -> (f64, f64, u64) {
         let _ = eom;
-        let (x, v) = super::hermite::quintic(&y0, &y1, h, theta);
+        let (x, v, _) = crate::solve::hermite::quintic(&y0, &y1, h, theta);
         (x, v, 0)
     }
 }

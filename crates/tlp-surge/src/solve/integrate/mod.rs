@@ -59,7 +59,6 @@
 
 mod dop853;
 mod driver;
-mod hermite;
 mod heun;
 mod rk4;
 mod symplectic;

@@ -1,4 +1,5 @@
-//! Quintic Hermite interpolation inside one step: the dense output of the fixed-step methods.
+//! Quintic Hermite interpolation inside one step: the dense output of the fixed-step methods and
+//! [`Trajectory::at`](super::Trajectory::at) between output samples.
 //!
 //! x(t0 + theta h) is the quintic matching x, x' = v and x'' = a at both ends of the step; its
 //! error is O(h⁶) in x and O(h⁵) in v (Hermite interpolation error formula, e.g. Burden &
@@ -6,9 +7,10 @@
 
 use crate::solve::Sample;
 
-/// (x, v) at `y0.t + theta h` from the quintic Hermite interpolant of (x, v, a) at `y0` and `y1`.
+/// (x, v, a) at `y0.t + theta h` from the quintic Hermite interpolant of (x, v, a) at `y0` and
+/// `y1` (the interpolant and its first two derivatives).
 #[inline]
-pub(super) fn quintic(y0: &Sample, y1: &Sample, h: f64, theta: f64) -> (f64, f64) {
+pub(crate) fn quintic(y0: &Sample, y1: &Sample, h: f64, theta: f64) -> (f64, f64, f64) {
     let s = theta;
     let s2 = s * s;
     let s3 = s2 * s;
@@ -28,12 +30,19 @@ pub(super) fn quintic(y0: &Sample, y1: &Sample, h: f64, theta: f64) -> (f64, f64
     let d21 = 0.5 * (3.0 * s2 - 8.0 * s3 + 5.0 * s4);
     let d11 = -12.0 * s2 + 28.0 * s3 - 15.0 * s4;
     let d01 = 30.0 * s2 - 60.0 * s3 + 30.0 * s4;
+    // Second derivatives.
+    let e00 = -60.0 * s + 180.0 * s2 - 120.0 * s3;
+    let e10 = -36.0 * s + 96.0 * s2 - 60.0 * s3;
+    let e20 = 0.5 * (2.0 - 18.0 * s + 36.0 * s2 - 20.0 * s3);
+    let e21 = 0.5 * (6.0 * s - 24.0 * s2 + 20.0 * s3);
+    let e11 = -24.0 * s + 84.0 * s2 - 60.0 * s3;
 
     let (p0, q0, r0) = (y0.x, h * y0.v, h * h * y0.a);
     let (p1, q1, r1) = (y1.x, h * y1.v, h * h * y1.a);
     let x = h00 * p0 + h10 * q0 + h20 * r0 + h21 * r1 + h11 * q1 + h01 * p1;
     let dx = d00 * p0 + d10 * q0 + d20 * r0 + d21 * r1 + d11 * q1 + d01 * p1;
-    (x, dx / h)
+    let ddx = e00 * (p0 - p1) + e10 * q0 + e20 * r0 + e21 * r1 + e11 * q1;
+    (x, dx / h, ddx / (h * h))
 }
 
 #[cfg(test)]
@@ -61,9 +70,10 @@ mod tests {
         let (y0, y1) = (at(t0), at(t0 + h));
         for theta in [0.0, 0.1, 0.37, 0.5, 0.93, 1.0] {
             let t = t0 + theta * h;
-            let (x, v) = quintic(&y0, &y1, h, theta);
+            let (x, v, a) = quintic(&y0, &y1, h, theta);
             assert!((x - p(t)).abs() < 1e-13, "x at theta {theta}");
             assert!((v - dp(t)).abs() < 1e-12, "v at theta {theta}");
+            assert!((a - ddp(t)).abs() < 1e-11, "a at theta {theta}");
         }
     }
 }
