@@ -129,6 +129,42 @@ fn figure(title: &str, x_label: &str, y_label: &str) -> Figure {
     Figure::new(title, x_label, y_label)
 }
 
+/// A log-scale amplitude spectrum of HPM, the numerical method (Heun) and the linear solution, as
+/// the paper's Figs 6-12 show them. `pick`: 0 displacement, 1 velocity, 2 acceleration, 3 velocity
+/// as omega times the displacement spectrum (Fig 7).
+fn spectrum_figure(
+    title: &str,
+    y_label: &str,
+    markers: &[Marker],
+    spectra: &[tlp_surge::report::paper::MethodSpectra],
+    pick: usize,
+    floor: f64,
+) -> Figure {
+    let mut f = figure(title, "frequency ω [rad/s]", y_label);
+    f.y_scale = Scale::Log10;
+    f.markers = markers.to_vec();
+    for s in spectra {
+        if !matches!(s.method, Solver::Hpm | Solver::Heun | Solver::Linear) {
+            continue;
+        }
+        let ys = match pick {
+            0 => &s.displacement,
+            1 => &s.velocity,
+            2 => &s.acceleration,
+            _ => &s.velocity_from_displacement,
+        };
+        f.series.push(series(
+            label(s.method),
+            s.method.name(),
+            style(s.method),
+            &s.omega,
+            ys,
+        ));
+    }
+    f.y_range = Some((floor, 3.0));
+    f
+}
+
 fn figures(r: &PaperResults) -> Vec<Fig> {
     let mut figs = Vec::new();
     // Figures 2 and 3.
@@ -264,32 +300,10 @@ fn figures(r: &PaperResults) -> Vec<Fig> {
             2,
         ),
     ] {
-        let mut f = figure(title, "frequency ω [rad/s]", yl);
-        f.y_scale = Scale::Log10;
-        f.markers = markers_free.clone();
-        for s in &r.free.spectra {
-            if s.method == Solver::Exact || s.method == Solver::Dop853 {
-                continue;
-            }
-            let ys = match pick {
-                0 => &s.displacement,
-                1 => &s.velocity,
-                2 => &s.acceleration,
-                _ => &s.velocity_from_displacement,
-            };
-            f.series.push(series(
-                label(s.method),
-                s.method.name(),
-                style(s.method),
-                &s.omega,
-                ys,
-            ));
-        }
-        f.y_range = Some((1e-7, 3.0));
         figs.push(Fig {
             file,
             caption: format!("{title}: HPM, the numerical method (modified Euler) and the linear solution; 1000 s record sampled at 0.01 s, Hann window, amplitude spectrum (a sinusoid of amplitude A reads A)."),
-            figure: f,
+            figure: spectrum_figure(title, yl, &markers_free, &r.free.spectra, pick, 1e-7),
         });
     }
 
@@ -368,31 +382,10 @@ fn figures(r: &PaperResults) -> Vec<Fig> {
             2,
         ),
     ] {
-        let mut f = figure(title, "frequency ω [rad/s]", yl);
-        f.y_scale = Scale::Log10;
-        f.markers = markers_forced.clone();
-        for s in &r.forced.spectra {
-            if s.method == Solver::Dop853 {
-                continue;
-            }
-            let ys = match pick {
-                0 => &s.displacement,
-                1 => &s.velocity,
-                _ => &s.acceleration,
-            };
-            f.series.push(series(
-                label(s.method),
-                s.method.name(),
-                style(s.method),
-                &s.omega,
-                ys,
-            ));
-        }
-        f.y_range = Some((1e-6, 3.0));
         figs.push(Fig {
             file,
             caption: format!("{title}, with the HPM perturbed frequency α, the perturbed frequency measured on the converged response and the excitation frequency marked; 1000 s record, Hann window."),
-            figure: f,
+            figure: spectrum_figure(title, yl, &markers_forced, &r.forced.spectra, pick, 1e-6),
         });
     }
     figs
