@@ -483,8 +483,21 @@ fn findings(r: &PaperResults) -> Vec<Finding> {
         .map_or(String::new(), |b| {
             format!(
                 " With a 100 s record the bins are {:.4} rad/s apart and the largest one is at {:.4} rad/s \
-                 (amplitude {:.4} m): the paper's 1.19; other record lengths read other bins (table below).",
-                b.resolution, b.frequency, b.amplitude
+                 (amplitude {:.4} m): the paper's 1.19; the HPM response reads {:.4} rad/s from the same \
+                 record, so the printed HPM 1.17 is not a 100 s bin but alpha itself ({:.4} rad/s) or a \
+                 bin of another record (a 102 s record reads {}); other record lengths read other bins \
+                 (table below).{}",
+                b.resolution,
+                b.frequency,
+                b.amplitude,
+                b.hpm_frequency,
+                r.free.hpm_alpha,
+                r.free
+                    .bins
+                    .iter()
+                    .find(|x| (x.record - 102.0).abs() < 1e-9)
+                    .map_or("?".to_string(), |x| format!("{:.4} rad/s", x.frequency)),
+                pair_200(r)
             )
         });
     let (f1, a1) = r.free.exact_harmonics[0];
@@ -571,6 +584,28 @@ fn findings(r: &PaperResults) -> Vec<Finding> {
         numbers: json!(MISPRINTS),
     });
     out
+}
+
+/// The reading closest to the printed pair: over a 200 s record, HPM and a coarse-step
+/// modified Euler fall into neighbouring bins. Empty when no step of the study does so.
+fn pair_200(r: &PaperResults) -> String {
+    let Some(hpm) = r.free.bins.iter().find(|b| (b.record - 200.0).abs() < 1e-9) else {
+        return String::new();
+    };
+    let split = r
+        .free
+        .heun_steps
+        .iter()
+        .find(|h| h.frequency_paper_200 > hpm.hpm_frequency + 1e-9);
+    match split {
+        Some(h) => format!(
+            " One setting comes close to the printed pair: over a 200 s record HPM reads {:.4} rad/s \
+             while the modified Euler method at dt = {} s (whose energy, and so frequency, grows) reads \
+             {:.4} rad/s (printed: 1.17 and 1.19).",
+            hpm.hpm_frequency, h.dt, h.frequency_paper_200
+        ),
+        None => String::new(),
+    }
 }
 
 /// The offset d in bin widths, 0 <= d <= 1/2, at which a rectangular window reads a fraction
@@ -713,6 +748,7 @@ fn tables(r: &PaperResults) -> Vec<(&'static str, String)> {
         "frequency accurate [rad/s]",
         "frequency paper [rad/s]",
         "amplitude paper [m]",
+        "frequency paper 200 s [rad/s]",
     ]);
     for h in &r.free.heun_steps {
         t.row(&[
@@ -722,6 +758,7 @@ fn tables(r: &PaperResults) -> Vec<(&'static str, String)> {
             h.frequency_accurate,
             h.frequency_paper,
             h.amplitude_paper,
+            h.frequency_paper_200,
         ]);
     }
     out.push(("heun_steps", t.into_string()));
@@ -730,9 +767,16 @@ fn tables(r: &PaperResults) -> Vec<(&'static str, String)> {
         "bin spacing [rad/s]",
         "largest bin [rad/s]",
         "amplitude [m]",
+        "hpm largest bin [rad/s]",
     ]);
     for b in &r.free.bins {
-        t.row(&[b.record, b.resolution, b.frequency, b.amplitude]);
+        t.row(&[
+            b.record,
+            b.resolution,
+            b.frequency,
+            b.amplitude,
+            b.hpm_frequency,
+        ]);
     }
     out.push(("fft_bins", t.into_string()));
     for (name, peaks) in [
@@ -919,6 +963,7 @@ fn blocks(r: &PaperResults, findings: &[Finding], figs: &[Fig]) -> Vec<Block> {
             "frequency (accurate) [rad/s]",
             "largest bin [rad/s]",
             "bin amplitude [m]",
+            "largest bin, 200 s record [rad/s]",
         ]
         .map(String::from)
         .to_vec(),
@@ -933,6 +978,7 @@ fn blocks(r: &PaperResults, findings: &[Finding], figs: &[Fig]) -> Vec<Block> {
                     format!("{:.6}", h.frequency_accurate),
                     format!("{:.4}", h.frequency_paper),
                     format!("{:.4}", h.amplitude_paper),
+                    format!("{:.4}", h.frequency_paper_200),
                 ]
             })
             .collect(),
@@ -941,8 +987,9 @@ fn blocks(r: &PaperResults, findings: &[Finding], figs: &[Fig]) -> Vec<Block> {
         [
             "record T [s]",
             "bin spacing [rad/s]",
-            "largest bin [rad/s]",
-            "amplitude [m]",
+            "exact: largest bin [rad/s]",
+            "its amplitude [m]",
+            "HPM: largest bin [rad/s]",
         ]
         .map(String::from)
         .to_vec(),
@@ -955,6 +1002,7 @@ fn blocks(r: &PaperResults, findings: &[Finding], figs: &[Fig]) -> Vec<Block> {
                     format!("{:.5}", x.resolution),
                     format!("{:.5}", x.frequency),
                     format!("{:.5}", x.amplitude),
+                    format!("{:.5}", x.hpm_frequency),
                 ]
             })
             .collect(),

@@ -150,6 +150,8 @@ pub struct HeunStep {
     pub frequency_accurate: f64,
     /// Frequency from the paper procedure over [0, 100] s [rad/s] (largest bin).
     pub frequency_paper: f64,
+    /// Frequency from the paper procedure over [0, 200] s [rad/s] (largest bin).
+    pub frequency_paper_200: f64,
     /// Largest displacement bin amplitude, paper procedure [m].
     pub amplitude_paper: f64,
 }
@@ -161,10 +163,12 @@ pub struct BinReading {
     pub record: f64,
     /// Bin spacing [rad/s].
     pub resolution: f64,
-    /// Frequency of the largest bin [rad/s].
+    /// Frequency of the largest bin of the exact response [rad/s].
     pub frequency: f64,
-    /// Amplitude of the largest bin [m].
+    /// Amplitude of the largest bin of the exact response [m].
     pub amplitude: f64,
+    /// Frequency of the largest bin of the HPM response over the same record [rad/s].
+    pub hpm_frequency: f64,
 }
 
 /// The free-vibration part of the report (wn = 1, eps = 0.5, A = 1).
@@ -491,27 +495,38 @@ pub fn paper_results(mut progress: impl FnMut(&str)) -> Result<PaperResults, Err
         let first = head(tr, PAPER_RECORD);
         let acc = analyzer.series_peaks(&first.x, first.output_dt, Procedure::Accurate, 1)?;
         let pap = analyzer.series_peaks(&first.x, first.output_dt, Procedure::Paper, 1)?;
+        let longer = head(tr, 200.0);
+        let pap200 = analyzer.series_peaks(&longer.x, longer.output_dt, Procedure::Paper, 1)?;
         heun_steps.push(HeunStep {
             dt,
             energy_change_100: energy_at(100.0),
             energy_change_1000: energy_at(1000.0),
             frequency_accurate: acc.first().map_or(f64::NAN, |p| p.frequency),
             frequency_paper: pap.first().map_or(f64::NAN, |p| p.frequency),
+            frequency_paper_200: pap200.first().map_or(f64::NAN, |p| p.frequency),
             amplitude_paper: pap.first().map_or(f64::NAN, |p| p.amplitude),
         });
     }
 
     progress("FFT bin study");
     let mut bins = Vec::new();
-    for record in [50.0, 100.0, 200.0, 314.0, 500.0, 1000.0] {
+    let hpm_tr = &accurate_free
+        .method(Solver::Hpm)
+        .expect("hpm ran")
+        .trajectory;
+    for record in [50.0, 100.0, 102.0, 200.0, 314.0, 500.0, 1000.0] {
         let first = head(exact_tr, record);
         let pap = analyzer.series_peaks(&first.x, first.output_dt, Procedure::Paper, 1)?;
+        let hpm_head = head(hpm_tr, record);
+        let hpm_pap =
+            analyzer.series_peaks(&hpm_head.x, hpm_head.output_dt, Procedure::Paper, 1)?;
         let n = first.len() as f64;
         bins.push(BinReading {
             record,
             resolution: 2.0 * std::f64::consts::PI / (n * first.output_dt),
             frequency: pap.first().map_or(f64::NAN, |p| p.frequency),
             amplitude: pap.first().map_or(f64::NAN, |p| p.amplitude),
+            hpm_frequency: hpm_pap.first().map_or(f64::NAN, |p| p.frequency),
         });
     }
 
