@@ -660,10 +660,16 @@ fn forced_case_json_reports_platform_models_and_tension() {
     ] {
         assert!(text.contains(n), "lacks {n:?}:\n{text}");
     }
-    // A case without a wave cannot be forced.
+    // A case without a wave cannot be forced: the MIT case with its [wave] table removed.
+    let mit = std::fs::read_to_string(mit_case()).unwrap();
+    let (before, after) = mit.split_once("[wave]").unwrap();
+    let no_wave = format!("{before}{}", &after[after.find("[analysis]").unwrap()..]);
+    let tmp = tempfile::tempdir().unwrap();
+    let path = tmp.path().join("no-wave.toml");
+    std::fs::write(&path, no_wave).unwrap();
     let out = cmd()
         .args(["forced", "--case"])
-        .arg(mit_case())
+        .arg(&path)
         .output()
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
