@@ -13,7 +13,7 @@ use thiserror::Error as ThisError;
 /// assert_eq!(e.to_string(), "invalid wn = -1: must be a finite number > 0 rad/s");
 /// ```
 #[derive(Debug, Clone, PartialEq, ThisError)]
-#[error("invalid {name} = {value}: must be {expected}")]
+#[error("invalid {name} = {}: must be {expected}", display_value(*.value))]
 pub struct InvalidParameter {
     /// Name of the field, as the user spells it (CLI flag or case-file key without dashes).
     pub name: &'static str,
@@ -31,6 +31,17 @@ impl InvalidParameter {
             value,
             expected,
         }
+    }
+}
+
+/// Formats a value for messages: shortest round-trip decimal, in scientific notation when very
+/// large or very small (1e300, not three hundred digits).
+fn display_value(value: f64) -> String {
+    let a = value.abs();
+    if value.is_finite() && a != 0.0 && !(1e-5..1e16).contains(&a) {
+        format!("{value:e}")
+    } else {
+        format!("{value}")
     }
 }
 
@@ -87,4 +98,22 @@ pub enum Error {
     /// Platform model or case file rejected.
     #[error(transparent)]
     Model(#[from] crate::model::ModelError),
+    /// One method of a multi-method analysis failed; names the method.
+    #[error("{method}: {inner}")]
+    InMethod {
+        /// The method's name (as in the CLI).
+        method: &'static str,
+        /// What went wrong (shown in the message, so not also exposed as `source()`).
+        inner: Box<Error>,
+    },
+}
+
+impl Error {
+    /// The error without [`Error::InMethod`] wrappers.
+    pub fn innermost(&self) -> &Error {
+        match self {
+            Error::InMethod { inner, .. } => inner.innermost(),
+            other => other,
+        }
+    }
 }

@@ -47,7 +47,7 @@ pub fn classify(cause: &(dyn std::error::Error + 'static)) -> Option<bool> {
     };
     let model = |e: &ModelError| !matches!(e.kind(), ModelError::SetDownNoConvergence { .. });
     if let Some(e) = cause.downcast_ref::<E>() {
-        return Some(match e {
+        return Some(match e.innermost() {
             E::Invalid(_) => true,
             E::Exact(_) => true,
             E::Hpm(h) => hpm(h),

@@ -162,6 +162,16 @@ fn execute(
             .into());
         }
     }
+    if grid.len() < tlp_surge::spectral::MIN_SAMPLES {
+        return Err(UsageError(format!(
+            "invalid duration = {} s: the record has {} samples of output_dt = {} s; the spectra need at least {}",
+            grid.duration(),
+            grid.len(),
+            grid.output_dt(),
+            tlp_surge::spectral::MIN_SAMPLES
+        ))
+        .into());
+    }
     if run.peaks == 0 {
         return Err(UsageError("invalid peaks = 0: must be at least 1".into()).into());
     }

@@ -237,6 +237,43 @@ pub fn run_analysis(
     let mut hpm = None;
 
     for solver in solvers {
+        let result = run_one(
+            solver,
+            duffing,
+            &undamped,
+            initial,
+            eom,
+            config,
+            &mut analyzer,
+            &mut hpm,
+        )
+        .map_err(|e| Error::InMethod {
+            method: solver.name(),
+            inner: Box::new(e),
+        })?;
+        methods.push(result);
+    }
+    Ok(Analysis {
+        duffing: *duffing,
+        initial,
+        methods,
+        hpm,
+    })
+}
+
+/// Runs one solver of [`run_analysis`].
+#[allow(clippy::too_many_arguments)]
+fn run_one(
+    solver: Solver,
+    duffing: &Duffing,
+    undamped: &Duffing,
+    initial: State,
+    eom: &dyn EquationOfMotion,
+    config: &AnalysisConfig,
+    analyzer: &mut SpectrumAnalyzer,
+    hpm: &mut Option<HpmSummary>,
+) -> Result<MethodResult, Error> {
+    {
         let mut notes = Vec::new();
         let closed_form_case = if solver.ignores_damping() && duffing.is_damped() {
             if config.ignore_damping {
@@ -244,7 +281,7 @@ pub fn run_analysis(
                     "{solver} cannot carry damping: zeta = {} was ignored",
                     duffing.zeta()
                 ));
-                &undamped
+                undamped
             } else {
                 duffing
             }
@@ -261,7 +298,7 @@ pub fn run_analysis(
                 if closed_form_case.is_free() {
                     free_start(solver, initial)?;
                     let h = HpmFree::new(closed_form_case, initial.x)?;
-                    hpm = Some(HpmSummary {
+                    *hpm = Some(HpmSummary {
                         alpha: h.alpha(),
                         roots: Vec::new(),
                         coefficients: h.coefficients(),
@@ -284,7 +321,7 @@ pub fn run_analysis(
                         .root_search
                         .unwrap_or_else(|| RootSearch::for_duffing(closed_form_case));
                     let h = HpmForced::new(closed_form_case, &search)?;
-                    hpm = Some(HpmSummary {
+                    *hpm = Some(HpmSummary {
                         alpha: h.alpha(),
                         roots: h.roots().to_vec(),
                         coefficients: h.coefficients(),
@@ -307,20 +344,14 @@ pub fn run_analysis(
             }
         };
         let peaks = analyzer.peaks(&trajectory, config.procedure, config.max_peaks)?;
-        methods.push(MethodResult {
+        Ok(MethodResult {
             solver,
             trajectory,
             peaks,
             stats,
             notes,
-        });
+        })
     }
-    Ok(Analysis {
-        duffing: *duffing,
-        initial,
-        methods,
-        hpm,
-    })
 }
 
 fn free_start(solver: Solver, initial: State) -> Result<(), InvalidParameter> {

@@ -172,6 +172,13 @@ impl HpmFree {
         // 196 (64 w² + 104 w e + 49 e²) - (104 w + 98 e)² = 1728 w² > 0) from w/3 at e = -w.
         let a3 = eps * amplitude.powi(3) / (4.0 * (9.0 * alpha * alpha - wn * wn));
         let a1 = amplitude - a3;
+        if !(alpha.is_finite() && a1.is_finite() && a3.is_finite()) {
+            return Err(HpmError::Invalid(crate::error::InvalidParameter::new(
+                "eps",
+                eps,
+                "small enough that the HPM frequency and coefficients are finite (eps A^2 overflows)",
+            )));
+        }
         Ok(HpmFree {
             alpha,
             amplitude,

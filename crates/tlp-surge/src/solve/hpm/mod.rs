@@ -96,7 +96,7 @@ pub enum HpmError {
     /// eps (a fold, where it meets another root and both disappear, or a singular start).
     #[error(
         "no root of the frequency condition continues from alpha(0) = wn to eps = {target_eps}: \
-         branch lost at eps = {eps} (alpha = {alpha} rad/s): {reason}"
+         branch lost at eps = {eps:.6e} (alpha = {alpha:.9} rad/s): {reason}"
     )]
     NoContinuation {
         /// Why the branch was lost.
