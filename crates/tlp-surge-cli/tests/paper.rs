@@ -25,7 +25,14 @@ const FIGURES: [&str; 12] = [
     "fig12-forced-acceleration-fft",
 ];
 
-const TABLES: [(&str, &str); 10] = [
+const TABLES: [(&str, &str); 14] = [
+    (
+        "free_histories",
+        "t [s],exact x [m],exact v [m/s],exact a [m/s^2],hpm x [m]",
+    ),
+    ("forced_histories", "t [s],hpm x [m]"),
+    ("free_spectra", "omega [rad/s],exact x amplitude [m]"),
+    ("forced_spectra", "omega [rad/s],hpm x amplitude [m]"),
     ("table1", "eps [1/(m^2 s^2)],A [m],printed alpha [rad/s]"),
     ("figure2", "A [m],exact [rad/s]"),
     ("figure3", "eps [1/(m^2 s^2)],exact [rad/s]"),

@@ -812,12 +812,91 @@ fn tables(r: &PaperResults) -> Vec<(&'static str, String)> {
         }
         out.push((name, t.into_string()));
     }
+    for (case, histories, spectra) in [
+        ("free", &r.free.histories, &r.free.spectra),
+        ("forced", &r.forced.histories, &r.forced.spectra),
+    ] {
+        out.push((
+            if case == "free" {
+                "free_histories"
+            } else {
+                "forced_histories"
+            },
+            histories_csv(histories),
+        ));
+        out.push((
+            if case == "free" {
+                "free_spectra"
+            } else {
+                "forced_spectra"
+            },
+            spectra_csv(spectra),
+        ));
+    }
     let mut t = Csv::new(&["method", "max |x - x_exact| over 1000 s [m]"]);
     for (s, e) in &r.free.max_error {
         t.row_text(&[s.name().into(), e.to_string()]);
     }
     out.push(("free_errors", t.into_string()));
     out
+}
+
+/// The time histories of the figures: t, then x, v, a of each method.
+fn histories_csv(histories: &[(Solver, tlp_surge::solve::Trajectory)]) -> String {
+    let mut header = vec!["t [s]".to_string()];
+    for (s, _) in histories {
+        let n = s.name();
+        header.extend([
+            format!("{n} x [m]"),
+            format!("{n} v [m/s]"),
+            format!("{n} a [m/s^2]"),
+        ]);
+    }
+    let refs: Vec<&str> = header.iter().map(String::as_str).collect();
+    let mut t = Csv::new(&refs);
+    let n = histories.iter().map(|(_, h)| h.len()).min().unwrap_or(0);
+    let mut row = Vec::with_capacity(header.len());
+    for k in 0..n {
+        row.clear();
+        row.push(histories[0].1.t[k]);
+        for (_, h) in histories {
+            row.extend([h.x[k], h.v[k], h.a[k]]);
+        }
+        t.row(&row);
+    }
+    t.into_string()
+}
+
+/// The spectra of the figures: omega, then the x, v, a amplitude spectra of each method.
+fn spectra_csv(spectra: &[tlp_surge::report::paper::MethodSpectra]) -> String {
+    let mut header = vec!["omega [rad/s]".to_string()];
+    for s in spectra {
+        let n = s.method.name();
+        header.extend([
+            format!("{n} x amplitude [m]"),
+            format!("{n} v amplitude [m/s]"),
+            format!("{n} a amplitude [m/s^2]"),
+            format!("{n} omega times x amplitude [m/s]"),
+        ]);
+    }
+    let refs: Vec<&str> = header.iter().map(String::as_str).collect();
+    let mut t = Csv::new(&refs);
+    let n = spectra.iter().map(|s| s.omega.len()).min().unwrap_or(0);
+    let mut row = Vec::with_capacity(header.len());
+    for k in 0..n {
+        row.clear();
+        row.push(spectra[0].omega[k]);
+        for s in spectra {
+            row.extend([
+                s.displacement[k],
+                s.velocity[k],
+                s.acceleration[k],
+                s.velocity_from_displacement[k],
+            ]);
+        }
+        t.row(&row);
+    }
+    t.into_string()
 }
 
 /// A piece of the report, rendered both to Markdown and to HTML.
@@ -1008,7 +1087,7 @@ fn blocks(r: &PaperResults, findings: &[Finding], figs: &[Fig]) -> Vec<Block> {
             .collect(),
     ));
     b.push(Heading(2, "Files".into()));
-    b.push(Para("figures/*.svg and *.png (each figure), tables/*.csv (each table), results.json (every number above), report.md (this report in Markdown). Regenerate with `tlp-surge paper --force`.".into()));
+    b.push(Para("figures/*.svg and *.png (each figure), tables/*.csv (each table, and the time histories and spectra drawn in the figures), results.json (every number above), report.md (this report in Markdown). Regenerate with `tlp-surge paper --force`.".into()));
     b
 }
 

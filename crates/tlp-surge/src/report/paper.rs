@@ -187,8 +187,12 @@ pub struct FreeResults {
     /// Largest |x − x_exact| over [0, 1000] s of each method [m].
     pub max_error: Vec<(Solver, f64)>,
     /// Time histories for the figures, first `history` seconds.
+    /// (Left out of the JSON: the report writes them as CSV tables.)
+    #[serde(skip)]
     pub histories: Vec<(Solver, Trajectory)>,
     /// Spectra for Figs 6-9.
+    /// (Left out of the JSON: the report writes them as CSV tables.)
+    #[serde(skip)]
     pub spectra: Vec<MethodSpectra>,
     /// Heun step-size study.
     pub heun_steps: Vec<HeunStep>,
@@ -211,8 +215,12 @@ pub struct ForcedResults {
     /// Peaks of each method by both procedures.
     pub peaks: Vec<PeakTable>,
     /// Time histories for the figures.
+    /// (Left out of the JSON: the report writes them as CSV tables.)
+    #[serde(skip)]
     pub histories: Vec<(Solver, Trajectory)>,
     /// Spectra for Figs 10-12.
+    /// (Left out of the JSON: the report writes them as CSV tables.)
+    #[serde(skip)]
     pub spectra: Vec<MethodSpectra>,
 }
 
