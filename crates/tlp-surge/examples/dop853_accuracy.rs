@@ -2,9 +2,9 @@
 //! `solve_ivp(method="DOP853")` (see `bench/compare-scipy.sh` and `bench/dop853_scipy.py`).
 //!
 //! x'' + x + 0.5 x³ = 0, x(0) = 1 m, v(0) = 0, t in [0, 1000] s, rtol 1e-10, atol 1e-12,
-//! dense output on a 0.01 s grid. The reference is the exact solution x = A cn(w t | m),
-//! w² = wn² + eps A², m = eps A² / (2 w²), with cn computed here by the arithmetic-geometric
-//! mean (Abramowitz & Stegun 16.4), independently of the library.
+//! dense output on a 0.01 s grid. The reference is the library's exact solution
+//! x = A cn(w t | m) (`solve::exact::ExactFree`, itself tested against Abramowitz & Stegun
+//! tables and mpmath); the scipy side uses scipy.special.ellipj.
 //!
 //! ```text
 //! cargo run --release --example dop853_accuracy
@@ -13,30 +13,9 @@
 
 use std::time::Instant;
 use tlp_surge::samples::{paper_free, paper_free_state, PAPER_FREE_AMPLITUDE};
+use tlp_surge::solve::exact::ExactFree;
 use tlp_surge::solve::integrate::{integrate, IntegratorConfig, Method};
-use tlp_surge::solve::OutputGrid;
-
-/// Jacobi cn(u | m) by the AGM and descending Landen transformation, 0 <= m < 1.
-fn jacobi_cn(u: f64, m: f64) -> f64 {
-    let mut a = [0.0_f64; 16];
-    let mut c = [0.0_f64; 16];
-    a[0] = 1.0;
-    let mut b = (1.0 - m).sqrt();
-    c[0] = m.sqrt();
-    let mut n = 0;
-    while c[n].abs() > 1e-16 && n < 15 {
-        let an = a[n];
-        a[n + 1] = 0.5 * (an + b);
-        c[n + 1] = 0.5 * (an - b);
-        b = (an * b).sqrt();
-        n += 1;
-    }
-    let mut phi = (1u64 << n) as f64 * a[n] * u;
-    for k in (1..=n).rev() {
-        phi = 0.5 * (phi + (c[k] / a[k] * phi.sin()).asin());
-    }
-    phi.cos()
-}
+use tlp_surge::solve::{OutputGrid, Response};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let duffing = paper_free();
@@ -61,11 +40,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     let per_solve = start.elapsed().as_secs_f64() / f64::from(solves);
 
-    let w = (duffing.wn().powi(2) + duffing.eps() * amp * amp).sqrt();
-    let m = duffing.eps() * amp * amp / (2.0 * w * w);
+    let exact = ExactFree::new(&duffing, amp)?;
     let tr = &sol.trajectory;
     let max_err = (0..tr.len())
-        .map(|k| (tr.x[k] - amp * jacobi_cn(w * tr.t[k], m)).abs())
+        .map(|k| (tr.x[k] - exact.sample(tr.t[k]).x).abs())
         .fold(0.0, f64::max);
     println!("samples {}", tr.len());
     println!("steps {}", sol.stats.steps);
