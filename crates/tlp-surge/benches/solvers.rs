@@ -5,6 +5,8 @@
 #![allow(missing_docs)]
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use tlp_surge::eom::{State, SurgeEquation};
+use tlp_surge::model::{Case, TendonModel};
 use tlp_surge::samples;
 use tlp_surge::solve::hpm::free::HpmFree;
 use tlp_surge::solve::integrate::{integrate, IntegratorConfig, Method};
@@ -34,6 +36,36 @@ fn integrators(c: &mut Criterion) {
     c.bench_function("dop853 paper free, rtol 1e-10, 1000 s", |b| {
         b.iter(|| integrate(black_box(&eom), initial, &long, &dop).unwrap())
     });
+}
+
+/// The three restoring forces side by side inside RK4 on the MIT/NREL 5-MW TLP, free from
+/// x = 10 m, 1e4 steps of T/200 (4e4 force evaluations per iteration): divide the time by 4e4
+/// for the cost of one evaluation including the RK4 step around it.
+fn restoring_forces(c: &mut Criterion) {
+    let case = Case::from_toml_str(include_str!("../../../cases/mit-nrel-5mw-tlp.toml")).unwrap();
+    let p = case.platform();
+    let period = p.natural_period_s();
+    let steps = 10_000.0;
+    let grid = OutputGrid::new(steps * period / 200.0, steps * period / 2000.0).unwrap();
+    let config = IntegratorConfig {
+        method: Method::Rk4,
+        dt: period / 200.0,
+        ..IntegratorConfig::default()
+    };
+    let initial = State::new(10.0, 0.0).unwrap();
+    let mut group = c.benchmark_group("restoring force in rk4, mit-nrel 10 m, 4e4 evaluations");
+    let cubic = p.duffing(TendonModel::Geometric).unwrap().equation();
+    group.bench_function("cubic", |b| {
+        b.iter(|| integrate(black_box(&cubic), initial, &grid, &config).unwrap())
+    });
+    for model in [TendonModel::Geometric, TendonModel::SetDown] {
+        let g = p.restoring(model).unwrap();
+        let eom = SurgeEquation::new(g, 0.0, 0.0, 0.0).unwrap();
+        group.bench_function(model.name(), |b| {
+            b.iter(|| integrate(black_box(&eom), initial, &grid, &config).unwrap())
+        });
+    }
+    group.finish();
 }
 
 fn hpm(c: &mut Criterion) {
@@ -66,5 +98,5 @@ fn spectrum(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, integrators, hpm, spectrum);
+criterion_group!(benches, integrators, restoring_forces, hpm, spectrum);
 criterion_main!(benches);

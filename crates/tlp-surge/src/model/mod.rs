@@ -40,7 +40,7 @@ pub use case::{Analysis, AnalysisSpec, Case, Location};
 pub use platform::{
     Platform, PlatformSpec, Wave, WaveSpec, DEFAULT_GRAVITY_M_S2, DEFAULT_WATER_DENSITY_KG_M3,
 };
-pub use tendon::{PerUnitMass, TendonModel, TendonState, Tendons};
+pub use tendon::{PerUnitMass, SetdownSolution, TendonModel, TendonState, Tendons};
 
 use thiserror::Error;
 

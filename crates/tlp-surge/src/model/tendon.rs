@@ -92,6 +92,31 @@ pub struct TendonState {
     pub potential_j: f64,
 }
 
+/// Newton steps tried from the quartic guess before the bracketed fallback.
+const NEWTON_STEPS: u32 = 8;
+/// A Newton step below this fraction of |s| is converged: the update's error is of order its
+/// square (quadratic convergence), below one ulp of s.
+const CONVERGED_STEP: f64 = 1e-9;
+
+/// The outcome of one set-down solve ([`Tendons::setdown_solution`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SetdownSolution {
+    /// Set-down s [m] (positive down).
+    pub setdown_m: f64,
+    /// Evaluations of the vertical-balance residual G(s) (and dG/ds) the solve used.
+    pub residual_evaluations: u32,
+}
+
+/// Set-down geometry at one offset (all in m, T in N).
+#[derive(Debug, Clone, Copy)]
+struct SetdownGeometry {
+    s: f64,
+    h: f64,
+    l: f64,
+    e: f64,
+    t: f64,
+}
+
 /// The restoring force of a platform's tendons under one [`TendonModel`].
 ///
 /// Built by [`crate::model::Platform::tendons`]. Offsets x are in metres, forces in newtons.
@@ -118,6 +143,9 @@ pub struct Tendons {
     ea: f64,
     /// Waterplane stiffness ρ g Awp [N/m]; present for SetDown.
     kw: f64,
+    /// Set-down coefficients a [1/m] and b [1/m³] of s = a x² + b x⁴ (0 unless SetDown).
+    sd_a: f64,
+    sd_b: f64,
 }
 
 impl Tendons {
@@ -130,6 +158,16 @@ impl Tendons {
         ea: f64,
         kw: f64,
     ) -> Self {
+        let (sd_a, sd_b) = if model == TendonModel::SetDown {
+            let d = n * ea + kw * l0;
+            (
+                n * (ea - t0) / (2.0 * l0 * l0 * (kw + n * ea / l0)),
+                -n * (ea - t0) * (3.0 * kw * l0 + 4.0 * n * t0 - n * ea)
+                    / (8.0 * l0.powi(3) * d * d),
+            )
+        } else {
+            (0.0, 0.0)
+        };
         Self {
             model,
             n,
@@ -137,6 +175,8 @@ impl Tendons {
             l0,
             ea,
             kw,
+            sd_a,
+            sd_b,
         }
     }
 
@@ -171,18 +211,39 @@ impl Tendons {
 
     /// The small-offset set-down coefficient a [1/m] in s = a x² + O(x⁴) (0 for constant heave).
     pub fn setdown_coefficient(&self) -> f64 {
-        match self.model {
-            TendonModel::SetDown => {
-                self.n * (self.ea - self.t0)
-                    / (2.0 * self.l0 * self.l0 * (self.kw + self.n * self.ea / self.l0))
-            }
-            _ => 0.0,
-        }
+        self.sd_a
+    }
+
+    /// The quartic set-down coefficient b [1/m³] in s = a x² + b x⁴ + O(x⁶) (0 for constant
+    /// heave): b = −n (EA − T0)(3 Kw l0 + 4 n T0 − n EA) / (8 l0³ (n EA + Kw l0)²), from the
+    /// vertical balance expanded to O(x⁴) (derived in the [module doc](super#set-down)).
+    pub fn setdown_quartic_coefficient(&self) -> f64 {
+        self.sd_b
     }
 
     /// Horizontal restoring force F(x) [N] at surge offset `x` [m], exact for the model.
+    ///
+    /// Computes the force only (for SetDown: one set-down solve, usually two residual
+    /// evaluations, see [`Tendons::setdown_solution`]).
+    #[inline]
     pub fn force(&self, x: f64) -> f64 {
-        self.at(x).force_n
+        let (n, t0, l0, ea) = (self.n, self.t0, self.l0, self.ea);
+        match self.model {
+            TendonModel::Paper => {
+                let (k1, k3) = self.cubic();
+                x * (k1 + k3 * x * x)
+            }
+            TendonModel::Geometric => {
+                let x2 = x * x;
+                let l = (l0 * l0 + x2).sqrt();
+                let t = t0 + ea * (x2 / (l + l0)) / l0;
+                n * t * x / l
+            }
+            TendonModel::SetDown => {
+                let g = self.setdown_geometry(x);
+                n * g.t * x / g.l
+            }
+        }
     }
 
     /// Tangent stiffness dF/dx [N/m] at `x` [m] (along the set-down equilibrium for SetDown).
@@ -192,12 +253,18 @@ impl Tendons {
 
     /// Tension per tendon T(x) [N] at `x` [m]; T(0) = T0.
     pub fn tension_per_tendon(&self, x: f64) -> f64 {
-        self.at(x).tension_n
+        match self.model {
+            TendonModel::SetDown => self.setdown_geometry(x).t,
+            _ => self.at(x).tension_n,
+        }
     }
 
     /// Set-down s(x) [m] at `x` [m] (positive down; 0 for the constant-heave models).
     pub fn setdown(&self, x: f64) -> f64 {
-        self.at(x).setdown_m
+        match self.model {
+            TendonModel::SetDown => self.setdown_geometry(x).s,
+            _ => 0.0,
+        }
     }
 
     /// Potential Π(x) = ∫₀ˣ F(s) ds [J], in closed form for every model.
@@ -238,13 +305,9 @@ impl Tendons {
                 }
             }
             TendonModel::SetDown => {
-                let s = self.solve_setdown(x);
+                let SetdownGeometry { s, h, l, e, t } = self.setdown_geometry(x);
                 let kw = self.kw;
                 let x2 = x * x;
-                let h = l0 - s;
-                let l = (x2 + h * h).sqrt();
-                let e = (x2 - s * (l0 + h)) / (l + l0);
-                let t = t0 + ea * e / l0;
                 let l3 = l * l * l;
                 let fx = n * (ea / l0 * x2 / (l * l) + t * h * h / l3);
                 let fh = n * x * h * (ea / (l0 * l * l) - t / l3);
@@ -263,52 +326,171 @@ impl Tendons {
         }
     }
 
-    /// The vertical-balance residual G(s) and its derivative dG/ds at offset x (see module doc).
-    fn residual(&self, x2: f64, s: f64) -> (f64, f64) {
-        let (n, t0, l0, ea, kw) = (self.n, self.t0, self.l0, self.ea, self.kw);
+    /// The set-down s [m] at `x` [m] and how many residual evaluations its solve took.
+    ///
+    /// The solve is Newton's method on the vertical balance G(s) = 0 from the quartic expansion
+    /// s₀ = a x² + b x⁴ ([`Tendons::setdown_coefficient`],
+    /// [`Tendons::setdown_quartic_coefficient`]), so it needs no state and is safe to share
+    /// between threads. Newton converges quadratically near the root: once a step is below
+    /// 1e-9 of |s| the error of the updated iterate is of order (1e-9)² |s| (below one ulp) and
+    /// the update is accepted without another evaluation. For |x| ≤ 0.1 l0 that takes two
+    /// evaluations; a bracketed, bisection-safeguarded Newton takes over if the plain iteration
+    /// has not converged after 8 steps. Constant-heave models report s = 0 and 0 evaluations.
+    ///
+    /// ```
+    /// use tlp_surge::model::{Case, TendonModel};
+    /// let case = Case::from_toml_str(
+    ///     "tendons = 8\npretension_n = 3833338\ntendon_length_m = 152.11\nea_n = 1.5e9\n\
+    ///      hull_mass_kg = 9358024\nwaterplane_area_m2 = 254.469\n",
+    /// )
+    /// .unwrap();
+    /// let t = case.platform().tendons(TendonModel::SetDown).unwrap();
+    /// let sol = t.setdown_solution(10.0);
+    /// assert_eq!(sol.residual_evaluations, 2);
+    /// assert!((sol.setdown_m - t.setdown_coefficient() * 100.0).abs() < 1e-3 * sol.setdown_m);
+    /// ```
+    pub fn setdown_solution(&self, x: f64) -> SetdownSolution {
+        match self.model {
+            TendonModel::SetDown => {
+                let (geo, evals) = self.solve_setdown(x);
+                SetdownSolution {
+                    setdown_m: geo.s,
+                    residual_evaluations: evals,
+                }
+            }
+            _ => SetdownSolution {
+                setdown_m: 0.0,
+                residual_evaluations: 0,
+            },
+        }
+    }
+
+    /// The set-down geometry at `x`: s, h = l0 − s, L, L − l0 and T.
+    #[inline]
+    fn setdown_geometry(&self, x: f64) -> SetdownGeometry {
+        self.solve_setdown(x).0
+    }
+
+    /// The geometry at set-down `s` computed directly (one square root).
+    #[inline]
+    fn geometry_at(&self, x2: f64, s: f64) -> SetdownGeometry {
+        let (t0, l0, ea) = (self.t0, self.l0, self.ea);
         let h = l0 - s;
         let l = (x2 + h * h).sqrt();
         let e = (x2 - s * (l0 + h)) / (l + l0);
-        let t = t0 + ea * e / l0;
-        let g = kw * s + n * t0 * x2 / (l * (l + h)) - n * ea * e * h / (l0 * l);
-        let dg = kw + n * (ea / l0 * h * h / (l * l) + t * x2 / (l * l * l));
-        (g, dg)
+        SetdownGeometry {
+            s,
+            h,
+            l,
+            e,
+            t: t0 + ea * e / l0,
+        }
     }
 
-    /// Solves G(s) = 0 by Newton's method safeguarded by bisection.
+    /// The vertical-balance residual G(s) and its derivative dG/ds at offset x (see module
+    /// doc), with the geometry at s they were computed from.
+    #[inline]
+    fn residual(&self, x2: f64, s: f64) -> (f64, f64, SetdownGeometry) {
+        let (n, t0, l0, ea, kw) = (self.n, self.t0, self.l0, self.ea, self.kw);
+        let geo = self.geometry_at(x2, s);
+        let SetdownGeometry { h, l, e, t, .. } = geo;
+        let inv_l = 1.0 / l;
+        let g = kw * s + n * inv_l * (t0 * x2 / (l + h) - ea * e * h / l0);
+        let dg = kw + n * inv_l * inv_l * (ea / l0 * h * h + t * x2 * inv_l);
+        (g, dg, geo)
+    }
+
+    /// Solves G(s) = 0: Newton from the quartic expansion, accepting the converged update;
+    /// a bracketed Newton-bisection as the fallback. Returns the geometry at the root and the
+    /// residual evaluations used.
     ///
-    /// The root is unique (module doc). Returns NaN for non-finite `x`; never panics.
-    fn solve_setdown(&self, x: f64) -> f64 {
+    /// The root is unique (module doc). Gives NaNs for non-finite `x`; never panics.
+    #[inline]
+    fn solve_setdown(&self, x: f64) -> (SetdownGeometry, u32) {
         if !x.is_finite() {
-            return f64::NAN;
+            let nan = f64::NAN;
+            let g = SetdownGeometry {
+                s: nan,
+                h: nan,
+                l: nan,
+                e: nan,
+                t: nan,
+            };
+            return (g, 0);
         }
-        if x == 0.0 {
-            return 0.0;
-        }
-        let l0 = self.l0;
         let x2 = x * x;
+        let l0 = self.l0;
+        if x2 == 0.0 {
+            return (self.geometry_at(0.0, 0.0), 0);
+        }
+        // The absolute floor covers a root at s = 0 (EA = T0); s is naturally of order x²/l0.
+        let floor = 1e-3 * f64::EPSILON * x2 / l0;
+        let mut s = x2 * (self.sd_a + self.sd_b * x2);
+        let mut evals = 0;
+        while evals < NEWTON_STEPS {
+            let (g, dg, geo) = self.residual(x2, s);
+            evals += 1;
+            let step = g / dg;
+            let next = s - step;
+            // Stay where the residual is defined and the root can be (s < l0).
+            if !(next.is_finite() && dg > 0.0 && next < l0) {
+                break;
+            }
+            if step.abs() <= CONVERGED_STEP * next.abs() + floor {
+                // The geometry at `next` from that at `s` to first order in the step
+                // (dL/ds = −h/L): the neglected terms are of order step² / L, below one ulp.
+                let dl = step * geo.h / geo.l;
+                let e = geo.e + dl;
+                return (
+                    SetdownGeometry {
+                        s: next,
+                        h: geo.h + step,
+                        l: geo.l + dl,
+                        e,
+                        t: self.t0 + self.ea * e / l0,
+                    },
+                    evals,
+                );
+            }
+            s = next;
+        }
+        let (s, evals) = self.solve_setdown_bracketed(x2, evals);
+        (self.geometry_at(x2, s), evals)
+    }
+
+    /// The safeguarded fallback: a sign-changing bracket, Newton steps inside it, bisection
+    /// otherwise. `evals` residual evaluations were spent before.
+    #[cold]
+    #[inline(never)]
+    fn solve_setdown_bracketed(&self, x2: f64, mut evals: u32) -> (f64, u32) {
+        let l0 = self.l0;
+        let floor = 1e-3 * f64::EPSILON * x2 / l0;
+        let done = |s: f64, evals: u32| (s, evals);
         // Bracket: G(l0) = Kw l0 + n T0 > 0 (h -> 0); below, step down until G < 0.
         let mut hi = l0;
         let mut lo = 0.0;
         let mut glo = self.residual(x2, lo).0;
+        evals += 1;
         let mut widen = 0;
         while glo > 0.0 && widen < 200 {
             hi = lo;
             lo = if lo == 0.0 { -l0 } else { 2.0 * lo };
             glo = self.residual(x2, lo).0;
+            evals += 1;
             widen += 1;
         }
         if glo == 0.0 {
-            return lo;
+            return done(lo, evals);
         }
-        let mut s = (self.setdown_coefficient() * x2).clamp(lo, hi);
+        let mut s = (self.sd_a * x2).clamp(lo, hi);
         if !(s > lo && s < hi) {
             s = 0.5 * (lo + hi);
         }
         for _ in 0..200 {
-            let (g, dg) = self.residual(x2, s);
+            let (g, dg, _) = self.residual(x2, s);
+            evals += 1;
             if g == 0.0 {
-                return s;
+                return done(s, evals);
             }
             if g < 0.0 {
                 lo = s;
@@ -316,21 +498,19 @@ impl Tendons {
                 hi = s;
             }
             let newton = s - g / dg;
-            let next = if dg > 0.0 && newton > lo && newton < hi {
-                newton
-            } else {
-                0.5 * (lo + hi)
-            };
-            let step = (next - s).abs();
+            let newton_ok = dg > 0.0 && newton > lo && newton < hi;
+            // A converged Newton step is accepted as it is: its error is of order step².
+            if newton_ok && (newton - s).abs() <= CONVERGED_STEP * newton.abs() + floor {
+                return done(newton, evals);
+            }
+            let next = if newton_ok { newton } else { 0.5 * (lo + hi) };
             s = next;
-            // s is naturally of order x^2 / l0; the absolute floor covers a root at s = 0
-            // (EA = T0).
-            let tol = 2.0 * f64::EPSILON * s.abs() + 1e-3 * f64::EPSILON * x2 / l0;
-            if step <= tol || hi - lo <= tol {
-                return s;
+            let tol = 2.0 * f64::EPSILON * s.abs() + floor;
+            if hi - lo <= tol {
+                return done(s, evals);
             }
         }
-        s
+        done(s, evals)
     }
 
     /// The force per unit mass, for the integrators: g(x) = F(x) / `mass_kg`.
@@ -377,6 +557,7 @@ impl PerUnitMass {
 }
 
 impl RestoringForce for PerUnitMass {
+    #[inline]
     fn restoring(&self, x: f64) -> f64 {
         self.tendons.force(x) / self.mass_kg
     }
