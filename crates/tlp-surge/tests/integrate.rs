@@ -459,21 +459,72 @@ fn stats_are_consistent() {
         assert_eq!(s.accepted_steps, s.steps);
         assert_eq!(s.rejected_steps, 0);
         assert_eq!(s.rhs_evaluations, 1 + k * s.steps, "{method}: {s:?}");
+        assert_eq!(s.output_evaluations + s.dense_evaluations, 0, "{method}");
     }
     // Interpolated output: one more evaluation per sample (the acceleration column).
     let sol = run(&eom, 1.0, 10.0, 0.1, fixed(Method::Rk4, 0.03));
     let s = sol.stats;
     assert_eq!(s.steps, 334);
     let interpolated = sol.trajectory.len() as u64 - 1 - 33; // t = 0 and 0.3, 0.6, .., 9.9 s
-    assert_eq!(s.rhs_evaluations, 1 + 4 * s.steps + interpolated, "{s:?}");
+    assert_eq!(s.output_evaluations, interpolated, "{s:?}");
+    assert_eq!(s.dense_evaluations, 0);
+    assert_eq!(s.rhs_evaluations, 1 + 4 * s.steps, "{s:?}");
+    assert_eq!(s.total_evaluations(), 1 + 4 * s.steps + interpolated);
 
+    // DOP853 with output every 0.5 s: steps of about 0.17 s, so some steps contain a grid time
+    // and some do not; every count is checked against an independent tally of the trajectory.
     let sol = run(&eom, 1.0, 100.0, 0.5, adaptive(1e-10, 1e-12));
     let s = sol.stats;
     assert_eq!(s.accepted_steps + s.rejected_steps, s.steps);
     assert!(s.steps > 10 && s.rejected_steps < s.steps / 5, "{s:?}");
-    let samples = sol.trajectory.len() as u64;
-    assert!(s.rhs_evaluations >= 12 * s.steps + 2, "{s:?}");
-    assert!(s.rhs_evaluations <= 15 * s.steps + 2 + samples, "{s:?}");
+    // Hairer's count: 2 at the start, 11 stages per attempt, the end only when accepted.
+    assert_eq!(
+        s.rhs_evaluations,
+        2 + 11 * s.steps + s.accepted_steps,
+        "{s:?}"
+    );
+    // Every grid time after t = 0 is interpolated except the last, which is a step end.
+    assert_eq!(
+        s.output_evaluations,
+        sol.trajectory.len() as u64 - 2,
+        "{s:?}"
+    );
+    // Three dense stages per step that holds an interior grid time: at most one per sample.
+    assert_eq!(s.dense_evaluations % 3, 0);
+    assert!(s.dense_evaluations <= 3 * s.output_evaluations, "{s:?}");
+    assert!(
+        s.dense_evaluations >= 3 * (s.output_evaluations / 2),
+        "{s:?}"
+    );
+}
+
+/// The step counts of Hairer's DOP853 (a port of `dop853.f`'s step loop run by the review that
+/// filed issue 7) on the paper's free case, rtol 1e-10, atol 1e-12, over 1000 s, and the
+/// evaluation counts that follow from them: 2 + 11 steps + accepted = 75,685 for the stepping,
+/// which is what `dop853.f` reports as NFCN (scipy evaluates the end of rejected steps too and
+/// reports 2 + 12 steps + 12 = 76,070, the 12 for its dense output at the end).
+#[test]
+fn dop853_step_counts_equal_hairers_on_the_paper_case() {
+    let eom = tlp_surge::samples::paper_free().equation();
+    let grid = OutputGrid::new(1000.0, 0.01).unwrap();
+    let sol = integrate(
+        &eom,
+        tlp_surge::samples::paper_free_state(),
+        &grid,
+        &adaptive(1e-10, 1e-12),
+    )
+    .unwrap();
+    let s = sol.stats;
+    assert_eq!(
+        (s.steps, s.accepted_steps, s.rejected_steps),
+        (6338, 5965, 373)
+    );
+    assert_eq!(s.rhs_evaluations, 75_685);
+    assert_eq!(s.rhs_evaluations, 2 + 11 * s.steps + s.accepted_steps);
+    // Steps of about 0.17 s contain interior grid times at output_dt = 0.01 s: three dense
+    // stages each, for all but the first step (the initial-step estimate, below 0.01 s).
+    assert_eq!(s.dense_evaluations, 3 * (s.accepted_steps - 1));
+    assert_eq!(s.output_evaluations, grid.len() as u64 - 2);
 }
 
 #[test]

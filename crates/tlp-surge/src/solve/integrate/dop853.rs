@@ -9,8 +9,9 @@
 //! quadrature and several non-bushy trees up to order 8) and measure the orders of the step and
 //! of the dense output.
 //!
-//! Stages 1..=12 make the step; stage 13 is f(t + h, y1) (first stage of the next step, FSAL);
-//! stages 14..=16 are used only by the dense output and are computed lazily, once per accepted
+//! Stages 1..=12 make the step (11 evaluations: stage 1 is the previous step's last); stage 13
+//! is f(t + h, y1) (first stage of the next step, FSAL), evaluated only once the step has been
+//! accepted, as `dop853.f` does; stages 14..=16 are used only by the dense output and are computed lazily, once per accepted
 //! step that contains an interior output time.
 
 // The tables keep the published 30 digits so they can be compared with the source by eye.
@@ -282,12 +283,25 @@ impl Default for Dop853 {
 
 impl Dop853 {
     /// Evaluates stage `i` (0-based) from the stages before it.
+    ///
+    /// Skips the structural zeros of the tableau: a_i2 = 0 for i >= 4 and a_i3 = 0 for i >= 6
+    /// (1-based), so rows 4..=5 sum over stages 1, 3.. and rows 6.. over stages 1, 4... The
+    /// skipped terms are exact zeros, so the sums (and the step counts) are unchanged bit for bit.
     #[inline]
     fn stage<E: EquationOfMotion + ?Sized>(&mut self, eom: &E, y0: &Sample, h: f64, i: usize) {
         let row = &A[i];
-        let mut sx = 0.0;
-        let mut sv = 0.0;
-        for ((a, kx), kv) in row[..i].iter().zip(&self.kx[..i]).zip(&self.kv[..i]) {
+        let first = match i {
+            0..=2 => 1,
+            3 | 4 => 2,
+            _ => 3,
+        };
+        let mut sx = row[0] * self.kx[0];
+        let mut sv = row[0] * self.kv[0];
+        for ((a, kx), kv) in row[first..i]
+            .iter()
+            .zip(&self.kx[first..i])
+            .zip(&self.kv[first..i])
+        {
             sx += a * kx;
             sv += a * kv;
         }
@@ -355,11 +369,12 @@ impl Stepper for Dop853 {
         for i in 1..12 {
             self.stage(eom, &y0, h, i);
         }
-        let mut bx = 0.0;
-        let mut bv = 0.0;
-        let mut ex = 0.0;
-        let mut ev = 0.0;
-        for j in 0..12 {
+        // b_j = er_j = 0 for stages 2..=5: sum stage 1 and stages 6..=12.
+        let mut bx = B[0] * self.kx[0];
+        let mut bv = B[0] * self.kv[0];
+        let mut ex = ER[0] * self.kx[0];
+        let mut ev = ER[0] * self.kv[0];
+        for j in 5..12 {
             bx += B[j] * self.kx[j];
             bv += B[j] * self.kv[j];
             ex += ER[j] * self.kx[j];
@@ -367,7 +382,6 @@ impl Stepper for Dop853 {
         }
         let x = y0.x + h * bx;
         let v = y0.v + h * bv;
-        let a = eom.acceleration(t1, x, v);
 
         // Error: the 5th-order estimate, damped by the 3rd-order one (Hairer's DOP853).
         let e3x = bx - BHH[0] * self.kx[0] - BHH[1] * self.kx[8] - BHH[2] * self.kx[11];
@@ -381,11 +395,23 @@ impl Stepper for Dop853 {
             deno = 1.0;
         }
         let err = h.abs() * err5 * (1.0 / (2.0 * deno)).sqrt();
+        // The end acceleration (stage 13, FSAL) only once the step is accepted.
         Trial {
-            end: Sample { t: t1, x, v, a },
+            end: Sample {
+                t: t1,
+                x,
+                v,
+                a: f64::NAN,
+            },
             err,
-            evals: 12,
+            evals: 11,
         }
+    }
+
+    #[inline]
+    fn accept<E: EquationOfMotion + ?Sized>(&mut self, eom: &E, end: &mut Sample) -> u64 {
+        end.a = eom.acceleration(end.t, end.x, end.v);
+        1
     }
 
     fn dense<E: EquationOfMotion + ?Sized>(
@@ -420,6 +446,21 @@ mod tests {
             out[i] = dot(&A[i], v);
         }
         out
+    }
+
+    /// The zeros `stage` and the weight sums skip are structural zeros of the tableau.
+    #[test]
+    fn skipped_coefficients_are_zero() {
+        for (i, row) in A.iter().enumerate().skip(3) {
+            assert_eq!(row[1].to_bits(), 0, "a[{i}][1]");
+            if i >= 5 {
+                assert_eq!(row[2].to_bits(), 0, "a[{i}][2]");
+            }
+        }
+        for j in 1..5 {
+            assert_eq!(B[j].to_bits(), 0, "b[{j}]");
+            assert_eq!(ER[j].to_bits(), 0, "er[{j}]");
+        }
     }
 
     #[test]
@@ -535,7 +576,9 @@ mod tests {
                 v: 0.0,
                 a: -1.0,
             };
-            let tr = st.attempt(&Harmonic, y0, h, h, 1e-10, 1e-12);
+            let mut tr = st.attempt(&Harmonic, y0, h, h, 1e-10, 1e-12);
+            assert_eq!(tr.evals, 11);
+            assert_eq!(st.accept(&Harmonic, &mut tr.end), 1);
             e_end.push((tr.end.x - h.cos()).abs() + (tr.end.v + h.sin()).abs());
             let (x, v, evals) = st.dense(&Harmonic, y0, tr.end, h, theta);
             assert_eq!(evals, 3);

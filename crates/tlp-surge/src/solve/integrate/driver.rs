@@ -23,7 +23,8 @@ const SNAP: f64 = 1e-13;
 /// The outcome of one attempted step.
 #[derive(Debug, Clone, Copy)]
 pub(super) struct Trial {
-    /// Candidate end of the step, with `a = eom.acceleration(t1, x1, v1)`.
+    /// Candidate end of the step. Fixed-step methods fill `a = eom.acceleration(t1, x1, v1)`;
+    /// adaptive ones leave it to [`Stepper::accept`], so that a rejected step does not pay for it.
     pub end: Sample,
     /// Weighted error norm (accept when <= 1); 0 for fixed-step methods.
     pub err: f64,
@@ -50,6 +51,14 @@ pub(super) trait Stepper {
         rtol: f64,
         atol: f64,
     ) -> Trial;
+
+    /// Completes the accepted candidate `end` (the acceleration at its end, when `attempt` left
+    /// it out) and returns the evaluations that cost. Default: nothing to do.
+    #[inline]
+    fn accept<E: EquationOfMotion + ?Sized>(&mut self, eom: &E, end: &mut Sample) -> u64 {
+        let _ = (eom, end);
+        0
+    }
 
     /// (x, v) at `y0.t + theta h`, 0 < theta < 1, inside the step just accepted from `y0` to
     /// `y1`, and the acceleration evaluations it cost. Default: quintic Hermite.
@@ -132,10 +141,10 @@ pub(super) fn run<E: EquationOfMotion + ?Sized, S: Stepper>(
         let trial = stepper.attempt(eom, cur, h_try, t1, config.rtol, config.atol);
         stats.steps += 1;
         stats.rhs_evaluations += trial.evals;
-        let end = trial.end;
+        let mut end = trial.end;
 
         if S::ADAPTIVE {
-            let ok = trial.err.is_finite() && is_finite(&end);
+            let ok = trial.err.is_finite() && end.x.is_finite() && end.v.is_finite();
             if !ok || trial.err > 1.0 {
                 // Reject: shrink by err^(1/order)/safety, at most by MIN_FACTOR.
                 let shrink = if ok {
@@ -155,6 +164,10 @@ pub(super) fn run<E: EquationOfMotion + ?Sized, S: Stepper>(
             }
             last_rejected = false;
             h = h_new;
+            stats.rhs_evaluations += stepper.accept(eom, &mut end);
+            if !is_finite(&end) {
+                return Err(IntegrateError::NonFinite { t: t1 });
+            }
         } else if !is_finite(&end) {
             return Err(IntegrateError::NonFinite { t: t1 });
         }
@@ -163,7 +176,7 @@ pub(super) fn run<E: EquationOfMotion + ?Sized, S: Stepper>(
         // method's continuous extension. Rare compared with steps, so kept out of line.
         let snap = SNAP * t1.abs().max(h_try);
         if next_t <= t1 + snap {
-            stats.rhs_evaluations += emit(
+            let (dense, output) = emit(
                 &mut stepper,
                 eom,
                 grid,
@@ -172,6 +185,8 @@ pub(super) fn run<E: EquationOfMotion + ?Sized, S: Stepper>(
                 &mut k,
                 &mut next_t,
             )?;
+            stats.dense_evaluations += dense;
+            stats.output_evaluations += output;
         }
         stats.accepted_steps += 1;
         cur = end;
@@ -180,7 +195,8 @@ pub(super) fn run<E: EquationOfMotion + ?Sized, S: Stepper>(
 }
 
 /// Writes the grid samples in (y0.t, y1.t + snap] of the accepted step `y0 -> y1` of size `h`,
-/// advancing `k` and `next_t`; returns the acceleration evaluations used.
+/// advancing `k` and `next_t`; returns the acceleration evaluations used by the continuous
+/// extension and those at the interpolated samples.
 #[inline(never)]
 fn emit<E: EquationOfMotion + ?Sized, S: Stepper>(
     stepper: &mut S,
@@ -190,8 +206,8 @@ fn emit<E: EquationOfMotion + ?Sized, S: Stepper>(
     trajectory: &mut Trajectory,
     k: &mut usize,
     next_t: &mut f64,
-) -> Result<u64, IntegrateError> {
-    let mut evals = 0;
+) -> Result<(u64, u64), IntegrateError> {
+    let (mut dense, mut output) = (0, 0);
     while *k < grid.len() && *next_t <= y1.t + snap {
         let t = *next_t;
         if (y1.t - t).abs() <= snap {
@@ -200,7 +216,8 @@ fn emit<E: EquationOfMotion + ?Sized, S: Stepper>(
             let theta = (t - y0.t) / h;
             let (x, v, e) = stepper.dense(eom, y0, y1, h, theta);
             let a = eom.acceleration(t, x, v);
-            evals += e + 1;
+            dense += e;
+            output += 1;
             let s = Sample { t, x, v, a };
             if !is_finite(&s) {
                 return Err(IntegrateError::NonFinite { t });
@@ -210,7 +227,7 @@ fn emit<E: EquationOfMotion + ?Sized, S: Stepper>(
         *k += 1;
         *next_t = grid.time(*k);
     }
-    Ok(evals)
+    Ok((dense, output))
 }
 
 /// Initial step size by the heuristic of Hairer, Norsett & Wanner (Solving ODEs I, II.4,

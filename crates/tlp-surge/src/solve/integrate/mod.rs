@@ -33,12 +33,18 @@
 //! # Cost
 //!
 //! Memory is the preallocated [`Trajectory`]; nothing is allocated per step. Every method reuses
-//! the acceleration at the end of a step as the first stage of the next (FSAL), so
-//! [`Stats::rhs_evaluations`] is `1 + k * steps + interpolated samples` with k = 2 (Heun),
-//! 4 (RK4), 1 (Verlet), 3 (Yoshida4). DOP853 uses 12 evaluations per attempted step (11 stages
-//! and the end acceleration), 3 more per accepted step that contains an interior grid time, one
-//! per interpolated sample, and 2 at the start (initial acceleration and initial step
-//! estimate).
+//! the acceleration at the end of a step as the first stage of the next (FSAL). [`Stats`]
+//! counts the evaluations in three parts:
+//!
+//! - [`Stats::rhs_evaluations`], the method's own: `1 + k * steps` with k = 2 (Heun), 4 (RK4),
+//!   1 (Verlet), 3 (Yoshida4); for DOP853 `2 + 11 * steps + accepted_steps`, as in Hairer's
+//!   `dop853.f` (11 new stages per attempted step, the end acceleration only once a step is
+//!   accepted, so a rejected step costs 11; 2 at the start for the initial acceleration and
+//!   the initial-step estimate). This is the number Hairer's NFCN and scipy's `nfev` report
+//!   (scipy evaluates the end of rejected steps too: `2 + 12 * steps`).
+//! - [`Stats::dense_evaluations`]: 3 per accepted DOP853 step that contains an interior grid
+//!   time (the extra stages of its continuous extension); 0 for the fixed-step methods.
+//! - [`Stats::output_evaluations`]: one per interpolated output sample (its acceleration).
 //!
 //! ```
 //! use tlp_surge::solve::integrate::{integrate, IntegratorConfig, Method};
@@ -279,8 +285,24 @@ pub struct Stats {
     pub accepted_steps: u64,
     /// Steps rejected by the error control (always 0 for fixed-step methods).
     pub rejected_steps: u64,
-    /// Evaluations of `eom.acceleration`, including those of the output samples.
+    /// Evaluations of `eom.acceleration` made by the method to step: the stages, the
+    /// acceleration at the start and at the end of every accepted step, and (DOP853) the
+    /// initial-step estimate. Comparable with Hairer's NFCN and scipy's `nfev`.
     pub rhs_evaluations: u64,
+    /// Evaluations for the continuous extension (DOP853: 3 per accepted step that contains an
+    /// interior output time; 0 for the fixed-step methods, whose interpolant is free).
+    pub dense_evaluations: u64,
+    /// Evaluations at the interpolated output samples (the acceleration column), one per
+    /// sample that does not fall on a step end.
+    pub output_evaluations: u64,
+}
+
+impl Stats {
+    /// Every evaluation of `eom.acceleration` in the run: stepping, continuous extension and
+    /// output samples.
+    pub fn total_evaluations(&self) -> u64 {
+        self.rhs_evaluations + self.dense_evaluations + self.output_evaluations
+    }
 }
 
 /// The result of [`integrate`]: the sampled trajectory and the run statistics.
