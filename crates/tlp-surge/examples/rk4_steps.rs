@@ -30,7 +30,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         dt,
         ..Default::default()
     };
-    let eom = paper_free().equation();
+    // Hidden from the optimiser, as a user's parameters are: otherwise the case's constants
+    // (wn = 1, eps = 0.5, no damping, no forcing) would be folded into the loop.
+    let eom = std::hint::black_box(paper_free().equation());
     let start = Instant::now();
     let sol = integrate(&eom, paper_free_state(), &grid, &config)?;
     let seconds = start.elapsed().as_secs_f64();

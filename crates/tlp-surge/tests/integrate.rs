@@ -716,3 +716,33 @@ fn method_names_parse_and_serialize() {
         "{err}"
     );
 }
+
+/// The streaming driver hands over exactly the samples `integrate` keeps, bit for bit, with the
+/// same statistics, for every method.
+#[test]
+fn streaming_gives_the_samples_integrate_keeps() {
+    use tlp_surge::solve::integrate::integrate_with;
+    let eom = duffing(DuffingParams::forced(1.0, 0.5, 1.0, 2.0));
+    let grid = OutputGrid::new(50.0, 0.07).unwrap();
+    for method in Method::ALL {
+        let config = IntegratorConfig {
+            method,
+            dt: 0.013,
+            ..Default::default()
+        };
+        let kept = integrate(&eom, State::rest(), &grid, &config).unwrap();
+        let mut k = 0;
+        let stats = integrate_with(&eom, State::rest(), &grid, &config, |s| {
+            let want = kept.trajectory.get(k);
+            assert_eq!(
+                [s.t, s.x, s.v, s.a].map(f64::to_bits),
+                [want.t, want.x, want.v, want.a].map(f64::to_bits),
+                "{method} sample {k}"
+            );
+            k += 1;
+        })
+        .unwrap();
+        assert_eq!(k, grid.len(), "{method}");
+        assert_eq!(stats, kept.stats, "{method}");
+    }
+}

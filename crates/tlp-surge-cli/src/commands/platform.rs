@@ -6,7 +6,7 @@ use crate::output::TextTable;
 use anyhow::{Context, Result};
 use serde_json::{json, Map, Value};
 use std::path::{Path, PathBuf};
-use tlp_surge::eom::{Duffing, DuffingParams, EquationOfMotion, SurgeEquation};
+use tlp_surge::eom::{Duffing, DuffingParams, SurgeEquation};
 use tlp_surge::error::InvalidParameter;
 use tlp_surge::model::{Case, PerUnitMass, Platform, TendonModel, Tendons, Wave};
 use tlp_surge::solve::Trajectory;
@@ -20,7 +20,8 @@ pub struct PhysicalCase {
     pub model: TendonModel,
     pub tendons: Tendons,
     pub duffing: Duffing,
-    pub eom: Box<dyn EquationOfMotion>,
+    /// The exact-force equation, concrete so that the integrators run monomorphised on it.
+    pub eom: SurgeEquation<PerUnitMass>,
     pub amplitude: Option<f64>,
     pub duration: Option<f64>,
     pub output_dt: Option<f64>,
@@ -110,7 +111,7 @@ impl PhysicalCase {
             model,
             tendons,
             duffing,
-            eom: Box::new(eom),
+            eom,
             amplitude,
             duration: analysis.duration_s(),
             output_dt: analysis.output_dt_s(),

@@ -6,8 +6,9 @@ use crate::output::{Csv, OutputDir, TextTable};
 use crate::UsageError;
 use anyhow::{Context, Result};
 use serde_json::{json, Map, Value};
-use tlp_surge::eom::{Duffing, DuffingParams, EquationOfMotion, State};
+use tlp_surge::eom::{Duffing, DuffingParams, State, SurgeEquation};
 use tlp_surge::error::InvalidParameter;
+use tlp_surge::model::PerUnitMass;
 use tlp_surge::report::{compare_peaks, run_analysis, Analysis, AnalysisConfig, Solver};
 use tlp_surge::solve::hpm::forced::RootSearch;
 use tlp_surge::solve::integrate::IntegratorConfig;
@@ -30,7 +31,7 @@ pub fn free(a: FreeArgs) -> Result<()> {
         return execute(
             case.duffing,
             initial,
-            Some(&*case.eom),
+            Some(&case.eom),
             a.run,
             Kind::Free,
             None,
@@ -56,7 +57,7 @@ pub fn forced(a: ForcedArgs) -> Result<()> {
         return execute(
             case.duffing,
             initial,
-            Some(&*case.eom),
+            Some(&case.eom),
             a.run,
             Kind::Forced,
             search,
@@ -106,7 +107,7 @@ fn root_search(lo: Option<f64>, hi: Option<f64>, duffing: &Duffing) -> Result<Op
 fn execute(
     duffing: Duffing,
     initial: State,
-    eom: Option<&dyn EquationOfMotion>,
+    eom: Option<&SurgeEquation<PerUnitMass>>,
     run: RunArgs,
     kind: Kind,
     search: Option<RootSearch>,

@@ -1,7 +1,8 @@
 //! Run a set of methods on one case, sample every one on the same output grid, take spectra.
 
-use crate::eom::{Duffing, DuffingParams, EquationOfMotion, State};
+use crate::eom::{Duffing, DuffingParams, EquationOfMotion, State, SurgeEquation};
 use crate::error::InvalidParameter;
+use crate::model::PerUnitMass;
 use crate::solve::exact::ExactFree;
 use crate::solve::hpm::forced::{HpmForced, RootSearch};
 use crate::solve::hpm::free::HpmFree;
@@ -201,9 +202,14 @@ impl Analysis {
 
 /// Runs the configured methods on `duffing` from `initial`.
 ///
-/// The closed forms (exact, HPM, linear) use `duffing`; the integrators use `eom` when given (e.g.
-/// a platform's exact tendon force), else `duffing.equation()`. Free exact and HPM require
-/// `initial.v == 0` and take `initial.x` as the amplitude A.
+/// The closed forms (exact, HPM, linear) use `duffing`; the integrators use `eom` when given (a
+/// platform's exact tendon force, [`crate::model::Platform::equation`]), else
+/// `duffing.equation()`. Free exact and HPM require `initial.v == 0` and take `initial.x` as the
+/// amplitude A.
+///
+/// The equation is matched once here and the integrators run monomorphised on its concrete
+/// type ([`run_analysis_with`]), so the integration loop is the same machine code as a direct
+/// call of [`integrate`] on that type: no indirect call per evaluation.
 ///
 /// # Errors
 /// The first solver error: exact or HPM asked for a case they cannot solve, no HPM root,
@@ -211,7 +217,23 @@ impl Analysis {
 pub fn run_analysis(
     duffing: &Duffing,
     initial: State,
-    eom: Option<&dyn EquationOfMotion>,
+    eom: Option<&SurgeEquation<PerUnitMass>>,
+    config: &AnalysisConfig,
+) -> Result<Analysis, Error> {
+    match eom {
+        Some(eom) => run_analysis_with(duffing, initial, eom, config),
+        None => run_analysis_with(duffing, initial, &duffing.equation(), config),
+    }
+}
+
+/// [`run_analysis`] with any equation of motion for the integrators, monomorphised on its type.
+///
+/// # Errors
+/// As [`run_analysis`].
+pub fn run_analysis_with<E: EquationOfMotion>(
+    duffing: &Duffing,
+    initial: State,
+    eom: &E,
     config: &AnalysisConfig,
 ) -> Result<Analysis, Error> {
     config.integrator.validate()?;
@@ -230,8 +252,6 @@ pub fn run_analysis(
         force: duffing.force(),
         omega: duffing.omega(),
     })?;
-    let own_eom = duffing.equation();
-    let eom: &dyn EquationOfMotion = eom.unwrap_or(&own_eom);
     let mut analyzer = SpectrumAnalyzer::new();
     let mut methods = Vec::with_capacity(solvers.len());
     let mut hpm = None;
@@ -263,12 +283,12 @@ pub fn run_analysis(
 
 /// Runs one solver of [`run_analysis`].
 #[allow(clippy::too_many_arguments)]
-fn run_one(
+fn run_one<E: EquationOfMotion>(
     solver: Solver,
     duffing: &Duffing,
     undamped: &Duffing,
     initial: State,
-    eom: &dyn EquationOfMotion,
+    eom: &E,
     config: &AnalysisConfig,
     analyzer: &mut SpectrumAnalyzer,
     hpm: &mut Option<HpmSummary>,

@@ -10,6 +10,8 @@ pub mod compare;
 pub mod frequency;
 pub mod paper;
 
-pub use analysis::{run_analysis, Analysis, AnalysisConfig, HpmSummary, MethodResult, Solver};
+pub use analysis::{
+    run_analysis, run_analysis_with, Analysis, AnalysisConfig, HpmSummary, MethodResult, Solver,
+};
 pub use compare::{compare_peaks, ComparisonRow, Quantity};
 pub use frequency::{table1, FrequencyComparison, Table1Entry};

@@ -5,9 +5,9 @@
 //! (fixed `dt`, or the standard controller of Hairer, Norsett & Wanner, Solving ODEs I, II.4,
 //! for adaptive methods), checks the state, writes the output grid and counts everything.
 
-use super::{IntegrateError, IntegratorConfig, Solution, Stats};
+use super::{IntegrateError, IntegratorConfig, Stats};
 use crate::eom::{EquationOfMotion, State};
-use crate::solve::{OutputGrid, Sample, Trajectory};
+use crate::solve::{OutputGrid, Sample};
 
 /// Safety factor of the step-size controller.
 const SAFETY: f64 = 0.9;
@@ -81,16 +81,17 @@ fn is_finite(s: &Sample) -> bool {
     s.x.is_finite() && s.v.is_finite() && s.a.is_finite()
 }
 
-/// Runs `stepper` over `grid`. `config` has been validated and `initial` is finite.
-pub(super) fn run<E: EquationOfMotion + ?Sized, S: Stepper>(
+/// Runs `stepper` over `grid`, handing every output sample to `sink` in time order. `config`
+/// has been validated and `initial` is finite.
+pub(super) fn run<E: EquationOfMotion + ?Sized, S: Stepper, K: FnMut(Sample)>(
     eom: &E,
     initial: State,
     grid: &OutputGrid,
     config: &IntegratorConfig,
     mut stepper: S,
-) -> Result<Solution, IntegrateError> {
+    mut sink: K,
+) -> Result<Stats, IntegrateError> {
     let n_out = grid.len();
-    let mut trajectory = Trajectory::with_capacity(grid.output_dt(), n_out);
     let mut stats = Stats::default();
 
     let mut cur = Sample {
@@ -103,7 +104,7 @@ pub(super) fn run<E: EquationOfMotion + ?Sized, S: Stepper>(
     if !is_finite(&cur) {
         return Err(IntegrateError::NonFinite { t: 0.0 });
     }
-    trajectory.push(cur);
+    sink(cur);
 
     let t_end = grid.time(n_out - 1);
     let mut k = 1usize;
@@ -181,7 +182,7 @@ pub(super) fn run<E: EquationOfMotion + ?Sized, S: Stepper>(
                 eom,
                 grid,
                 (cur, end, h_try, snap),
-                &mut trajectory,
+                &mut sink,
                 &mut k,
                 &mut next_t,
             )?;
@@ -191,19 +192,19 @@ pub(super) fn run<E: EquationOfMotion + ?Sized, S: Stepper>(
         stats.accepted_steps += 1;
         cur = end;
     }
-    Ok(Solution { trajectory, stats })
+    Ok(stats)
 }
 
 /// Writes the grid samples in (y0.t, y1.t + snap] of the accepted step `y0 -> y1` of size `h`,
 /// advancing `k` and `next_t`; returns the acceleration evaluations used by the continuous
 /// extension and those at the interpolated samples.
 #[inline(never)]
-fn emit<E: EquationOfMotion + ?Sized, S: Stepper>(
+fn emit<E: EquationOfMotion + ?Sized, S: Stepper, K: FnMut(Sample)>(
     stepper: &mut S,
     eom: &E,
     grid: &OutputGrid,
     (y0, y1, h, snap): (Sample, Sample, f64, f64),
-    trajectory: &mut Trajectory,
+    sink: &mut K,
     k: &mut usize,
     next_t: &mut f64,
 ) -> Result<(u64, u64), IntegrateError> {
@@ -211,7 +212,7 @@ fn emit<E: EquationOfMotion + ?Sized, S: Stepper>(
     while *k < grid.len() && *next_t <= y1.t + snap {
         let t = *next_t;
         if (y1.t - t).abs() <= snap {
-            trajectory.push(Sample { t, ..y1 });
+            sink(Sample { t, ..y1 });
         } else {
             let theta = (t - y0.t) / h;
             let (x, v, e) = stepper.dense(eom, y0, y1, h, theta);
@@ -222,7 +223,7 @@ fn emit<E: EquationOfMotion + ?Sized, S: Stepper>(
             if !is_finite(&s) {
                 return Err(IntegrateError::NonFinite { t });
             }
-            trajectory.push(s);
+            sink(s);
         }
         *k += 1;
         *next_t = grid.time(*k);

@@ -32,7 +32,9 @@
 //!
 //! # Cost
 //!
-//! Memory is the preallocated [`Trajectory`]; nothing is allocated per step. Every method reuses
+//! Memory is the preallocated [`Trajectory`] (32 bytes per output sample: t, x, v, a); nothing
+//! is allocated per step. [`integrate_with`] streams the samples to a closure instead and keeps
+//! nothing, for records too long to keep or consumers that need one sample at a time. Every method reuses
 //! the acceleration at the end of a step as the first stage of the next (FSAL). [`Stats`]
 //! counts the evaluations in three parts:
 //!
@@ -71,7 +73,7 @@ mod symplectic;
 
 use crate::eom::{EquationOfMotion, State};
 use crate::error::{positive, InvalidParameter};
-use crate::solve::{OutputGrid, Trajectory};
+use crate::solve::{OutputGrid, Sample, Trajectory};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::str::FromStr;
@@ -334,17 +336,59 @@ pub fn integrate<E: EquationOfMotion + ?Sized>(
     grid: &OutputGrid,
     config: &IntegratorConfig,
 ) -> Result<Solution, IntegrateError> {
+    let mut trajectory = Trajectory::with_capacity(grid.output_dt(), grid.len());
+    let stats = integrate_with(eom, initial, grid, config, |s| trajectory.push(s))?;
+    Ok(Solution { trajectory, stats })
+}
+
+/// Integrates like [`integrate`] but hands each output sample to `sink`, in time order, instead
+/// of keeping the record: memory stays constant whatever the duration, and nothing is allocated
+/// (the stepper state lives on the stack). For long records whose consumer needs one sample at a
+/// time: statistics, extremes, rainflow counting, a file written as it goes.
+///
+/// `sink` receives exactly `grid.len()` samples (the same values [`integrate`] would store)
+/// when the run succeeds; on an error it has received the samples before the failure.
+///
+/// ```
+/// use tlp_surge::solve::integrate::{integrate, integrate_with, IntegratorConfig, Method};
+/// use tlp_surge::solve::OutputGrid;
+/// use tlp_surge::samples::{paper_free, paper_free_state};
+///
+/// let eom = paper_free().equation();
+/// let grid = OutputGrid::new(100.0, 0.01).unwrap();
+/// let config = IntegratorConfig { method: Method::Rk4, ..Default::default() };
+/// let (mut n, mut max_x) = (0usize, f64::NEG_INFINITY);
+/// let stats = integrate_with(&eom, paper_free_state(), &grid, &config, |s| {
+///     n += 1;
+///     max_x = max_x.max(s.x);
+/// })
+/// .unwrap();
+/// assert_eq!(n, grid.len());
+/// assert_eq!(max_x, 1.0); // the start, x(0) = A = 1 m, is the largest displacement
+/// let kept = integrate(&eom, paper_free_state(), &grid, &config).unwrap();
+/// assert_eq!(stats, kept.stats);
+/// ```
+///
+/// # Errors
+/// As [`integrate`].
+pub fn integrate_with<E: EquationOfMotion + ?Sized, K: FnMut(Sample)>(
+    eom: &E,
+    initial: State,
+    grid: &OutputGrid,
+    config: &IntegratorConfig,
+    sink: K,
+) -> Result<Stats, IntegrateError> {
     config.validate()?;
     crate::error::finite("x0", initial.x)?;
     crate::error::finite("v0", initial.v)?;
     match config.method {
-        Method::Heun => driver::run(eom, initial, grid, config, heun::Heun),
-        Method::Rk4 => driver::run(eom, initial, grid, config, rk4::Rk4),
+        Method::Heun => driver::run(eom, initial, grid, config, heun::Heun, sink),
+        Method::Rk4 => driver::run(eom, initial, grid, config, rk4::Rk4, sink),
         Method::Symplectic | Method::Yoshida4 if !eom.is_velocity_independent() => {
             Err(IntegrateError::SymplecticNeedsUndamped)
         }
-        Method::Symplectic => driver::run(eom, initial, grid, config, symplectic::Verlet),
-        Method::Yoshida4 => driver::run(eom, initial, grid, config, symplectic::Yoshida4),
-        Method::Dop853 => driver::run(eom, initial, grid, config, dop853::Dop853::default()),
+        Method::Symplectic => driver::run(eom, initial, grid, config, symplectic::Verlet, sink),
+        Method::Yoshida4 => driver::run(eom, initial, grid, config, symplectic::Yoshida4, sink),
+        Method::Dop853 => driver::run(eom, initial, grid, config, dop853::Dop853::default(), sink),
     }
 }
