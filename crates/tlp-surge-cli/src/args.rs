@@ -127,6 +127,10 @@ pub struct RunArgs {
     /// Print one JSON document on stdout instead of tables.
     #[arg(long)]
     pub json: bool,
+    /// Largest record (output samples per method) to run; a longer one is refused before it
+    /// starts [default: whatever keeps the estimated memory within half the physical memory].
+    #[arg(long, value_name = "N")]
+    pub max_samples: Option<u64>,
 }
 
 /// Flags of `free`.

@@ -9,6 +9,7 @@ use serde_json::{json, Map, Value};
 use tlp_surge::eom::{Duffing, DuffingParams, State, SurgeEquation};
 use tlp_surge::error::InvalidParameter;
 use tlp_surge::model::PerUnitMass;
+use tlp_surge::report::memory::{human_bytes, AnalysisMemory};
 use tlp_surge::report::{compare_peaks, run_analysis, Analysis, AnalysisConfig, Solver};
 use tlp_surge::solve::hpm::forced::RootSearch;
 use tlp_surge::solve::integrate::IntegratorConfig;
@@ -176,6 +177,7 @@ fn execute(
     if run.peaks == 0 {
         return Err(UsageError("invalid peaks = 0: must be at least 1".into()).into());
     }
+    check_memory(&grid, &duffing, &solvers, case.is_some(), run.max_samples)?;
     let out = match &run.out {
         Some(dir) => Some(OutputDir::create(dir, run.overwrite, "--overwrite")?),
         None => None,
@@ -235,6 +237,59 @@ fn execute(
         print_text(&analysis, &config, kind, reference, &at, case);
         Ok(())
     }
+}
+
+/// Refuses, before anything runs, a record whose memory would exceed the limit: `--max-samples`
+/// when given, else half the physical memory (when it can be read).
+fn check_memory(
+    grid: &OutputGrid,
+    duffing: &Duffing,
+    solvers: &[Solver],
+    with_case: bool,
+    max_samples: Option<u64>,
+) -> Result<()> {
+    let mut kept: Vec<Solver> = if solvers.is_empty() {
+        Solver::applicable(duffing)
+    } else {
+        solvers.to_vec()
+    };
+    kept.sort_by_key(|s| s.name());
+    kept.dedup();
+    // With --case, the tendon-model comparison keeps one more DOP853 record at a time.
+    let estimate = AnalysisMemory::new(grid, kept.len() + usize::from(with_case));
+    let reduce = "reduce --duration, raise --output-dt or run fewer --method";
+    if let Some(max) = max_samples {
+        if estimate.samples > max {
+            return Err(UsageError(format!(
+                "the record has {} samples per method, more than --max-samples = {max} ({estimate}); \
+                 {reduce}, or raise --max-samples",
+                estimate.samples
+            ))
+            .into());
+        }
+        return Ok(());
+    }
+    if let Some(total) = physical_memory_bytes() {
+        let limit = total / 2;
+        if estimate.bytes() > limit {
+            return Err(UsageError(format!(
+                "the run would need {estimate}, more than half the physical memory ({}); \
+                 {reduce}, or pass --max-samples {} to run it anyway",
+                human_bytes(limit),
+                estimate.samples
+            ))
+            .into());
+        }
+    }
+    Ok(())
+}
+
+/// MemTotal of /proc/meminfo in bytes (Linux); None elsewhere.
+fn physical_memory_bytes() -> Option<u64> {
+    let info = std::fs::read_to_string("/proc/meminfo").ok()?;
+    let line = info.lines().find(|l| l.starts_with("MemTotal:"))?;
+    let kb: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    kb.checked_mul(1024)
 }
 
 fn summary_json(

@@ -4,10 +4,12 @@
 //! - [`frequency`]: free-vibration frequencies by every formula against the exact one, Table 1.
 //! - [`analysis`]: run a set of methods on one case, sample them on one grid, take spectra.
 //! - [`compare`]: the paper-style tables of dominant peaks and percent differences.
+//! - [`memory`]: the memory an analysis will need, estimated before it runs.
 
 pub mod analysis;
 pub mod compare;
 pub mod frequency;
+pub mod memory;
 pub mod paper;
 
 pub use analysis::{
