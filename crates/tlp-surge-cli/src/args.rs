@@ -1,5 +1,6 @@
 //! Command-line flags in their raw form; `commands` validates them into library types.
 
+use crate::numeric::{count, number, Range};
 use clap::{Args, Parser, Subcommand};
 use std::path::PathBuf;
 
@@ -60,13 +61,13 @@ pub struct PaperArgs {
 #[derive(Debug, Args)]
 pub struct FrequencyArgs {
     /// Linear natural frequency wn [rad/s], > 0.
-    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true, value_parser = number(Range::positive("rad/s")))]
     pub wn: f64,
     /// Cubic coefficient eps [1/(m^2 s^2)] (negative: softening).
-    #[arg(long, default_value_t = 0.5, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 0.5, allow_hyphen_values = true, value_parser = number(Range::finite("1/(m^2 s^2)")))]
     pub eps: f64,
     /// Initial amplitude A [m] (x(0) = A, x'(0) = 0).
-    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true, value_parser = number(Range::finite("m")))]
     pub amplitude: f64,
     /// Print one JSON document on stdout instead of a table.
     #[arg(long)]
@@ -82,34 +83,35 @@ pub struct RunArgs {
     #[arg(long, value_delimiter = ',', value_name = "M,...")]
     pub method: Vec<String>,
     /// Fixed step of heun, rk4, symplectic and yoshida4 [s].
-    #[arg(long, default_value_t = 0.01, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 0.01, allow_hyphen_values = true, value_parser = number(Range::positive("s")))]
     pub dt: f64,
     /// Relative tolerance of dop853.
-    #[arg(long, default_value = "1e-10", allow_negative_numbers = true)]
+    #[arg(long, default_value = "1e-10", allow_hyphen_values = true, value_parser = number(Range::half_open(1e-14, 1.0, "")))]
     pub rtol: f64,
     /// Absolute tolerance of dop853 [m, m/s].
-    #[arg(long, default_value = "1e-12", allow_negative_numbers = true)]
+    #[arg(long, default_value = "1e-12", allow_hyphen_values = true, value_parser = number(Range::non_negative("m, m/s")))]
     pub atol: f64,
     /// Length of the record [s] [default: 1000, or the case file's duration_s].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number(Range::positive("s")))]
     pub duration: Option<f64>,
     /// Spacing of the output samples [s], independent of the integration step [default: 0.01,
     /// or the case file's output_dt_s].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number(Range::positive("s")))]
     pub output_dt: Option<f64>,
     /// Spectral procedure: `accurate` (Hann, interpolated, least-squares refined) or `paper`
     /// (rectangular window, largest bin, v and a peaks as omega and omega^2 times x's).
     #[arg(long, default_value = "accurate")]
     pub spectrum: String,
     /// Number of spectral peaks reported per quantity.
-    #[arg(long, default_value_t = 3)]
-    pub peaks: usize,
+    #[arg(long, default_value_t = 3, allow_hyphen_values = true, value_parser = count(1, 1000))]
+    pub peaks: u64,
     /// Times [s] at which samples are reported, comma-separated, within [0, duration].
     #[arg(
         long,
         value_delimiter = ',',
-        allow_negative_numbers = true,
-        value_name = "T,..."
+        value_name = "T,...",
+        allow_hyphen_values = true,
+        value_parser = number(Range::non_negative("s"))
     )]
     pub at: Vec<f64>,
     /// Reference method for the percent differences [default: exact if run, else dop853].
@@ -127,22 +129,30 @@ pub struct RunArgs {
     /// Print one JSON document on stdout instead of tables.
     #[arg(long)]
     pub json: bool,
+    /// Refuse runs whose fixed-step methods would take more steps than this (duration / dt per
+    /// method; raise it for long runs: about 1e8 steps take a few seconds).
+    #[arg(long, default_value_t = DEFAULT_MAX_STEPS, value_name = "N",
+          allow_hyphen_values = true, value_parser = count(1, 1_000_000_000_000))]
+    pub max_steps: u64,
 }
+
+/// Default of `--max-steps`.
+pub const DEFAULT_MAX_STEPS: u64 = 100_000_000;
 
 /// Flags of `free`.
 #[derive(Debug, Args)]
 pub struct FreeArgs {
     /// Linear natural frequency wn [rad/s], > 0 [default: 1, the paper's case].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number(Range::positive("rad/s")))]
     pub wn: Option<f64>,
     /// Cubic coefficient eps [1/(m^2 s^2)] [default: 0.5].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number(Range::finite("1/(m^2 s^2)")))]
     pub eps: Option<f64>,
     /// Initial amplitude A [m] [default: 1, or the case file's amplitude_m with --case].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number(Range::finite("m")))]
     pub amplitude: Option<f64>,
     /// Damping ratio zeta in [0, 1) [default: 0, or the case file's damping with --case].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number(Range::half_open(0.0, 1.0, "")))]
     pub zeta: Option<f64>,
     /// A platform case file (TOML) instead of --wn/--eps: physical units (m, s, N).
     #[arg(long, value_name = "CASE.toml", conflicts_with_all = ["wn", "eps"])]
@@ -159,31 +169,31 @@ pub struct FreeArgs {
 #[derive(Debug, Args)]
 pub struct ForcedArgs {
     /// Linear natural frequency wn [rad/s], > 0 [default: 1, the paper's case].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number(Range::positive("rad/s")))]
     pub wn: Option<f64>,
     /// Cubic coefficient eps [1/(m^2 s^2)] [default: 0.5].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number(Range::finite("1/(m^2 s^2)")))]
     pub eps: Option<f64>,
     /// Forcing amplitude per unit mass f [m/s^2] [default: 1].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number(Range::finite("m/s^2")))]
     pub force: Option<f64>,
     /// Forcing frequency W [rad/s], > 0 [default: 2].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number(Range::positive("rad/s")))]
     pub omega: Option<f64>,
-    /// Initial displacement [m] [default: 0].
-    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    /// Initial displacement [m].
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true, value_parser = number(Range::finite("m")))]
     pub x0: f64,
-    /// Initial velocity [m/s] [default: 0].
-    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    /// Initial velocity [m/s].
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true, value_parser = number(Range::finite("m/s")))]
     pub v0: f64,
     /// Damping ratio zeta in [0, 1) [default: 0, or the case file's damping with --case].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number(Range::half_open(0.0, 1.0, "")))]
     pub zeta: Option<f64>,
     /// Lower end of the HPM root search for alpha [rad/s].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number(Range::positive("rad/s")))]
     pub alpha_min: Option<f64>,
     /// Upper end of the HPM root search for alpha [rad/s].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number(Range::positive("rad/s")))]
     pub alpha_max: Option<f64>,
     /// A platform case file (TOML) instead of --wn/--eps/--force/--omega (m, s, N).
     #[arg(long, value_name = "CASE.toml", conflicts_with_all = ["wn", "eps", "force", "omega"])]
@@ -210,12 +220,13 @@ pub struct PlatformArgs {
     #[arg(
         long,
         value_delimiter = ',',
-        allow_negative_numbers = true,
-        value_name = "X,..."
+        value_name = "X,...",
+        allow_hyphen_values = true,
+        value_parser = number(Range::finite("m"))
     )]
     pub offsets: Vec<f64>,
     /// Amplitude [m] at which eps A^2 / wn^2 is reported [default: the case's, else 10 m].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number(Range::finite("m")))]
     pub amplitude: Option<f64>,
     /// Print one JSON document on stdout instead of tables.
     #[arg(long)]

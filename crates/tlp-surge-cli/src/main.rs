@@ -5,6 +5,7 @@
 
 mod args;
 mod commands;
+mod numeric;
 mod output;
 
 use clap::Parser;
@@ -42,7 +43,14 @@ fn main() -> ExitCode {
         Err(e) => {
             // clap prints help/version to stdout (exit 0) and usage errors to stderr (exit 2).
             let code = e.exit_code();
-            let _ = e.print();
+            match invalid_value_message(&e) {
+                Some(message) => {
+                    eprintln!("error: {message}\n\nFor more information, try '--help'.")
+                }
+                None => {
+                    let _ = e.print();
+                }
+            }
             return ExitCode::from(code.clamp(0, 255) as u8);
         }
     };
@@ -54,6 +62,29 @@ fn main() -> ExitCode {
             ExitCode::from(code)
         }
     }
+}
+
+/// A value refused by a flag's parser, in the same words as every other refusal:
+/// `invalid --wn = -1: must be a finite number > 0 rad/s` (clap's own wording puts the flag's
+/// value name and quotes around it).
+fn invalid_value_message(e: &clap::Error) -> Option<String> {
+    use clap::error::{ContextKind, ContextValue, ErrorKind};
+    if e.kind() != ErrorKind::ValueValidation {
+        return None;
+    }
+    let flag = match e.get(ContextKind::InvalidArg)? {
+        ContextValue::String(s) => s.split_whitespace().next()?.to_string(),
+        _ => return None,
+    };
+    let value = match e.get(ContextKind::InvalidValue)? {
+        ContextValue::String(s) => s.clone(),
+        _ => return None,
+    };
+    let why = std::error::Error::source(e)?.to_string();
+    if why.is_empty() {
+        return None;
+    }
+    Some(format!("invalid {flag} = {value}: {why}"))
 }
 
 /// 2 when the error chain holds a usage error or a library error caused by invalid input,

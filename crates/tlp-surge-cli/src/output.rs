@@ -1,56 +1,184 @@
-//! Writing results: output folders built in a temporary sibling and renamed into place, so a
-//! failed run leaves nothing half-written and an existing result is never replaced silently.
+//! Writing results: the one place that decides where output folders go and when an existing one
+//! may be replaced. Every command that writes a folder uses [`OutputDir`].
+//!
+//! # Rules
+//!
+//! - A folder is built in a hidden temporary sibling `.NAME.tmp-PID` and moved into place in one
+//!   atomic step when complete, so a failed or killed run never leaves a half-written folder.
+//! - Every folder tlp-surge writes holds a marker file, [`MARKER`], naming the command that wrote
+//!   it. Only such folders are ever replaced; a non-empty folder without the marker (user data,
+//!   the working directory, a folder of an older tlp-surge) is refused, **even with
+//!   `--force`/`--overwrite`**. An empty folder is used as if it did not exist. A file is refused.
+//! - [`Replace::SameCommand`] (`paper`): a folder written by the same command is replaced without
+//!   asking, so rerunning a command just works; a folder of another command needs the flag.
+//!   [`Replace::WithFlag`] (`free`, `forced`): any earlier result needs the flag
+//!   (`--overwrite`).
+//! - `--out` naming a symbolic link (dangling or not) is refused: the link would be replaced by a
+//!   real folder, or followed to a place the user did not name. Pass the link's target instead.
+//! - The folder that holds the working directory is refused.
+//! - Everything is checked in [`OutputDir::create`], before computing, and again at commit.
+//!
+//! # Atomicity
+//!
+//! On Linux the commit is `renameat2(2)`: `RENAME_NOREPLACE` to create (so of two runs started
+//! together exactly one wins and the other is refused, never silently replaced) and
+//! `RENAME_EXCHANGE` to replace (the old folder and the new one swap in one step; the old one is
+//! then deleted, and a kill in between leaves the old folder in the run's temporary sibling,
+//! which the next run cleans). The `rustix` crate gives a safe wrapper for the system call
+//! (the workspace forbids `unsafe`). Where the OS or the file system lacks `renameat2` (other
+//! systems, some network file systems) the check and the rename are done under a lock file
+//! `.NAME.lock` created with `O_EXCL`; a replaced folder is moved aside to `.NAME.old-PID` first,
+//! and the next run restores it (if the new one never arrived) or deletes it.
+//!
+//! Temporary siblings, moved-aside folders and lock files of runs whose process is gone (and
+//! that carry the marker) are cleaned by the next run on the same target.
 
-use anyhow::{bail, Context, Result};
+use anyhow::{Context, Result};
 use std::fs;
+use std::io;
 use std::path::{Path, PathBuf};
 
 use crate::UsageError;
 
+/// Name of the marker file in every folder tlp-surge writes. It holds one JSON object:
+/// `{"tool": "tlp-surge", "command": "paper", "version": "0.1.0"}`.
+pub const MARKER: &str = ".tlp-surge-output";
+
+/// When an existing tlp-surge folder may be replaced.
+#[derive(Debug, Clone, Copy)]
+pub enum Replace {
+    /// A folder written by the same command is replaced without asking; one written by another
+    /// command needs the flag `flag` (`given`: whether the user passed it).
+    SameCommand {
+        /// The flag as the user types it, e.g. `--force`.
+        flag: &'static str,
+        /// Whether it was passed.
+        given: bool,
+    },
+    /// Any existing tlp-surge folder needs the flag.
+    WithFlag {
+        /// The flag as the user types it, e.g. `--overwrite`.
+        flag: &'static str,
+        /// Whether it was passed.
+        given: bool,
+    },
+}
+
+/// What is at the target path.
+#[derive(Debug)]
+enum Found {
+    Missing,
+    EmptyDir,
+    /// A tlp-surge folder and the command that wrote it ("" when the marker is unreadable).
+    Ours(String),
+}
+
+/// What the commit does.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Action {
+    Create,
+    Replace,
+}
+
 /// An output folder under construction. Files go into a hidden temporary sibling of the target;
-/// [`OutputDir::commit`] renames it into place. Dropping it without committing removes it.
+/// [`OutputDir::commit`] moves it into place. Dropping it without committing removes it.
 pub struct OutputDir {
     target: PathBuf,
+    parent: PathBuf,
+    name: String,
     staging: PathBuf,
-    force: bool,
-    flag: &'static str,
+    command: &'static str,
+    replace: Replace,
     committed: bool,
 }
 
 impl OutputDir {
-    /// Prepares to write `target`. Refuses an existing non-empty folder (or a file) unless
-    /// `force` (the flag named `flag` in messages); the check is repeated at commit time.
-    pub fn create(target: &Path, force: bool, flag: &'static str) -> Result<Self> {
-        check_target(target, force, flag)?;
-        let name = target
-            .file_name()
-            .map(|n| n.to_string_lossy().into_owned())
-            .unwrap_or_else(|| "out".to_string());
+    /// Prepares to write `target` for `command` (e.g. "paper"): checks that the target may be
+    /// written under the rules of the module documentation, cleans stale temporary siblings of
+    /// earlier killed runs, and creates the staging folder with the marker.
+    ///
+    /// # Errors
+    /// A [`UsageError`] (exit status 2) naming `--out` for every refusal; I/O failures otherwise.
+    pub fn create(target: &Path, command: &'static str, replace: Replace) -> Result<Self> {
+        // `.`, `..`, `dir/..`: the folder they name, so that the rules below see it.
+        let resolved;
+        let target = if target.file_name().is_none() {
+            resolved = fs::canonicalize(target).unwrap_or_else(|_| target.to_path_buf());
+            resolved.as_path()
+        } else {
+            target
+        };
+        let name = match target.file_name() {
+            Some(n)
+                if target
+                    .components()
+                    .next_back()
+                    .is_some_and(|c| matches!(c, std::path::Component::Normal(_))) =>
+            {
+                n.to_string_lossy().into_owned()
+            }
+            _ => {
+                return Err(usage(
+                    target,
+                    "must name a folder (its last component cannot be `.`, `..` or `/`)",
+                ))
+            }
+        };
         let parent = match target.parent() {
             Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
             _ => PathBuf::from("."),
         };
-        if !parent.is_dir() {
-            return Err(UsageError(format!(
-                "invalid --out = {}: parent folder {} does not exist",
-                target.display(),
-                parent.display()
-            ))
-            .into());
+        match fs::metadata(&parent) {
+            Ok(m) if m.is_dir() => {}
+            Ok(_) => {
+                return Err(usage(
+                    target,
+                    &format!("{} is a file, not a folder", parent.display()),
+                ))
+            }
+            Err(_) => {
+                return Err(usage(
+                    target,
+                    &format!("parent folder {} does not exist", parent.display()),
+                ))
+            }
         }
-        let staging = parent.join(format!(".{name}.tmp-{}", std::process::id()));
-        if staging.exists() {
-            fs::remove_dir_all(&staging)
-                .with_context(|| format!("removing stale {}", staging.display()))?;
-        }
-        fs::create_dir(&staging).with_context(|| format!("creating {}", staging.display()))?;
-        Ok(Self {
+        let mut out = Self {
             target: target.to_path_buf(),
-            staging,
-            force,
-            flag,
+            parent,
+            name,
+            staging: PathBuf::new(),
+            command,
+            replace,
             committed: false,
-        })
+        };
+        out.clean_stale();
+        let found = out.inspect()?;
+        out.decide(&found)?;
+        out.staging = out.sibling("tmp", std::process::id());
+        if fs::symlink_metadata(&out.staging).is_ok() {
+            // A leftover of an earlier process with our PID: remove it only if it is ours.
+            if is_marked_dir(&out.staging) {
+                fs::remove_dir_all(&out.staging)
+                    .with_context(|| format!("removing stale {}", out.staging.display()))?;
+            } else {
+                anyhow::bail!(
+                    "cannot stage {}: {} exists and was not written by tlp-surge",
+                    target.display(),
+                    out.staging.display()
+                );
+            }
+        }
+        fs::create_dir(&out.staging)
+            .with_context(|| format!("creating {}", out.staging.display()))?;
+        let marker = serde_json::json!({
+            "tool": "tlp-surge", "command": command, "version": env!("CARGO_PKG_VERSION"),
+        });
+        if let Err(e) = out.write(MARKER, marker.to_string() + "\n") {
+            fs::remove_dir_all(&out.staging).ok();
+            return Err(e);
+        }
+        Ok(out)
     }
 
     /// Writes one file (relative name) into the staging folder.
@@ -62,57 +190,362 @@ impl OutputDir {
         fs::write(&path, bytes).with_context(|| format!("writing {}", path.display()))
     }
 
-    /// Moves the finished folder into place, replacing an old one only when forced.
+    /// Moves the finished folder into place in one atomic step (see the module documentation),
+    /// re-checking the target first.
+    ///
+    /// # Errors
+    /// A [`UsageError`] when the target changed while computing into something that may not be
+    /// replaced (e.g. another run wrote it first); I/O failures otherwise.
     pub fn commit(mut self) -> Result<PathBuf> {
-        check_target(&self.target, self.force, self.flag)?;
-        if self.target.exists() {
-            let old = self.staging.with_extension("old");
-            fs::rename(&self.target, &old)
-                .with_context(|| format!("moving aside {}", self.target.display()))?;
-            fs::rename(&self.staging, &self.target)
-                .with_context(|| format!("renaming into {}", self.target.display()))?;
-            if old.is_dir() {
-                fs::remove_dir_all(&old).ok();
-            } else {
-                fs::remove_file(&old).ok();
+        // A few attempts: the target may change between the check and the rename (another run);
+        // each attempt re-checks, and the rename itself never replaces what was not checked.
+        for _ in 0..5 {
+            let found = self.inspect()?;
+            let action = self.decide(&found)?;
+            if let Found::EmptyDir = found {
+                // An empty folder is used as if absent; if it filled up meanwhile, this fails
+                // and the rename below refuses.
+                fs::remove_dir(&self.target).ok();
             }
-        } else {
-            fs::rename(&self.staging, &self.target)
-                .with_context(|| format!("renaming into {}", self.target.display()))?;
+            let done = match atomic::commit(&self, action)? {
+                atomic::Outcome::Done => true,
+                atomic::Outcome::Raced => false,
+            };
+            if done {
+                self.committed = true;
+                return Ok(self.target.clone());
+            }
         }
-        self.committed = true;
-        Ok(self.target.clone())
+        Err(usage(
+            &self.target,
+            "keeps changing while this run tries to write it (another run?); nothing was written",
+        ))
+    }
+
+    /// `.NAME.KIND-PID` beside the target.
+    fn sibling(&self, kind: &str, pid: u32) -> PathBuf {
+        self.parent.join(format!(".{}.{kind}-{pid}", self.name))
+    }
+
+    /// What is at the target; refuses what is never written over.
+    fn inspect(&self) -> Result<Found> {
+        let meta = match fs::symlink_metadata(&self.target) {
+            Ok(m) => m,
+            Err(e) if e.kind() == io::ErrorKind::NotFound => return Ok(Found::Missing),
+            Err(e) => return Err(e).with_context(|| format!("reading {}", self.target.display())),
+        };
+        if meta.file_type().is_symlink() {
+            return Err(usage(
+                &self.target,
+                "is a symbolic link; tlp-surge writes only real folders: pass the link's target \
+                 instead",
+            ));
+        }
+        if !meta.is_dir() {
+            return Err(usage(
+                &self.target,
+                "is a file, not a folder; it is never replaced: choose another --out",
+            ));
+        }
+        if let (Ok(cwd), Ok(target)) = (
+            std::env::current_dir().and_then(fs::canonicalize),
+            fs::canonicalize(&self.target),
+        ) {
+            if cwd.starts_with(&target) {
+                return Err(usage(
+                    &self.target,
+                    "holds the working directory; it is never replaced: choose another --out",
+                ));
+            }
+        }
+        if let Some(command) = marker_command(&self.target) {
+            return Ok(Found::Ours(command));
+        }
+        let empty = fs::read_dir(&self.target)
+            .with_context(|| format!("reading {}", self.target.display()))?
+            .next()
+            .is_none();
+        if empty {
+            Ok(Found::EmptyDir)
+        } else {
+            Err(usage(
+                &self.target,
+                &format!(
+                    "folder exists, is not empty and was not written by tlp-surge (no {MARKER} \
+                     marker); it is never replaced, not even with --force/--overwrite: choose \
+                     another --out or remove it yourself"
+                ),
+            ))
+        }
+    }
+
+    /// Whether the target may be written, and how.
+    fn decide(&self, found: &Found) -> Result<Action> {
+        let Found::Ours(command) = found else {
+            return Ok(Action::Create);
+        };
+        let (flag, given, same) = match self.replace {
+            Replace::SameCommand { flag, given } => (flag, given, command == self.command),
+            Replace::WithFlag { flag, given } => (flag, given, false),
+        };
+        if same || given {
+            return Ok(Action::Replace);
+        }
+        let by = if command.is_empty() {
+            "tlp-surge".to_string()
+        } else {
+            format!("`tlp-surge {command}`")
+        };
+        Err(usage(
+            &self.target,
+            &format!("holds an earlier result written by {by}; pass {flag} to replace it"),
+        ))
+    }
+
+    /// Removes temporary siblings, moved-aside folders and lock files left by runs whose process
+    /// is gone; restores a moved-aside folder whose replacement never arrived.
+    fn clean_stale(&self) {
+        let Ok(entries) = fs::read_dir(&self.parent) else {
+            return;
+        };
+        let own = std::process::id();
+        for entry in entries.flatten() {
+            let file_name = entry.file_name();
+            let file_name = file_name.to_string_lossy();
+            let Some(rest) = file_name.strip_prefix(&format!(".{}.", self.name)) else {
+                continue;
+            };
+            let Some((kind, pid)) = rest.split_once('-') else {
+                continue;
+            };
+            let Ok(pid) = pid.parse::<u32>() else {
+                continue;
+            };
+            if pid == own || process_alive(pid) {
+                continue;
+            }
+            let path = entry.path();
+            match kind {
+                "tmp" if is_marked_dir(&path) => {
+                    fs::remove_dir_all(&path).ok();
+                }
+                "old" if is_marked_dir(&path) => {
+                    if fs::symlink_metadata(&self.target).is_err() {
+                        fs::rename(&path, &self.target).ok();
+                    } else {
+                        fs::remove_dir_all(&path).ok();
+                    }
+                }
+                _ => {}
+            }
+        }
+        let lock = self.parent.join(format!(".{}.lock", self.name));
+        if let Ok(text) = fs::read_to_string(&lock) {
+            if let Ok(pid) = text.trim().parse::<u32>() {
+                if pid != own && !process_alive(pid) {
+                    fs::remove_file(&lock).ok();
+                }
+            }
+        }
     }
 }
 
 impl Drop for OutputDir {
     fn drop(&mut self) {
-        if !self.committed {
+        if !self.committed && !self.staging.as_os_str().is_empty() {
             fs::remove_dir_all(&self.staging).ok();
         }
     }
 }
 
-fn check_target(target: &Path, force: bool, flag: &str) -> Result<()> {
-    if target.is_file() && !force {
-        bail!(UsageError(format!(
-            "invalid --out = {}: it is a file; pass {flag} to replace it",
-            target.display()
-        )));
+/// A refusal naming `--out`.
+fn usage(target: &Path, why: &str) -> anyhow::Error {
+    UsageError(format!("invalid --out = {}: {why}", target.display())).into()
+}
+
+/// The command recorded in a folder's marker: `Some("")` when the marker is there but
+/// unreadable, `None` without a marker.
+fn marker_command(dir: &Path) -> Option<String> {
+    let path = dir.join(MARKER);
+    if !fs::symlink_metadata(&path).is_ok_and(|m| m.is_file()) {
+        return None;
     }
-    if target.is_dir() && !force {
-        let non_empty = fs::read_dir(target)
-            .with_context(|| format!("reading {}", target.display()))?
-            .next()
-            .is_some();
-        if non_empty {
-            bail!(UsageError(format!(
-                "invalid --out = {}: folder exists and is not empty; pass {flag} to replace it",
-                target.display()
-            )));
+    let text = fs::read_to_string(&path).unwrap_or_default();
+    let value: serde_json::Value = serde_json::from_str(&text).unwrap_or_default();
+    Some(
+        value["command"]
+            .as_str()
+            .map(str::to_string)
+            .unwrap_or_default(),
+    )
+}
+
+/// A real folder (not a link) holding the marker.
+fn is_marked_dir(path: &Path) -> bool {
+    fs::symlink_metadata(path).is_ok_and(|m| m.is_dir()) && marker_command(path).is_some()
+}
+
+/// Whether a process with this id exists (signal 0). Without a way to tell, assume it does, so
+/// nothing of a live run is ever removed.
+fn process_alive(pid: u32) -> bool {
+    #[cfg(unix)]
+    {
+        let Some(pid) = i32::try_from(pid)
+            .ok()
+            .and_then(rustix::process::Pid::from_raw)
+        else {
+            return true;
+        };
+        !matches!(
+            rustix::process::test_kill_process(pid),
+            Err(rustix::io::Errno::SRCH)
+        )
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = pid;
+        true
+    }
+}
+
+/// The commit's atomic step.
+mod atomic {
+    use super::{fs, io, is_marked_dir, Action, OutputDir};
+    use anyhow::{Context, Result};
+    use std::path::Path;
+
+    /// The result of one attempt.
+    pub enum Outcome {
+        /// The folder is in place.
+        Done,
+        /// The target changed between the check and the rename; nothing was changed.
+        Raced,
+    }
+
+    pub fn commit(out: &OutputDir, action: Action) -> Result<Outcome> {
+        #[cfg(target_os = "linux")]
+        if let Some(result) = renameat2(out, action) {
+            return result;
+        }
+        // Not supported here: use the lock file.
+        with_lock(out, action)
+    }
+
+    /// `renameat2` with NOREPLACE or EXCHANGE; `None` when the system or file system lacks it.
+    #[cfg(target_os = "linux")]
+    fn renameat2(out: &OutputDir, action: Action) -> Option<Result<Outcome>> {
+        use rustix::fs::{renameat_with, RenameFlags, CWD};
+        use rustix::io::Errno;
+        let flags = match action {
+            Action::Create => RenameFlags::NOREPLACE,
+            Action::Replace => RenameFlags::EXCHANGE,
+        };
+        match renameat_with(CWD, &out.staging, CWD, &out.target, flags) {
+            Ok(()) => {}
+            Err(Errno::INVAL | Errno::NOSYS | Errno::OPNOTSUPP) => return None,
+            // NOREPLACE: something appeared; EXCHANGE: the target vanished.
+            Err(Errno::EXIST | Errno::NOTEMPTY | Errno::NOENT) => return Some(Ok(Outcome::Raced)),
+            Err(e) => {
+                return Some(Err(io::Error::from(e)).with_context(|| {
+                    format!(
+                        "renaming {} into {}",
+                        out.staging.display(),
+                        out.target.display()
+                    )
+                }))
+            }
+        }
+        if action == Action::Replace {
+            // The old folder is now at the staging path. If it is not a tlp-surge folder (the
+            // target was swapped for user data after the check), swap back and refuse.
+            if !is_marked_dir(&out.staging) {
+                let back = renameat_with(CWD, &out.staging, CWD, &out.target, flags);
+                return Some(match back {
+                    Ok(()) => Ok(Outcome::Raced),
+                    Err(e) => Err(io::Error::from(e)).context("restoring the target"),
+                });
+            }
+            fs::remove_dir_all(&out.staging).ok();
+        }
+        Some(Ok(Outcome::Done))
+    }
+
+    /// The portable fallback: check and rename under a lock file.
+    fn with_lock(out: &OutputDir, action: Action) -> Result<Outcome> {
+        let lock = out.parent.join(format!(".{}.lock", out.name));
+        let _guard = Lock::acquire(&lock)?;
+        let exists = fs::symlink_metadata(&out.target).is_ok();
+        match action {
+            Action::Create if exists => return Ok(Outcome::Raced),
+            Action::Create => {
+                fs::rename(&out.staging, &out.target)
+                    .with_context(|| format!("renaming into {}", out.target.display()))?;
+            }
+            Action::Replace => {
+                if !is_marked_dir(&out.target) {
+                    return Ok(Outcome::Raced);
+                }
+                let old = out.sibling("old", std::process::id());
+                fs::rename(&out.target, &old)
+                    .with_context(|| format!("moving aside {}", out.target.display()))?;
+                if let Err(e) = fs::rename(&out.staging, &out.target) {
+                    fs::rename(&old, &out.target).ok();
+                    return Err(e)
+                        .with_context(|| format!("renaming into {}", out.target.display()));
+                }
+                fs::remove_dir_all(&old).ok();
+            }
+        }
+        Ok(Outcome::Done)
+    }
+
+    /// A lock file holding the PID; removed on drop.
+    struct Lock(std::path::PathBuf);
+
+    impl Lock {
+        fn acquire(path: &Path) -> Result<Self> {
+            let start = std::time::Instant::now();
+            loop {
+                match fs::OpenOptions::new()
+                    .write(true)
+                    .create_new(true)
+                    .open(path)
+                {
+                    Ok(mut f) => {
+                        use std::io::Write;
+                        let _ = writeln!(f, "{}", std::process::id());
+                        return Ok(Self(path.to_path_buf()));
+                    }
+                    Err(e) if e.kind() == io::ErrorKind::AlreadyExists => {
+                        let stale = fs::read_to_string(path)
+                            .ok()
+                            .and_then(|t| t.trim().parse::<u32>().ok())
+                            .is_some_and(|pid| !super::process_alive(pid));
+                        if stale {
+                            fs::remove_file(path).ok();
+                        } else if start.elapsed() > std::time::Duration::from_secs(30) {
+                            anyhow::bail!(
+                                "{} is held by another run for more than 30 s; remove it if no \
+                                 tlp-surge run is writing there",
+                                path.display()
+                            );
+                        } else {
+                            std::thread::sleep(std::time::Duration::from_millis(50));
+                        }
+                    }
+                    Err(e) => {
+                        return Err(e).with_context(|| format!("creating {}", path.display()))
+                    }
+                }
+            }
         }
     }
-    Ok(())
+
+    impl Drop for Lock {
+        fn drop(&mut self) {
+            fs::remove_file(&self.0).ok();
+        }
+    }
 }
 
 /// A CSV table built in memory: a header line, then rows of numbers formatted losslessly.

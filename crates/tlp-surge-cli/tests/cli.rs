@@ -98,7 +98,12 @@ fn free_json_has_every_method_and_the_contract_keys() {
                 p["frequency"].as_f64().unwrap() > 0.0 && p["amplitude"].as_f64().unwrap() > 0.0
             );
         }
-        assert!(e.get("stats").is_some());
+        // Step statistics for the integrators only; no key is ever null.
+        assert_eq!(
+            e.get("stats").is_some(),
+            ["heun", "rk4", "dop853", "symplectic"].contains(&m),
+            "{m}"
+        );
     }
     assert!(v["hpm"]["alpha"].as_f64().unwrap() > 1.17);
     assert!(v["hpm"]["coefficients"].as_array().unwrap().len() >= 2);
@@ -137,7 +142,7 @@ fn bad_input_gives_one_clear_line_and_the_right_status() {
         (&["free", "--dt", "-0.1"], 2, "dt = -0.1"),
         (&["free", "--duration", "0"], 2, "duration = 0"),
         (&["free", "--duration", "inf"], 2, "duration = inf"),
-        (&["free", "--output-dt", "0"], 2, "output_dt = 0"),
+        (&["free", "--output-dt", "0"], 2, "--output-dt = 0"),
         (&["free", "--zeta", "1"], 2, "zeta = 1"),
         (&["free", "--zeta", "-0.1"], 2, "zeta = -0.1"),
         (&["free", "--at", "2000"], 2, "at = 2000"),
@@ -189,8 +194,9 @@ fn bad_input_gives_one_clear_line_and_the_right_status() {
 }
 
 #[test]
-fn dop853_step_size_underflow_is_a_failure_not_a_panic() {
-    // A tolerance far below rounding forces the step to underflow.
+fn dop853_tolerance_below_rounding_is_a_range_error_not_an_underflow() {
+    // A tolerance far below rounding would force the step to underflow after computing: it is
+    // refused up front with the valid range (issue 8, item 7).
     let out = cmd()
         .args([
             "free",
@@ -206,8 +212,11 @@ fn dop853_step_size_underflow_is_a_failure_not_a_panic() {
         .output()
         .unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(1), "{err}");
-    assert!(err.contains("step size underflow"), "{err}");
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("invalid --rtol = 1e-300: must be a number in [1e-14, 1)"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -241,17 +250,15 @@ fn out_dir_is_written_atomically_and_not_overwritten() {
     assert_eq!(entries.len(), 1, "no temporary folders left behind");
     // --overwrite replaces it.
     args(&["--overwrite"]).assert().success();
-    // A failing run leaves nothing.
+    // A failing run (DOP853 stopped by its step limit) leaves nothing.
     let failed = tmp.path().join("failed");
     let out = cmd()
         .args([
             "free",
             "--method",
             "dop853",
-            "--rtol",
-            "1e-300",
-            "--atol",
-            "0",
+            "--max-steps",
+            "5",
             "--duration",
             "10",
             "--out",

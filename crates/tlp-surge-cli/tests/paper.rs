@@ -179,16 +179,35 @@ fn paper_writes_a_complete_deterministic_report() {
         std::fs::read_to_string(again.join("results.json")).unwrap()
     );
 
-    // An existing non-empty folder is refused (exit 2) and left alone; --force replaces it.
-    let out = cmd().arg("paper").arg("--out").arg(&dir).output().unwrap();
-    assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("--force"));
+    // Rerunning the same command replaces the folder it wrote, without --force (issue 8,
+    // item 9f: the README's main command run twice works both times).
+    assert!(dir.join(".tlp-surge-output").is_file(), "the marker file");
+    std::fs::write(dir.join("stale.txt"), "from the first run").unwrap();
+    cmd().arg("paper").arg("--out").arg(&dir).assert().success();
     assert_eq!(
         text,
         std::fs::read_to_string(dir.join("results.json")).unwrap()
     );
+    assert!(!dir.join("stale.txt").exists(), "the folder was replaced");
     let names: Vec<_> = std::fs::read_dir(tmp.path()).unwrap().collect();
     assert_eq!(names.len(), 2, "no temporary folders left behind");
+
+    // A folder tlp-surge did not write is refused even with --force, and left alone.
+    let user = tmp.path().join("user");
+    std::fs::create_dir(&user).unwrap();
+    std::fs::write(user.join("thesis.tex"), "precious").unwrap();
+    let out = cmd()
+        .args(["paper", "--force", "--out"])
+        .arg(&user)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("not written by tlp-surge"), "{err}");
+    assert_eq!(
+        std::fs::read_to_string(user.join("thesis.tex")).unwrap(),
+        "precious"
+    );
 }
 
 #[test]

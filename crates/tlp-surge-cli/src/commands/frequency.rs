@@ -2,6 +2,7 @@
 
 use super::{fmt, pct, print_json};
 use crate::args::FrequencyArgs;
+use crate::numeric::show;
 use crate::output::TextTable;
 use anyhow::Result;
 use serde_json::json;
@@ -11,17 +12,26 @@ pub fn run(a: FrequencyArgs) -> Result<()> {
     let c = FrequencyComparison::new(a.wn, a.eps, a.amplitude)?;
     let e = c.relative_errors();
     if a.json {
-        return print_json(&json!({
+        let doc = json!({
             "wn": c.wn, "eps": c.eps, "amplitude": c.amplitude,
             "nonlinearity": c.nonlinearity(),
             "units": "rad/s",
             "frequencies": {"exact": c.exact, "hpm": c.hpm, "he": c.he, "lindstedt": c.lindstedt},
             "relative_errors": {"exact": 0.0, "hpm": e.hpm, "he": e.he, "lindstedt": e.lindstedt},
-        }));
+        });
+        crate::numeric::no_null(
+            &doc,
+            &[
+                ("--wn", a.wn),
+                ("--eps", a.eps),
+                ("--amplitude", a.amplitude),
+            ],
+        )?;
+        return print_json(&doc);
     }
     println!(
         "Free vibration x'' + wn^2 x + eps x^3 = 0, x(0) = A, x'(0) = 0: wn = {} rad/s, eps = {}, A = {} m (eps A^2/wn^2 = {})\n",
-        c.wn, c.eps, c.amplitude, fmt(c.nonlinearity(), 4)
+        show(c.wn), show(c.eps), show(c.amplitude), fmt(c.nonlinearity(), 4)
     );
     let mut t = TextTable::new(&[
         "method",

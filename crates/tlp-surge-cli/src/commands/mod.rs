@@ -1,5 +1,6 @@
 //! One file per subcommand; each validates its flags into library types, runs, prints, exports.
 
+pub mod checks;
 mod frequency;
 mod paper;
 mod platform;
@@ -95,13 +96,34 @@ pub fn print_json(value: &serde_json::Value) -> Result<()> {
     Ok(())
 }
 
-/// Formats a number for tables with `digits` significant decimals.
+/// Formats a number for tables with `digits` decimals, in scientific notation (`digits`
+/// significant decimals) when fixed notation would lose it (|v| < 10^-digits) or take more than
+/// a dozen digits (|v| >= 1e9).
 pub fn fmt(v: f64, digits: usize) -> String {
-    if v.is_finite() {
-        format!("{v:.digits$}")
-    } else {
+    let a = v.abs();
+    if !v.is_finite() {
         "-".to_string()
+    } else if a != 0.0 && (a >= 1e9 || a < 0.5 * 10f64.powi(-(digits as i32))) {
+        format!("{v:.digits$e}")
+    } else {
+        format!("{v:.digits$}")
     }
+}
+
+/// A suggested upper limit for messages: `v` rounded down to two significant digits, so that
+/// the printed value itself passes the check it suggests.
+pub fn fmt_down(v: f64) -> String {
+    if !(v.is_finite() && v > 0.0) {
+        return crate::numeric::show(v);
+    }
+    let e = v.log10().floor() as i32 - 1;
+    let scale = 10f64.powi(e);
+    let r = (v / scale).floor() * scale;
+    crate::numeric::show(
+        format!("{r:.prec$}", prec = (-e).max(0) as usize)
+            .parse()
+            .unwrap_or(r),
+    )
 }
 
 /// Formats a relative error in percent with a sign.

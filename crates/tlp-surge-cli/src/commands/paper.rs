@@ -31,7 +31,14 @@ struct Fig {
 }
 
 pub fn run(a: PaperArgs) -> Result<()> {
-    let out = OutputDir::create(&a.out, a.force, "--force")?;
+    let out = OutputDir::create(
+        &a.out,
+        "paper",
+        crate::output::Replace::SameCommand {
+            flag: "--force",
+            given: a.force,
+        },
+    )?;
     let bar = ProgressBar::new_spinner();
     bar.set_style(ProgressStyle::with_template("{spinner} {msg} ({elapsed})").expect("template"));
     bar.enable_steady_tick(Duration::from_millis(120));

@@ -153,13 +153,31 @@ impl PhysicalCase {
     /// The platform and model in JSON.
     pub fn summary_json(&self) -> Value {
         let (k1, k3) = self.tendons.cubic();
-        json!({
-            "case": self.path.display().to_string(), "name": self.name,
+        let mut doc = json!({
+            "case": self.path.display().to_string(),
             "tendon_model": self.model.name(), "mass": self.platform.mass_kg(),
             "k1": k1, "k3": k3, "natural_period": self.platform.natural_period_s(),
             "closed_forms_use": "cubic expansion (k1, k3)", "integrators_use": "exact restoring force",
-        })
+        });
+        if let Some(name) = &self.name {
+            doc["name"] = json!(name);
+        }
+        doc
     }
+}
+
+/// Whether every number of a tendon state is finite.
+fn state_finite(s: &tlp_surge::model::TendonState) -> bool {
+    [
+        s.offset_m,
+        s.setdown_m,
+        s.tension_n,
+        s.force_n,
+        s.stiffness_n_m,
+        s.potential_j,
+    ]
+    .iter()
+    .all(|v| v.is_finite())
 }
 
 pub fn run(a: PlatformArgs) -> Result<()> {
@@ -177,6 +195,11 @@ pub fn run(a: PlatformArgs) -> Result<()> {
         }
         Some(v) => v,
         None => case.analysis().amplitude_m().unwrap_or(10.0),
+    };
+    let amplitude_name = if a.amplitude.is_some() {
+        "--amplitude"
+    } else {
+        "amplitude_m (case file)"
     };
     for &x in &a.offsets {
         if !x.is_finite() {
@@ -201,6 +224,32 @@ pub fn run(a: PlatformArgs) -> Result<()> {
         }
     }
     let mass = platform.mass_kg();
+    // Results that floating point cannot hold are refused, naming the input that caused them.
+    for (m, t) in &models {
+        let (k1, k3) = t.cubic();
+        let nonlinearity = k3 / k1 * amplitude * amplitude;
+        let rise = t.tension_per_tendon(amplitude) - platform.pretension_n();
+        if !(nonlinearity.is_finite() && rise.is_finite() && state_finite(&t.at(amplitude))) {
+            return Err(crate::UsageError(format!(
+                "invalid {amplitude_name} = {} m: the `{}` model's eps A^2/wn^2 or tension at \
+                 this amplitude cannot be computed in floating point; use a smaller amplitude",
+                crate::numeric::show(amplitude),
+                m.name()
+            ))
+            .into());
+        }
+        for &x in &offsets {
+            if !state_finite(&t.at(x)) {
+                return Err(crate::UsageError(format!(
+                    "invalid --offsets = {} m: the `{}` model's force, tension or set-down at \
+                     this offset cannot be computed in floating point; use smaller offsets",
+                    crate::numeric::show(x),
+                    m.name()
+                ))
+                .into());
+            }
+        }
+    }
     let mut model_json = Map::new();
     for (m, t) in &models {
         let (k1, k3) = t.cubic();
@@ -233,17 +282,25 @@ pub fn run(a: PlatformArgs) -> Result<()> {
         })
         .collect();
     if a.json {
-        return print_json(&json!({
-            "case": a.case.display().to_string(), "name": case.name(),
+        let mut doc = json!({
+            "case": a.case.display().to_string(),
             "mass": mass, "hull_mass": platform.hull_mass_kg(), "added_mass": platform.added_mass_kg(),
             "tendons": platform.tendon_count(), "pretension": platform.pretension_n(),
             "tendon_length": platform.tendon_length_m(), "ea": platform.ea_n(),
-            "waterplane_stiffness": platform.waterplane_stiffness_n_m(),
+
             "amplitude": amplitude, "headline_model": headline.name(),
             "units": {"mass": "kg", "k1": "N/m", "k3": "N/m^3", "wn": "rad/s", "natural_period": "s",
                       "eps": "1/(m^2 s^2)", "x": "m", "force": "N", "tension_per_tendon": "N", "setdown": "m"},
             "models": model_json, "offsets": rows,
-        }));
+        });
+        if let Some(name) = case.name() {
+            doc["name"] = json!(name);
+        }
+        if let Some(k) = platform.waterplane_stiffness_n_m() {
+            doc["waterplane_stiffness"] = json!(k);
+        }
+        crate::numeric::no_null(&doc, &[(amplitude_name, amplitude)])?;
+        return print_json(&doc);
     }
     println!(
         "{} ({})",
@@ -271,8 +328,8 @@ pub fn run(a: PlatformArgs) -> Result<()> {
         "wn [rad/s]",
         "period [s]",
         "eps [1/(m^2 s^2)]",
-        &format!("eps A^2/wn^2 at {amplitude} m"),
-        &format!("tension rise at {amplitude} m [N]"),
+        &format!("eps A^2/wn^2 at {} m", crate::numeric::show(amplitude)),
+        &format!("tension rise at {} m [N]", crate::numeric::show(amplitude)),
     ]);
     for (m, _) in &models {
         let v = &model_json[m.name()];

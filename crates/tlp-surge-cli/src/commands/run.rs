@@ -2,6 +2,7 @@
 
 use super::{fmt, print_json};
 use crate::args::{ForcedArgs, FreeArgs, RunArgs};
+use crate::numeric::show;
 use crate::output::{Csv, OutputDir, TextTable};
 use crate::UsageError;
 use anyhow::{Context, Result};
@@ -11,9 +12,9 @@ use tlp_surge::error::InvalidParameter;
 use tlp_surge::report::{compare_peaks, run_analysis, Analysis, AnalysisConfig, Solver};
 use tlp_surge::solve::hpm::forced::RootSearch;
 use tlp_surge::solve::integrate::IntegratorConfig;
-use tlp_surge::solve::OutputGrid;
 use tlp_surge::spectral::{Procedure, SpectrumAnalyzer, Window};
 
+use super::checks::{self, Named};
 use super::platform::PhysicalCase;
 
 /// Which kind of run.
@@ -113,33 +114,62 @@ fn execute(
     case: Option<&PhysicalCase>,
 ) -> Result<()> {
     // Validate everything before computing anything.
-    let grid = OutputGrid::new(
-        run.duration
-            .or(case.and_then(|c| c.duration))
-            .unwrap_or(1000.0),
-        run.output_dt
-            .or(case.and_then(|c| c.output_dt))
-            .unwrap_or(0.01),
-    )?;
+    let command = if kind == Kind::Free { "free" } else { "forced" };
+    let inputs = inputs(&duffing, initial, kind, case.is_some());
+    let duration = match (run.duration, case.and_then(|c| c.duration)) {
+        (Some(v), _) => Named {
+            name: "--duration",
+            value: v,
+        },
+        (None, Some(v)) => Named {
+            name: "duration_s (case file)",
+            value: v,
+        },
+        (None, None) => Named {
+            name: "--duration",
+            value: 1000.0,
+        },
+    };
+    let output_dt = match (run.output_dt, case.and_then(|c| c.output_dt)) {
+        (Some(v), _) => Named {
+            name: "--output-dt",
+            value: v,
+        },
+        (None, Some(v)) => Named {
+            name: "output_dt_s (case file)",
+            value: v,
+        },
+        (None, None) => Named {
+            name: "--output-dt",
+            value: 0.01,
+        },
+    };
+    let grid = checks::grid(duration, output_dt)?;
     let integrator = IntegratorConfig {
         dt: run.dt,
         rtol: run.rtol,
         atol: run.atol,
+        max_steps: run.max_steps,
         ..IntegratorConfig::default()
     };
     integrator.validate()?;
     let procedure: Procedure = run
         .spectrum
         .parse()
-        .map_err(|e| UsageError(format!("{e}")))?;
+        .map_err(|e| UsageError(format!("invalid --spectrum = {:?}: {e}", run.spectrum)))?;
     let solvers = run
         .method
         .iter()
-        .map(|m| m.parse::<Solver>())
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(|e| UsageError(e.to_string()))?;
+        .map(|m| {
+            m.parse::<Solver>()
+                .map_err(|e| UsageError(format!("invalid --method: {e}")))
+        })
+        .collect::<Result<Vec<_>, _>>()?;
     let reference = match &run.reference {
-        Some(r) => Some(r.parse::<Solver>().map_err(|e| UsageError(e.to_string()))?),
+        Some(r) => Some(
+            r.parse::<Solver>()
+                .map_err(|e| UsageError(format!("invalid --reference: {e}")))?,
+        ),
         None => None,
     };
     // Exact and HPM cannot carry damping: refuse them on a damped case unless asked to drop it.
@@ -154,40 +184,83 @@ fn execute(
         }
     }
     let last = grid.time(grid.len() - 1);
+    let mut at: Vec<f64> = Vec::new();
     for &t in &run.at {
         if !(t.is_finite() && t >= 0.0 && t <= last) {
             return Err(UsageError(format!(
-                "invalid at = {t}: must be within [0, {last}] s (the duration on the output grid)"
+                "invalid --at = {}: must be within [0, {}] s (the duration on the output grid)",
+                crate::numeric::show(t),
+                crate::numeric::show(last)
             ))
             .into());
+        }
+        // A time listed twice is reported once.
+        if !at.iter().any(|&u| u.to_bits() == t.to_bits()) {
+            at.push(t);
         }
     }
     if grid.len() < tlp_surge::spectral::MIN_SAMPLES {
         return Err(UsageError(format!(
-            "invalid duration = {} s: the record has {} samples of output_dt = {} s; the spectra need at least {}",
-            grid.duration(),
+            "invalid {} = {} s: the record has {} samples of {} = {} s; the spectra need at least {}",
+            duration.name,
+            crate::numeric::show(grid.duration()),
             grid.len(),
-            grid.output_dt(),
+            output_dt.name,
+            crate::numeric::show(grid.output_dt()),
             tlp_surge::spectral::MIN_SAMPLES
         ))
         .into());
     }
-    if run.peaks == 0 {
-        return Err(UsageError("invalid peaks = 0: must be at least 1".into()).into());
-    }
+    let frequencies = checks::scales(&duffing, initial, kind == Kind::Free, &inputs)?;
+    checks::aliasing(&grid, &frequencies, output_dt.name)?;
+    let fixed = checks::fixed_step_methods(&solvers, &duffing);
+    let steps = checks::fixed_step(
+        &fixed,
+        &grid,
+        output_dt.name,
+        run.dt,
+        run.max_steps,
+        &frequencies,
+    )?;
     let out = match &run.out {
-        Some(dir) => Some(OutputDir::create(dir, run.overwrite, "--overwrite")?),
+        Some(dir) => Some(OutputDir::create(
+            dir,
+            command,
+            crate::output::Replace::WithFlag {
+                flag: "--overwrite",
+                given: run.overwrite,
+            },
+        )?),
         None => None,
     };
+    // Runs expected to take more than about a second show a spinner on stderr (only when stderr
+    // is a terminal: indicatif draws nothing otherwise).
+    let spinner = (steps > SPINNER_STEPS).then(|| {
+        let bar = indicatif::ProgressBar::new_spinner();
+        if let Ok(style) = indicatif::ProgressStyle::with_template("{spinner} {msg} ({elapsed})") {
+            bar.set_style(style);
+        }
+        bar.set_message(format!(
+            "integrating {} fixed steps and {} output samples per method",
+            crate::numeric::show(steps as f64),
+            grid.len()
+        ));
+        bar.enable_steady_tick(std::time::Duration::from_millis(120));
+        bar
+    });
 
     let mut config = AnalysisConfig::new(grid);
     config.solvers = solvers;
     config.integrator = integrator;
     config.procedure = procedure;
-    config.max_peaks = run.peaks;
+    config.max_peaks = run.peaks as usize;
     config.ignore_damping = run.ignore_damping;
     config.root_search = search;
-    let mut analysis = run_analysis(&duffing, initial, eom, &config)?;
+    let analysis = run_analysis(&duffing, initial, eom, &config);
+    if let Some(bar) = spinner {
+        bar.finish_and_clear();
+    }
+    let mut analysis = analysis?;
     if let Some(case) = case {
         let (k1, k3) = case.tendons.cubic();
         for m in &mut analysis.methods {
@@ -214,12 +287,12 @@ fn execute(
         ))
         .into());
     }
-    let at: Vec<f64> = if run.at.is_empty() {
-        vec![0.0, last]
-    } else {
-        run.at.clone()
-    };
+    if at.is_empty() {
+        at = vec![0.0, last];
+    }
     let summary = summary_json(&analysis, &config, kind, reference, &at, case);
+    // The last guard: no number that floating point could not hold is printed or written.
+    crate::numeric::no_null(&summary, &inputs)?;
 
     if let Some(out) = out {
         write_outputs(&out, &analysis, &summary, procedure, case)?;
@@ -234,6 +307,34 @@ fn execute(
         print_text(&analysis, &config, kind, reference, &at, case);
         Ok(())
     }
+}
+
+/// About a second of fixed steps on this machine class (heun/rk4 run at roughly 1e8 steps/s on
+/// the paper's case): beyond it, a spinner shows that the run is alive.
+const SPINNER_STEPS: u64 = 20_000_000;
+
+/// The user's inputs, named as typed, for messages about results that overflow.
+fn inputs(duffing: &Duffing, initial: State, kind: Kind, case: bool) -> Vec<(&'static str, f64)> {
+    let mut v = if case {
+        vec![
+            ("wn (from the case)", duffing.wn()),
+            ("eps (from the case)", duffing.eps()),
+        ]
+    } else {
+        vec![("--wn", duffing.wn()), ("--eps", duffing.eps())]
+    };
+    match kind {
+        Kind::Free => v.push(("--amplitude", initial.x)),
+        Kind::Forced => {
+            if !case {
+                v.push(("--force", duffing.force()));
+                v.push(("--omega", duffing.omega()));
+            }
+            v.push(("--x0", initial.x));
+            v.push(("--v0", initial.v));
+        }
+    }
+    v
 }
 
 fn summary_json(
@@ -255,9 +356,11 @@ fn summary_json(
         let mut entry = json!({
             "samples": samples,
             "peaks": m.peaks,
-            "stats": m.stats,
             "notes": m.notes,
         });
+        if let Some(stats) = &m.stats {
+            entry["stats"] = json!(stats);
+        }
         if let Some(case) = case {
             entry["tension"] = case.tension_summary(&m.trajectory);
         }
@@ -338,11 +441,15 @@ fn model_comparison(
             .iter()
             .map(|&x| tendons.tension_per_tendon(x))
             .fold(f64::NEG_INFINITY, f64::max);
-        out.push(json!({
+        let mut row = json!({
             "model": model.name(), "k3": tendons.cubic().1,
-            "frequency": peak.map(|p| p.frequency), "amplitude": peak.map(|p| p.amplitude),
             "max_tension": max_t, "max_rise": max_t - case.platform.pretension_n(),
-        }));
+        });
+        if let Some(p) = peak {
+            row["frequency"] = json!(p.frequency);
+            row["amplitude"] = json!(p.amplitude);
+        }
+        out.push(row);
     }
     out
 }
@@ -359,11 +466,12 @@ fn print_text(
     match kind {
         Kind::Free => println!(
             "Free vibration: wn = {} rad/s, eps = {}, zeta = {}, x(0) = {} m, x'(0) = {} m/s",
-            d.wn(), d.eps(), d.zeta(), analysis.initial.x, analysis.initial.v
+            show(d.wn()), show(d.eps()), show(d.zeta()), show(analysis.initial.x), show(analysis.initial.v)
         ),
         Kind::Forced => println!(
             "Forced vibration: wn = {} rad/s, eps = {}, zeta = {}, f = {} m/s^2, W = {} rad/s, x(0) = {} m, x'(0) = {} m/s",
-            d.wn(), d.eps(), d.zeta(), d.force(), d.omega(), analysis.initial.x, analysis.initial.v
+            show(d.wn()), show(d.eps()), show(d.zeta()), show(d.force()), show(d.omega()),
+            show(analysis.initial.x), show(analysis.initial.v)
         ),
     }
     if let Some(case) = case {

@@ -159,9 +159,12 @@ impl Duffing {
     ///
     /// # Errors
     /// [`InvalidParameter`] naming the field when wn is not finite and > 0, eps or f is not
-    /// finite, zeta is outside [0, 1), or W is not finite and > 0 while f != 0.
+    /// finite, zeta is outside [0, 1), or W is not finite and > 0 while f != 0. wn (and W when
+    /// f != 0) must lie in [1e-150, 1e150] rad/s so that their squares are finite and non-zero
+    /// ([`crate::error::rate`]).
     pub fn new(p: DuffingParams) -> Result<Self, InvalidParameter> {
         positive("wn", p.wn, "a finite number > 0 rad/s")?;
+        crate::error::rate("wn", p.wn)?;
         finite("eps", p.eps)?;
         if !(p.zeta.is_finite() && (0.0..1.0).contains(&p.zeta)) {
             return Err(InvalidParameter::new(
@@ -177,6 +180,7 @@ impl Duffing {
                 p.omega,
                 "a finite number > 0 rad/s when force != 0",
             )?;
+            crate::error::rate("omega", p.omega)?;
         } else {
             finite("omega", p.omega)?;
         }

@@ -181,10 +181,33 @@ impl Case {
     /// - [`ModelError::Case`] wrapping the validation error of [`Platform::new`] or
     ///   [`Analysis::new`], located at the offending key when it can be found in the text.
     pub fn from_toml_with_origin(text: &str, origin: &str) -> Result<Case, ModelError> {
-        let raw: CaseFile = toml::from_str(text).map_err(|e| ModelError::Toml {
-            origin: origin.to_string(),
-            location: e.span().map(|s| Location::of_offset(text, s.start)),
-            message: e.message().trim_end().to_string(),
+        // TOML allows no control character but tab, anywhere (comments included); the parser
+        // reports those with an empty message, so they are found and named here.
+        if let Some((at, c)) = text
+            .char_indices()
+            .find(|&(_, c)| c.is_control() && !matches!(c, '\t' | '\n' | '\r'))
+        {
+            return Err(ModelError::Toml {
+                origin: origin.to_string(),
+                location: Some(Location::of_offset(text, at)),
+                message: format!(
+                    "control character U+{:04X} is not allowed in TOML (not even in a comment \
+                     or a string; write it as an escape such as \\u{:04X} inside a string)",
+                    c as u32, c as u32
+                ),
+            });
+        }
+        let raw: CaseFile = toml::from_str(text).map_err(|e| {
+            let message = e.message().trim_end();
+            ModelError::Toml {
+                origin: origin.to_string(),
+                location: e.span().map(|s| Location::of_offset(text, s.start)),
+                message: if message.is_empty() {
+                    "malformed TOML here (the parser gave no detail)".to_string()
+                } else {
+                    message.to_string()
+                },
+            }
         })?;
         let spec = PlatformSpec {
             tendons: raw.tendons,

@@ -305,7 +305,7 @@ impl Platform {
             (None, None) => 0.0,
         };
         let wave = spec.wave.map(Wave::new).transpose()?;
-        Ok(Platform {
+        let platform = Platform {
             spec,
             n,
             t0,
@@ -318,7 +318,73 @@ impl Platform {
             g,
             zeta,
             wave,
-        })
+        };
+        platform.check_computable()?;
+        Ok(platform)
+    }
+
+    /// Refuses a platform whose derived quantities (k1, k3, wn, eps, the natural period, the
+    /// waterplane stiffness, the set-down coefficient, the forcing per unit mass) are not finite,
+    /// non-zero f64 numbers in some tendon model, although every key is finite on its own
+    /// (`tendon_length_m = 1e-308`, `water_density_kg_m3 = 1e308`). The error names the key
+    /// farthest from 1 in orders of magnitude, the likely cause.
+    fn check_computable(&self) -> Result<(), ModelError> {
+        let mut ok = true;
+        for model in TendonModel::ALL {
+            let Ok(t) = self.tendons(model) else {
+                continue;
+            };
+            let (k1, k3) = t.cubic();
+            let m = self.mass_kg();
+            let wn = (k1 / m).sqrt();
+            let eps = k3 / m;
+            let rate_ok = crate::error::rate("wn", wn).is_ok();
+            let kw_ok = model != TendonModel::SetDown
+                || self.waterplane_stiffness_n_m().is_some_and(f64::is_finite);
+            ok &= k1.is_finite()
+                && k1 > 0.0
+                && k3.is_finite()
+                && eps.is_finite()
+                && rate_ok
+                && self.natural_period_s().is_finite()
+                && t.setdown_coefficient().is_finite()
+                && t.at(0.0).tension_n.is_finite()
+                && kw_ok;
+        }
+        if let Some(w) = self.wave {
+            ok &= (w.force_n / self.mass_kg()).is_finite();
+        }
+        ok &= self.displaced_volume_m3().is_finite() && self.damping_n_s_m().is_finite();
+        if ok {
+            return Ok(());
+        }
+        let s = &self.spec;
+        let mut keys: Vec<(&'static str, f64)> = vec![
+            ("pretension_n", s.pretension_n),
+            ("tendon_length_m", s.tendon_length_m),
+            ("hull_mass_kg", s.hull_mass_kg),
+            ("tendons", s.tendons as f64),
+        ];
+        let optional = [
+            ("ea_n", s.ea_n),
+            ("tendon_area_m2", s.tendon_area_m2),
+            ("youngs_modulus_pa", s.youngs_modulus_pa),
+            ("added_mass_kg", s.added_mass_kg),
+            ("waterplane_area_m2", s.waterplane_area_m2),
+            ("water_density_kg_m3", s.water_density_kg_m3),
+            ("gravity_m_s2", s.gravity_m_s2),
+            ("damping_n_s_m", s.damping_n_s_m),
+            ("force_n", s.wave.as_ref().map(|w| w.force_n)),
+        ];
+        keys.extend(optional.iter().filter_map(|(k, v)| v.map(|v| (*k, v))));
+        let (key, value) = crate::error::most_extreme(&keys);
+        Err(InvalidParameter::new(
+            key,
+            value,
+            "a value with which the platform's stiffnesses, natural frequency and eps are finite, \
+             non-zero f64 numbers (with the case's other values they overflow or underflow)",
+        )
+        .into())
     }
 
     /// The specification this platform was built from.

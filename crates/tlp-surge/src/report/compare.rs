@@ -62,11 +62,15 @@ pub struct ComparisonRow {
     pub rank: usize,
     /// The reference peak.
     pub reference_peak: Peak,
-    /// The method's matching peak (None when it has none within the tolerance).
+    /// The method's matching peak (None when it has none within the tolerance; the key is then
+    /// left out of JSON, never `null`).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub peak: Option<Peak>,
     /// 100 (f − f_ref) / f_ref.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub frequency_diff_percent: Option<f64>,
     /// 100 (A − A_ref) / A_ref.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub amplitude_diff_percent: Option<f64>,
 }
 

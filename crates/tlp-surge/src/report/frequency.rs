@@ -46,10 +46,15 @@ impl FrequencyComparison {
     /// Evaluates all four frequencies.
     ///
     /// # Errors
-    /// Invalid wn, eps or A; softening beyond the escape amplitude; an HPM formula without a
-    /// real root.
+    /// Invalid wn, eps or A (wn must lie in [1e-150, 1e150] rad/s, see
+    /// [`crate::error::rate`]); softening beyond the escape amplitude; an HPM formula without a
+    /// real root; a frequency that overflows f64 (naming the most extreme of wn, eps, A).
     pub fn new(wn: f64, eps: f64, amplitude: f64) -> Result<Self, Error> {
-        Ok(Self {
+        crate::error::positive("wn", wn, "a finite number > 0 rad/s")?;
+        crate::error::rate("wn", wn)?;
+        crate::error::finite("eps", eps)?;
+        crate::error::finite("amplitude", amplitude)?;
+        let c = Self {
             wn,
             eps,
             amplitude,
@@ -57,7 +62,30 @@ impl FrequencyComparison {
             hpm: hpm_alpha(wn, eps, amplitude)?,
             he: he_frequency(wn, eps, amplitude)?,
             lindstedt: lindstedt_frequency(wn, eps, amplitude),
-        })
+        };
+        let e = c.relative_errors();
+        let all = [
+            c.exact,
+            c.hpm,
+            c.he,
+            c.lindstedt,
+            c.nonlinearity(),
+            e.hpm,
+            e.he,
+            e.lindstedt,
+        ];
+        if all.iter().any(|v| !v.is_finite()) {
+            let (name, value) =
+                crate::error::most_extreme(&[("eps", eps), ("amplitude", amplitude), ("wn", wn)]);
+            return Err(crate::error::InvalidParameter::new(
+                name,
+                value,
+                "such that every frequency formula stays finite in f64 (eps A^2 / wn^2 and the \
+                 frequencies overflow here)",
+            )
+            .into());
+        }
+        Ok(c)
     }
 
     /// The dimensionless nonlinearity eps A² / wn².

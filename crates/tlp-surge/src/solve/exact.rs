@@ -87,8 +87,10 @@ pub enum ExactError {
     /// Softening (eps < 0) with eps A² <= -wn²: the motion reaches the unstable equilibrium
     /// at the escape amplitude wn / sqrt(-eps) and is not periodic.
     #[error(
-        "softening motion unbounded: amplitude {amplitude} m reaches the escape amplitude \
-         {escape_amplitude:.4} m (eps A^2 <= -wn^2)"
+        "softening motion unbounded: amplitude {} m reaches the escape amplitude \
+         {} m (eps A^2 <= -wn^2)",
+        crate::error::display_value(*amplitude),
+        crate::error::display_rounded(*escape_amplitude, 5)
     )]
     Unbounded {
         /// Requested initial amplitude A [m].
