@@ -78,7 +78,7 @@ pub enum ModelError {
     )]
     MissingWaterplane,
     /// A wave force without a frequency was asked for an equation of motion.
-    #[error("wave force_n = {force_n} N needs `omega_rad_s` (wave frequency, rad/s)")]
+    #[error("wave force_n = {0} N needs `omega_rad_s` (wave frequency, rad/s)", crate::error::display_value(*force_n))]
     MissingWaveFrequency {
         /// The wave force amplitude [N].
         force_n: f64,
@@ -91,7 +91,7 @@ pub enum ModelError {
     },
     /// The quasi-static set-down equation did not converge (should not happen for valid
     /// platforms; reported rather than panicking).
-    #[error("set-down equation did not converge at offset x = {offset_m} m")]
+    #[error("set-down equation did not converge at offset x = {0} m", crate::error::display_value(*offset_m))]
     SetDownNoConvergence {
         /// Surge offset [m].
         offset_m: f64,

@@ -73,13 +73,13 @@ pub enum ExactError {
     #[error(transparent)]
     Invalid(#[from] crate::error::InvalidParameter),
     /// The exact solution covers free vibration only.
-    #[error("exact solution is for free vibration only: force = {force} m/s^2 must be 0")]
+    #[error("exact solution is for free vibration only: force = {0} m/s^2 must be 0", crate::error::display_value(*force))]
     Forced {
         /// Forcing amplitude per unit mass f [m/s²].
         force: f64,
     },
     /// The exact solution covers undamped motion only.
-    #[error("exact solution is for undamped motion only: zeta = {zeta} must be 0")]
+    #[error("exact solution is for undamped motion only: zeta = {0} must be 0", crate::error::display_value(*zeta))]
     Damped {
         /// Damping ratio zeta [-].
         zeta: f64,

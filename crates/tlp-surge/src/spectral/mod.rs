@@ -112,7 +112,7 @@ pub enum SpectralError {
         min: usize,
     },
     /// A NaN or infinite sample.
-    #[error("{name} contains {value} at index {index}: samples must be finite")]
+    #[error("{name} contains {0} at index {index}: samples must be finite", crate::error::display_value(*value))]
     NonFinite {
         /// Name of the series (`series`, `x`, `v` or `a`).
         name: &'static str,

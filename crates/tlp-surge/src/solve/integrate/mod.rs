@@ -80,7 +80,7 @@ pub enum IntegrateError {
     Invalid(#[from] crate::error::InvalidParameter),
     /// The adaptive step size fell below 1e-14 max(1, |t|) (the solution is probably singular
     /// or the tolerances are unreachable).
-    #[error("DOP853 step size underflow at t = {t} s (h = {h:e} s)")]
+    #[error("DOP853 step size underflow at t = {0} s (h = {h:e} s)", crate::error::display_value(*t))]
     StepSizeUnderflow {
         /// Time reached \[s\].
         t: f64,
@@ -88,13 +88,13 @@ pub enum IntegrateError {
         h: f64,
     },
     /// The state or the acceleration became NaN or infinite (the motion blew up).
-    #[error("non-finite state at t = {t} s (the solution diverged)")]
+    #[error("non-finite state at t = {0} s (the solution diverged)", crate::error::display_value(*t))]
     NonFinite {
         /// Time of the first non-finite value \[s\].
         t: f64,
     },
     /// The step limit was reached before the end of the output grid.
-    #[error("maximum number of steps ({max_steps}) reached at t = {t} s")]
+    #[error("maximum number of steps ({max_steps}) reached at t = {0} s", crate::error::display_value(*t))]
     MaxSteps {
         /// The configured limit.
         max_steps: u64,

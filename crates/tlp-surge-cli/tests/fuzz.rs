@@ -1,0 +1,453 @@
+//! A random-input harness over the command line (issue 8): random flags and values for every
+//! command, and mutated case files. For every run it asserts: no panic, an exit status in
+//! {0, 1, 2}, a non-empty message on every refusal, no NaN / inf in printed results and no
+//! `null` in any JSON document, and no run that goes silent (each run is killed after
+//! [`TIMEOUT`]).
+//!
+//! `cargo test -p tlp-surge-cli --release --test fuzz` runs [`QUICK`] cases of each harness
+//! (seconds); the bigger run is ignored:
+//! `cargo test -p tlp-surge-cli --release --test fuzz -- --ignored` ([`BIG`] cases each).
+//! Seeds are fixed (proptest's deterministic RNG), so a failure reproduces.
+#![allow(missing_docs)]
+
+use assert_cmd::Command;
+use proptest::prelude::*;
+use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::Duration;
+
+/// Cases per harness in `cargo test`.
+const QUICK: u32 = 300;
+/// Cases per harness in the ignored big run.
+const BIG: u32 = 5000;
+/// A run taking longer than this counts as silent.
+const TIMEOUT: Duration = Duration::from_secs(120);
+
+const PLATFORM: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../../cases/mit-nrel-5mw-tlp.toml"
+);
+const PAPER: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../cases/paper.toml");
+
+static RUNS: AtomicUsize = AtomicUsize::new(0);
+/// Runs by exit status 0, 1, 2.
+static CODES: [AtomicUsize; 3] = [
+    AtomicUsize::new(0),
+    AtomicUsize::new(0),
+    AtomicUsize::new(0),
+];
+
+fn tally() -> String {
+    format!(
+        "{} runs (exit 0: {}, exit 1: {}, exit 2: {})",
+        RUNS.load(Ordering::Relaxed),
+        CODES[0].load(Ordering::Relaxed),
+        CODES[1].load(Ordering::Relaxed),
+        CODES[2].load(Ordering::Relaxed)
+    )
+}
+
+/// Mostly a plausible value in [lo, hi] (so that runs get past validation and compute), else
+/// any number as typed.
+fn value(lo: f64, hi: f64) -> BoxedStrategy<String> {
+    prop_oneof![
+        3 => (lo..=hi).prop_map(|v| format!("{v}")),
+        1 => number(),
+    ]
+    .boxed()
+}
+
+/// Numbers as a user could type them: ordinary, extreme, signed exponents, non-finite, junk.
+fn number() -> impl Strategy<Value = String> {
+    prop_oneof![
+        4 => prop::sample::select(vec![
+            "0", "-0", "1", "-1", "2", "0.5", "0.01", "0.1", "10", "100", "1000", "1e-6",
+            "-1e-6", "-1.5e-3", "-1e+6", "1e6", "1e102", "1e155", "1e150", "1e308", "-1e308",
+            "1e-300", "5e-324", "inf", "-inf", "nan", "NaN", "abc", "", "1,5", "0x10", "1e",
+            "--json", "-", "2.5e-1", "0.999999", "1e-9", "25",
+        ])
+        .prop_map(str::to_string),
+        1 => any::<f64>().prop_map(|v| format!("{v:e}")),
+        1 => (-3.0f64..3.0).prop_map(|v| format!("{v}")),
+    ]
+}
+
+/// A short list of numbers (for --at, --offsets).
+fn numbers() -> impl Strategy<Value = String> {
+    prop::collection::vec(number(), 1..4).prop_map(|v| v.join(","))
+}
+
+/// Flags of free/forced with their values; durations are kept short when valid so that the
+/// harness stays fast (extreme ones are still drawn).
+fn run_flags(forced: bool) -> impl Strategy<Value = Vec<String>> {
+    let mut pool: Vec<(&'static str, BoxedStrategy<String>)> = vec![
+        ("--wn", value(0.1, 20.0)),
+        ("--eps", value(-0.3, 5.0)),
+        ("--zeta", value(0.0, 0.3)),
+        ("--dt", value(1e-3, 0.2)),
+        ("--rtol", value(1e-12, 1e-3)),
+        ("--atol", value(0.0, 1e-6)),
+        ("--output-dt", value(0.005, 0.2)),
+        (
+            "--peaks",
+            prop_oneof![3 => (1u32..6).prop_map(|v| v.to_string()), 1 => number()].boxed(),
+        ),
+        (
+            "--at",
+            prop_oneof![3 => value(0.0, 2.0), 1 => numbers()].boxed(),
+        ),
+        (
+            "--max-steps",
+            prop_oneof![3 => Just("1e7".to_string()), 1 => number()].boxed(),
+        ),
+        (
+            "--method",
+            prop::sample::select(vec![
+                "exact",
+                "hpm",
+                "linear",
+                "heun",
+                "rk4",
+                "dop853",
+                "symplectic",
+                "yoshida4",
+                "exact,rk4",
+                "linear,dop853",
+                "bogus",
+                "",
+            ])
+            .prop_map(str::to_string)
+            .boxed(),
+        ),
+        (
+            "--reference",
+            prop::sample::select(vec!["exact", "rk4", "dop853", "bogus"])
+                .prop_map(str::to_string)
+                .boxed(),
+        ),
+        (
+            "--spectrum",
+            prop::sample::select(vec!["accurate", "paper", "bogus"])
+                .prop_map(str::to_string)
+                .boxed(),
+        ),
+    ];
+    if forced {
+        pool.extend([
+            ("--force", value(-3.0, 3.0)),
+            ("--omega", value(0.1, 10.0)),
+            ("--x0", value(-2.0, 2.0)),
+            ("--v0", value(-2.0, 2.0)),
+            ("--alpha-min", value(0.1, 1.0)),
+            ("--alpha-max", value(1.0, 5.0)),
+        ]);
+    } else {
+        pool.push(("--amplitude", value(-3.0, 3.0)));
+    }
+    let picks: Vec<BoxedStrategy<Option<(String, String)>>> = pool
+        .into_iter()
+        .map(|(flag, values)| {
+            prop::option::weighted(0.25, values.prop_map(move |v| (flag.to_string(), v))).boxed()
+        })
+        .collect();
+    let duration = prop_oneof![
+        6 => prop::sample::select(vec!["2", "5", "10", "20"]).prop_map(str::to_string),
+        1 => number(),
+    ];
+    (picks, duration, any::<bool>(), any::<bool>()).prop_map(|(picks, duration, json, eq)| {
+        let mut args = Vec::new();
+        for (flag, value) in picks.into_iter().flatten() {
+            if eq {
+                args.push(format!("{flag}={value}"));
+            } else {
+                args.push(flag);
+                args.push(value);
+            }
+        }
+        args.push("--duration".into());
+        args.push(duration);
+        if !args.iter().any(|a| a.starts_with("--method")) {
+            args.push("--method".into());
+            args.push("exact,hpm,linear,rk4,dop853".into());
+        }
+        if json {
+            args.push("--json".into());
+        }
+        args
+    })
+}
+
+/// A command line of any command.
+fn command_line() -> impl Strategy<Value = Vec<String>> {
+    let frequency = (
+        prop::option::of(value(0.1, 10.0)),
+        prop::option::of(value(-0.5, 5.0)),
+        prop::option::of(value(-3.0, 3.0)),
+        any::<bool>(),
+    )
+        .prop_map(|(wn, eps, a, json)| {
+            let mut v = vec!["frequency".to_string()];
+            for (f, x) in [("--wn", wn), ("--eps", eps), ("--amplitude", a)] {
+                if let Some(x) = x {
+                    v.push(f.into());
+                    v.push(x);
+                }
+            }
+            if json {
+                v.push("--json".into());
+            }
+            v
+        });
+    let platform = (
+        prop::sample::select(vec![PLATFORM, PAPER]),
+        prop::option::of(numbers()),
+        prop::option::of(number()),
+        prop::option::of(prop::sample::select(vec![
+            "paper",
+            "geometric",
+            "setdown",
+            "x",
+        ])),
+        any::<bool>(),
+    )
+        .prop_map(|(case, offsets, a, tendon, json)| {
+            let mut v = vec!["platform".to_string(), case.to_string()];
+            if let Some(o) = offsets {
+                v.push("--offsets".into());
+                v.push(o);
+            }
+            if let Some(a) = a {
+                v.push("--amplitude".into());
+                v.push(a);
+            }
+            if let Some(t) = tendon {
+                v.push("--tendon".into());
+                v.push(t.into());
+            }
+            if json {
+                v.push("--json".into());
+            }
+            v
+        });
+    let free = run_flags(false).prop_map(|f| {
+        let mut v = vec!["free".to_string()];
+        v.extend(f);
+        v
+    });
+    let forced = run_flags(true).prop_map(|f| {
+        let mut v = vec!["forced".to_string()];
+        v.extend(f);
+        v
+    });
+    prop_oneof![1 => frequency, 1 => platform, 2 => free, 2 => forced]
+}
+
+/// Runs one command line and checks the invariants of the module documentation.
+fn check(args: &[String]) -> Result<(), TestCaseError> {
+    RUNS.fetch_add(1, Ordering::Relaxed);
+    let out = Command::cargo_bin("tlp-surge")
+        .unwrap()
+        .args(args)
+        .timeout(TIMEOUT)
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    let code = out.status.code();
+    if let Some(c @ 0..=2) = code {
+        CODES[c as usize].fetch_add(1, Ordering::Relaxed);
+    }
+    if code == Some(1) && std::env::var_os("FUZZ_SHOW_FAILURES").is_some() {
+        eprintln!("exit 1: {args:?}: {}", stderr.trim_end());
+    }
+    prop_assert!(
+        matches!(code, Some(0..=2)),
+        "{args:?}: exit {code:?} (killed after {TIMEOUT:?}?)\n{stderr}"
+    );
+    prop_assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+    if code != Some(0) {
+        let line = stderr
+            .lines()
+            .find(|l| l.starts_with("error:"))
+            .unwrap_or_default();
+        let body = line.trim_start_matches("error:").trim();
+        prop_assert!(!body.is_empty(), "{args:?}: empty message {stderr:?}");
+        prop_assert!(
+            !body.ends_with(':'),
+            "{args:?}: message ends in ':' {stderr:?}"
+        );
+    } else {
+        for token in stdout.split(|c: char| !(c.is_alphanumeric() || c == '-')) {
+            let t = token.trim_start_matches('-').to_ascii_lowercase();
+            prop_assert!(
+                t != "nan" && t != "inf" && t != "infinity" && t != "null",
+                "{args:?}: {token:?} in output\n{stdout}"
+            );
+        }
+        if args.iter().any(|a| a == "--json") {
+            let v: serde_json::Value = serde_json::from_str(&stdout)
+                .map_err(|e| TestCaseError::fail(format!("{args:?}: {e}")))?;
+            prop_assert!(!v.to_string().contains("null"), "{args:?}");
+        }
+    }
+    Ok(())
+}
+
+/// A mutation of a case file's text.
+fn mutate(text: &str) -> impl Strategy<Value = String> {
+    let lines: Vec<String> = text.lines().map(str::to_string).collect();
+    let n = lines.len();
+    let value_lines: Vec<usize> = (0..n).filter(|&i| lines[i].contains(" = ")).collect();
+    let edits = prop::collection::vec(
+        prop_oneof![
+            // Replace a value by a number as typed.
+            (prop::sample::select(value_lines.clone()), number()).prop_map(|(i, v)| (0u8, i, v)),
+            // Delete a line.
+            (0..n).prop_map(|i| (1u8, i, String::new())),
+            // Insert a byte sequence at a line.
+            (
+                0..n,
+                prop::sample::select(vec![
+                    "\u{1}",
+                    "\u{7f}",
+                    "\"",
+                    "[",
+                    "]",
+                    "=",
+                    "#",
+                    "\t",
+                    "\r",
+                    "'",
+                    "\u{0}",
+                    "é",
+                    "[wave]",
+                    "[analysis]",
+                    "foo = 1",
+                    "tendons = 2",
+                ])
+            )
+                .prop_map(|(i, s)| (2u8, i, s.to_string())),
+            // Duplicate a line.
+            (0..n).prop_map(|i| (3u8, i, String::new())),
+        ],
+        1..4,
+    );
+    edits.prop_map(move |edits| {
+        let mut l = lines.clone();
+        for (kind, i, v) in edits {
+            let i = i.min(l.len().saturating_sub(1));
+            if l.is_empty() {
+                break;
+            }
+            match kind {
+                0 => {
+                    if let Some((key, _)) = l[i].split_once(" = ") {
+                        l[i] = format!("{key} = {v}");
+                    }
+                }
+                1 => {
+                    l.remove(i);
+                }
+                2 => {
+                    let at = l[i].len() / 2;
+                    let at = (0..=at)
+                        .rev()
+                        .find(|&k| l[i].is_char_boundary(k))
+                        .unwrap_or(0);
+                    l[i].insert_str(at, &v);
+                }
+                _ => {
+                    let dup = l[i].clone();
+                    l.insert(i, dup);
+                }
+            }
+        }
+        l.join("\n") + "\n"
+    })
+}
+
+fn case_commands() -> impl Strategy<Value = (String, usize)> {
+    let texts = [
+        std::fs::read_to_string(PLATFORM).unwrap(),
+        std::fs::read_to_string(PAPER).unwrap(),
+    ];
+    prop_oneof![mutate(&texts[0]), mutate(&texts[1])].prop_flat_map(|t| (Just(t), 0usize..4))
+}
+
+fn runner(cases: u32, seed: u8) -> TestRunner {
+    let config = Config {
+        cases,
+        failure_persistence: None,
+        max_shrink_iters: 50,
+        ..Config::default()
+    };
+    TestRunner::new_with_rng(
+        config,
+        TestRng::from_seed(RngAlgorithm::ChaCha, &[seed; 32]),
+    )
+}
+
+fn command_lines(cases: u32) {
+    let mut r = runner(cases, 7);
+    r.run(&command_line(), |args| check(&args)).unwrap();
+}
+
+fn case_files(cases: u32) {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("case.toml");
+    let p = path.to_str().unwrap().to_string();
+    let mut r = runner(cases, 11);
+    r.run(&case_commands(), |(text, which)| {
+        std::fs::write(&path, &text).unwrap();
+        let args: Vec<String> = match which {
+            0 => vec!["platform".into(), p.clone()],
+            1 => vec!["platform".into(), p.clone(), "--json".into()],
+            2 => [
+                "free",
+                "--case",
+                &p,
+                "--duration",
+                "200",
+                "--output-dt",
+                "0.5",
+                "--json",
+            ]
+            .map(String::from)
+            .to_vec(),
+            _ => [
+                "forced",
+                "--case",
+                &p,
+                "--duration",
+                "200",
+                "--output-dt",
+                "0.5",
+            ]
+            .map(String::from)
+            .to_vec(),
+        };
+        check(&args)
+    })
+    .unwrap();
+}
+
+#[test]
+fn random_command_lines_never_panic_print_nan_or_fail_silently() {
+    command_lines(QUICK);
+    eprintln!("fuzz: {}", tally());
+}
+
+#[test]
+fn mutated_case_files_never_panic_print_nan_or_fail_silently() {
+    case_files(QUICK);
+    eprintln!("fuzz: {}", tally());
+}
+
+/// The bigger run: `cargo test -p tlp-surge-cli --release --test fuzz -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn big_random_run() {
+    command_lines(BIG);
+    case_files(BIG);
+    eprintln!("fuzz: {} in total", tally());
+}
