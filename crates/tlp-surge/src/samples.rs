@@ -87,3 +87,33 @@ pub const TABLE1: [Table1Row; 9] = [
 
 /// Linear natural frequency of Table 1 [rad/s].
 pub const TABLE1_WN: f64 = 1.0;
+
+/// NLvib's Duffing example (Krack & Gross, Harmonic Balance for Nonlinear Vibration Problems,
+/// 2019; NLvib `EXAMPLES/01_Duffing`): mu q'' + zeta q' + kappa q + gamma q³ = P cos(Om t) with
+/// mu = 1, **zeta = 0.05 a damping coefficient** (NLvib's `zeta` multiplies q' directly),
+/// kappa = 1, gamma = 0.1, P = 0.18, Om from 0.5 to 1.6 rad/s ([`NLVIB_OMEGA_RANGE`]).
+/// In this library's form x'' + 2 zeta wn x' + wn² x + eps x³ = f cos(W t): wn = 1 rad/s,
+/// eps = 0.1, f = 0.18 m/s² and damping ratio zeta = 0.05 / (2 wn) = 0.025. The forcing
+/// frequency field is set to 1 rad/s (the curve runs over a range).
+pub fn nlvib_duffing() -> Duffing {
+    Duffing::new(DuffingParams::forced(1.0, 0.1, 0.18, 1.0).with_zeta(0.025))
+        .expect("valid canonical parameters")
+}
+
+/// NLvib's frequency range of the Duffing example, [0.5, 1.6] rad/s.
+pub const NLVIB_OMEGA_RANGE: (f64, f64) = (0.5, 1.6);
+
+/// Damping ratio added to the paper's (undamped) forced case for its frequency-response curve:
+/// zeta = 0.05 (a choice; the paper has none).
+pub const PAPER_FRC_ZETA: f64 = 0.05;
+
+/// The paper's forced case with the damping ratio [`PAPER_FRC_ZETA`]: wn = 1 rad/s, eps = 0.5,
+/// f = 1 m/s², W = 2 rad/s.
+pub fn paper_forced_damped() -> Duffing {
+    Duffing::new(DuffingParams::forced(1.0, 0.5, 1.0, 2.0).with_zeta(PAPER_FRC_ZETA))
+        .expect("valid canonical parameters")
+}
+
+/// Frequency range of the paper's damped forced case's curve, [0.5, 3.5] rad/s (past the peak
+/// near 2.7 rad/s).
+pub const PAPER_FRC_OMEGA_RANGE: (f64, f64) = (0.5, 3.5);

@@ -1,0 +1,359 @@
+//! Harmonic balance with alternating frequency/time (AFT) evaluation of the restoring force.
+//!
+//! The periodic response is the truncated Fourier series
+//!
+//! ```text
+//! x(t) = a0 + sum_{k in K} (a_k cos(k W t) + b_k sin(k W t)),   theta = W t,
+//! ```
+//!
+//! with K = {1, 3, 5, .., H} ([`Basis::odd`], the default: the restoring forces are odd, so the
+//! odd harmonics close on themselves) or K = {1, 2, .., H} with a0 ([`Basis::all`]). The
+//! coefficient vector is ordered `[a0,] a_k1, b_k1, a_k2, b_k2, ..`.
+//!
+//! The Galerkin residual of x'' + c x' + g(x) - f cos(W t) is, for each harmonic k,
+//!
+//! ```text
+//! R_ck = -(kW)^2 a_k + c k W b_k + G_ck - f [k = 1]
+//! R_sk = -(kW)^2 b_k - c k W a_k + G_sk,        R_0 = G_0,
+//! ```
+//!
+//! where G are the Fourier coefficients of g(x(t)). AFT samples x at N equally spaced phases
+//! (one inverse real FFT), evaluates g there, and projects back (one forward real FFT). For a
+//! polynomial force of degree 3 with N >= 4H + 1 the projection is exact: g(x) has harmonics up
+//! to 3H, and a DFT of N samples aliases harmonic p onto N - p, which stays above H. The
+//! analytic Jacobian uses the Fourier coefficients C_p, S_p of the tangent stiffness g'(x(t))
+//! up to p = 2H (exact for the cubic by the same argument, as g' has degree 2):
+//!
+//! ```text
+//! dG_ck/da_m = C_{k-m} + C_{k+m},   dG_ck/db_m = S_{k+m} - S_{k-m},
+//! dG_sk/da_m = S_{k+m} + S_{k-m},   dG_sk/db_m = C_{k-m} - C_{k+m},
+//! C_p = (1/N) sum_j g'(x_j) cos(p theta_j),  S_p = (1/N) sum_j g'(x_j) sin(p theta_j).
+//! ```
+//!
+//! For the non-polynomial tendon forces (geometric, set-down) the projection carries an aliasing
+//! error that falls fast with N; [`HarmonicBalance::new`] takes N = the next power of two >=
+//! max(4H + 1, 16) times `oversampling` (1 for the cubic, 4 by default for other forces in the
+//! drivers). The FFT plans and buffers are made once and reused for every evaluation.
+
+use super::linalg::Mat;
+use super::{Basis, Oscillator};
+use crate::eom::RestoringForce;
+use realfft::num_complex::Complex;
+use realfft::{ComplexToReal, RealFftPlanner, RealToComplex};
+use std::sync::Arc;
+
+/// The harmonic-balance residual and Jacobian of one oscillator in one basis, with its FFT plans
+/// and buffers.
+pub struct HarmonicBalance<'a, R> {
+    osc: &'a Oscillator<R>,
+    basis: Basis,
+    n: usize,
+    oversampling: usize,
+    forward: Arc<dyn RealToComplex<f64>>,
+    inverse: Arc<dyn ComplexToReal<f64>>,
+    time: Vec<f64>,
+    spec: Vec<Complex<f64>>,
+    scratch_f: Vec<Complex<f64>>,
+    scratch_i: Vec<Complex<f64>>,
+    /// x at the samples of the last evaluation.
+    samples: Vec<f64>,
+    /// Tangent stiffness coefficients C_p, S_p, p = 0..=2H.
+    c: Vec<f64>,
+    s: Vec<f64>,
+}
+
+impl<'a, R: RestoringForce> HarmonicBalance<'a, R> {
+    /// Plans the AFT for `basis` with N = next_power_of_two(max(4H + 1, 16)) * `oversampling`
+    /// samples per period.
+    ///
+    /// # Panics
+    /// When `oversampling` is 0 (a programmer error).
+    pub fn new(osc: &'a Oscillator<R>, basis: Basis, oversampling: usize) -> Self {
+        assert!(oversampling > 0, "oversampling must be at least 1");
+        let n = (4 * basis.max_harmonic() + 1).max(16).next_power_of_two() * oversampling;
+        let mut planner = RealFftPlanner::<f64>::new();
+        let forward = planner.plan_fft_forward(n);
+        let inverse = planner.plan_fft_inverse(n);
+        let scratch_f = forward.make_scratch_vec();
+        let scratch_i = inverse.make_scratch_vec();
+        let h2 = 2 * basis.max_harmonic();
+        Self {
+            osc,
+            basis,
+            n,
+            oversampling,
+            forward,
+            inverse,
+            time: vec![0.0; n],
+            spec: vec![Complex::new(0.0, 0.0); n / 2 + 1],
+            scratch_f,
+            scratch_i,
+            samples: vec![0.0; n],
+            c: vec![0.0; h2 + 1],
+            s: vec![0.0; h2 + 1],
+        }
+    }
+
+    /// The basis.
+    pub fn basis(&self) -> &Basis {
+        &self.basis
+    }
+    /// The oscillator.
+    pub fn oscillator(&self) -> &'a Oscillator<R> {
+        self.osc
+    }
+    /// The oversampling factor the evaluator was planned with.
+    pub fn oversampling(&self) -> usize {
+        self.oversampling
+    }
+    /// Samples per period N.
+    pub fn samples_per_period(&self) -> usize {
+        self.n
+    }
+    /// Number of unknowns (length of the coefficient vector).
+    pub fn len(&self) -> usize {
+        self.basis.len()
+    }
+    /// Always false: a basis has at least one harmonic.
+    pub fn is_empty(&self) -> bool {
+        false
+    }
+
+    /// x [m] at the N sample phases theta_j = 2 pi j / N of the last evaluation.
+    pub fn last_samples(&self) -> &[f64] {
+        &self.samples
+    }
+
+    /// Fills `self.samples` with x(theta_j) from the coefficients.
+    fn synthesize(&mut self, coeffs: &[f64]) {
+        for z in self.spec.iter_mut() {
+            *z = Complex::new(0.0, 0.0);
+        }
+        for (slot, &k) in self.basis.harmonics().iter().enumerate() {
+            let off = self.basis.offset(slot);
+            if k == 0 {
+                self.spec[0] = Complex::new(coeffs[off], 0.0);
+            } else {
+                self.spec[k] = Complex::new(0.5 * coeffs[off], -0.5 * coeffs[off + 1]);
+            }
+        }
+        self.inverse
+            .process_with_scratch(&mut self.spec, &mut self.samples, &mut self.scratch_i)
+            .expect("buffer lengths are fixed by the plan");
+    }
+
+    /// Forward FFT of `self.time`, leaving the spectrum in `self.spec`.
+    fn analyse_time(&mut self) {
+        self.forward
+            .process_with_scratch(&mut self.time, &mut self.spec, &mut self.scratch_f)
+            .expect("buffer lengths are fixed by the plan");
+    }
+
+    /// The residual R(X, W) into `r` and, when given, the Jacobian dR/dX into `jx` and dR/dW
+    /// into `jw`. `coeffs` [m], `omega` W [rad/s], `r` [m/s²].
+    pub fn evaluate(
+        &mut self,
+        coeffs: &[f64],
+        omega: f64,
+        r: &mut [f64],
+        jx: Option<&mut Mat>,
+        jw: Option<&mut [f64]>,
+    ) {
+        self.synthesize(coeffs);
+        let g = &self.osc.restoring;
+        let inv_n = 1.0 / self.n as f64;
+        for (t, &x) in self.time.iter_mut().zip(&self.samples) {
+            *t = g.restoring(x);
+        }
+        self.analyse_time();
+        let c = self.osc.damping;
+        for (slot, &k) in self.basis.harmonics().iter().enumerate() {
+            let off = self.basis.offset(slot);
+            if k == 0 {
+                r[off] = self.spec[0].re * inv_n;
+            } else {
+                let kw = k as f64 * omega;
+                let (a, b) = (coeffs[off], coeffs[off + 1]);
+                let gc = 2.0 * self.spec[k].re * inv_n;
+                let gs = -2.0 * self.spec[k].im * inv_n;
+                r[off] = -kw * kw * a + c * kw * b + gc;
+                r[off + 1] = -kw * kw * b - c * kw * a + gs;
+                if k == 1 {
+                    r[off] -= self.osc.force;
+                }
+            }
+        }
+        if let Some(jw) = jw {
+            for (slot, &k) in self.basis.harmonics().iter().enumerate() {
+                let off = self.basis.offset(slot);
+                if k == 0 {
+                    jw[off] = 0.0;
+                } else {
+                    let kf = k as f64;
+                    let (a, b) = (coeffs[off], coeffs[off + 1]);
+                    jw[off] = -2.0 * kf * kf * omega * a + c * kf * b;
+                    jw[off + 1] = -2.0 * kf * kf * omega * b - c * kf * a;
+                }
+            }
+        }
+        if let Some(jx) = jx {
+            for j in 0..self.n {
+                self.time[j] = g.tangent(self.samples[j]);
+            }
+            self.weighted_projection(jx);
+            self.add_linear_part(omega, jx);
+        }
+    }
+
+    /// P diag(q) E into `out` for the weights q in `self.time` (overwritten): the Jacobian of
+    /// the projection of q(theta) y(theta) with respect to the coefficients of y.
+    fn weighted_projection(&mut self, out: &mut Mat) {
+        self.analyse_time();
+        let inv_n = 1.0 / self.n as f64;
+        let h2 = 2 * self.basis.max_harmonic();
+        for p in 0..=h2 {
+            self.c[p] = self.spec[p].re * inv_n;
+            self.s[p] = -self.spec[p].im * inv_n;
+        }
+        let cc = |p: isize| self.c[p.unsigned_abs()];
+        let ss = |p: isize| {
+            if p >= 0 {
+                self.s[p as usize]
+            } else {
+                -self.s[(-p) as usize]
+            }
+        };
+        out.fill_zero();
+        let hs = self.basis.harmonics();
+        for (si, &k) in hs.iter().enumerate() {
+            let ri = self.basis.offset(si);
+            let k = k as isize;
+            for (sj, &m) in hs.iter().enumerate() {
+                let cj = self.basis.offset(sj);
+                let m = m as isize;
+                match (k, m) {
+                    (0, 0) => out.set(ri, cj, cc(0)),
+                    (0, _) => {
+                        out.set(ri, cj, cc(m));
+                        out.set(ri, cj + 1, ss(m));
+                    }
+                    (_, 0) => {
+                        out.set(ri, cj, 2.0 * cc(k));
+                        out.set(ri + 1, cj, 2.0 * ss(k));
+                    }
+                    _ => {
+                        out.set(ri, cj, cc(k - m) + cc(k + m));
+                        out.set(ri, cj + 1, ss(k + m) - ss(k - m));
+                        out.set(ri + 1, cj, ss(k + m) + ss(k - m));
+                        out.set(ri + 1, cj + 1, cc(k - m) - cc(k + m));
+                    }
+                }
+            }
+        }
+    }
+
+    /// Adds the linear (inertia and damping) part of dR/dX at W = `omega`.
+    fn add_linear_part(&self, omega: f64, jx: &mut Mat) {
+        let c = self.osc.damping;
+        for (slot, &k) in self.basis.harmonics().iter().enumerate() {
+            if k == 0 {
+                continue;
+            }
+            let off = self.basis.offset(slot);
+            let kw = k as f64 * omega;
+            jx.add(off, off, -kw * kw);
+            jx.add(off, off + 1, c * kw);
+            jx.add(off + 1, off, -c * kw);
+            jx.add(off + 1, off + 1, -kw * kw);
+        }
+    }
+
+    /// The derivative of J(X, W) phi with respect to X (the second-derivative term of the
+    /// Moore-Spence system): P diag(g''(x) y_phi) E, with g'' by central differences of the
+    /// tangent stiffness (step 1e-6 max(|x|, `scale`)). Also returns d(J phi)/dW in `jw_phi`.
+    pub fn second_derivative(
+        &mut self,
+        coeffs: &[f64],
+        phi: &[f64],
+        omega: f64,
+        scale: f64,
+        out: &mut Mat,
+        jw_phi: &mut [f64],
+    ) {
+        self.synthesize(phi);
+        let yphi = self.samples.clone();
+        self.synthesize(coeffs);
+        let g = &self.osc.restoring;
+        for j in 0..self.n {
+            let x = self.samples[j];
+            let h = 1e-6 * x.abs().max(scale);
+            let g2 = (g.tangent(x + h) - g.tangent(x - h)) / (2.0 * h);
+            self.time[j] = g2 * yphi[j];
+        }
+        self.weighted_projection(out);
+        let c = self.osc.damping;
+        for (slot, &k) in self.basis.harmonics().iter().enumerate() {
+            let off = self.basis.offset(slot);
+            if k == 0 {
+                jw_phi[off] = 0.0;
+            } else {
+                let kf = k as f64;
+                let (a, b) = (phi[off], phi[off + 1]);
+                jw_phi[off] = -2.0 * kf * kf * omega * a + c * kf * b;
+                jw_phi[off + 1] = -2.0 * kf * kf * omega * b - c * kf * a;
+            }
+        }
+    }
+}
+
+/// Evaluates the series at phase theta [rad]: (x, dx/dtheta, d²x/dtheta²).
+pub fn series_at(basis: &Basis, coeffs: &[f64], theta: f64) -> (f64, f64, f64) {
+    let (mut x, mut d1, mut d2) = (0.0, 0.0, 0.0);
+    for (slot, &k) in basis.harmonics().iter().enumerate() {
+        let off = basis.offset(slot);
+        if k == 0 {
+            x += coeffs[off];
+        } else {
+            let kf = k as f64;
+            let (s, c) = (kf * theta).sin_cos();
+            let (a, b) = (coeffs[off], coeffs[off + 1]);
+            x += a * c + b * s;
+            d1 += kf * (-a * s + b * c);
+            d2 += -kf * kf * (a * c + b * s);
+        }
+    }
+    (x, d1, d2)
+}
+
+/// max over t of |x(t)| [m] and the phase theta* [rad] where it is reached: the best of
+/// 16 (H + 1) equally spaced phases, refined by Newton's method on dx/dtheta = 0 to rounding.
+pub fn max_abs(basis: &Basis, coeffs: &[f64]) -> (f64, f64) {
+    let m = 16 * (basis.max_harmonic() + 1);
+    let mut best = (0.0, 0.0);
+    for j in 0..m {
+        let th = std::f64::consts::TAU * j as f64 / m as f64;
+        let (x, _, _) = series_at(basis, coeffs, th);
+        if x.abs() > best.0 {
+            best = (x.abs(), th);
+        }
+    }
+    let mut th = best.1;
+    let h = std::f64::consts::TAU / m as f64;
+    for _ in 0..20 {
+        let (_, d1, d2) = series_at(basis, coeffs, th);
+        if d2 == 0.0 {
+            break;
+        }
+        let step = (d1 / d2).clamp(-h, h);
+        th -= step;
+        if step.abs() < 1e-15 {
+            break;
+        }
+    }
+    let (x, _, _) = series_at(basis, coeffs, th);
+    if x.abs() >= best.0 {
+        (x.abs(), th)
+    } else {
+        best
+    }
+}

@@ -1,0 +1,543 @@
+//! Small dense linear algebra for harmonic balance: row-major matrices, LU with partial
+//! pivoting, and the eigenvalues of a general real matrix (balancing, reduction to Hessenberg
+//! form by stabilised elementary similarity transforms, and the shifted QR algorithm with
+//! Francis double shifts; Wilkinson & Reinsch, Handbook for Automatic Computation II, procedures
+//! `balance`, `elmhes` and `hqr`).
+//!
+//! The matrices here are at most a few hundred rows (the Hill matrix of H = 40 harmonics has
+//! 2 (2H + 1) = 162), so plain O(n³) loops are the right tool.
+
+/// A dense row-major matrix of `rows` x `cols` entries.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mat {
+    rows: usize,
+    cols: usize,
+    data: Vec<f64>,
+}
+
+impl Mat {
+    /// A zero matrix.
+    pub fn zeros(rows: usize, cols: usize) -> Self {
+        Self {
+            rows,
+            cols,
+            data: vec![0.0; rows * cols],
+        }
+    }
+    /// Number of rows.
+    pub fn rows(&self) -> usize {
+        self.rows
+    }
+    /// Number of columns.
+    pub fn cols(&self) -> usize {
+        self.cols
+    }
+    /// Entry (i, j).
+    #[inline]
+    pub fn get(&self, i: usize, j: usize) -> f64 {
+        self.data[i * self.cols + j]
+    }
+    /// Sets entry (i, j).
+    #[inline]
+    pub fn set(&mut self, i: usize, j: usize, v: f64) {
+        self.data[i * self.cols + j] = v;
+    }
+    /// Adds to entry (i, j).
+    #[inline]
+    pub fn add(&mut self, i: usize, j: usize, v: f64) {
+        self.data[i * self.cols + j] += v;
+    }
+    /// Sets every entry to zero, keeping the shape.
+    pub fn fill_zero(&mut self) {
+        self.data.iter_mut().for_each(|v| *v = 0.0);
+    }
+    /// Matrix-vector product y = A x.
+    pub fn mul_vec(&self, x: &[f64], y: &mut [f64]) {
+        for (i, yi) in y.iter_mut().enumerate().take(self.rows) {
+            let row = &self.data[i * self.cols..(i + 1) * self.cols];
+            *yi = row.iter().zip(x).map(|(a, b)| a * b).sum();
+        }
+    }
+}
+
+/// Solves A x = b in place (b becomes x) by Gaussian elimination with partial pivoting; A is
+/// overwritten by its factors. Returns false when A is singular to working precision (a zero
+/// pivot), leaving b unspecified.
+pub fn solve_in_place(a: &mut Mat, b: &mut [f64]) -> bool {
+    let n = a.rows;
+    debug_assert_eq!(a.cols, n);
+    for k in 0..n {
+        let mut p = k;
+        let mut best = a.get(k, k).abs();
+        for i in k + 1..n {
+            let v = a.get(i, k).abs();
+            if v > best {
+                best = v;
+                p = i;
+            }
+        }
+        if best == 0.0 || !best.is_finite() {
+            return false;
+        }
+        if p != k {
+            for j in 0..n {
+                a.data.swap(k * n + j, p * n + j);
+            }
+            b.swap(k, p);
+        }
+        let pivot = a.get(k, k);
+        for i in k + 1..n {
+            let m = a.get(i, k) / pivot;
+            if m != 0.0 {
+                for j in k + 1..n {
+                    let v = a.get(k, j);
+                    a.add(i, j, -m * v);
+                }
+                b[i] -= m * b[k];
+            }
+        }
+    }
+    for k in (0..n).rev() {
+        let mut s = b[k];
+        for j in k + 1..n {
+            s -= a.get(k, j) * b[j];
+        }
+        b[k] = s / a.get(k, k);
+    }
+    b.iter().all(|v| v.is_finite())
+}
+
+/// The eigenvalues (re, im) of a general real square matrix, in no particular order; None when
+/// the QR iteration does not converge (60 iterations per eigenvalue) or the input has NaNs.
+pub fn eigenvalues(a: &Mat) -> Option<Vec<(f64, f64)>> {
+    let n = a.rows;
+    debug_assert_eq!(a.cols, n);
+    if n == 0 {
+        return Some(Vec::new());
+    }
+    if a.data.iter().any(|v| !v.is_finite()) {
+        return None;
+    }
+    // 1-based copy, as in the Handbook procedures.
+    let w = n + 1;
+    let mut m = vec![0.0; w * w];
+    for i in 0..n {
+        for j in 0..n {
+            m[(i + 1) * w + (j + 1)] = a.get(i, j);
+        }
+    }
+    balance(&mut m, n);
+    elmhes(&mut m, n);
+    for i in 1..=n {
+        for j in 1..i.saturating_sub(1) {
+            m[i * w + j] = 0.0;
+        }
+    }
+    hqr(&mut m, n)
+}
+
+fn balance(a: &mut [f64], n: usize) {
+    const RADIX: f64 = 2.0;
+    let w = n + 1;
+    let sqrdx = RADIX * RADIX;
+    let mut done = false;
+    while !done {
+        done = true;
+        for i in 1..=n {
+            let (mut r, mut c) = (0.0, 0.0);
+            for j in 1..=n {
+                if j != i {
+                    c += a[j * w + i].abs();
+                    r += a[i * w + j].abs();
+                }
+            }
+            if c != 0.0 && r != 0.0 {
+                let mut g = r / RADIX;
+                let mut f = 1.0;
+                let s = c + r;
+                while c < g {
+                    f *= RADIX;
+                    c *= sqrdx;
+                }
+                g = r * RADIX;
+                while c > g {
+                    f /= RADIX;
+                    c /= sqrdx;
+                }
+                if (c + r) / f < 0.95 * s {
+                    done = false;
+                    let g = 1.0 / f;
+                    for j in 1..=n {
+                        a[i * w + j] *= g;
+                    }
+                    for j in 1..=n {
+                        a[j * w + i] *= f;
+                    }
+                }
+            }
+        }
+    }
+}
+
+fn elmhes(a: &mut [f64], n: usize) {
+    let w = n + 1;
+    for m in 2..n {
+        let mut x = 0.0f64;
+        let mut i = m;
+        for j in m..=n {
+            if a[j * w + m - 1].abs() > x.abs() {
+                x = a[j * w + m - 1];
+                i = j;
+            }
+        }
+        if i != m {
+            for j in m - 1..=n {
+                a.swap(i * w + j, m * w + j);
+            }
+            for j in 1..=n {
+                a.swap(j * w + i, j * w + m);
+            }
+        }
+        if x != 0.0 {
+            for i in m + 1..=n {
+                let mut y = a[i * w + m - 1];
+                if y != 0.0 {
+                    y /= x;
+                    a[i * w + m - 1] = y;
+                    for j in m..=n {
+                        a[i * w + j] -= y * a[m * w + j];
+                    }
+                    for j in 1..=n {
+                        a[j * w + m] += y * a[j * w + i];
+                    }
+                }
+            }
+        }
+    }
+}
+
+// The Handbook's negligibility tests `a + s == s` are deliberate exact comparisons.
+#[allow(clippy::many_single_char_names, unused_assignments, clippy::float_cmp)]
+fn hqr(a: &mut [f64], n: usize) -> Option<Vec<(f64, f64)>> {
+    let w = n + 1;
+    let idx = |i: usize, j: usize| i * w + j;
+    let sign = |a: f64, b: f64| if b >= 0.0 { a.abs() } else { -a.abs() };
+    let mut wr = vec![0.0; n + 1];
+    let mut wi = vec![0.0; n + 1];
+    let mut anorm = 0.0;
+    for i in 1..=n {
+        for j in i.saturating_sub(1).max(1)..=n {
+            anorm += a[idx(i, j)].abs();
+        }
+    }
+    let mut nn = n;
+    let mut t = 0.0;
+    let (mut p, mut q, mut r) = (0.0f64, 0.0f64, 0.0f64);
+    let (mut x, mut y, mut z);
+    let mut wv;
+    while nn >= 1 {
+        let mut its = 0;
+        loop {
+            let mut l = nn;
+            while l >= 2 {
+                let mut s = a[idx(l - 1, l - 1)].abs() + a[idx(l, l)].abs();
+                if s == 0.0 {
+                    s = anorm;
+                }
+                if a[idx(l, l - 1)].abs() + s == s {
+                    a[idx(l, l - 1)] = 0.0;
+                    break;
+                }
+                l -= 1;
+            }
+            x = a[idx(nn, nn)];
+            if l == nn {
+                wr[nn] = x + t;
+                wi[nn] = 0.0;
+                nn -= 1;
+            } else {
+                y = a[idx(nn - 1, nn - 1)];
+                wv = a[idx(nn, nn - 1)] * a[idx(nn - 1, nn)];
+                if l == nn - 1 {
+                    p = 0.5 * (y - x);
+                    q = p * p + wv;
+                    z = q.abs().sqrt();
+                    x += t;
+                    if q >= 0.0 {
+                        z = p + sign(z, p);
+                        wr[nn - 1] = x + z;
+                        wr[nn] = x + z;
+                        if z != 0.0 {
+                            wr[nn] = x - wv / z;
+                        }
+                        wi[nn - 1] = 0.0;
+                        wi[nn] = 0.0;
+                    } else {
+                        wr[nn - 1] = x + p;
+                        wr[nn] = x + p;
+                        wi[nn - 1] = -z;
+                        wi[nn] = z;
+                    }
+                    nn -= 2;
+                } else {
+                    if its == 60 {
+                        return None;
+                    }
+                    if its == 10 || its == 20 || its == 40 {
+                        t += x;
+                        for i in 1..=nn {
+                            a[idx(i, i)] -= x;
+                        }
+                        let s = a[idx(nn, nn - 1)].abs() + a[idx(nn - 1, nn - 2)].abs();
+                        x = 0.75 * s;
+                        y = x;
+                        wv = -0.4375 * s * s;
+                    }
+                    its += 1;
+                    let mut m = nn - 2;
+                    loop {
+                        z = a[idx(m, m)];
+                        let rr = x - z;
+                        let ss = y - z;
+                        p = (rr * ss - wv) / a[idx(m + 1, m)] + a[idx(m, m + 1)];
+                        q = a[idx(m + 1, m + 1)] - z - rr - ss;
+                        r = a[idx(m + 2, m + 1)];
+                        let s = p.abs() + q.abs() + r.abs();
+                        p /= s;
+                        q /= s;
+                        r /= s;
+                        if m == l {
+                            break;
+                        }
+                        let u = a[idx(m, m - 1)].abs() * (q.abs() + r.abs());
+                        let v = p.abs()
+                            * (a[idx(m - 1, m - 1)].abs() + z.abs() + a[idx(m + 1, m + 1)].abs());
+                        if u + v == v {
+                            break;
+                        }
+                        m -= 1;
+                    }
+                    for i in m + 2..=nn {
+                        a[idx(i, i - 2)] = 0.0;
+                        if i != m + 2 {
+                            a[idx(i, i - 3)] = 0.0;
+                        }
+                    }
+                    let mut k = m;
+                    while k < nn {
+                        if k != m {
+                            p = a[idx(k, k - 1)];
+                            q = a[idx(k + 1, k - 1)];
+                            r = 0.0;
+                            if k != nn - 1 {
+                                r = a[idx(k + 2, k - 1)];
+                            }
+                            x = p.abs() + q.abs() + r.abs();
+                            if x != 0.0 {
+                                p /= x;
+                                q /= x;
+                                r /= x;
+                            }
+                        }
+                        let s = sign((p * p + q * q + r * r).sqrt(), p);
+                        if s != 0.0 {
+                            if k == m {
+                                if l != m {
+                                    a[idx(k, k - 1)] = -a[idx(k, k - 1)];
+                                }
+                            } else {
+                                a[idx(k, k - 1)] = -s * x;
+                            }
+                            p += s;
+                            x = p / s;
+                            y = q / s;
+                            z = r / s;
+                            q /= p;
+                            r /= p;
+                            for j in k..=nn {
+                                p = a[idx(k, j)] + q * a[idx(k + 1, j)];
+                                if k != nn - 1 {
+                                    p += r * a[idx(k + 2, j)];
+                                    a[idx(k + 2, j)] -= p * z;
+                                }
+                                a[idx(k + 1, j)] -= p * y;
+                                a[idx(k, j)] -= p * x;
+                            }
+                            let mmin = if nn < k + 3 { nn } else { k + 3 };
+                            for i in l..=mmin {
+                                p = x * a[idx(i, k)] + y * a[idx(i, k + 1)];
+                                if k != nn - 1 {
+                                    p += z * a[idx(i, k + 2)];
+                                    a[idx(i, k + 2)] -= p * r;
+                                }
+                                a[idx(i, k + 1)] -= p * q;
+                                a[idx(i, k)] -= p;
+                            }
+                        }
+                        k += 1;
+                    }
+                }
+            }
+            if nn < 2 || l + 1 >= nn {
+                break;
+            }
+        }
+    }
+    let out: Vec<(f64, f64)> = (1..=n).map(|i| (wr[i], wi[i])).collect();
+    if out.iter().all(|(a, b)| a.is_finite() && b.is_finite()) {
+        Some(out)
+    } else {
+        None
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn from_rows(rows: &[&[f64]]) -> Mat {
+        let n = rows.len();
+        let mut m = Mat::zeros(n, rows[0].len());
+        for (i, r) in rows.iter().enumerate() {
+            for (j, v) in r.iter().enumerate() {
+                m.set(i, j, *v);
+            }
+        }
+        m
+    }
+
+    fn sorted(mut v: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
+        v.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+        v
+    }
+
+    #[test]
+    fn lu_solves_a_known_system() {
+        let mut a = from_rows(&[&[0.0, 2.0, 1.0], &[1.0, 1.0, 0.0], &[3.0, 0.0, 1.0]]);
+        // x = (1, 2, 3): b = A x
+        let mut b = vec![7.0, 3.0, 6.0];
+        assert!(solve_in_place(&mut a, &mut b));
+        for (x, e) in b.iter().zip([1.0, 2.0, 3.0]) {
+            assert!((x - e).abs() < 1e-15);
+        }
+        let mut s = from_rows(&[&[1.0, 2.0], &[2.0, 4.0]]);
+        assert!(!solve_in_place(&mut s, &mut [1.0, 1.0]));
+    }
+
+    /// Companion matrix of prod (z - r_k) with roots 1..=6 and the pair -1 ± 2i: the QR
+    /// iteration returns the roots (the oracle) to rounding.
+    #[test]
+    fn eigenvalues_of_a_companion_matrix_are_its_roots() {
+        // polynomial coefficients from the roots, highest degree first
+        let roots = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
+        let mut c = vec![1.0];
+        for r in roots {
+            let mut next = vec![0.0; c.len() + 1];
+            for (i, ci) in c.iter().enumerate() {
+                next[i] += ci;
+                next[i + 1] -= r * ci;
+            }
+            c = next;
+        }
+        // times z^2 + 2 z + 5 (roots -1 ± 2i)
+        let mut next = vec![0.0; c.len() + 2];
+        for (i, ci) in c.iter().enumerate() {
+            next[i] += ci;
+            next[i + 1] += 2.0 * ci;
+            next[i + 2] += 5.0 * ci;
+        }
+        let c = next;
+        let n = c.len() - 1;
+        let mut m = Mat::zeros(n, n);
+        for j in 0..n {
+            m.set(0, j, -c[j + 1]);
+        }
+        for i in 1..n {
+            m.set(i, i - 1, 1.0);
+        }
+        let ev = sorted(eigenvalues(&m).unwrap());
+        let expected = sorted(vec![
+            (-1.0, -2.0),
+            (-1.0, 2.0),
+            (1.0, 0.0),
+            (2.0, 0.0),
+            (3.0, 0.0),
+            (4.0, 0.0),
+            (5.0, 0.0),
+            (6.0, 0.0),
+        ]);
+        for (e, x) in ev.iter().zip(&expected) {
+            assert!(
+                (e.0 - x.0).abs() < 1e-9 && (e.1 - x.1).abs() < 1e-9,
+                "{ev:?}"
+            );
+        }
+    }
+
+    /// A = S D S⁻¹ with D holding rotation-scaling blocks: the eigenvalues are D's, and their
+    /// sum and product equal the trace and the determinant.
+    #[test]
+    fn eigenvalues_of_a_similarity_transform() {
+        let n = 7;
+        // D: blocks [[a, b], [-b, a]] (eigenvalues a ± i b) and diagonal entries
+        let blocks = [(-0.3, 1.7), (0.2, 0.05)];
+        let diag = [-2.0, 0.5, 3.25];
+        let mut d = Mat::zeros(n, n);
+        for (k, (a, b)) in blocks.iter().enumerate() {
+            let i = 2 * k;
+            d.set(i, i, *a);
+            d.set(i, i + 1, *b);
+            d.set(i + 1, i, -b);
+            d.set(i + 1, i + 1, *a);
+        }
+        for (k, v) in diag.iter().enumerate() {
+            d.set(4 + k, 4 + k, *v);
+        }
+        // S = I + small deterministic entries (well conditioned), and its inverse by LU.
+        let mut s = Mat::zeros(n, n);
+        for i in 0..n {
+            for j in 0..n {
+                let v = ((i * 7 + j * 3) % 11) as f64 / 22.0 - 0.25;
+                s.set(i, j, if i == j { 2.0 + v } else { v });
+            }
+        }
+        let mut sinv = Mat::zeros(n, n);
+        for j in 0..n {
+            let mut e = vec![0.0; n];
+            e[j] = 1.0;
+            let mut f = s.clone();
+            assert!(solve_in_place(&mut f, &mut e));
+            for i in 0..n {
+                sinv.set(i, j, e[i]);
+            }
+        }
+        let mut a = Mat::zeros(n, n);
+        for i in 0..n {
+            for j in 0..n {
+                let mut v = 0.0;
+                for k in 0..n {
+                    for l in 0..n {
+                        v += s.get(i, k) * d.get(k, l) * sinv.get(l, j);
+                    }
+                }
+                a.set(i, j, v);
+            }
+        }
+        let ev = sorted(eigenvalues(&a).unwrap());
+        let expected = sorted(vec![
+            (-0.3, 1.7),
+            (-0.3, -1.7),
+            (0.2, 0.05),
+            (0.2, -0.05),
+            (-2.0, 0.0),
+            (0.5, 0.0),
+            (3.25, 0.0),
+        ]);
+        for (e, x) in ev.iter().zip(&expected) {
+            assert!(
+                (e.0 - x.0).abs() < 1e-12 && (e.1 - x.1).abs() < 1e-12,
+                "{ev:?}"
+            );
+        }
+    }
+}
