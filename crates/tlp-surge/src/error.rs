@@ -98,6 +98,9 @@ pub enum Error {
     /// Platform model or case file rejected.
     #[error(transparent)]
     Model(#[from] crate::model::ModelError),
+    /// Sea-state synthesis, loads or response failed.
+    #[error(transparent)]
+    Sea(#[from] crate::sea::SeaError),
     /// One method of a multi-method analysis failed; names the method.
     #[error("{method}: {inner}")]
     InMethod {

@@ -35,6 +35,7 @@
 //! | [`solve::integrate`] | Heun (the paper's modified Euler), RK4, DOP853, Störmer-Verlet, one driver |
 //! | [`spectral`] | one-sided amplitude spectra, windows, peaks, the `paper` and `accurate` procedures |
 //! | [`report`] | analyses of several methods on one case, comparison tables, the paper reproduction |
+//! | [`sea`] | irregular seas: JONSWAP/PM, synthesis, Morison loads, drift, surge and tension records |
 //! | [`samples`] | the canonical cases: the paper's free and forced cases, Table 1 |
 //! | [`special`] | complete elliptic integral K(m), Jacobi sn, cn, dn |
 //!
@@ -54,6 +55,7 @@ pub mod error;
 pub mod model;
 pub mod report;
 pub mod samples;
+pub mod sea;
 pub mod solve;
 pub mod special;
 pub mod spectral;

@@ -87,3 +87,13 @@ pub const TABLE1: [Table1Row; 9] = [
 
 /// Linear natural frequency of Table 1 [rad/s].
 pub const TABLE1_WN: f64 = 1.0;
+
+/// The shipped MIT/NREL 5-MW TLP case (`cases/mit-nrel-5mw-tlp.toml`, compiled in), with its
+/// `[hydro]` column and `[sea]` state.
+pub fn mit_nrel_case() -> crate::model::Case {
+    crate::model::Case::from_toml_with_origin(
+        include_str!("../../../cases/mit-nrel-5mw-tlp.toml"),
+        "cases/mit-nrel-5mw-tlp.toml",
+    )
+    .expect("the shipped case is valid")
+}

@@ -139,6 +139,11 @@ struct CaseFile {
     damping_n_s_m: Option<f64>,
     wave: Option<WaveSpec>,
     analysis: Option<AnalysisSpec>,
+    hydro: Option<crate::sea::HydroSpec>,
+    current: Option<crate::sea::CurrentSpec>,
+    wind: Option<crate::sea::WindSpec>,
+    drift: Option<crate::sea::DriftSpec>,
+    sea: Option<crate::sea::SeaSpec>,
 }
 
 /// A case: a validated platform with its name and analysis settings, read from TOML.
@@ -153,6 +158,7 @@ pub struct Case {
     name: Option<String>,
     platform: Platform,
     analysis: Analysis,
+    sea: crate::sea::SeaSections,
 }
 
 impl Case {
@@ -162,7 +168,20 @@ impl Case {
             name,
             platform,
             analysis,
+            sea: crate::sea::SeaSections::default(),
         }
+    }
+
+    /// The case with these sea-related sections (`[hydro]`, `[current]`, `[wind]`, `[drift]`,
+    /// `[sea]`; validated by [`crate::sea::SeaCase::from_case`]).
+    pub fn with_sea_sections(mut self, sea: crate::sea::SeaSections) -> Self {
+        self.sea = sea;
+        self
+    }
+
+    /// The sea-related sections as read (see [`crate::sea::SeaCase`]).
+    pub fn sea_sections(&self) -> &crate::sea::SeaSections {
+        &self.sea
     }
 
     /// Parses and validates a case from TOML text; errors are reported at `<input>`.
@@ -220,6 +239,13 @@ impl Case {
             name: raw.name,
             platform,
             analysis,
+            sea: crate::sea::SeaSections {
+                hydro: raw.hydro,
+                current: raw.current,
+                wind: raw.wind,
+                drift: raw.drift,
+                sea: raw.sea,
+            },
         })
     }
 

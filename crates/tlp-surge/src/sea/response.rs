@@ -1,0 +1,740 @@
+//! Time-domain surge of a platform in an irregular sea: the record simulation.
+//!
+//! The equation (x surge [m], positive down-wave):
+//!
+//! (M + Σ Ca ρ A d) x'' + c x' + F_tendon(x) = F_I(t) + F_D(t, x') + F_drift(t) + F_wind
+//!
+//! - M = `hull_mass_kg`, the Morison added mass Σ Ca ρ A d of the `[hydro]` columns (the
+//!   platform's `added_mass_kg` is not used here: the columns' Ca replaces it);
+//! - c = the platform's linear damping [N s/m] (`damping_ratio` is relative to the platform's
+//!   own mass, see [`crate::model::Platform::damping_n_s_m`]);
+//! - F_tendon: the exact force of a tendon model ([`SurgeRestoring::Tendons`]) or its linear
+//!   part ([`SurgeRestoring::Linear`]);
+//! - F_I: Morison inertia (1 + Ca) ρ A ∫ ∂u/∂t dz of every column (closed form);
+//! - F_D = Σ_q w_q ½ ρ Cd D r_q |r_q|, r_q = u(z_q, t) + U_c − x': relative-velocity drag with
+//!   the current, [`Hydro::DRAG_POINTS`]-point Gauss-Legendre per column;
+//! - F_drift: Newman/Standing slow drift ([`super::drift`]), when a table is given;
+//! - F_wind: the constant thrust of `[wind]`.
+//!
+//! # Method
+//!
+//! All wave quantities are synthesised once per record by inverse FFT on a grid of Δt/2
+//! (so every RK4 stage falls on a grid point: exact forcing, no interpolation); the equation is
+//! then stepped by the classical fixed-step RK4 with step Δt (the output step). The RK4 error
+//! falls as Δt⁴ (Δt^3.5 measured between 0.25 and 0.1 s, where the drag's r|r|, only once
+//! differentiable, limits it); on the MIT/NREL case (set-down tendons, JONSWAP Hs 6 m, 2.6 m of
+//! surge motion) the surge differs from DOP853 at rtol 1e-12 by at most 7e-7 m at Δt = 0.1 s and
+//! 2e-5 m at Δt = 0.25 s (test `rk4_matches_dop853_and_converges_at_fourth_order`).
+//!
+//! # Start-up
+//!
+//! The platform starts at rest at the static offset under the mean loads, solved as the root of
+//! F_tendon(x) = F_wind + mean drift + the time mean of the current-plus-wave drag on the resting
+//! hull over the record (the record's own grid mean). The sudden start of the waves still excites
+//! the lightly damped surge mode, so a start-up window of length `transient` precedes the record
+//! (the waves are periodic with the record's period, so the window uses the same waves); every
+//! statistic is over the record only. Default window: the time for the surge mode to decay to
+//! 1 %, ln(100) / (ζ_eff ωn), with ζ_eff from c plus the drag's linearised damping
+//! Σ w_q ½ ρ Cd D · 2 mean|u_q + U_c|, clamped to between 5 and 40 natural periods.
+//!
+//! # Streaming
+//!
+//! [`SeaSimulator::stream`] calls a consumer with every output sample of the record (in time
+//! order) instead of storing it; [`SeaSimulator::simulate`] stores the record.
+
+use super::drift::{DriftSynthesizer, DriftTable};
+use super::morison::Hydro;
+use super::spectrum::Spectrum;
+use super::synthesis::{Amplitudes, Components, Grid, Phases, Synthesizer};
+use super::SeaError;
+use crate::error::{finite, positive};
+use crate::model::{Platform, TendonState, Tendons};
+use realfft::num_complex::Complex64;
+use realfft::RealFftPlanner;
+use serde::Serialize;
+use std::f64::consts::PI;
+
+/// The restoring force of the surge equation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
+pub enum SurgeRestoring {
+    /// A tendon model's exact force, set-down and tension.
+    Tendons(Tendons),
+    /// A linear spring F = k x [N/m] with constant tension `pretension_n` [N] and no set-down
+    /// (the cubic term off: for comparisons with frequency-domain results).
+    Linear {
+        /// Stiffness k [N/m].
+        stiffness_n_m: f64,
+        /// Tension per tendon [N].
+        pretension_n: f64,
+    },
+}
+
+impl SurgeRestoring {
+    /// The state at offset `x` [m].
+    pub fn state(&self, x: f64) -> TendonState {
+        match self {
+            SurgeRestoring::Tendons(t) => t.at(x),
+            SurgeRestoring::Linear {
+                stiffness_n_m,
+                pretension_n,
+            } => TendonState {
+                offset_m: x,
+                setdown_m: 0.0,
+                tension_n: *pretension_n,
+                force_n: stiffness_n_m * x,
+                stiffness_n_m: *stiffness_n_m,
+                potential_j: 0.5 * stiffness_n_m * x * x,
+            },
+        }
+    }
+    #[inline]
+    fn force(&self, x: f64) -> f64 {
+        match self {
+            SurgeRestoring::Tendons(t) => t.force(x),
+            SurgeRestoring::Linear { stiffness_n_m, .. } => stiffness_n_m * x,
+        }
+    }
+}
+
+/// The environment: hydrodynamics, current, wind and drift.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Environment {
+    /// Columns, depth, density.
+    pub hydro: Hydro,
+    /// Uniform current U_c [m/s] along the wave direction.
+    pub current_m_s: f64,
+    /// Constant wind thrust [N].
+    pub wind_thrust_n: f64,
+    /// Mean drift coefficients, if any.
+    pub drift: Option<DriftTable>,
+}
+
+/// A validated sea state: spectrum, grid, cutoff and amplitude rule.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SeaState {
+    /// The spectrum.
+    pub spectrum: Spectrum,
+    /// Record length and output step.
+    pub grid: Grid,
+    /// Highest component frequency ω_max [rad/s].
+    pub omega_max: f64,
+    /// Amplitude rule.
+    pub amplitudes: Amplitudes,
+}
+
+/// Start-up window before the record.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum Transient {
+    /// ln(100) / (ζ_eff ωn), clamped to 5..40 natural periods (module doc).
+    #[default]
+    Default,
+    /// This many seconds (>= 0).
+    Seconds(f64),
+}
+
+/// Statistics of a signal over the record.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Stats {
+    /// Mean.
+    pub mean: f64,
+    /// Standard deviation (population, over the record's N samples).
+    pub std: f64,
+    /// Minimum.
+    pub min: f64,
+    /// Maximum.
+    pub max: f64,
+}
+
+impl Stats {
+    /// Statistics of `x` (NaNs for an empty slice).
+    pub fn of(x: &[f64]) -> Stats {
+        let mut acc = StatsAcc::default();
+        for &v in x {
+            acc.push(v);
+        }
+        acc.finish()
+    }
+}
+
+#[derive(Debug, Clone, Copy)]
+struct StatsAcc {
+    n: f64,
+    mean: f64,
+    m2: f64,
+    min: f64,
+    max: f64,
+}
+
+impl Default for StatsAcc {
+    fn default() -> Self {
+        Self {
+            n: 0.0,
+            mean: 0.0,
+            m2: 0.0,
+            min: f64::INFINITY,
+            max: f64::NEG_INFINITY,
+        }
+    }
+}
+
+impl StatsAcc {
+    #[inline]
+    fn push(&mut self, v: f64) {
+        self.n += 1.0;
+        let d = v - self.mean;
+        self.mean += d / self.n;
+        self.m2 += d * (v - self.mean);
+        self.min = self.min.min(v);
+        self.max = self.max.max(v);
+    }
+    fn finish(&self) -> Stats {
+        if self.n == 0.0 {
+            return Stats {
+                mean: f64::NAN,
+                std: f64::NAN,
+                min: f64::NAN,
+                max: f64::NAN,
+            };
+        }
+        Stats {
+            mean: self.mean,
+            std: (self.m2 / self.n).sqrt(),
+            min: self.min,
+            max: self.max,
+        }
+    }
+}
+
+/// One output sample of the response.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Sample {
+    /// Time t [s] in the record (0 ≤ t < T).
+    pub t: f64,
+    /// Wave elevation η at the reference point x = 0 [m].
+    pub eta: f64,
+    /// Surge x [m].
+    pub surge: f64,
+    /// Surge velocity x' [m/s].
+    pub velocity: f64,
+    /// Set-down [m] (positive down).
+    pub setdown: f64,
+    /// Tension per tendon [N].
+    pub tension: f64,
+    /// Morison wave force on the moving hull (inertia + relative drag with current) [N].
+    pub force: f64,
+}
+
+/// Summary of a simulated record.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Summary {
+    /// Static offset under the mean loads [m] (the start of the start-up window).
+    pub static_offset_m: f64,
+    /// Total mean load at rest [N] (wind + mean drift + mean drag).
+    pub mean_load_n: f64,
+    /// Mean drift force [N].
+    pub mean_drift_n: f64,
+    /// Time-mean current-plus-wave drag on the resting hull [N].
+    pub mean_drag_n: f64,
+    /// Start-up window simulated before the record [s].
+    pub transient_s: f64,
+    /// Effective damping ratio used for the default window [-].
+    pub zeta_effective: f64,
+    /// RK4 steps taken (window + record).
+    pub steps: usize,
+    /// Surge statistics [m].
+    pub surge: Stats,
+    /// Velocity statistics [m/s].
+    pub velocity: Stats,
+    /// Set-down statistics [m].
+    pub setdown: Stats,
+    /// Tension per tendon statistics [N].
+    pub tension_per_tendon: Stats,
+    /// Wave force statistics [N].
+    pub force: Stats,
+}
+
+/// A stored record: the samples as columns, plus the summary.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SeaRecord {
+    /// Times [s].
+    pub t: Vec<f64>,
+    /// Wave elevation [m].
+    pub eta: Vec<f64>,
+    /// Surge [m].
+    pub surge: Vec<f64>,
+    /// Velocity [m/s].
+    pub velocity: Vec<f64>,
+    /// Set-down [m].
+    pub setdown: Vec<f64>,
+    /// Tension per tendon [N].
+    pub tension_n: Vec<f64>,
+    /// Wave force [N].
+    pub force: Vec<f64>,
+    /// Summary and statistics.
+    pub summary: Summary,
+}
+
+/// Simulates records of one sea state for one platform; plans and buffers are reused across
+/// records (seeds).
+///
+/// ```
+/// use tlp_surge::model::TendonModel;
+/// use tlp_surge::sea::{SeaCase, Phases};
+/// let case = tlp_surge::samples::mit_nrel_case();
+/// let sc = SeaCase::from_case(&case)?;
+/// let mut sim = sc.simulator(TendonModel::SetDown, |s| { s.duration_s = 600.0; })?;
+/// let rec = sim.simulate(&Phases::Seed(7))?;
+/// assert_eq!(rec.tension_n.len(), 2400); // 600 s at the case's dt = 0.25 s
+/// assert!(rec.summary.tension_per_tendon.min > 0.0);
+/// # Ok::<(), tlp_surge::Error>(())
+/// ```
+pub struct SeaSimulator {
+    restoring: SurgeRestoring,
+    env: Environment,
+    sea: SeaState,
+    mass: f64,
+    damping: f64,
+    transient: Transient,
+    fine: Synthesizer,
+    drift_syn: Option<DriftSynthesizer>,
+    // per-record buffers on the fine grid (2N)
+    eta: Vec<f64>,
+    inertia: Vec<f64>,
+    drift: Vec<f64>,
+    vel: Vec<f64>,
+    tmp: Vec<f64>,
+    weights: Vec<f64>,
+    points: Vec<(usize, f64)>,
+}
+
+impl std::fmt::Debug for SeaSimulator {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("SeaSimulator")
+            .field("grid", &self.sea.grid)
+            .field("mass", &self.mass)
+            .finish()
+    }
+}
+
+impl SeaSimulator {
+    /// Builds a simulator.
+    ///
+    /// # Errors
+    /// [`SeaError::Invalid`] naming `transient` (finite, >= 0), `current_speed_m_s` or
+    /// `wind_thrust_n` (finite).
+    pub fn new(
+        platform: &Platform,
+        restoring: SurgeRestoring,
+        env: Environment,
+        sea: SeaState,
+        transient: Transient,
+    ) -> Result<Self, SeaError> {
+        if let Transient::Seconds(s) = transient {
+            if !(s.is_finite() && s >= 0.0) {
+                return Err(
+                    crate::InvalidParameter::new("transient", s, "a finite number >= 0 s").into(),
+                );
+            }
+        }
+        finite("current_speed_m_s", env.current_m_s)?;
+        finite("wind_thrust_n", env.wind_thrust_n)?;
+        let mass = platform.hull_mass_kg() + env.hydro.added_mass_kg();
+        positive("mass", mass, "a finite number > 0 kg")?;
+        let fine_grid = sea.grid.refined(2);
+        let n2 = fine_grid.len();
+        let mut weights = Vec::new();
+        let mut points = Vec::new();
+        for (ci, c) in env.hydro.columns().iter().enumerate() {
+            for (z, w) in env.hydro.drag_points(c) {
+                if c.cd > 0.0 {
+                    weights.push(w);
+                    points.push((ci, z));
+                }
+            }
+        }
+        let q = weights.len();
+        Ok(Self {
+            restoring,
+            mass,
+            damping: platform.damping_n_s_m(),
+            transient,
+            fine: Synthesizer::new(fine_grid),
+            drift_syn: env.drift.as_ref().map(|_| DriftSynthesizer::new(fine_grid)),
+            eta: vec![0.0; n2],
+            inertia: vec![0.0; n2],
+            drift: vec![0.0; n2],
+            vel: vec![0.0; n2 * q],
+            tmp: vec![0.0; n2],
+            weights,
+            points,
+            env,
+            sea,
+        })
+    }
+
+    /// Total surge mass M + Σ Ca ρ A d [kg].
+    pub fn mass_kg(&self) -> f64 {
+        self.mass
+    }
+    /// The sea state.
+    pub fn sea(&self) -> &SeaState {
+        &self.sea
+    }
+    /// The environment.
+    pub fn environment(&self) -> &Environment {
+        &self.env
+    }
+    /// The restoring force.
+    pub fn restoring(&self) -> &SurgeRestoring {
+        &self.restoring
+    }
+
+    /// The components of a record with these phases.
+    ///
+    /// # Errors
+    /// As [`Components::new`].
+    pub fn components(&self, phases: &Phases) -> Result<Components, SeaError> {
+        Components::new(
+            &self.sea.spectrum,
+            &self.sea.grid,
+            self.sea.omega_max,
+            self.sea.amplitudes,
+            phases,
+        )
+    }
+
+    /// Total inertia force per unit wave amplitude, as a complex transfer function of the
+    /// component (phase relative to η at x = 0): Σ_c i ρ Cm A ω² ∫C dz e^{−i k x_c} [N/m].
+    ///
+    /// # Errors
+    /// [`SeaError::Invalid`] if a wavenumber cannot be computed (non-positive ω).
+    pub fn inertia_transfer(&self, omega: f64) -> Result<Complex64, SeaError> {
+        let hydro = &self.env.hydro;
+        let k = hydro.airy().wavenumber(omega)?;
+        Ok(hydro
+            .columns()
+            .iter()
+            .map(|c| {
+                Complex64::from_polar(
+                    hydro.inertia_per_amplitude(c, omega, k),
+                    0.5 * PI - k * c.x_m,
+                )
+            })
+            .sum())
+    }
+
+    /// Synthesises every wave quantity of a record on the fine grid.
+    fn prepare(&mut self, comps: &Components) -> Result<(), SeaError> {
+        let hydro = self.env.hydro.clone();
+        let ks: Vec<f64> = (0..comps.len())
+            .map(|i| hydro.airy().wavenumber(comps.omega(i)))
+            .collect::<Result<_, _>>()?;
+        let transfer: Vec<Complex64> = (0..comps.len())
+            .map(|i| self.inertia_transfer(comps.omega(i)))
+            .collect::<Result<_, _>>()?;
+        self.fine.elevation(comps, &mut self.eta);
+        self.fine
+            .transfer(comps, &|i, _| transfer[i], &mut self.inertia);
+        let q = self.weights.len();
+        let n2 = self.eta.len();
+        for (qi, &(ci, z)) in self.points.iter().enumerate() {
+            let c = hydro.columns()[ci];
+            let airy = *hydro.airy();
+            self.fine.transfer(
+                comps,
+                &|i, w| Complex64::from_polar(w * airy.velocity_factor(ks[i], z), -ks[i] * c.x_m),
+                &mut self.tmp,
+            );
+            for j in 0..n2 {
+                self.vel[j * q + qi] = self.tmp[j];
+            }
+        }
+        match (&self.env.drift, &mut self.drift_syn) {
+            (Some(table), Some(syn)) => syn.force(table, comps, &mut self.drift),
+            _ => self.drift.fill(0.0),
+        }
+        Ok(())
+    }
+
+    #[inline]
+    fn drag(&self, j: usize, v: f64) -> f64 {
+        let q = self.weights.len();
+        let uc = self.env.current_m_s - v;
+        let u = &self.vel[j * q..(j + 1) * q];
+        let mut s = 0.0;
+        for (w, u) in self.weights.iter().zip(u) {
+            let r = u + uc;
+            s += w * r * r.abs();
+        }
+        s
+    }
+
+    /// Fixed-hull Morison wave force (inertia + drag with current, x' = 0) on the output grid
+    /// [N] of a record: for `--no-response` statistics.
+    ///
+    /// # Errors
+    /// As [`SeaSimulator::components`].
+    pub fn fixed_hull_force(&mut self, phases: &Phases) -> Result<Vec<f64>, SeaError> {
+        let comps = self.components(phases)?;
+        self.prepare(&comps)?;
+        let n = self.sea.grid.len();
+        Ok((0..n)
+            .map(|j| self.inertia[2 * j] + self.drag(2 * j, 0.0))
+            .collect())
+    }
+
+    /// Simulates one record and stores it.
+    ///
+    /// # Errors
+    /// As [`SeaSimulator::stream`].
+    pub fn simulate(&mut self, phases: &Phases) -> Result<SeaRecord, SeaError> {
+        let n = self.sea.grid.len();
+        let mut rec = SeaRecord {
+            t: Vec::with_capacity(n),
+            eta: Vec::with_capacity(n),
+            surge: Vec::with_capacity(n),
+            velocity: Vec::with_capacity(n),
+            setdown: Vec::with_capacity(n),
+            tension_n: Vec::with_capacity(n),
+            force: Vec::with_capacity(n),
+            summary: empty_summary(),
+        };
+        let summary = self.stream(phases, &mut |s: &Sample| {
+            rec.t.push(s.t);
+            rec.eta.push(s.eta);
+            rec.surge.push(s.surge);
+            rec.velocity.push(s.velocity);
+            rec.setdown.push(s.setdown);
+            rec.tension_n.push(s.tension);
+            rec.force.push(s.force);
+        })?;
+        rec.summary = summary;
+        Ok(rec)
+    }
+
+    /// Simulates one record, calling `sink` with each of its N output samples in time order
+    /// (none from the start-up window), and returns the summary.
+    ///
+    /// # Errors
+    /// As [`SeaSimulator::components`]; [`SeaError::StaticOffset`] if no static offset exists;
+    /// [`SeaError::Diverged`] if the surge becomes non-finite.
+    pub fn stream(
+        &mut self,
+        phases: &Phases,
+        sink: &mut dyn FnMut(&Sample),
+    ) -> Result<Summary, SeaError> {
+        let comps = self.components(phases)?;
+        self.prepare(&comps)?;
+        let n2 = self.eta.len();
+        let n = n2 / 2;
+        let dt = self.sea.grid.dt();
+        let m = self.mass;
+        let c = self.damping;
+        let wind = self.env.wind_thrust_n;
+        let mean_drift = match &self.env.drift {
+            Some(t) => t.mean_force(&comps),
+            None => 0.0,
+        };
+        // mean drag and linearised drag damping on the resting hull over the record
+        let q = self.weights.len();
+        let (mut mean_drag, mut lin) = (0.0, 0.0);
+        for j in 0..n2 {
+            mean_drag += self.drag(j, 0.0);
+            let u = &self.vel[j * q..(j + 1) * q];
+            for (w, u) in self.weights.iter().zip(u) {
+                lin += 2.0 * w * (u + self.env.current_m_s).abs();
+            }
+        }
+        mean_drag /= n2 as f64;
+        lin /= n2 as f64;
+        let mean_load = wind + mean_drift + mean_drag;
+        let x0 = static_offset(&self.restoring, mean_load)?;
+        let k0 = self.restoring.state(x0).stiffness_n_m;
+        let wn = (k0 / m).sqrt();
+        let zeta = (c + lin) / (2.0 * m * wn);
+        let tn = 2.0 * PI / wn;
+        let transient = match self.transient {
+            Transient::Seconds(s) => s,
+            Transient::Default => {
+                let decay = if zeta > 0.0 {
+                    100f64.ln() / (zeta * wn)
+                } else {
+                    f64::INFINITY
+                };
+                decay.clamp(5.0 * tn, 40.0 * tn)
+            }
+        };
+        let n_tr = (transient / dt - 1e-9).ceil().max(0.0) as usize;
+        let r = &self.restoring;
+        let accel = |j: usize, v: f64, fx: f64| -> f64 {
+            (self.inertia[j] + self.drift[j] + wind + self.drag(j, v) - c * v - fx) / m
+        };
+        let (mut x, mut v) = (x0, 0.0);
+        let mut j = (n2 - (2 * n_tr) % n2) % n2;
+        let step = |j: usize, x: &mut f64, v: &mut f64, fx: f64| {
+            let j1 = (j + 1) % n2;
+            let j2 = (j + 2) % n2;
+            let (x1, v1) = (*x, *v);
+            let a1 = accel(j, v1, fx);
+            let x2 = x1 + 0.5 * dt * v1;
+            let v2 = v1 + 0.5 * dt * a1;
+            let a2 = accel(j1, v2, r.force(x2));
+            let x3 = x1 + 0.5 * dt * v2;
+            let v3 = v1 + 0.5 * dt * a2;
+            let a3 = accel(j1, v3, r.force(x3));
+            let x4 = x1 + dt * v3;
+            let v4 = v1 + dt * a3;
+            let a4 = accel(j2, v4, r.force(x4));
+            *x = x1 + dt / 6.0 * (v1 + 2.0 * v2 + 2.0 * v3 + v4);
+            *v = v1 + dt / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
+        };
+        for _ in 0..n_tr {
+            let fx = r.force(x);
+            step(j, &mut x, &mut v, fx);
+            j = (j + 2) % n2;
+        }
+        if !x.is_finite() {
+            return Err(SeaError::Diverged { t_s: 0.0 });
+        }
+        let mut acc = [StatsAcc::default(); 5];
+        for i in 0..n {
+            let jj = 2 * i;
+            let st = r.state(x);
+            let force = self.inertia[jj] + self.drag(jj, v);
+            let s = Sample {
+                t: i as f64 * dt,
+                eta: self.eta[jj],
+                surge: x,
+                velocity: v,
+                setdown: st.setdown_m,
+                tension: st.tension_n,
+                force,
+            };
+            if !(x.is_finite() && v.is_finite()) {
+                return Err(SeaError::Diverged { t_s: s.t });
+            }
+            for (a, val) in acc
+                .iter_mut()
+                .zip([x, v, st.setdown_m, st.tension_n, force])
+            {
+                a.push(val);
+            }
+            sink(&s);
+            step(jj, &mut x, &mut v, st.force_n);
+        }
+        Ok(Summary {
+            static_offset_m: x0,
+            mean_load_n: mean_load,
+            mean_drift_n: mean_drift,
+            mean_drag_n: mean_drag,
+            transient_s: n_tr as f64 * dt,
+            zeta_effective: zeta,
+            steps: n_tr + n,
+            surge: acc[0].finish(),
+            velocity: acc[1].finish(),
+            setdown: acc[2].finish(),
+            tension_per_tendon: acc[3].finish(),
+            force: acc[4].finish(),
+        })
+    }
+}
+
+fn empty_summary() -> Summary {
+    let s = StatsAcc::default().finish();
+    Summary {
+        static_offset_m: 0.0,
+        mean_load_n: 0.0,
+        mean_drift_n: 0.0,
+        mean_drag_n: 0.0,
+        transient_s: 0.0,
+        zeta_effective: 0.0,
+        steps: 0,
+        surge: s,
+        velocity: s,
+        setdown: s,
+        tension_per_tendon: s,
+        force: s,
+    }
+}
+
+/// The static offset x [m] with F_tendon(x) = `force_n` [N]: Newton's method safeguarded by
+/// bisection on a bracket found by doubling (the force is increasing in x).
+///
+/// # Errors
+/// [`SeaError::StaticOffset`] when no bracket is found below |x| = 1e6 m or `force_n` is not
+/// finite.
+pub fn static_offset(restoring: &SurgeRestoring, force_n: f64) -> Result<f64, SeaError> {
+    if !force_n.is_finite() {
+        return Err(SeaError::StaticOffset { force_n });
+    }
+    if force_n == 0.0 {
+        return Ok(0.0);
+    }
+    let f = |x: f64| restoring.force(x) - force_n;
+    let sign = force_n.signum();
+    let (mut lo, mut hi) = (0.0, sign);
+    while f(hi) * sign < 0.0 {
+        lo = hi;
+        hi *= 2.0;
+        if hi.abs() > 1e6 {
+            return Err(SeaError::StaticOffset { force_n });
+        }
+    }
+    // keep lo on the f*sign < 0 side
+    let mut x = 0.5 * (lo + hi);
+    for _ in 0..200 {
+        let st = restoring.state(x);
+        let g = st.force_n - force_n;
+        if g == 0.0 {
+            return Ok(x);
+        }
+        if g * sign < 0.0 {
+            lo = x;
+        } else {
+            hi = x;
+        }
+        let newton = x - g / st.stiffness_n_m;
+        let inside = (newton - lo) * (newton - hi) < 0.0;
+        let next = if inside { newton } else { 0.5 * (lo + hi) };
+        let stepsize = (next - x).abs();
+        x = next;
+        if stepsize <= 4.0 * f64::EPSILON * x.abs()
+            || (hi - lo).abs() <= 4.0 * f64::EPSILON * x.abs()
+        {
+            return Ok(x);
+        }
+    }
+    Ok(x)
+}
+
+/// One-sided power spectral density of a periodic record sampled at `dt` [s]:
+/// (ω_k = k 2π/(N dt) [rad/s], S_k = |c_k|² / (2 dω) [unit² s/rad]) for k = 1..N/2, where c_k
+/// is the complex amplitude of the harmonic k (no window: the record is periodic). Σ S_k dω is
+/// the record's variance (Parseval) when N is odd, and up to the Nyquist term when even.
+pub fn psd(x: &[f64], dt: f64) -> (Vec<f64>, Vec<f64>) {
+    let n = x.len();
+    if n < 2 {
+        return (Vec::new(), Vec::new());
+    }
+    let plan = RealFftPlanner::<f64>::new().plan_fft_forward(n);
+    let mut input = x.to_vec();
+    let mut out = plan.make_output_vec();
+    plan.process(&mut input, &mut out)
+        .expect("buffer lengths come from the plan");
+    let dw = 2.0 * PI / (n as f64 * dt);
+    let mut w = Vec::new();
+    let mut s = Vec::new();
+    for (k, z) in out.iter().enumerate().skip(1) {
+        let amp = 2.0 * z.norm() / n as f64;
+        let amp = if 2 * k == n { 0.5 * amp } else { amp };
+        w.push(k as f64 * dw);
+        let var = if 2 * k == n {
+            amp * amp
+        } else {
+            0.5 * amp * amp
+        };
+        s.push(var / dw);
+    }
+    (w, s)
+}
