@@ -117,3 +117,12 @@ pub fn paper_forced_damped() -> Duffing {
 /// Frequency range of the paper's damped forced case's curve, [0.5, 3.5] rad/s (past the peak
 /// near 2.7 rad/s).
 pub const PAPER_FRC_OMEGA_RANGE: (f64, f64) = (0.5, 3.5);
+/// The shipped MIT/NREL 5-MW TLP case (`cases/mit-nrel-5mw-tlp.toml`, compiled in), with its
+/// `[hydro]` column and `[sea]` state.
+pub fn mit_nrel_case() -> crate::model::Case {
+    crate::model::Case::from_toml_with_origin(
+        include_str!("../../../cases/mit-nrel-5mw-tlp.toml"),
+        "cases/mit-nrel-5mw-tlp.toml",
+    )
+    .expect("the shipped case is valid")
+}
