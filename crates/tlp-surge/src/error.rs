@@ -98,6 +98,9 @@ pub enum Error {
     /// Platform model or case file rejected.
     #[error(transparent)]
     Model(#[from] crate::model::ModelError),
+    /// Fatigue analysis failed or was given invalid input.
+    #[error(transparent)]
+    Fatigue(#[from] crate::fatigue::FatigueError),
     /// One method of a multi-method analysis failed; names the method.
     #[error("{method}: {inner}")]
     InMethod {

@@ -28,6 +28,7 @@
 //! | module | what |
 //! |---|---|
 //! | [`eom`] | the equation of motion, restoring forces, the validated [`eom::Duffing`] parameters |
+//! | [`fatigue`] | tendon fatigue: rainflow (ASTM E1049), DNV-RP-C203 S-N curves, Miner, spectral damage |
 //! | [`model`] | physical platforms in SI units, tendon models `paper`, `geometric`, `setdown`, case files |
 //! | [`solve::exact`] | exact free solution x = A cn(ω t \| m) (and its softening form), period, harmonics |
 //! | [`solve::hpm`] | HPM free (eqs 5-18) and forced (eqs 19-31), He's and Lindstedt's frequencies |
@@ -36,7 +37,7 @@
 //! | [`spectral`] | one-sided amplitude spectra, windows, peaks, the `paper` and `accurate` procedures |
 //! | [`report`] | analyses of several methods on one case, comparison tables, the paper reproduction |
 //! | [`samples`] | the canonical cases: the paper's free and forced cases, Table 1 |
-//! | [`special`] | complete elliptic integral K(m), Jacobi sn, cn, dn |
+//! | [`special`] | complete elliptic integral K(m), Jacobi sn, cn, dn; Γ and the incomplete gamma functions |
 //!
 //! ## Conventions
 //!
@@ -51,6 +52,7 @@
 
 pub mod eom;
 pub mod error;
+pub mod fatigue;
 pub mod model;
 pub mod report;
 pub mod samples;

@@ -1,0 +1,109 @@
+//! Tendon fatigue: rainflow counting, S-N curves, Miner damage, spectral fatigue, and
+//! long-term studies over a scatter diagram that shard across a cluster.
+//!
+//! # A user's guide
+//!
+//! | step | module | what |
+//! |---|---|---|
+//! | count | [`rainflow`] | ASTM E1049-85 5.4.4 on exact values, half-cycle or repeated residue, streaming |
+//! | endure | [`sn`] | DNV-RP-C203 (2016) curves by name (air, seawater with CP, free corrosion), thickness, SCF, custom |
+//! | damage | [`miner`] | Σ n/N, annual damage, life, the DFF check |
+//! | spectral | [`spectral`] | narrow band (also bilinear), Dirlik, Jiao-Moan from a stress PSD |
+//! | records | [`synth`] | Gaussian records from a PSD (random phases), the portable random generator |
+
+//!
+//! Stress ranges are in MPa throughout; a tension record [N] becomes a stress record through the
+//! tendon's steel area.
+//!
+//! ```
+//! use tlp_surge::fatigue::{miner, rainflow, sn::SnCurve};
+//! let curve = SnCurve::parse("DNV-RP-C203:2016:D:seawater-cp")?;
+//! let stress = [0.0, 80.0, 10.0, 60.0, 0.0];
+//! let cycles = rainflow::rainflow(&stress, rainflow::Residue::Half)?;
+//! let d = miner::damage(&cycles, &curve);
+//! assert!(d > 0.0 && d < 1e-5);
+//! # Ok::<(), tlp_surge::fatigue::FatigueError>(())
+//! ```
+
+pub mod miner;
+pub mod rainflow;
+pub mod sn;
+pub mod spectral;
+
+pub mod synth;
+
+use crate::error::InvalidParameter;
+use thiserror::Error;
+
+/// Errors of the fatigue module.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum FatigueError {
+    /// A parameter outside its valid range.
+    #[error(transparent)]
+    Invalid(#[from] InvalidParameter),
+    /// Rainflow counting refused the series.
+    #[error(transparent)]
+    Rainflow(#[from] rainflow::RainflowError),
+    /// An S-N curve name that is not known or not well formed.
+    #[error("unknown S-N curve `{name}`: {reason}")]
+    UnknownCurve {
+        /// The name given.
+        name: String,
+        /// What is wrong, with what is available.
+        reason: String,
+    },
+    /// A custom bilinear curve whose two lines do not meet at the switch.
+    #[error(
+        "custom S-N curve: log_a2 = {log_a2} but the line through the knee has log_a2 = \
+         {continuous:.4} (allowed difference {tolerance}); check m1, log_a1, m2, n_switch"
+    )]
+    KneeMismatch {
+        /// log a2 given.
+        log_a2: f64,
+        /// log a2 of the continuous curve.
+        continuous: f64,
+        /// Allowed difference.
+        tolerance: f64,
+    },
+    /// A stress PSD table rejected.
+    #[error("invalid stress PSD: {reason}")]
+    Psd {
+        /// What is wrong (row numbers from 1).
+        reason: String,
+    },
+    /// A scatter diagram rejected.
+    #[error("invalid scatter diagram: {reason}")]
+    Scatter {
+        /// What is wrong.
+        reason: String,
+    },
+    /// A shard specification or a set of shard files rejected.
+    #[error("shards: {reason}")]
+    Shard {
+        /// What is wrong.
+        reason: String,
+    },
+    /// Simulating a record failed.
+    #[error("sea state {sea_state} (hs = {hs} m, tp = {tp} s), seed {seed}: {message}")]
+    Record {
+        /// Index of the sea state, from 0.
+        sea_state: usize,
+        /// Significant wave height [m].
+        hs: f64,
+        /// Peak period [s].
+        tp: f64,
+        /// Seed index, from 0.
+        seed: usize,
+        /// The simulator's message.
+        message: String,
+    },
+}
+
+impl FatigueError {
+    /// Whether the error is caused by what the user asked for (a usage error) rather than a
+    /// failure of the computation.
+    pub fn is_usage(&self) -> bool {
+        !matches!(self, FatigueError::Record { .. })
+    }
+}
