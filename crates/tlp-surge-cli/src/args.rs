@@ -32,6 +32,12 @@ pub enum Command {
     Forced(ForcedArgs),
     /// A physical platform from a case file: stiffness, natural period, tendon models side by side.
     Platform(PlatformArgs),
+    /// Rainflow cycle counting (ASTM E1049-85) of a series in a CSV or .npy file.
+    Rainflow(crate::commands::rainflow::RainflowArgs),
+    /// Cycles to failure of stress ranges on an S-N curve (DNV-RP-C203:2016 or custom).
+    Sn(crate::commands::rainflow::SnArgs),
+    /// Spectral fatigue damage of a stress PSD: narrow band, Dirlik, Jiao-Moan.
+    Damage(crate::commands::rainflow::DamageArgs),
 }
 
 /// Just `--json`.

@@ -3,7 +3,9 @@
 mod frequency;
 mod paper;
 mod platform;
+pub mod rainflow;
 mod run;
+mod series;
 mod table1;
 
 use crate::args::{Cli, Command};
@@ -18,6 +20,9 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Free(a) => run::free(a),
         Command::Forced(a) => run::forced(a),
         Command::Platform(a) => platform::run(a),
+        Command::Rainflow(a) => rainflow::run_rainflow(a),
+        Command::Sn(a) => rainflow::run_sn(a),
+        Command::Damage(a) => rainflow::run_damage(a),
     }
 }
 
@@ -58,6 +63,7 @@ pub fn classify(cause: &(dyn std::error::Error + 'static)) -> Option<bool> {
                 SpectralError::Invalid(_) | SpectralError::UnknownName { .. }
             ),
             E::Model(m) => model(m),
+            E::Fatigue(f) => f.is_usage(),
             _ => false,
         });
     }
@@ -77,6 +83,15 @@ pub fn classify(cause: &(dyn std::error::Error + 'static)) -> Option<bool> {
         return Some(model(e));
     }
     if cause.downcast_ref::<ExactError>().is_some() || cause.downcast_ref::<LinearError>().is_some()
+    {
+        return Some(true);
+    }
+    if let Some(e) = cause.downcast_ref::<tlp_surge::fatigue::FatigueError>() {
+        return Some(e.is_usage());
+    }
+    if cause
+        .downcast_ref::<tlp_surge::fatigue::rainflow::RainflowError>()
+        .is_some()
     {
         return Some(true);
     }

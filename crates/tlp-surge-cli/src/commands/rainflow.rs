@@ -1,0 +1,359 @@
+//! `tlp-surge rainflow`, `tlp-surge sn` and `tlp-surge damage`: cycle counting, S-N curves and
+//! spectral damage from files.
+
+use super::print_json;
+use super::series::{read_csv, read_series};
+use crate::output::{format_number, TextTable};
+use crate::UsageError;
+use anyhow::{Context, Result};
+use clap::Args;
+use serde_json::{json, Map, Value};
+use std::path::PathBuf;
+use tlp_surge::fatigue::miner;
+use tlp_surge::fatigue::rainflow::{rainflow, CycleSummary, Histogram, Residue};
+use tlp_surge::fatigue::sn::SnCurve;
+use tlp_surge::fatigue::spectral::StressPsd;
+
+/// Flags of `rainflow`.
+#[derive(Debug, Args)]
+pub struct RainflowArgs {
+    /// The series: a CSV file (header optional; `#` comments skipped) or a 1-D float64 .npy.
+    #[arg(value_name = "FILE")]
+    pub file: PathBuf,
+    /// CSV column to count, by header name or index from 0 (needed when there are several).
+    #[arg(long, value_name = "NAME|INDEX")]
+    pub column: Option<String>,
+    /// Residue policy: half (each open range is a half cycle, ASTM E1049 default) or repeat
+    /// (the record is one period of a periodic load: the residue closes into full cycles).
+    #[arg(long, default_value = "half")]
+    pub residue: String,
+    /// Range histogram bin edges, comma-separated, increasing; bins are left-closed [lo, hi),
+    /// the last also includes hi.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_negative_numbers = true,
+        value_name = "E0,E1,..."
+    )]
+    pub bins: Vec<f64>,
+    /// S-N curve for the Miner damage of the series, read as a stress in MPa (e.g.
+    /// DNV-RP-C203:2016:D:seawater-cp, or m=3,log_a=12.164).
+    #[arg(long, value_name = "CURVE")]
+    pub sn: Option<String>,
+    /// List every cycle (range, mean, count) in extraction order.
+    #[arg(long)]
+    pub cycles: bool,
+    /// Print one JSON document on stdout instead of tables.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Flags of `sn`.
+#[derive(Debug, Args)]
+pub struct SnArgs {
+    /// The curve: DNV-RP-C203:2016:<detail>:<air|seawater-cp|free-corrosion>, or custom
+    /// m=3,log_a=12.164 or m1=3,log_a1=..,m2=5,log_a2=..,n_switch=1e7.
+    #[arg(long, value_name = "CURVE")]
+    pub curve: String,
+    /// Plate or wall thickness [mm] for the thickness correction (t/t_ref)^k above t_ref.
+    #[arg(long, value_name = "T", allow_negative_numbers = true)]
+    pub thickness_mm: Option<f64>,
+    /// Stress ranges [MPa], comma-separated, each > 0.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        required = true,
+        allow_negative_numbers = true,
+        value_name = "S1,S2,..."
+    )]
+    pub stress: Vec<f64>,
+    /// Print one JSON document on stdout instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Flags of `damage`.
+#[derive(Debug, Args)]
+pub struct DamageArgs {
+    /// Stress PSD table (CSV, header optional): columns omega [rad/s] (strictly increasing) and
+    /// S [MPa^2 s/rad] (one-sided, m0 = integral of S d omega).
+    #[arg(long, value_name = "FILE.csv")]
+    pub psd: PathBuf,
+    /// S-N curve (as for `sn --curve`).
+    #[arg(long, value_name = "CURVE")]
+    pub sn: String,
+    /// Exposure time [s], > 0.
+    #[arg(long, value_name = "T", allow_negative_numbers = true)]
+    pub duration: f64,
+    /// Split frequency of the Jiao-Moan method [rad/s] [default: the lowest S between the two
+    /// largest peaks].
+    #[arg(long, value_name = "W", allow_negative_numbers = true)]
+    pub split: Option<f64>,
+    /// Print one JSON document on stdout instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+fn curve(name: &str, flag: &str) -> Result<SnCurve> {
+    SnCurve::parse(name).with_context(|| format!("invalid {flag}"))
+}
+
+/// `tlp-surge rainflow`.
+pub fn run_rainflow(a: RainflowArgs) -> Result<()> {
+    let residue = Residue::parse(&a.residue).map_err(|_| {
+        UsageError(format!(
+            "invalid --residue = {}: use half or repeat",
+            a.residue
+        ))
+    })?;
+    let sn = a.sn.as_deref().map(|n| curve(n, "--sn")).transpose()?;
+    let mut hist = if a.bins.is_empty() {
+        None
+    } else {
+        Some(Histogram::new(a.bins.clone()).context("invalid --bins")?)
+    };
+    let series = read_series(&a.file, a.column.as_deref())?;
+    let cycles =
+        rainflow(&series, residue).with_context(|| format!("counting {}", a.file.display()))?;
+    let s = CycleSummary::of(&cycles);
+    if let Some(h) = hist.as_mut() {
+        h.add(&cycles);
+    }
+    let damage = sn.as_ref().map(|c| miner::damage(&cycles, c));
+    if a.json {
+        let mut doc = Map::new();
+        doc.insert("file".into(), json!(a.file.display().to_string()));
+        doc.insert("samples".into(), json!(series.len()));
+        doc.insert(
+            "residue".into(),
+            json!(match residue {
+                Residue::Repeat => "repeat",
+                _ => "half",
+            }),
+        );
+        doc.insert("total_cycles".into(), json!(s.total_cycles));
+        doc.insert("full_cycles".into(), json!(s.full_cycles));
+        doc.insert("half_cycles".into(), json!(s.half_cycles));
+        doc.insert("max_range".into(), json!(s.max_range));
+        doc.insert("range_count_sum".into(), json!(s.range_count_sum));
+        if let Some(h) = &hist {
+            let bins: Vec<Value> = h
+                .edges()
+                .windows(2)
+                .zip(h.counts())
+                .map(|(e, c)| json!({"lo": e[0], "hi": e[1], "count": c}))
+                .collect();
+            doc.insert("histogram".into(), Value::Array(bins));
+            doc.insert("outside_bins".into(), json!(h.outside()));
+        }
+        if a.cycles {
+            let list: Vec<Value> = cycles
+                .iter()
+                .map(|c| json!({"range": c.range, "mean": c.mean, "count": c.count}))
+                .collect();
+            doc.insert("cycles".into(), Value::Array(list));
+        }
+        if let (Some(d), Some(c)) = (damage, &sn) {
+            doc.insert("sn".into(), json!(c.name()));
+            doc.insert("damage".into(), json!(d));
+        }
+        return print_json(&Value::Object(doc));
+    }
+    println!(
+        "{}: {} samples, residue {}\n",
+        a.file.display(),
+        series.len(),
+        a.residue
+    );
+    println!(
+        "cycles {} ({} full, {} half), max range {}, sum range x count {}",
+        format_number(s.total_cycles),
+        s.full_cycles,
+        s.half_cycles,
+        format_number(s.max_range),
+        format_number(s.range_count_sum)
+    );
+    if let (Some(d), Some(c)) = (damage, &sn) {
+        println!("Miner damage with {}: {d:e}", c.name());
+    }
+    if let Some(h) = &hist {
+        println!();
+        let mut t = TextTable::new(&["lo", "hi", "count"]);
+        for (e, c) in h.edges().windows(2).zip(h.counts()) {
+            t.row(vec![
+                format_number(e[0]),
+                format_number(e[1]),
+                format_number(*c),
+            ]);
+        }
+        print!("{}", t.render());
+        if h.outside() > 0.0 {
+            println!("outside the bins: {}", format_number(h.outside()));
+        }
+    }
+    if a.cycles {
+        println!();
+        let mut t = TextTable::new(&["range", "mean", "count"]);
+        for c in &cycles {
+            t.row(vec![
+                format_number(c.range),
+                format_number(c.mean),
+                format_number(c.count),
+            ]);
+        }
+        print!("{}", t.render());
+    }
+    Ok(())
+}
+
+/// `tlp-surge sn`.
+pub fn run_sn(a: SnArgs) -> Result<()> {
+    let mut c = curve(&a.curve, "--curve")?;
+    if let Some(t) = a.thickness_mm {
+        c = c.with_thickness(t).context("invalid --thickness-mm")?;
+    }
+    for &s in &a.stress {
+        if !(s.is_finite() && s > 0.0) {
+            return Err(UsageError(format!(
+                "invalid --stress = {s}: every stress range must be a finite number > 0 MPa"
+            ))
+            .into());
+        }
+    }
+    let n: Vec<f64> = a
+        .stress
+        .iter()
+        .map(|&s| c.cycles(s))
+        .collect::<Result<_, _>>()?;
+    if a.json {
+        let mut doc = Map::new();
+        doc.insert("curve".into(), json!(c.name()));
+        doc.insert("stress".into(), json!(a.stress));
+        doc.insert("cycles".into(), json!(n));
+        doc.insert("m1".into(), json!(c.m1()));
+        doc.insert("log_a1".into(), json!(c.log_a1()));
+        if let Some(s2) = c.second() {
+            doc.insert("m2".into(), json!(s2.m2));
+            doc.insert("log_a2".into(), json!(s2.log_a2));
+            doc.insert("log_a2_printed".into(), json!(s2.log_a2_printed));
+            doc.insert("n_switch".into(), json!(s2.n_switch));
+            if let Some(k) = c.knee_effective_mpa() {
+                doc.insert("knee_mpa".into(), json!(k));
+            }
+        }
+        doc.insert("thickness_factor".into(), json!(c.thickness_factor()));
+        return print_json(&Value::Object(doc));
+    }
+    println!(
+        "{}: m1 = {}, log a1 = {}{}; thickness factor {}\n",
+        c.name(),
+        c.m1(),
+        c.log_a1(),
+        match c.second() {
+            Some(s2) => format!(
+                ", m2 = {} with log a2 = {:.4} through the knee (printed {}) below N = {:e}",
+                s2.m2, s2.log_a2, s2.log_a2_printed, s2.n_switch
+            ),
+            None => String::new(),
+        },
+        c.thickness_factor()
+    );
+    let mut t = TextTable::new(&["stress range [MPa]", "cycles N"]);
+    for (s, n) in a.stress.iter().zip(&n) {
+        t.row(vec![format_number(*s), format!("{n:.6e}")]);
+    }
+    print!("{}", t.render());
+    Ok(())
+}
+
+/// `tlp-surge damage`.
+pub fn run_damage(a: DamageArgs) -> Result<()> {
+    let c = curve(&a.sn, "--sn")?;
+    if !(a.duration.is_finite() && a.duration > 0.0) {
+        return Err(UsageError(format!(
+            "invalid --duration = {}: must be a finite number > 0 s",
+            a.duration
+        ))
+        .into());
+    }
+    if let Some(w) = a.split {
+        if !(w.is_finite() && w > 0.0) {
+            return Err(UsageError(format!("invalid --split = {w}: must be > 0 rad/s")).into());
+        }
+    }
+    let table = read_csv(&a.psd)?;
+    if table.columns.len() != 2 {
+        return Err(UsageError(format!(
+            "{}: {} columns; a stress PSD has two, omega [rad/s] and S [MPa^2 s/rad]",
+            a.psd.display(),
+            table.columns.len()
+        ))
+        .into());
+    }
+    let mut cols = table.columns.into_iter();
+    let (omega, s) = (
+        cols.next().unwrap_or_default(),
+        cols.next().unwrap_or_default(),
+    );
+    let psd = StressPsd::new(omega, s).with_context(|| format!("reading {}", a.psd.display()))?;
+    let m = psd.moments();
+    let nb = psd.narrow_band(&c, a.duration);
+    let dk = psd.dirlik(&c, a.duration);
+    let jm = psd.jiao_moan(&c, a.duration, a.split);
+    let split = a.split.or_else(|| psd.bimodal_split());
+    for (name, v) in [("narrow_band", nb), ("dirlik", dk), ("jiao_moan", jm)] {
+        if !v.is_finite() {
+            anyhow::bail!("{name} damage is not finite ({v}): check the PSD table");
+        }
+    }
+    if a.json {
+        let mut doc = Map::new();
+        doc.insert("psd".into(), json!(a.psd.display().to_string()));
+        doc.insert("sn".into(), json!(c.name()));
+        doc.insert("duration".into(), json!(a.duration));
+        doc.insert(
+            "moments".into(),
+            json!({"m0": m.m0, "m1": m.m1, "m2": m.m2, "m4": m.m4}),
+        );
+        doc.insert("nu0_hz".into(), json!(m.nu0()));
+        doc.insert("nu_p_hz".into(), json!(m.nu_p()));
+        doc.insert("irregularity".into(), json!(m.irregularity()));
+        if let Some(w) = split {
+            doc.insert("jiao_moan_split_rad_s".into(), json!(w));
+        }
+        doc.insert(
+            "damage".into(),
+            json!({"narrow_band": nb, "dirlik": dk, "jiao_moan": jm}),
+        );
+        return print_json(&Value::Object(doc));
+    }
+    println!(
+        "{}: m0 = {} MPa^2, m1 = {}, m2 = {}, m4 = {} (trapezoidal rule, cutoff {} rad/s)",
+        a.psd.display(),
+        format_number(m.m0),
+        format_number(m.m1),
+        format_number(m.m2),
+        format_number(m.m4),
+        format_number(*psd.omega().last().unwrap_or(&0.0))
+    );
+    println!(
+        "nu0 = {:.6} Hz, nu_p = {:.6} Hz, irregularity alpha2 = {:.4}; {} over {} s\n",
+        m.nu0(),
+        m.nu_p(),
+        m.irregularity(),
+        c.name(),
+        a.duration
+    );
+    let mut t = TextTable::new(&["method", "damage"]);
+    t.row(vec!["narrow band (Rayleigh)".into(), format!("{nb:.6e}")]);
+    t.row(vec!["Dirlik".into(), format!("{dk:.6e}")]);
+    t.row(vec![
+        match split {
+            Some(w) => format!("Jiao-Moan (split {w:.4} rad/s)"),
+            None => "Jiao-Moan (one peak: narrow band)".into(),
+        },
+        format!("{jm:.6e}"),
+    ]);
+    print!("{}", t.render());
+    Ok(())
+}
