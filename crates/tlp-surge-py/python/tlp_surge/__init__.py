@@ -1,0 +1,502 @@
+"""tlp_surge: nonlinear surge dynamics of tension leg platforms, from Rust.
+
+The surge of a TLP reduces to a Duffing oscillator (Tabeshpour & Shoghi 2014, eq 4)::
+
+    x'' + 2 zeta wn x' + wn^2 x + eps x^3 = f cos(W t)
+
+This package binds the ``tlp-surge`` Rust library: the exact elliptic solution, the paper's
+homotopy perturbation method (HPM), the linear solution, Heun, RK4, DOP853 and symplectic
+integrators, spectral peaks, and real platforms with three tendon models.
+
+Quick start::
+
+    >>> import tlp_surge
+    >>> f = tlp_surge.frequency(wn=1.0, eps=0.5, amplitude=1.0)
+    >>> round(f.exact, 4), round(f.hpm, 4)       # rad/s: elliptic, eq (17)
+    (1.1708, 1.1744)
+    >>> run = tlp_surge.free(eps=0.5, amplitude=1.0, duration=100.0, methods=["exact", "rk4"])
+    >>> run.methods["rk4"].x.dtype, run.methods["rk4"].x.shape
+    (dtype('float64'), (10001,))
+
+Conventions:
+
+- Units are SI: t in s, x in m, v in m/s, a in m/s^2, forces in N, masses in kg. Every
+  frequency is angular, in rad/s (never Hz). eps is per unit mass, in 1/(m^2 s^2); f in m/s^2.
+- Spectral peak amplitudes are one-sided sinusoid amplitudes (A of A cos(w t)), not PSD values.
+- Series are new, read-only ``float64`` numpy arrays. Results are frozen dataclasses and pickle.
+- Long computations release the GIL, so threads (and Dask's threaded workers) run in parallel.
+- Errors: :class:`InvalidParameterError` (a :class:`ValueError`) for bad input,
+  :class:`TlpSurgeError` for failed computations, with the message the CLI prints.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+from typing import Any, Dict, Iterable, Mapping, Optional, Tuple, Union
+
+import numpy as np
+from numpy.typing import NDArray
+
+from . import _native
+from ._errors import InvalidParameterError, TlpSurgeError
+from ._native import Platform, Tendons
+
+__all__ = [
+    "__version__",
+    "TlpSurgeError",
+    "InvalidParameterError",
+    "Frequencies",
+    "Table1Row",
+    "Peak",
+    "Peaks",
+    "Stats",
+    "Term",
+    "HpmSummary",
+    "Settings",
+    "PlatformSummary",
+    "MethodResult",
+    "Run",
+    "Platform",
+    "Tendons",
+    "frequency",
+    "table1",
+    "free",
+    "forced",
+    "METHODS",
+    "TENDON_MODELS",
+]
+
+__version__: str = _native.__version__
+
+#: Method names, in the order results are reported.
+METHODS: Tuple[str, ...] = (
+    "exact",
+    "hpm",
+    "linear",
+    "heun",
+    "rk4",
+    "dop853",
+    "symplectic",
+    "yoshida4",
+)
+
+#: Tendon model names of :meth:`Platform.tendons` and the ``tendon`` argument.
+TENDON_MODELS: Tuple[str, ...] = ("paper", "geometric", "setdown")
+
+FloatArray = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class Frequencies:
+    """Free-vibration frequencies [rad/s] of x'' + wn^2 x + eps x^3 = 0, x(0) = A, x'(0) = 0."""
+
+    wn: float
+    """Linear natural frequency [rad/s]."""
+    eps: float
+    """Cubic coefficient [1/(m^2 s^2)]."""
+    amplitude: float
+    """Initial amplitude A [m]."""
+    exact: float
+    """Exact frequency 2 pi / T from the complete elliptic integral [rad/s]."""
+    hpm: float
+    """The paper's HPM frequency alpha, eq (17) [rad/s]."""
+    he: float
+    """He's first-order HPM frequency sqrt(wn^2 + 3 eps A^2 / 4) [rad/s]."""
+    lindstedt: float
+    """Lindstedt-Poincare frequency wn + 3 eps A^2 / (8 wn) [rad/s]."""
+    nonlinearity: float = field(repr=False)
+    """eps A^2 / wn^2 (dimensionless)."""
+    hpm_error: float = field(repr=False)
+    """(hpm - exact) / exact."""
+    he_error: float = field(repr=False)
+    """(he - exact) / exact."""
+    lindstedt_error: float = field(repr=False)
+    """(lindstedt - exact) / exact."""
+
+
+@dataclass(frozen=True)
+class Table1Row:
+    """One row of the paper's Table 1 (wn = 1 rad/s), recomputed."""
+
+    eps: float
+    """Cubic coefficient [1/(m^2 s^2)]."""
+    amplitude: float
+    """Amplitude A [m]."""
+    printed: float
+    """alpha as printed in the paper [rad/s]."""
+    alpha: float
+    """alpha from eq (17), recomputed [rad/s]."""
+    exact: float
+    """Exact frequency [rad/s]."""
+    he: float
+    """He's classic HPM frequency [rad/s]."""
+    alpha_error: float
+    """(alpha - exact) / exact."""
+    he_error: float
+    """(he - exact) / exact."""
+
+
+@dataclass(frozen=True)
+class Peak:
+    """A spectral peak: angular frequency [rad/s] and one-sided amplitude (unit of the series)."""
+
+    frequency: float
+    amplitude: float
+
+
+@dataclass(frozen=True)
+class Term:
+    """A cosine term amplitude cos(frequency t): frequency [rad/s], amplitude [m]."""
+
+    frequency: float
+    amplitude: float
+
+
+@dataclass(frozen=True)
+class Peaks:
+    """Dominant spectral peaks, largest first: x [m], v [m/s], a [m/s^2] amplitudes."""
+
+    displacement: Tuple[Peak, ...]
+    velocity: Tuple[Peak, ...]
+    acceleration: Tuple[Peak, ...]
+
+
+@dataclass(frozen=True)
+class Stats:
+    """Integrator statistics."""
+
+    steps: int
+    """Steps attempted (accepted plus rejected)."""
+    accepted_steps: int
+    """Steps accepted."""
+    rejected_steps: int
+    """Steps rejected by the error control (0 for fixed-step methods)."""
+    rhs_evaluations: int
+    """Evaluations of the acceleration, including those of the output samples."""
+
+
+@dataclass(frozen=True)
+class HpmSummary:
+    """The HPM frequency and terms of the case."""
+
+    alpha: float
+    """Perturbed frequency alpha [rad/s]."""
+    roots: Tuple[float, ...]
+    """Every real root of the forced frequency condition in the search interval [rad/s]
+    (empty for free vibration)."""
+    coefficients: Tuple[Term, ...]
+    """The response's cosine terms."""
+
+
+@dataclass(frozen=True)
+class Settings:
+    """The settings a run used."""
+
+    duration: float
+    """Length of the record [s]."""
+    output_dt: float
+    """Spacing of the output samples [s]."""
+    dt: float
+    """Fixed step of heun, rk4, symplectic, yoshida4 [s]."""
+    rtol: float
+    """Relative tolerance of dop853."""
+    atol: float
+    """Absolute tolerance of dop853 [m, m/s]."""
+    spectrum: str
+    """Spectral procedure: "accurate" or "paper"."""
+    peaks: int
+    """Peaks reported per quantity."""
+
+
+@dataclass(frozen=True)
+class PlatformSummary:
+    """The platform and tendon model of a run on a case file."""
+
+    case: str
+    """The case file (or ``<input>``)."""
+    name: Optional[str]
+    """The case's name."""
+    tendon_model: str
+    """"paper", "geometric" or "setdown"."""
+    mass: float
+    """Mass Mst = hull + added [kg]."""
+    k1: float
+    """Linear stiffness [N/m]."""
+    k3: float
+    """Cubic stiffness [N/m^3]."""
+    natural_period: float
+    """Linear natural period [s]."""
+
+
+@dataclass(frozen=True, eq=False)
+class MethodResult:
+    """One method's response on the output grid and its spectral peaks."""
+
+    name: str
+    """The method (one of :data:`METHODS`)."""
+    time: FloatArray
+    """Times t_k = k output_dt [s]."""
+    x: FloatArray
+    """Displacement [m]."""
+    v: FloatArray
+    """Velocity [m/s]."""
+    a: FloatArray
+    """Acceleration [m/s^2]."""
+    peaks: Peaks
+    """Dominant spectral peaks of x, v and a."""
+    stats: Optional[Stats]
+    """Integrator statistics (numerical methods only)."""
+    notes: Tuple[str, ...]
+    """Caveats (damping ignored, cubic expansion of a tendon model used, ...)."""
+
+
+@dataclass(frozen=True, eq=False)
+class Run:
+    """All methods' results on one case (the CLI's ``free``/``forced`` ``--json`` document,
+    with whole series instead of samples)."""
+
+    kind: str
+    """"free" or "forced"."""
+    wn: float
+    """Linear natural frequency [rad/s]."""
+    eps: float
+    """Cubic coefficient [1/(m^2 s^2)]."""
+    zeta: float
+    """Damping ratio."""
+    force: float
+    """Forcing amplitude per unit mass [m/s^2]."""
+    omega: float
+    """Forcing frequency [rad/s]."""
+    x0: float
+    """Initial displacement [m]."""
+    v0: float
+    """Initial velocity [m/s]."""
+    settings: Settings
+    methods: Dict[str, MethodResult]
+    """Results by method name, in the order of :data:`METHODS`."""
+    hpm: Optional[HpmSummary]
+    """HPM details when HPM ran."""
+    platform: Optional[PlatformSummary]
+    """The platform, for runs on a case file."""
+
+
+def _frozen(a: Any) -> FloatArray:
+    arr: FloatArray = np.asarray(a, dtype=np.float64)
+    arr.flags.writeable = False
+    return arr
+
+
+def _peaks(d: Mapping[str, Any]) -> Peaks:
+    def conv(key: str) -> Tuple[Peak, ...]:
+        return tuple(Peak(float(f), float(a)) for f, a in d[key])
+
+    return Peaks(conv("displacement"), conv("velocity"), conv("acceleration"))
+
+
+def _run(d: Mapping[str, Any]) -> Run:
+    methods: Dict[str, MethodResult] = {}
+    for name, m in d["methods"].items():
+        st = m["stats"]
+        methods[name] = MethodResult(
+            name=name,
+            time=_frozen(m["t"]),
+            x=_frozen(m["x"]),
+            v=_frozen(m["v"]),
+            a=_frozen(m["a"]),
+            peaks=_peaks(m["peaks"]),
+            stats=None if st is None else Stats(**st),
+            notes=tuple(m["notes"]),
+        )
+    h = d["hpm"]
+    hpm = (
+        None
+        if h is None
+        else HpmSummary(
+            alpha=h["alpha"],
+            roots=tuple(h["roots"]),
+            coefficients=tuple(Term(f, a) for f, a in h["coefficients"]),
+        )
+    )
+    p = d["platform"]
+    c = d["case"]
+    return Run(
+        kind=d["kind"],
+        settings=Settings(**d["settings"]),
+        methods=methods,
+        hpm=hpm,
+        platform=None if p is None else PlatformSummary(**p),
+        **c,
+    )
+
+
+def frequency(wn: float, eps: float, amplitude: float) -> Frequencies:
+    """Free-vibration frequencies by every formula (the CLI's ``frequency``).
+
+    Args:
+        wn: linear natural frequency [rad/s], > 0.
+        eps: cubic coefficient [1/(m^2 s^2)] (negative: softening).
+        amplitude: initial amplitude A [m] (x(0) = A, x'(0) = 0).
+
+    Returns:
+        The exact (elliptic), eq (17), He and Lindstedt frequencies [rad/s].
+
+    Raises:
+        InvalidParameterError: invalid wn, eps or A, or softening beyond the escape amplitude.
+        TlpSurgeError: an HPM formula without a real root.
+    """
+    return Frequencies(**_native.frequency(float(wn), float(eps), float(amplitude)))
+
+
+def table1() -> Tuple[Table1Row, ...]:
+    """The paper's Table 1 (wn = 1 rad/s) recomputed beside the printed and exact values."""
+    return tuple(Table1Row(**r) for r in _native.table1())
+
+
+PlatformLike = Union[Platform, str, "os.PathLike[str]"]
+
+
+def _platform(p: Optional[PlatformLike]) -> Optional[Platform]:
+    if p is None or isinstance(p, Platform):
+        return p
+    return Platform.from_toml(os.fspath(p))
+
+
+def _methods(methods: Union[str, Iterable[str], None]) -> Optional[list[str]]:
+    if methods is None:
+        return None
+    if isinstance(methods, str):
+        return [m for m in methods.split(",") if m.strip()]
+    return [str(m) for m in methods]
+
+
+def free(
+    *,
+    wn: Optional[float] = None,
+    eps: Optional[float] = None,
+    amplitude: Optional[float] = None,
+    zeta: Optional[float] = None,
+    methods: Union[str, Iterable[str], None] = None,
+    dt: float = 0.01,
+    rtol: float = 1e-10,
+    atol: float = 1e-12,
+    duration: Optional[float] = None,
+    output_dt: Optional[float] = None,
+    spectrum: str = "accurate",
+    peaks: int = 3,
+    ignore_damping: bool = False,
+    platform: Optional[PlatformLike] = None,
+    tendon: str = "paper",
+) -> Run:
+    """Free vibration x(0) = A, x'(0) = 0 by every method (the CLI's ``free``).
+
+    Args:
+        wn: linear natural frequency [rad/s], > 0 (default 1, the paper's case).
+        eps: cubic coefficient [1/(m^2 s^2)] (default 0.5).
+        amplitude: initial amplitude A [m] (default 1, or the case's ``amplitude_m``).
+        zeta: damping ratio in [0, 1) (default 0, or the case's damping).
+        methods: names from :data:`METHODS` (a list or "a,b"); default: all that apply
+            (exact, HPM and the symplectic ones only without damping).
+        dt: fixed step of heun, rk4, symplectic, yoshida4 [s].
+        rtol: relative tolerance of dop853.
+        atol: absolute tolerance of dop853 [m, m/s].
+        duration: length of the record [s] (default 1000, or the case's ``duration_s``).
+        output_dt: spacing of the output samples [s] (default 0.01, or ``output_dt_s``).
+        spectrum: "accurate" (Hann, least-squares refined) or "paper" (largest bin).
+        peaks: spectral peaks reported per quantity, >= 1.
+        ignore_damping: run exact and HPM on a damped case by dropping the damping.
+        platform: a :class:`Platform` or a case-file path instead of wn/eps (SI units).
+        tendon: tendon model of ``platform``: "paper", "geometric" or "setdown".
+
+    Raises:
+        InvalidParameterError: an invalid value (the message names it and its range).
+        TlpSurgeError: a method failed (the message names it).
+    """
+    return _run(
+        _native.free(
+            wn=wn,
+            eps=eps,
+            amplitude=amplitude,
+            zeta=zeta,
+            methods=_methods(methods),
+            dt=dt,
+            rtol=rtol,
+            atol=atol,
+            duration=duration,
+            output_dt=output_dt,
+            spectrum=spectrum,
+            peaks=peaks,
+            ignore_damping=ignore_damping,
+            platform=_platform(platform),
+            tendon=tendon,
+        )
+    )
+
+
+def forced(
+    *,
+    wn: Optional[float] = None,
+    eps: Optional[float] = None,
+    force: Optional[float] = None,
+    omega: Optional[float] = None,
+    x0: float = 0.0,
+    v0: float = 0.0,
+    zeta: Optional[float] = None,
+    alpha_min: Optional[float] = None,
+    alpha_max: Optional[float] = None,
+    methods: Union[str, Iterable[str], None] = None,
+    dt: float = 0.01,
+    rtol: float = 1e-10,
+    atol: float = 1e-12,
+    duration: Optional[float] = None,
+    output_dt: Optional[float] = None,
+    spectrum: str = "accurate",
+    peaks: int = 3,
+    ignore_damping: bool = False,
+    platform: Optional[PlatformLike] = None,
+    tendon: str = "paper",
+) -> Run:
+    """Forced vibration x'' + 2 zeta wn x' + wn^2 x + eps x^3 = f cos(W t) from (x0, v0) by every
+    method (the CLI's ``forced``).
+
+    Args:
+        wn: linear natural frequency [rad/s], > 0 (default 1).
+        eps: cubic coefficient [1/(m^2 s^2)] (default 0.5).
+        force: forcing amplitude per unit mass f [m/s^2], non-zero (default 1).
+        omega: forcing frequency W [rad/s], > 0 (default 2).
+        x0: initial displacement [m].
+        v0: initial velocity [m/s].
+        zeta: damping ratio in [0, 1) (default 0, or the case's damping).
+        alpha_min: lower end of the HPM root search for alpha [rad/s].
+        alpha_max: upper end of the HPM root search for alpha [rad/s].
+        methods, dt, rtol, atol, duration, output_dt, spectrum, peaks, ignore_damping,
+        platform, tendon: as in :func:`free`; a platform needs a ``[wave]`` table.
+
+    Raises:
+        InvalidParameterError: an invalid value (the message names it and its range).
+        TlpSurgeError: a method failed (e.g. no HPM root in the search interval).
+    """
+    return _run(
+        _native.forced(
+            wn=wn,
+            eps=eps,
+            force=force,
+            omega=omega,
+            x0=x0,
+            v0=v0,
+            zeta=zeta,
+            alpha_min=alpha_min,
+            alpha_max=alpha_max,
+            methods=_methods(methods),
+            dt=dt,
+            rtol=rtol,
+            atol=atol,
+            duration=duration,
+            output_dt=output_dt,
+            spectrum=spectrum,
+            peaks=peaks,
+            ignore_damping=ignore_damping,
+            platform=_platform(platform),
+            tendon=tendon,
+        )
+    )
