@@ -40,13 +40,14 @@ impl Platform {
         let origin = path.display().to_string();
         let text = std::fs::read_to_string(&path)
             .map_err(|e| invalid(format!("cannot read {origin}: {e}")))?;
-        Self::from_toml_str(text, origin)
+        Self::from_toml_str(text, &origin)
     }
 
     /// Parses and validates a case from TOML text; `origin` is named in error messages.
     #[staticmethod]
-    #[pyo3(signature = (text, origin="<input>".to_string()))]
-    fn from_toml_str(text: String, origin: String) -> PyResult<Self> {
+    #[pyo3(signature = (text, origin="<input>"))]
+    fn from_toml_str(text: String, origin: &str) -> PyResult<Self> {
+        let origin = origin.to_string();
         // Every case-file failure is the user's input (the CLI's exit status 2).
         let case =
             Case::from_toml_with_origin(&text, &origin).map_err(|e| invalid(e.to_string()))?;

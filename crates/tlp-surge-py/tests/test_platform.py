@@ -102,7 +102,7 @@ def test_non_finite_offsets_rejected(platform, bad) -> None:
 
 def test_offsets_of_wrong_type_rejected(platform) -> None:
     with pytest.raises(tlp_surge.InvalidParameterError, match="offsets of type str"):
-        platform.tendons("paper").force("ten")  # type: ignore[call-overload]
+        platform.tendons("paper").force("ten")
 
 
 def test_platform_pickles_and_from_str(case_path, platform) -> None:

@@ -2,11 +2,20 @@
 # built module by mypy's stubtest (tests/test_typing.py). Users call the wrappers in
 # tlp_surge/__init__.py, which turn these dicts into dataclasses.
 from os import PathLike
-from typing import Any, Dict, List, Optional, Tuple, Union, overload
+from typing import Any, Dict, List, Optional, Tuple, Union, final, overload
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+__all__ = [
+    "Platform",
+    "Tendons",
+    "__version__",
+    "forced",
+    "free",
+    "frequency",
+    "table1",
+]
 __version__: str
 
 def frequency(wn: float, eps: float, amplitude: float) -> Dict[str, float]: ...
@@ -53,6 +62,7 @@ def forced(
     tendon: str = "paper",
 ) -> Dict[str, Any]: ...
 
+@final
 class Platform:
     """A platform case file: the validated platform and its [analysis] settings."""
 
@@ -97,6 +107,7 @@ class Platform:
     def tendons(self, model: str = "paper") -> Tendons: ...
     def duffing(self, model: str = "paper") -> Dict[str, float]: ...
 
+@final
 class Tendons:
     """A platform's tendons under one model; forces in N, offsets in m."""
 
