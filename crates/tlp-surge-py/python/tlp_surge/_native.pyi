@@ -1,0 +1,141 @@
+# Types of the extension module tlp_surge._native (crates/tlp-surge-py/src). Checked against the
+# built module by mypy's stubtest (tests/test_typing.py). Users call the wrappers in
+# tlp_surge/__init__.py, which turn these dicts into dataclasses.
+from os import PathLike
+from typing import Any, Dict, List, Optional, Tuple, Union, final, overload
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+__all__ = [
+    "Platform",
+    "Tendons",
+    "__version__",
+    "forced",
+    "free",
+    "frequency",
+    "table1",
+]
+__version__: str
+
+def frequency(wn: float, eps: float, amplitude: float) -> Dict[str, float]: ...
+def table1() -> List[Dict[str, float]]: ...
+def free(
+    *,
+    wn: Optional[float] = None,
+    eps: Optional[float] = None,
+    amplitude: Optional[float] = None,
+    zeta: Optional[float] = None,
+    methods: Optional[List[str]] = None,
+    dt: float = 0.01,
+    rtol: float = 1e-10,
+    atol: float = 1e-12,
+    duration: Optional[float] = None,
+    output_dt: Optional[float] = None,
+    spectrum: str = "accurate",
+    peaks: int = 3,
+    ignore_damping: bool = False,
+    platform: Optional[Platform] = None,
+    tendon: str = "paper",
+) -> Dict[str, Any]: ...
+def forced(
+    *,
+    wn: Optional[float] = None,
+    eps: Optional[float] = None,
+    force: Optional[float] = None,
+    omega: Optional[float] = None,
+    x0: float = 0.0,
+    v0: float = 0.0,
+    zeta: Optional[float] = None,
+    alpha_min: Optional[float] = None,
+    alpha_max: Optional[float] = None,
+    methods: Optional[List[str]] = None,
+    dt: float = 0.01,
+    rtol: float = 1e-10,
+    atol: float = 1e-12,
+    duration: Optional[float] = None,
+    output_dt: Optional[float] = None,
+    spectrum: str = "accurate",
+    peaks: int = 3,
+    ignore_damping: bool = False,
+    platform: Optional[Platform] = None,
+    tendon: str = "paper",
+) -> Dict[str, Any]: ...
+
+@final
+class Platform:
+    """A platform case file: the validated platform and its [analysis] settings."""
+
+    @staticmethod
+    def from_toml(path: Union[str, PathLike[str]]) -> Platform: ...
+    @staticmethod
+    def from_toml_str(text: str, origin: str = "<input>") -> Platform: ...
+    def __reduce__(self) -> Tuple[Any, Tuple[str, str]]: ...
+    @property
+    def name(self) -> Optional[str]: ...
+    @property
+    def origin(self) -> str: ...
+    @property
+    def mass_kg(self) -> float: ...
+    @property
+    def hull_mass_kg(self) -> float: ...
+    @property
+    def added_mass_kg(self) -> float: ...
+    @property
+    def tendon_count(self) -> int: ...
+    @property
+    def pretension_n(self) -> float: ...
+    @property
+    def tendon_length_m(self) -> float: ...
+    @property
+    def ea_n(self) -> float: ...
+    @property
+    def waterplane_stiffness_n_m(self) -> Optional[float]: ...
+    @property
+    def natural_frequency_rad_s(self) -> float: ...
+    @property
+    def natural_period_s(self) -> float: ...
+    @property
+    def damping_ratio(self) -> float: ...
+    @property
+    def amplitude_m(self) -> Optional[float]: ...
+    @property
+    def duration_s(self) -> Optional[float]: ...
+    @property
+    def output_dt_s(self) -> Optional[float]: ...
+    def models(self) -> List[str]: ...
+    def tendons(self, model: str = "paper") -> Tendons: ...
+    def duffing(self, model: str = "paper") -> Dict[str, float]: ...
+
+@final
+class Tendons:
+    """A platform's tendons under one model; forces in N, offsets in m."""
+
+    @property
+    def model(self) -> str: ...
+    @property
+    def k1(self) -> float: ...
+    @property
+    def k3(self) -> float: ...
+    @property
+    def setdown_coefficient(self) -> float: ...
+    @overload
+    def force(self, x: float) -> float: ...
+    @overload
+    def force(self, x: ArrayLike) -> NDArray[np.float64]: ...
+    @overload
+    def tension(self, x: float) -> float: ...
+    @overload
+    def tension(self, x: ArrayLike) -> NDArray[np.float64]: ...
+    @overload
+    def setdown(self, x: float) -> float: ...
+    @overload
+    def setdown(self, x: ArrayLike) -> NDArray[np.float64]: ...
+    @overload
+    def stiffness(self, x: float) -> float: ...
+    @overload
+    def stiffness(self, x: ArrayLike) -> NDArray[np.float64]: ...
+    @overload
+    def potential(self, x: float) -> float: ...
+    @overload
+    def potential(self, x: ArrayLike) -> NDArray[np.float64]: ...
