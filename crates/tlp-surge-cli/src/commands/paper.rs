@@ -10,6 +10,7 @@ use serde_json::{json, Value};
 use std::fmt::Write as _;
 use std::time::Duration;
 use tlp_surge::report::paper::{paper_results, PaperResults, Percentage, HISTORY};
+use tlp_surge::report::paper_search::{reproduces, Derivatives, Setting};
 use tlp_surge::report::Solver;
 use tlp_surge_plot::{
     method_color, render_png, render_svg, Figure, LineStyle, Marker, Scale, Series,
@@ -18,7 +19,7 @@ use tlp_surge_plot::{
 /// A finding: a headline and the sentences that back it, with numbers.
 struct Finding {
     key: &'static str,
-    title: &'static str,
+    title: String,
     text: String,
     numbers: Value,
 }
@@ -391,190 +392,303 @@ fn figures(r: &PaperResults) -> Vec<Fig> {
     figs
 }
 
+/// A setting of the search in words.
+fn setting_text(s: &Setting) -> String {
+    format!(
+        "a {} s record from t = {} s sampled every {} s (N = {} samples, bins {:.4} rad/s apart), {} window, Heun dt = {} s, velocity and acceleration {}",
+        s.record,
+        s.start,
+        s.sampling,
+        s.samples,
+        s.resolution,
+        s.window,
+        s.heun_dt,
+        match s.derivatives {
+            Derivatives::FromDisplacement => "as ω and ω² times the displacement peak",
+            _ => "read off their own spectra",
+        }
+    )
+}
+
 fn findings(r: &PaperResults) -> Vec<Finding> {
     let mut out = Vec::new();
-    let worst_t1 = r
+    let t1_dev = r
         .table1
         .iter()
-        .map(|e| e.alpha_error.abs())
+        .map(|e| (e.alpha - e.printed).abs())
         .fold(0.0, f64::max);
-    let printed_ok = r
-        .table1
-        .iter()
-        .all(|e| (e.alpha - e.printed).abs() <= 0.5e-4 + 1e-12);
+    let printed_ok = t1_dev <= 0.5e-4 + 1e-12;
+    out.push(Finding {
+        key: "table1",
+        title: if printed_ok {
+            "Eq (17), read with an outer square root, reproduces all nine values of Table 1".into()
+        } else {
+            "Eq (17) does not reproduce Table 1".into()
+        },
+        text: format!(
+            "Largest |ours − printed| over the nine entries: {} rad/s (the table prints 4 decimals). Without the outer square root (misprint 1) the values are far off.",
+            sci(t1_dev)
+        ),
+        numbers: json!({"table1_reproduced": printed_ok, "max_deviation": t1_dev}),
+    });
+
     let acc = &r.accuracy;
     let paper_case = r.free.hpm_alpha / r.free.exact_frequency - 1.0;
     let he_case = r.free.he_frequency / r.free.exact_frequency - 1.0;
     out.push(Finding {
-        key: "eq17_accuracy",
-        title: "Eq (17) is a good frequency formula for weak nonlinearity, and a few percent high when strong",
+        key: "eq17_vs_he",
+        title: format!(
+            "Eq (17) is about twice as inaccurate as He's classic formula at every amplitude (error ratio {:.2} to {:.2})",
+            acc.ratio_range.0, acc.ratio_range.1
+        ),
         text: format!(
-            "Eq (17), read with its outer square root, reproduces all nine printed values of Table 1 {}. \
-             Against the exact elliptic frequency its error is at most {:.3}% over Table 1 (eps A²/wn² ≤ 0.9). \
-             For the paper's free case (eps A²/wn² = 0.5) eq (17) gives {:.6} rad/s against the exact {:.6} rad/s \
-             ({:+.3}%), He's classic formula {:.6} rad/s ({:+.3}%). Over eps A²/wn² from 1e-3 to 100 the largest \
-             error of eq (17) is {:+.3}% (at eps A²/wn² = {:.3}) and of He's formula {:+.3}% (at {:.3}); as \
-             eps A²/wn² → ∞ they tend to {:+.3}% and {:+.3}%. First-order Lindstedt-Poincaré is only good for weak \
-             nonlinearity (its error grows without bound).",
-            if printed_ok { "to the 4 printed decimals" } else { "only partly (see Table 1)" },
-            100.0 * worst_t1,
-            r.free.hpm_alpha,
-            r.free.exact_frequency,
+            "Error of eq (17) divided by the error of He's √(wn² + 3 eps A²/4), both against the exact elliptic frequency, over eps A²/wn² from 1e-3 to 100 ({} points): between {:.3} and {:.3}. Free case (eps A²/wn² = 0.5): eq (17) {:+.3}%, He {:+.3}%. Largest errors over the range: {:+.3}% and {:+.3}%; limits as eps A²/wn² → ∞: {:+.3}% and {:+.3}%. Figure: frequency-accuracy.",
+            acc.ratio.len(),
+            acc.ratio_range.0,
+            acc.ratio_range.1,
             100.0 * paper_case,
-            r.free.he_frequency,
             100.0 * he_case,
             100.0 * acc.hpm_max.0,
-            acc.hpm_max.1,
             100.0 * acc.he_max.0,
-            acc.he_max.1,
             100.0 * acc.large_limit.0,
             100.0 * acc.large_limit.1,
         ),
-        numbers: json!({
-            "table1_reproduced": printed_ok, "table1_max_error": worst_t1,
-            "paper_case_error": paper_case, "he_paper_case_error": he_case,
-            "hpm_max": acc.hpm_max, "he_max": acc.he_max, "large_limit": acc.large_limit,
-        }),
+        numbers: json!({"ratio_range": acc.ratio_range, "paper_case_error": paper_case,
+                        "he_paper_case_error": he_case, "hpm_max": acc.hpm_max,
+                        "he_max": acc.he_max, "large_limit": acc.large_limit}),
     });
 
-    let steps = &r.free.heun_steps;
-    let (first, last) = (&steps[0], &steps[steps.len() - 1]);
-    let lines = format!(
-        " Its relative energy change over 1000 s grows from {:+.2e} at dt = {} s to {:+.2e} at dt = {} s \
-         (as dt^{:.2} between the two smallest steps: the energy error per unit time of a second-order \
-         method whose per-step amplification is 1 + O(dt⁴)), and the frequency it shows over the first \
-         100 s from {:.6} to {:.6} rad/s",
-        first.energy_change_1000,
-        first.dt,
-        last.energy_change_1000,
-        last.dt,
-        (steps[1].energy_change_1000 / first.energy_change_1000).ln() / (steps[1].dt / first.dt).ln(),
-        first.frequency_accurate,
-        last.frequency_accurate
-    );
-    out.push(Finding {
-        key: "heun_step",
-        title: "The modified Euler method gains energy; its step size sets the drift, not the first digits of the frequency",
-        text: format!(
-            "Heun's method (the paper's MEM) is second order and not energy-conserving: for the free case its \
-             energy grows steadily, and a hardening oscillator that gains energy speeds up. The exact frequency is \
-             {:.6} rad/s.{}. The paper does not give its step; at every step up to {} s the frequency measured \
-             over 100 s is within {:.2}% of the exact one, far less than a 100 s record's bin ({:.4} rad/s), so \
-             MEM's 1.19 rad/s is not explained by the integrator but by reading the spectrum (next finding). \
-             At dt = 0.2 s the method diverges before 300 s.",
-            r.free.exact_frequency,
-            lines.trim_end_matches(';'),
-            r.free.heun_steps.last().map_or(f64::NAN, |h| h.dt),
-            r.free
-                .heun_steps
-                .iter()
-                .map(|h| 100.0 * (h.frequency_accurate / r.free.exact_frequency - 1.0).abs())
-                .fold(0.0, f64::max),
-            r.paper_settings.resolution
-        ),
-        numbers: serde_json::to_value(&r.free.heun_steps).unwrap_or(Value::Null),
-    });
-
-    let lines = r
+    let heun_acc = r
         .free
-        .bins
+        .peaks
         .iter()
-        .find(|b| (b.record - 100.0).abs() < 1e-9)
-        .map_or(String::new(), |b| {
-            format!(
-                " With a 100 s record the bins are {:.4} rad/s apart and the largest one is at {:.4} rad/s \
-                 (amplitude {:.4} m): the paper's 1.19; the HPM response reads {:.4} rad/s from the same \
-                 record, so the printed HPM 1.17 is not a 100 s bin but alpha itself ({:.4} rad/s) or a \
-                 bin of another record (a 102 s record reads {}); other record lengths read other bins \
-                 (table below).{}",
-                b.resolution,
-                b.frequency,
-                b.amplitude,
-                b.hpm_frequency,
-                r.free.hpm_alpha,
-                r.free
-                    .bins
-                    .iter()
-                    .find(|x| (x.record - 102.0).abs() < 1e-9)
-                    .map_or("?".to_string(), |x| format!("{:.4} rad/s", x.frequency)),
-                pair_200(r)
-            )
-        });
-    let (f1, a1) = r.free.exact_harmonics[0];
+        .find(|p| p.method == Solver::Heun)
+        .and_then(|p| p.accurate[0].first().copied())
+        .map_or(f64::NAN, |p| p.frequency);
     out.push(Finding {
-        key: "fft_bins",
-        title: "The printed 1.17 and 1.19 rad/s and the 0.97 peak are FFT-bin readings",
-        text: format!(
-            "The exact response is a Fourier series with fundamental {:.6} rad/s and amplitude {:.6} m \
-             (third harmonic {:.3e} m). A rectangular-window FFT can only report a bin k·2π/T, and an off-bin \
-             tone loses amplitude to scalloping.{} Two methods whose frequencies differ by less than a bin can \
-             read as different bins, so a 1.7% frequency difference (1.17 vs 1.19) is below the resolution of a \
-             ~100 s record. A rectangular window reads a tone that lies d bin-widths from a bin at \
-             |sin(pi d)/(pi d)| of its amplitude, so the printed 0.97 m peak of the {:.4} m fundamental is what \
-             a bin d = {:.3} bin-widths away from it reads. The accurate procedure (Hann window, interpolation, least-squares fit) removes both effects.",
-            f1,
-            a1,
-            r.free.exact_harmonics.get(1).map_or(0.0, |h| h.1),
-            lines.trim_end_matches(';'),
-            a1,
-            sinc_offset(0.97 / a1),
+        key: "hpm_frequency_sign",
+        title: format!(
+            "The paper's “HPM frequency 1.68% less than numerical” is wrong in substance: eq (17) is {:+.2}% above the exact frequency",
+            100.0 * paper_case
         ),
-        numbers: json!({"bins": r.free.bins, "exact_fundamental": [f1, a1]}),
+        text: format!(
+            "alpha = {:.6} rad/s, exact {:.6} rad/s, Heun (dt = {} s, accurate procedure over 1000 s) {:.6} rad/s, so HPM is {:+.2}% against the numerical method. The printed −1.68% is 1.17/1.19 − 1 of two FFT-bin readings (finding on bins below), not a property of HPM.",
+            r.free.hpm_alpha,
+            r.free.exact_frequency,
+            r.accurate_settings.heun_dt,
+            heun_acc,
+            100.0 * (r.free.hpm_alpha / heun_acc - 1.0)
+        ),
+        numbers: json!({"alpha": r.free.hpm_alpha, "exact": r.free.exact_frequency,
+                        "heun": heun_acc, "relative_to_exact": paper_case}),
     });
 
     let rel = r.forced.hpm_alpha / r.forced.measured_perturbed - 1.0;
-    let roots: Vec<String> = r
-        .forced
-        .hpm_roots
-        .iter()
-        .map(|x| format!("{x:.6}"))
-        .collect();
     out.push(Finding {
         key: "forced_alpha",
-        title: "The forced HPM's alpha against the perturbed frequency of the converged response",
-        text: format!(
-            "For the forced case (wn = 1, eps = 0.5, f = 1, W = 2, from rest) the frequency condition (29a) has \
-             the real roots {} rad/s in the search interval; continuation in eps from alpha(0) = wn selects \
-             alpha = {:.6} rad/s. The perturbed (free-oscillation) peak of the DOP853 response, by the accurate \
-             procedure over 1000 s, is at {:.6} rad/s: alpha is {:+.2}% off.",
-            roots.join(", "),
+        title: format!(
+            "The forced HPM frequency alpha = {:.4} rad/s is {:+.2}% off the perturbed frequency of the converged response",
             r.forced.hpm_alpha,
-            r.forced.measured_perturbed,
             100.0 * rel
+        ),
+        text: format!(
+            "Forced case (wn = 1, eps = 0.5, f = 1, W = 2 rad/s, from rest): continuation in eps from alpha(0) = wn picks the root {:.6} rad/s of eq (29a) (real roots in the search interval: {}); the DOP853 response (rtol 1e-10), accurate procedure over 1000 s, has its perturbed peak at {:.6} rad/s. Figs 10b-12b show the two apart.",
+            r.forced.hpm_alpha,
+            r.forced.hpm_roots.iter().map(|x| format!("{x:.6}")).collect::<Vec<_>>().join(", "),
+            r.forced.measured_perturbed,
         ),
         numbers: json!({"alpha": r.forced.hpm_alpha, "roots": r.forced.hpm_roots,
                         "measured": r.forced.measured_perturbed, "relative_difference": rel}),
     });
 
-    let n = r.percentages.len();
-    let within = r
+    let wn = 1.0;
+    let nearest = |v: &[f64]| {
+        v.iter()
+            .copied()
+            .min_by(|a, b| (a - wn).abs().total_cmp(&(b - wn).abs()))
+    };
+    let mis = nearest(&r.forced.misprint_roots);
+    let cor = nearest(&r.forced.corrected_roots);
+    out.push(Finding {
+        key: "misprint_29b",
+        title: match mis {
+            Some(m) => format!(
+                "With eps missing from eq (29b), as printed, the forced root would be {m:.4} rad/s, not {:.4}: the paper computed with the corrected formula",
+                r.forced.hpm_alpha
+            ),
+            None => "Eq (29b) as printed (eps missing) has no root near wn: the paper computed with the corrected formula".into(),
+        },
+        text: format!(
+            "Summed term by term as printed (9R³/4 without eps in the second term), eq (29b) has the roots {} in (0.5, 1.9) rad/s; with the eps restored the same summation gives {} (the cancellation-free polynomial form: {:.6}). The paper's Figs 10-12 show the perturbed peak near 1.07 rad/s, i.e. the corrected root.",
+            list(&r.forced.misprint_roots),
+            list(&r.forced.corrected_roots),
+            r.forced.hpm_alpha,
+        ),
+        numbers: json!({"as_printed": r.forced.misprint_roots, "corrected": r.forced.corrected_roots,
+                        "nearest_as_printed": mis, "nearest_corrected": cor}),
+    });
+
+    let decoded_ok = r.decoded.iter().filter(|d| d.readings.is_some()).count();
+    let example = r.decoded.iter().find(|d| d.sentence == 5);
+    out.push(Finding {
+        key: "percent_arithmetic",
+        title: format!(
+            "{decoded_ok} of the 13 printed sentences are 100 (m/n − 1) of two-decimal readings, cut to two decimals"
+        ),
+        text: format!(
+            "For each sentence the decoder looks for two-decimal readings n (numerical) and m (HPM, ODM) within 15% of our values whose ratio, cut (not rounded) to two decimals, gives both printed numbers. E.g. the forced displacement amplitude at the perturbed peak, +3.03% and −3.03%, is {}. The percentages therefore carry the rounding of readings to 0.01 (up to 3% at 0.33 m); sentences that do not decode: {} (next finding). ODM, the paper's “ordinary differential method”, is the linear solution (eps = 0).",
+            example
+                .and_then(|d| d.readings)
+                .map_or("not decodable".into(), |(n, h, o)| format!("HPM {h:.2} and ODM {o:.2} against numerical {n:.2}")),
+            13 - decoded_ok
+        ),
+        numbers: serde_json::to_value(&r.decoded).unwrap_or(Value::Null),
+    });
+
+    let contradictions: Vec<String> = r
         .percentages
         .iter()
-        .filter(|p| {
-            p.paper_procedure
-                .is_some_and(|v| (v - p.printed).abs() <= 1.0)
+        .filter_map(|p| {
+            p.contradiction
+                .as_ref()
+                .map(|c| format!("{} ({:+}%): {c}", percentage_label(p), p.printed))
         })
-        .count();
+        .collect();
     out.push(Finding {
-        key: "percentages",
-        title: "The paper's percentages depend on how the spectra were read",
-        text: format!(
-            "Of the {n} printed percentages, {within} are matched within one percentage point by our paper-style \
-             procedure ({} s record at {} s, rectangular window, largest bin, Heun dt = {} s); the accurate \
-             procedure and the exact solution give the resolution-independent values in the table. Frequencies \
-             read off bins move in steps of {:.4} rad/s, i.e. {:.1}% at 1.17 rad/s.",
-            r.paper_settings.record,
-            r.paper_settings.output_dt,
-            r.paper_settings.heun_dt,
-            r.paper_settings.resolution,
-            100.0 * r.paper_settings.resolution / 1.17
+        key: "contradictions",
+        title: format!(
+            "{} of the 26 printed percentages contradict another printed number",
+            contradictions.len()
         ),
-        numbers: json!({"printed": n, "matched_within_1pp": within}),
+        text: format!(
+            "The forced perturbed frequency is one peak of one spectrum, yet it is printed as +1.9% (displacement, velocity) and −0.92% (acceleration) for HPM and as −4.76% and −7.4% for ODM. In detail: {}.",
+            contradictions.join("; ")
+        ),
+        numbers: json!(contradictions),
+    });
+
+    let s = &r.search;
+    let n_targets = s.outcomes.len();
+    if let Some(b) = s.best.first() {
+        let missed: Vec<String> = s
+            .outcomes
+            .iter()
+            .zip(&b.values)
+            .filter(|(o, v)| !reproduces(**v, &o.target))
+            .map(|(o, v)| {
+                format!(
+                    "{} (printed {}, reads {})",
+                    o.target.name,
+                    o.target.printed,
+                    trim(*v)
+                )
+            })
+            .collect();
+        out.push(Finding {
+            key: "search_best",
+            title: format!(
+                "No reading setting reproduces more than {} of the {n_targets} printed numbers together",
+                b.score
+            ),
+            text: format!(
+                "The search tried {} settings (record 20-1000 s, start, sampling step, window, Heun step, how v and a are read). The best, {}, reads HPM {:.4} and Heun {:.4} rad/s and an HPM displacement peak of {:.4} m, and reproduces {} numbers; it misses {}.",
+                s.settings,
+                setting_text(&b.setting),
+                b.values[0],
+                b.values[1],
+                b.values[2],
+                b.score,
+                missed.join(", ")
+            ),
+            numbers: json!({"best": s.best}),
+        });
+    }
+    let never: Vec<&str> = s
+        .outcomes
+        .iter()
+        .filter(|o| o.reproduced_by == 0)
+        .map(|o| o.target.name)
+        .collect();
+    let rarest = s.outcomes.iter().min_by_key(|o| o.reproduced_by);
+    out.push(Finding {
+        key: "search_never",
+        title: match never.as_slice() {
+            [] => "Each printed number alone is reproduced by some setting, but never all together"
+                .into(),
+            [one] => format!("One printed number is reproduced by no setting at all: {one}"),
+            many => format!(
+                "{} printed numbers are reproduced by no setting at all",
+                many.len()
+            ),
+        },
+        text: format!(
+            "{}{} The contradictory pairs cannot be reproduced together by any reading: one numerical reading cannot be both {} and {}.",
+            if never.is_empty() {
+                String::new()
+            } else {
+                format!("Never reproduced: {}. ", never.join(", "))
+            },
+            rarest.map_or(String::new(), |o| format!(
+                "The rarest is {} (printed {}), reproduced by {} of the {} settings, the closest of which is {}.",
+                o.target.name,
+                o.target.printed,
+                o.reproduced_by,
+                s.settings,
+                setting_text(&o.closest_setting)
+            )),
+            "1.05 rad/s (HPM +1.9%)",
+            "1.08 rad/s (ODM −7.4%)"
+        ),
+        numbers: json!({"never": never, "outcomes": s.outcomes}),
+    });
+
+    let (f1, a1) = r.free.exact_harmonics[0];
+    let b100 = r.free.bins.iter().find(|b| (b.record - 100.0).abs() < 1e-9);
+    out.push(Finding {
+        key: "fft_bins",
+        title: "The printed 1.17 and 1.19 rad/s and the 0.97 m peak are FFT-bin readings".into(),
+        text: format!(
+            "The exact response has its fundamental at {f1:.6} rad/s with amplitude {a1:.6} m. A rectangular-window FFT reports bins k·2π/(N dt) and loses up to 36% of an off-bin tone's amplitude (scalloping); the printed 0.97 m is what a bin {:.3} bin-widths from the tone reads. {}Two methods 0.3% apart in frequency fall into the same or neighbouring bins, so 1.17 against 1.19 (1.7%) is a bin reading, not a frequency difference. Figure: fig-bins-100s.",
+            sinc_offset(0.97 / a1),
+            b100.map_or(String::new(), |b| format!(
+                "The 100 s record (N = 10001 samples at 0.01 s, bins {:.4} rad/s apart) reads {:.4} rad/s and {:.4} m for the exact response and {:.4} rad/s for HPM. ",
+                b.resolution, b.frequency, b.amplitude, b.hpm_frequency
+            )),
+        ),
+        numbers: json!({"bins": r.free.bins, "exact_fundamental": [f1, a1]}),
+    });
+
+    let steps = &r.free.heun_steps;
+    let (first, last) = (&steps[0], &steps[steps.len() - 1]);
+    let order = (steps[1].energy_change_1000 / first.energy_change_1000).ln()
+        / (steps[1].dt / first.dt).ln();
+    out.push(Finding {
+        key: "heun_step",
+        title: format!(
+            "The modified Euler method gains energy as dt^{order:.1}, but its frequency over the first 100 s stays within {:.2}% of exact up to dt = {} s",
+            r.free
+                .heun_steps
+                .iter()
+                .map(|h| 100.0 * (h.frequency_accurate / r.free.exact_frequency - 1.0).abs())
+                .fold(0.0, f64::max),
+            last.dt
+        ),
+        text: format!(
+            "Relative energy change over 1000 s: {} at dt = {} s, {} at dt = {} s (slope between the two smallest steps {order:.2}). Frequency, accurate procedure over the first 100 s (N = 10001): {:.6} to {:.6} rad/s against the exact {:.6}. The paper does not state its step.",
+            sci(first.energy_change_1000),
+            first.dt,
+            sci(last.energy_change_1000),
+            last.dt,
+            first.frequency_accurate,
+            last.frequency_accurate,
+            r.free.exact_frequency
+        ),
+        numbers: serde_json::to_value(&r.free.heun_steps).unwrap_or(Value::Null),
     });
 
     out.push(Finding {
         key: "misprints",
-        title: "Misprints in the paper's equations",
+        title: "The paper's equations carry five misprints".into(),
         text: MISPRINTS
             .iter()
             .enumerate()
@@ -586,26 +700,40 @@ fn findings(r: &PaperResults) -> Vec<Finding> {
     out
 }
 
-/// The reading closest to the printed pair: over a 200 s record, HPM and a coarse-step
-/// modified Euler fall into neighbouring bins. Empty when no step of the study does so.
-fn pair_200(r: &PaperResults) -> String {
-    let Some(hpm) = r.free.bins.iter().find(|b| (b.record - 200.0).abs() < 1e-9) else {
-        return String::new();
-    };
-    let split = r
-        .free
-        .heun_steps
-        .iter()
-        .find(|h| h.frequency_paper_200 > hpm.hpm_frequency + 1e-9);
-    match split {
-        Some(h) => format!(
-            " One setting comes close to the printed pair: over a 200 s record HPM reads {:.4} rad/s \
-             while the modified Euler method at dt = {} s (whose energy, and so frequency, grows) reads \
-             {:.4} rad/s (printed: 1.17 and 1.19).",
-            hpm.hpm_frequency, h.dt, h.frequency_paper_200
-        ),
-        None => String::new(),
+/// Roots as a list, 6 decimals.
+fn list(v: &[f64]) -> String {
+    if v.is_empty() {
+        return "none".into();
     }
+    v.iter()
+        .map(|x| format!("{x:.6}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// A number in readable notation: plain with 4 significant digits between 1e-3 and 1e4,
+/// otherwise a × 10^k.
+fn sci(v: f64) -> String {
+    if !v.is_finite() {
+        return "–".into();
+    }
+    let a = v.abs();
+    if a == 0.0 || (1e-3..1e4).contains(&a) {
+        let digits = if a == 0.0 {
+            3
+        } else {
+            (3 - a.log10().floor() as i32).max(0) as usize
+        };
+        return format!("{v:.digits$}");
+    }
+    let k = a.log10().floor() as i32;
+    let m = v / 10f64.powi(k);
+    format!("{m:.3}×10^{k}")
+}
+
+/// A value with 4 decimals, trailing zeros kept.
+fn trim(v: f64) -> String {
+    format!("{v:.4}")
 }
 
 /// The offset d in bin widths, 0 <= d <= 1/2, at which a rectangular window reads a fraction
@@ -637,6 +765,13 @@ const MISPRINTS: [&str; 5] = [
     "Eqs (29b), (30), (31): the second term's 9R³/4 lacks its eps: 9 eps R³/4 (compare eq 25b).",
     "Eqs (30), (31) omit C2 cos(wn t); that is consistent only at a root of eq (29).",
 ];
+
+fn derivatives_name(d: Derivatives) -> &'static str {
+    match d {
+        Derivatives::FromDisplacement => "ω, ω² × x peak",
+        _ => "own spectra",
+    }
+}
 
 fn opt(v: Option<f64>, digits: usize) -> String {
     v.map_or("–".to_string(), |x| format!("{x:+.digits$}"))
@@ -722,9 +857,12 @@ fn tables(r: &PaperResults) -> Vec<(&'static str, String)> {
         "peak",
         "method",
         "printed [%]",
-        "paper procedure [%]",
+        "best search setting [%]",
         "accurate procedure [%]",
         "exact [%]",
+        "decoded numerical reading",
+        "decoded method reading",
+        "contradiction",
     ]);
     for p in &r.percentages {
         let f = |v: Option<f64>| v.map_or(String::new(), |x| x.to_string());
@@ -735,9 +873,12 @@ fn tables(r: &PaperResults) -> Vec<(&'static str, String)> {
             p.peak.into(),
             p.method.name().into(),
             p.printed.to_string(),
-            f(p.paper_procedure),
+            f(p.best_setting),
             f(p.accurate_procedure),
             f(p.exact),
+            f(p.decoded.map(|d| d.0)),
+            f(p.decoded.map(|d| d.1)),
+            p.contradiction.clone().unwrap_or_default(),
         ]);
     }
     out.push(("percentages", t.into_string()));
@@ -833,11 +974,73 @@ fn tables(r: &PaperResults) -> Vec<(&'static str, String)> {
             spectra_csv(spectra),
         ));
     }
-    let mut t = Csv::new(&["method", "max |x - x_exact| over 1000 s [m]"]);
-    for (s, e) in &r.free.max_error {
-        t.row_text(&[s.name().into(), e.to_string()]);
+    let mut t = Csv::new(&[
+        "method",
+        "max |x - x_exact| over the first 5 periods [m]",
+        "5 periods [s]",
+        "fundamental amplitude error [m]",
+        "fundamental frequency error [rad/s]",
+        "phase drift after 1000 s [rad]",
+    ]);
+    for e in &r.free.errors {
+        t.row_text(&[
+            e.method.name().into(),
+            e.first_periods.to_string(),
+            e.periods_span.to_string(),
+            e.amplitude.to_string(),
+            e.frequency.to_string(),
+            e.phase_drift_1000.to_string(),
+        ]);
     }
     out.push(("free_errors", t.into_string()));
+    let mut t = Csv::new(&[
+        "rank",
+        "score",
+        "misfit",
+        "record [s]",
+        "start [s]",
+        "sampling [s]",
+        "samples",
+        "bin spacing [rad/s]",
+        "heun dt [s]",
+        "window",
+        "derivatives",
+    ]);
+    for (k, b) in r.search.best.iter().enumerate() {
+        let st = &b.setting;
+        t.row_text(&[
+            (k + 1).to_string(),
+            b.score.to_string(),
+            b.misfit.to_string(),
+            st.record.to_string(),
+            st.start.to_string(),
+            st.sampling.to_string(),
+            st.samples.to_string(),
+            st.resolution.to_string(),
+            st.heun_dt.to_string(),
+            st.window.name().into(),
+            derivatives_name(st.derivatives).into(),
+        ]);
+    }
+    out.push(("search_best", t.into_string()));
+    let mut header = vec!["target".to_string(), "printed".to_string()];
+    for k in 0..r.search.best.len() {
+        header.push(format!("setting {}", k + 1));
+    }
+    header.extend(["settings reproducing it".into(), "closest value".into()]);
+    let refs: Vec<&str> = header.iter().map(String::as_str).collect();
+    let mut t = Csv::new(&refs);
+    for (i, o) in r.search.outcomes.iter().enumerate() {
+        let mut row = vec![o.target.name.to_string(), o.target.printed.to_string()];
+        for b in &r.search.best {
+            row.push(b.values[i].to_string());
+        }
+        row.push(o.reproduced_by.to_string());
+        row.push(o.closest.to_string());
+        t.row_text(&row);
+    }
+    out.push(("search_targets", t.into_string()));
+    out.push(("bin_spectra_100s", spectra_csv(&r.free.bin_spectra)));
     out
 }
 
@@ -962,17 +1165,34 @@ fn blocks(r: &PaperResults, findings: &[Finding], figs: &[Fig]) -> Vec<Block> {
         "Free vibration (wn = 1 rad/s, eps = 0.5, A = 1 m)".into(),
     ));
     b.push(Para(format!(
-        "Exact frequency {:.6} rad/s; eq (17) alpha {:.6} rad/s; He {:.6} rad/s. Largest |x − x_exact| over 1000 s: {}.",
-        r.free.exact_frequency,
-        r.free.hpm_alpha,
-        r.free.he_frequency,
-        r.free
-            .max_error
-            .iter()
-            .map(|(s, e)| format!("{} {:.3e} m", label(*s), e))
-            .collect::<Vec<_>>()
-            .join(", ")
+        "Exact frequency {:.6} rad/s; eq (17) alpha {:.6} rad/s; He {:.6} rad/s. Errors against the exact solution, amplitude and phase apart (accurate procedure over 1000 s; the largest |x − x_exact| over the first five periods, {:.1} s):",
+        r.free.exact_frequency, r.free.hpm_alpha, r.free.he_frequency,
+        r.free.errors.first().map_or(0.0, |e| e.periods_span)
     )));
+    b.push(Table(
+        [
+            "method",
+            "max |x − x_exact|, first 5 periods [m]",
+            "amplitude error [m]",
+            "frequency error [rad/s]",
+            "phase drift after 1000 s [rad]",
+        ]
+        .map(String::from)
+        .to_vec(),
+        r.free
+            .errors
+            .iter()
+            .map(|e| {
+                vec![
+                    label(e.method).to_string(),
+                    sci(e.first_periods),
+                    sci(e.amplitude),
+                    sci(e.frequency),
+                    sci(e.phase_drift_1000),
+                ]
+            })
+            .collect(),
+    ));
     b.push(fig("free-history"));
     for f in [
         "fig6-free-displacement-fft",
@@ -1003,20 +1223,23 @@ fn blocks(r: &PaperResults, findings: &[Finding], figs: &[Fig]) -> Vec<Block> {
         b.push(fig(f));
     }
     b.push(peaks_table(&r.forced.peaks));
-    b.push(Heading(2, "The paper's percentages, re-measured".into()));
-    let ps = &r.paper_settings;
+    b.push(Heading(2, "The paper's 26 percentages, re-measured".into()));
     let acs = &r.accurate_settings;
+    let best = r.search.best.first();
     b.push(Para(format!(
-        "Each row is one of the paper's sentences “the … from HPM and ODM is x% and y% less than numerical”; the numerical method is the modified Euler (Heun) method with dt = {} s. Percent difference = 100 (method − numerical) / numerical. Columns: printed; paper procedure ({} s record sampled every {} s, N = {} samples, rectangular window, largest bin, bin spacing {:.4} rad/s, velocity and acceleration peaks as ω and ω² times the displacement peak); accurate procedure ({} s record every {} s, Hann window, interpolated peak refined by a least-squares sinusoid fit, each quantity's own spectrum); exact (free case only: against the exact solution's fundamental harmonic instead of Heun).",
-        ps.heun_dt, ps.record, ps.output_dt, (ps.record / ps.output_dt).round() as u64 + 1, ps.resolution, acs.record, acs.output_dt
+        "Each printed number of the paper's sentences “the … from HPM and ODM is x% and y% less than numerical”, 13 sentences, 26 numbers. The numerical method is the modified Euler (Heun) method; ODM (“ordinary differential method”) is the linear solution. Percent difference = 100 (method − numerical) / numerical. Columns: printed; the search's best setting ({}), computed as the paper did (two-decimal readings, result cut to two decimals); accurate procedure ({} s records (N = {} samples at {} s), Heun dt = {} s, Hann window, interpolated peak refined by a least-squares sinusoid fit, each quantity's own spectrum); exact (free case only: against the exact solution's fundamental harmonic instead of Heun); decoded: the two-decimal readings (numerical → method) that give the printed number; contradiction: where the paper's numbers disagree with each other.",
+        best.map_or("none".into(), |b| setting_text(&b.setting)),
+        acs.record, (acs.record / acs.output_dt).round() as u64 + 1, acs.output_dt, acs.heun_dt
     )));
     b.push(Table(
         [
-            "sentence",
+            "printed number",
             "printed",
-            "paper procedure",
+            "best setting",
             "accurate procedure",
             "exact",
+            "decoded readings",
+            "contradiction",
         ]
         .map(String::from)
         .to_vec(),
@@ -1026,10 +1249,89 @@ fn blocks(r: &PaperResults, findings: &[Finding], figs: &[Fig]) -> Vec<Block> {
                 vec![
                     percentage_label(p),
                     format!("{:+.2}%", p.printed),
-                    opt(p.paper_procedure, 2) + "%",
+                    opt(p.best_setting, 2) + "%",
                     opt(p.accurate_procedure, 2) + "%",
                     p.exact.map_or("–".into(), |v| format!("{v:+.2}%")),
+                    p.decoded
+                        .map_or("–".into(), |(n, m)| format!("{n:.2} → {m:.2}")),
+                    p.contradiction
+                        .clone()
+                        .map_or("–".into(), |c| format!("⚠ {c}")),
                 ]
+            })
+            .collect(),
+    ));
+    b.push(Heading(
+        2,
+        "No single reading reproduces the printed numbers: the search".into(),
+    ));
+    let s = &r.search;
+    b.push(Para(format!(
+        "Settings tried: {} = record lengths ({} values: {}-{} s in 0.5 s steps, then to {} s in 50 s steps) × starts {:?} s × sampling steps {:?} s × Heun steps {:?} s (sampling a whole multiple of the step) × window (rectangular, Hann) × velocity/acceleration read as ω, ω² times the displacement peak or off their own spectra. Each method's largest bin near its own peak is read; a printed reading counts when ours rounds to it, a printed percentage when ours, computed as the paper did, equals it. Score: how many of the {} printed numbers (5 readings and 26 percentages) a setting reproduces. Best settings:",
+        s.settings,
+        s.records.len(),
+        s.records.first().copied().unwrap_or(0.0),
+        300,
+        s.records.last().copied().unwrap_or(0.0),
+        s.starts,
+        s.sampling,
+        s.heun_steps,
+        s.outcomes.len()
+    )));
+    b.push(Table(
+        [
+            "rank",
+            "score",
+            "record T [s]",
+            "start [s]",
+            "ds [s]",
+            "N",
+            "bin spacing [rad/s]",
+            "Heun dt [s]",
+            "window",
+            "v, a",
+        ]
+        .map(String::from)
+        .to_vec(),
+        s.best
+            .iter()
+            .enumerate()
+            .map(|(k, b)| {
+                let st = &b.setting;
+                vec![
+                    (k + 1).to_string(),
+                    format!("{} / {}", b.score, s.outcomes.len()),
+                    st.record.to_string(),
+                    st.start.to_string(),
+                    st.sampling.to_string(),
+                    st.samples.to_string(),
+                    format!("{:.5}", st.resolution),
+                    st.heun_dt.to_string(),
+                    st.window.name().to_string(),
+                    derivatives_name(st.derivatives).to_string(),
+                ]
+            })
+            .collect(),
+    ));
+    let mut header = vec!["printed number".to_string(), "printed".to_string()];
+    for k in 0..s.best.len() {
+        header.push(format!("#{}", k + 1));
+    }
+    header.push("settings reproducing it".into());
+    b.push(Table(
+        header,
+        s.outcomes
+            .iter()
+            .enumerate()
+            .map(|(i, o)| {
+                let mut row = vec![o.target.name.to_string(), o.target.printed.to_string()];
+                for bst in &s.best {
+                    let v = bst.values[i];
+                    let mark = if reproduces(v, &o.target) { " ✓" } else { "" };
+                    row.push(format!("{v:.4}{mark}"));
+                }
+                row.push(o.reproduced_by.to_string());
+                row
             })
             .collect(),
     ));
@@ -1039,10 +1341,10 @@ fn blocks(r: &PaperResults, findings: &[Finding], figs: &[Fig]) -> Vec<Block> {
             "dt [s]",
             "energy change at 100 s",
             "at 1000 s",
-            "frequency (accurate) [rad/s]",
-            "largest bin [rad/s]",
-            "bin amplitude [m]",
-            "largest bin, 200 s record [rad/s]",
+            "frequency, accurate procedure, first 100 s (N = 10001) [rad/s]",
+            "largest bin, 100 s record (N = 10001) [rad/s]",
+            "its amplitude [m]",
+            "largest bin, 200 s record (N = 20001) [rad/s]",
         ]
         .map(String::from)
         .to_vec(),
@@ -1052,8 +1354,8 @@ fn blocks(r: &PaperResults, findings: &[Finding], figs: &[Fig]) -> Vec<Block> {
             .map(|h| {
                 vec![
                     h.dt.to_string(),
-                    format!("{:+.3e}", h.energy_change_100),
-                    format!("{:+.3e}", h.energy_change_1000),
+                    sci(h.energy_change_100),
+                    sci(h.energy_change_1000),
                     format!("{:.6}", h.frequency_accurate),
                     format!("{:.4}", h.frequency_paper),
                     format!("{:.4}", h.amplitude_paper),

@@ -4,11 +4,15 @@
 //! - [`frequency`]: free-vibration frequencies by every formula against the exact one, Table 1.
 //! - [`analysis`]: run a set of methods on one case, sample them on one grid, take spectra.
 //! - [`compare`]: the paper-style tables of dominant peaks and percent differences.
+//! - [`paper`]: every number of the paper reproduction (`tlp-surge paper`).
+//! - [`paper_search`]: the search for the spectral reading that reproduces the paper's
+//!   printed numbers, and the decoding of its percentages.
 
 pub mod analysis;
 pub mod compare;
 pub mod frequency;
 pub mod paper;
+pub mod paper_search;
 
 pub use analysis::{run_analysis, Analysis, AnalysisConfig, HpmSummary, MethodResult, Solver};
 pub use compare::{compare_peaks, ComparisonRow, Quantity};

@@ -5,6 +5,7 @@
 
 use super::analysis::{run_analysis, Analysis, AnalysisConfig, Solver};
 use super::frequency::{table1, FrequencyComparison, Table1Entry};
+use super::paper_search::{self, Decoded, SearchResults};
 use crate::eom::{Duffing, EquationOfMotion, State};
 use crate::samples;
 use crate::solve::exact::ExactFree;
@@ -84,6 +85,10 @@ pub struct FrequencyAccuracy {
     pub he_max: (f64, f64),
     /// Limits as eps A² / wn² → ∞ of (formula − exact) / exact: eq (17), He.
     pub large_limit: (f64, f64),
+    /// Error ratio (eq 17 − exact) / (He − exact) at each eps A² / wn² [-].
+    pub ratio: Vec<f64>,
+    /// Smallest and largest of `ratio` over the range [-].
+    pub ratio_range: (f64, f64),
 }
 
 /// One method's spectra (for the figures), truncated to the plotted band.
@@ -114,7 +119,7 @@ pub struct PeakTable {
     pub accurate: [Vec<Peak>; 3],
 }
 
-/// One of the paper's "X % less than numerical" sentences, re-measured.
+/// One of the paper's "X % less than numerical" numbers, re-measured.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Percentage {
     /// "free" or "forced".
@@ -125,16 +130,39 @@ pub struct Percentage {
     pub measure: &'static str,
     /// "dominant", "perturbed" or "excitation" peak.
     pub peak: &'static str,
-    /// "hpm" or "linear" (the paper's ODM).
+    /// "hpm" or "linear" (the paper's ODM, "ordinary differential method": the linear solution).
     pub method: Solver,
-    /// Printed percent difference against the numerical method (negative: less).
+    /// Printed percent difference against the numerical method (negative: less) [%].
     pub printed: f64,
-    /// Ours, paper procedure, against Heun.
-    pub paper_procedure: Option<f64>,
-    /// Ours, accurate procedure, against Heun.
+    /// Ours under the search's best reading setting, computed as the paper did
+    /// ([`paper_search::paper_percent`]) [%].
+    pub best_setting: Option<f64>,
+    /// Ours, accurate procedure (1000 s records), against Heun [%].
     pub accurate_procedure: Option<f64>,
-    /// Ours against the exact solution's harmonic (free case only).
+    /// Ours against the exact solution's harmonic (free case only) [%].
     pub exact: Option<f64>,
+    /// The two-decimal readings (numerical, this method) the printed number decodes to, when
+    /// the sentence decodes (see [`paper_search::decode`]).
+    pub decoded: Option<(f64, f64)>,
+    /// Why the printed number contradicts another of the paper's numbers, if it does.
+    pub contradiction: Option<String>,
+}
+
+/// Position error of a method against the exact free solution, split into its parts.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ErrorSplit {
+    /// Method.
+    pub method: Solver,
+    /// Largest |x − x_exact| over the first five exact periods [m].
+    pub first_periods: f64,
+    /// Those five periods [s].
+    pub periods_span: f64,
+    /// Fundamental amplitude minus the exact one (accurate procedure, 1000 s) [m].
+    pub amplitude: f64,
+    /// Fundamental frequency minus the exact one (accurate procedure, 1000 s) [rad/s].
+    pub frequency: f64,
+    /// Phase drift after 1000 s, frequency error × 1000 s [rad].
+    pub phase_drift_1000: f64,
 }
 
 /// Heun's step size against energy and reported frequency (free case).
@@ -184,8 +212,8 @@ pub struct FreeResults {
     pub he_frequency: f64,
     /// Peaks of each method by both procedures.
     pub peaks: Vec<PeakTable>,
-    /// Largest |x − x_exact| over [0, 1000] s of each method [m].
-    pub max_error: Vec<(Solver, f64)>,
+    /// Errors against the exact solution, amplitude and phase apart.
+    pub errors: Vec<ErrorSplit>,
     /// Time histories for the figures, first `history` seconds.
     /// (Left out of the JSON: the report writes them as CSV tables.)
     #[serde(skip)]
@@ -196,8 +224,15 @@ pub struct FreeResults {
     pub spectra: Vec<MethodSpectra>,
     /// Heun step-size study.
     pub heun_steps: Vec<HeunStep>,
-    /// FFT bin study.
+    /// FFT bin study (records from 20 s to 1000 s, sampled every 0.01 s, from t = 0).
     pub bins: Vec<BinReading>,
+    /// Rectangular-window spectra of the 100 s record (N = 10001 samples) for the bin figure,
+    /// 0.6 to 1.8 rad/s. (Left out of the JSON: the report writes them as CSV tables.)
+    #[serde(skip)]
+    pub bin_spectra: Vec<MethodSpectra>,
+    /// Largest relative difference between Fig 7 (ω × displacement spectrum) and Fig 8 (the
+    /// velocity's own spectrum) at the fundamental peak over HPM, Heun and linear [-].
+    pub fig7_fig8_peak_difference: f64,
 }
 
 /// The forced-vibration part (wn = 1, eps = 0.5, f = 1, W = 2, from rest).
@@ -207,6 +242,11 @@ pub struct ForcedResults {
     pub hpm_alpha: f64,
     /// Every real root of the frequency condition in the search interval [rad/s].
     pub hpm_roots: Vec<f64>,
+    /// Roots in (0.5 wn, 1.9 wn) of eq (29b) summed term by term as printed (its second term's
+    /// 9R³/4 without eps) [rad/s].
+    pub misprint_roots: Vec<f64>,
+    /// The same, with the eps restored (a check of [`ForcedResults::hpm_alpha`]) [rad/s].
+    pub corrected_roots: Vec<f64>,
     /// Perturbed frequency measured on the converged (DOP853) response, accurate procedure
     /// [rad/s].
     pub measured_perturbed: f64,
@@ -245,6 +285,10 @@ pub struct PaperResults {
     pub forced: ForcedResults,
     /// The paper's percentages re-measured.
     pub percentages: Vec<Percentage>,
+    /// The printed sentences decoded into two-decimal readings.
+    pub decoded: Vec<Decoded>,
+    /// The search for the reading that reproduces the printed numbers.
+    pub search: SearchResults,
 }
 
 /// Seconds of time history kept for the figures.
@@ -253,6 +297,13 @@ pub const HISTORY: f64 = 40.0;
 pub const SPECTRUM_BAND: f64 = 7.0;
 
 const PAPER_RECORD: f64 = 100.0;
+/// Record lengths of the bin table [s].
+pub const BIN_RECORDS: [f64; 16] = [
+    20.0, 25.0, 30.0, 40.0, 50.0, 60.0, 80.0, 100.0, 102.0, 150.0, 200.0, 250.0, 263.0, 314.0,
+    500.0, 1000.0,
+];
+/// Band of the rectangular bin-spectrum figure [rad/s].
+pub const BIN_BAND: (f64, f64) = (0.6, 1.8);
 const ACCURATE_RECORD: f64 = 1000.0;
 const OUTPUT_DT: f64 = 0.01;
 const HEUN_DT: f64 = 0.01;
@@ -304,6 +355,8 @@ fn accuracy() -> Result<FrequencyAccuracy, Error> {
         hpm_max: (0.0, 0.0),
         he_max: (0.0, 0.0),
         large_limit: (0.0, 0.0),
+        ratio: Vec::new(),
+        ratio_range: (f64::INFINITY, f64::NEG_INFINITY),
     };
     for l in lambdas {
         let e = FrequencyComparison::new(1.0, l, 1.0)?.relative_errors();
@@ -317,6 +370,9 @@ fn accuracy() -> Result<FrequencyAccuracy, Error> {
         acc.hpm.push(e.hpm);
         acc.he.push(e.he);
         acc.lindstedt.push(e.lindstedt);
+        let ratio = e.hpm / e.he;
+        acc.ratio_range = (acc.ratio_range.0.min(ratio), acc.ratio_range.1.max(ratio));
+        acc.ratio.push(ratio);
     }
     let far = FrequencyComparison::new(1.0, 1e12, 1.0)?.relative_errors();
     acc.large_limit = (far.hpm, far.he);
@@ -460,19 +516,44 @@ pub fn paper_results(mut progress: impl FnMut(&str)) -> Result<PaperResults, Err
         .method(Solver::Exact)
         .expect("exact ran")
         .trajectory;
-    let max_error = accurate_free
+    let span = 5.0 * exact.period();
+    let f1_exact = exact_harmonics[0];
+    let errors = accurate_free
         .methods
         .iter()
         .filter(|m| m.solver != Solver::Exact)
         .map(|m| {
-            let e = m
+            let first_periods = m
                 .trajectory
                 .x
                 .iter()
                 .zip(&exact_tr.x)
-                .map(|(a, b)| (a - b).abs())
+                .zip(&exact_tr.t)
+                .take_while(|(_, t)| **t <= span)
+                .map(|((a, b), _)| (a - b).abs())
                 .fold(0.0, f64::max);
-            (m.solver, e)
+            let fundamental = m
+                .peaks
+                .displacement
+                .iter()
+                .min_by(|a, b| {
+                    (a.frequency - f1_exact.0)
+                        .abs()
+                        .total_cmp(&(b.frequency - f1_exact.0).abs())
+                })
+                .copied()
+                .unwrap_or(Peak {
+                    frequency: f64::NAN,
+                    amplitude: f64::NAN,
+                });
+            ErrorSplit {
+                method: m.solver,
+                first_periods,
+                periods_span: span,
+                amplitude: fundamental.amplitude - f1_exact.1,
+                frequency: fundamental.frequency - f1_exact.0,
+                phase_drift_1000: (fundamental.frequency - f1_exact.0) * ACCURATE_RECORD,
+            }
         })
         .collect();
     let mut analyzer = SpectrumAnalyzer::new();
@@ -522,7 +603,7 @@ pub fn paper_results(mut progress: impl FnMut(&str)) -> Result<PaperResults, Err
         .method(Solver::Hpm)
         .expect("hpm ran")
         .trajectory;
-    for record in [50.0, 100.0, 102.0, 200.0, 314.0, 500.0, 1000.0] {
+    for record in BIN_RECORDS {
         let first = head(exact_tr, record);
         let pap = analyzer.series_peaks(&first.x, first.output_dt, Procedure::Paper, 1)?;
         let hpm_head = head(hpm_tr, record);
@@ -538,17 +619,51 @@ pub fn paper_results(mut progress: impl FnMut(&str)) -> Result<PaperResults, Err
         });
     }
 
+    let mut bin_spectra = Vec::new();
+    for m in &paper_free.methods {
+        if matches!(m.solver, Solver::Dop853) {
+            continue;
+        }
+        let tr = &m.trajectory;
+        let x = analyzer.amplitude_spectrum(&tr.x, tr.output_dt, Window::Rectangular)?;
+        let v = analyzer.amplitude_spectrum(&tr.v, tr.output_dt, Window::Rectangular)?;
+        let a = analyzer.amplitude_spectrum(&tr.a, tr.output_dt, Window::Rectangular)?;
+        let keep: Vec<usize> = (0..x.omega.len())
+            .filter(|&k| x.omega[k] >= BIN_BAND.0 && x.omega[k] <= BIN_BAND.1)
+            .collect();
+        let pick = |s: &[f64]| keep.iter().map(|&k| s[k]).collect::<Vec<f64>>();
+        bin_spectra.push(MethodSpectra {
+            method: m.solver,
+            omega: pick(&x.omega),
+            displacement: pick(&x.amplitude),
+            velocity: pick(&v.amplitude),
+            acceleration: pick(&a.amplitude),
+            velocity_from_displacement: keep.iter().map(|&k| x.omega[k] * x.amplitude[k]).collect(),
+        });
+    }
+    let fig7_fig8_peak_difference = spectra
+        .iter()
+        .filter(|s| matches!(s.method, Solver::Hpm | Solver::Heun | Solver::Linear))
+        .map(|s| {
+            let k = (0..s.omega.len())
+                .max_by(|&i, &j| s.velocity[i].total_cmp(&s.velocity[j]))
+                .unwrap_or(0);
+            (s.velocity_from_displacement[k] / s.velocity[k] - 1.0).abs()
+        })
+        .fold(0.0, f64::max);
     let free = FreeResults {
         exact_frequency: exact.frequency(),
         exact_harmonics,
         hpm_alpha: accurate_free.hpm.as_ref().map_or(f64::NAN, |h| h.alpha),
         he_frequency: FrequencyComparison::new(duffing.wn(), duffing.eps(), amplitude)?.he,
         peaks: peak_tables(&paper_free, &accurate_free),
-        max_error,
+        errors,
         histories,
         spectra,
         heun_steps,
         bins,
+        bin_spectra,
+        fig7_fig8_peak_difference,
     };
 
     progress("forced vibration");
@@ -573,9 +688,13 @@ pub fn paper_results(mut progress: impl FnMut(&str)) -> Result<PaperResults, Err
         spectra.push(band_spectra(&mut analyzer, m.solver, &m.trajectory)?);
         histories.push((m.solver, head(&m.trajectory, HISTORY)));
     }
+    let misprint_roots = eq29_roots(&forced_case, Eq29::AsPrinted);
+    let corrected_roots = eq29_roots(&forced_case, Eq29::Corrected);
     let forced = ForcedResults {
         hpm_alpha: hpm.alpha,
         hpm_roots: hpm.roots.clone(),
+        misprint_roots,
+        corrected_roots,
         measured_perturbed,
         excitation: w,
         peaks: peak_tables(&paper_forced, &accurate_forced),
@@ -583,16 +702,17 @@ pub fn paper_results(mut progress: impl FnMut(&str)) -> Result<PaperResults, Err
         spectra,
     };
 
+    progress("search over reading settings");
+    let search = paper_search::search()?;
     progress("percentages");
-    let percentages = percentages(
-        &paper_free,
+    let (percentages, decoded) = percentages(
         &accurate_free,
         &free,
-        &paper_forced,
         &accurate_forced,
         wn,
         w,
         measured_perturbed,
+        &search,
     );
     Ok(PaperResults {
         table1,
@@ -609,84 +729,98 @@ pub fn paper_results(mut progress: impl FnMut(&str)) -> Result<PaperResults, Err
         free,
         forced,
         percentages,
+        decoded,
+        search,
     })
 }
 
-/// The paper's printed percentages: (case, quantity, measure, peak, HPM %, ODM %).
-pub const PRINTED: [(&str, &str, &str, &str, f64, f64); 11] = [
-    (
-        "free",
-        "displacement",
-        "frequency",
-        "dominant",
-        -1.68,
-        -15.96,
-    ),
-    ("free", "velocity", "amplitude", "dominant", -2.6, -13.04),
-    ("free", "velocity", "frequency", "dominant", -1.68, -15.96),
-    (
-        "free",
-        "acceleration",
-        "amplitude",
-        "dominant",
-        -2.96,
-        -25.92,
-    ),
-    (
-        "free",
-        "acceleration",
-        "frequency",
-        "dominant",
-        -1.68,
-        -15.96,
-    ),
-    (
-        "forced",
-        "displacement",
-        "amplitude",
-        "perturbed",
-        3.03,
-        -3.03,
-    ),
-    (
-        "forced",
-        "displacement",
-        "frequency",
-        "perturbed",
-        1.9,
-        -4.76,
-    ),
-    (
-        "forced",
-        "displacement",
-        "amplitude",
-        "excitation",
-        -2.94,
-        -8.82,
-    ),
-    ("forced", "velocity", "amplitude", "perturbed", 2.85, -5.71),
-    ("forced", "velocity", "frequency", "perturbed", 1.9, -7.4),
-    (
-        "forced",
-        "acceleration",
-        "amplitude",
-        "perturbed",
-        2.63,
-        -13.15,
-    ),
-];
+/// Which eq (29b) to sum.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Eq29 {
+    /// As printed: the second term's 9R³/4 without eps.
+    AsPrinted,
+    /// With eps restored (eq 25b).
+    Corrected,
+}
 
-#[allow(clippy::too_many_arguments)]
+/// Σ r_i of eq (29b) summed term by term (see `solve::hpm::forced` for r1..r8).
+fn eq29_sum(duffing: &Duffing, which: Eq29, a: f64) -> f64 {
+    let (wn, eps, f, big_w) = (
+        duffing.wn(),
+        duffing.eps(),
+        duffing.force(),
+        duffing.omega(),
+    );
+    let w = wn * wn;
+    let q = |nu: f64| w - nu * nu;
+    let r = f / (a * a - big_w * big_w);
+    let r3 = r * r * r;
+    let h1 = r * (a * a - w) - 9.0 * eps * r3 / 4.0;
+    let h2 = r * q(a)
+        + match which {
+            Eq29::AsPrinted => 9.0 * r3 / 4.0,
+            Eq29::Corrected => 9.0 * eps * r3 / 4.0,
+        };
+    let h3 = eps * r3 / 4.0;
+    let h4 = 3.0 * h3;
+    let (t1, t2, t3, t4) = (
+        2.0 * a - big_w,
+        2.0 * a + big_w,
+        2.0 * big_w - a,
+        2.0 * big_w + a,
+    );
+    h1 / q(big_w) + h2 / q(a) - h3 / q(3.0 * big_w) + h3 / q(3.0 * a) - h4 / q(t1) - h4 / q(t2)
+        + h4 / q(t3)
+        + h4 / q(t4)
+}
+
+/// Sign changes of eq (29b) in (0.5 wn, 1.9 wn) refined by bisection; a change across a pole
+/// (where |Σ| grows instead of vanishing) is not a root and is dropped.
+fn eq29_roots(duffing: &Duffing, which: Eq29) -> Vec<f64> {
+    let wn = duffing.wn();
+    let g = |a: f64| eq29_sum(duffing, which, a);
+    let n = 20_000;
+    let (lo, hi) = (0.5 * wn, 1.9 * wn);
+    let mut roots = Vec::new();
+    let mut prev = (lo, g(lo));
+    for i in 1..=n {
+        let a = lo + (hi - lo) * i as f64 / n as f64;
+        let ga = g(a);
+        if prev.1.is_finite() && ga.is_finite() && prev.1.signum() != ga.signum() {
+            let (mut l, mut r) = (prev.0, a);
+            let gl = prev.1;
+            for _ in 0..100 {
+                let m = 0.5 * (l + r);
+                if g(m).signum() == gl.signum() {
+                    l = m;
+                } else {
+                    r = m;
+                }
+            }
+            let root = 0.5 * (l + r);
+            let value = g(root).abs();
+            if value < 1e-6 * (gl.abs() + ga.abs()).max(1e-300) || value < 1e-9 {
+                roots.push(root);
+            }
+        }
+        prev = (a, ga);
+    }
+    roots
+}
+
+/// The paper's printed percentages (13 sentences, 26 numbers); see
+/// [`paper_search::PRINTED`].
+pub use super::paper_search::PRINTED;
+
 fn percentages(
-    paper_free: &Analysis,
     accurate_free: &Analysis,
     free: &FreeResults,
-    paper_forced: &Analysis,
     accurate_forced: &Analysis,
     wn: f64,
     w: f64,
     perturbed: f64,
-) -> Vec<Percentage> {
+    search: &SearchResults,
+) -> (Vec<Percentage>, Vec<Decoded>) {
     let quantity_index = |q: &str| match q {
         "displacement" => 0,
         "velocity" => 1,
@@ -707,42 +841,62 @@ fn percentages(
                 _ => near(peaks, reference_freq, 0.3 * wn),
             }
         };
-    let mut out = Vec::new();
-    for (case, quantity, measure, peak, hpm_printed, odm_printed) in PRINTED {
-        let q = quantity_index(quantity);
-        let (pa, aa) = if case == "free" {
-            (paper_free, accurate_free)
+    let value = |measure: &str, p: Peak| {
+        if measure == "amplitude" {
+            p.amplitude
         } else {
-            (paper_forced, accurate_forced)
+            p.frequency
+        }
+    };
+    // Our accurate Heun value of each sentence: the centre of the decoding.
+    let mut expected = [0.0; 13];
+    for (i, row) in PRINTED.iter().enumerate() {
+        let aa = if row.0 == "free" {
+            accurate_free
+        } else {
+            accurate_forced
         };
-        let value = |p: Peak| {
-            if measure == "amplitude" {
-                p.amplitude
-            } else {
-                p.frequency
-            }
+        expected[i] = pick(aa, Solver::Heun, quantity_index(row.1), row.3, perturbed)
+            .map_or(1.0, |p| value(row.2, p));
+    }
+    let decoded = paper_search::decode(&expected);
+    let notes = contradictions(&decoded);
+    let best = search.best.first();
+    let mut out = Vec::new();
+    for (i, &(case, quantity, measure, peak, hpm_printed, odm_printed)) in
+        PRINTED.iter().enumerate()
+    {
+        let q = quantity_index(quantity);
+        let aa = if case == "free" {
+            accurate_free
+        } else {
+            accurate_forced
         };
-        for (method, printed) in [(Solver::Hpm, hpm_printed), (Solver::Linear, odm_printed)] {
-            let diff = |a: &Analysis| -> Option<f64> {
-                let reference = pick(a, Solver::Heun, q, peak, perturbed)?;
+        for (j, (method, printed)) in [(Solver::Hpm, hpm_printed), (Solver::Linear, odm_printed)]
+            .into_iter()
+            .enumerate()
+        {
+            let reference = pick(aa, Solver::Heun, q, peak, perturbed);
+            let accurate = reference.and_then(|reference| {
                 let target = if peak == "perturbed" {
                     reference.frequency
                 } else {
                     perturbed
                 };
-                let mine = pick(a, method, q, peak, target)?;
-                Some(pct(value(mine), value(reference)))
-            };
+                let mine = pick(aa, method, q, peak, target)?;
+                Some(pct(value(measure, mine), value(measure, reference)))
+            });
             let exact = if case == "free" {
                 let (f1, a1) = free.exact_harmonics[0];
                 let reference = match measure {
                     "frequency" => f1,
                     _ => a1 * f1.powi(q as i32),
                 };
-                pick(aa, method, q, peak, f1).map(|p| pct(value(p), reference))
+                pick(aa, method, q, peak, f1).map(|p| pct(value(measure, p), reference))
             } else {
                 None
             };
+            let d = &decoded[i];
             out.push(Percentage {
                 case,
                 quantity,
@@ -750,11 +904,85 @@ fn percentages(
                 peak,
                 method,
                 printed,
-                paper_procedure: diff(pa),
-                accurate_procedure: diff(aa),
+                best_setting: best.map(|b| b.values[paper_search::READINGS + 2 * i + j]),
+                accurate_procedure: accurate,
                 exact,
+                decoded: d.readings.map(|(n, h, o)| (n, if j == 0 { h } else { o })),
+                contradiction: notes[2 * i + j].clone(),
             });
         }
     }
-    out
+    (out, decoded)
+}
+
+/// For each of the 26 printed numbers (order of [`PRINTED`], HPM then ODM), why it contradicts
+/// another printed number, if it does: (1) its sentence does not decode (no one numerical
+/// reading gives both numbers); (2) the same frequency (same case and peak) is printed with
+/// different percentages in different sentences; (3) the free-vibration velocity and
+/// acceleration amplitudes it decodes to differ from the paper's own 1.13 m/s and 1.32 m/s².
+pub fn contradictions(decoded: &[Decoded]) -> Vec<Option<String>> {
+    let mut notes: Vec<Vec<String>> = vec![Vec::new(); 2 * PRINTED.len()];
+    for (i, d) in decoded.iter().enumerate() {
+        let row = PRINTED[i];
+        if d.readings.is_none() {
+            let list = |v: &[f64]| {
+                v.iter()
+                    .map(|x| format!("{x:.2}"))
+                    .collect::<Vec<_>>()
+                    .join(" or ")
+            };
+            let text = format!(
+                "no single numerical reading gives both numbers of this sentence: HPM {:+}% needs {}, ODM {:+}% needs {}",
+                row.4,
+                list(&d.hpm_alone),
+                row.5,
+                list(&d.odm_alone)
+            );
+            notes[2 * i].push(text.clone());
+            notes[2 * i + 1].push(text);
+        }
+    }
+    for (i, a) in PRINTED.iter().enumerate() {
+        if a.2 != "frequency" {
+            continue;
+        }
+        for (j, b) in PRINTED.iter().enumerate() {
+            if i == j || b.2 != "frequency" || a.0 != b.0 || a.3 != b.3 {
+                continue;
+            }
+            for (m, (x, y)) in [(a.4, b.4), (a.5, b.5)].into_iter().enumerate() {
+                if (x - y).abs() > 1e-9 {
+                    notes[2 * i + m].push(format!(
+                        "the same {} frequency is printed as {:+}% for the {}",
+                        a.3, y, b.1
+                    ));
+                }
+            }
+        }
+    }
+    for (i, row) in PRINTED.iter().enumerate() {
+        let stated = match (row.0, row.1, row.2) {
+            ("free", "velocity", "amplitude") => 1.13,
+            ("free", "acceleration", "amplitude") => 1.32,
+            _ => continue,
+        };
+        if let Some((_, h, _)) = decoded[i].readings {
+            if (h - stated).abs() > 1e-9 {
+                notes[2 * i].push(format!(
+                    "decodes to an HPM {} of {h:.2}, but the paper computes {stated:.2}",
+                    row.1
+                ));
+            }
+        }
+    }
+    notes
+        .into_iter()
+        .map(|v| {
+            if v.is_empty() {
+                None
+            } else {
+                Some(v.join("; "))
+            }
+        })
+        .collect()
 }
