@@ -5,12 +5,16 @@
 //! - [`analysis`]: run a set of methods on one case, sample them on one grid, take spectra.
 //! - [`compare`]: the paper-style tables of dominant peaks and percent differences.
 //! - [`memory`]: the memory an analysis will need, estimated before it runs.
+//! - [`paper`]: every number of the paper reproduction (`tlp-surge paper`).
+//! - [`paper_search`]: the search for the spectral reading that reproduces the paper's
+//!   printed numbers, and the decoding of its percentages.
 
 pub mod analysis;
 pub mod compare;
 pub mod frequency;
 pub mod memory;
 pub mod paper;
+pub mod paper_search;
 
 pub use analysis::{
     run_analysis, run_analysis_with, Analysis, AnalysisConfig, HpmSummary, MethodResult, Solver,
