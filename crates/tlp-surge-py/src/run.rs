@@ -376,15 +376,13 @@ fn execute<'py>(
     config.root_search = search;
 
     // The long part, without the GIL: every input is owned by this thread.
-    let eom = case
-        .as_ref()
-        .map(|c| &c.eom as &(dyn tlp_surge::eom::EquationOfMotion + Sync));
+    let eom = case.as_ref().map(|c| &c.eom);
     let analysis = py
         .detach(|| {
             run_analysis(
                 &duffing,
                 initial,
-                eom.map(|e| e as &dyn tlp_surge::eom::EquationOfMotion),
+                eom,
                 &config,
             )
         })

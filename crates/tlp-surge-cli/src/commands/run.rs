@@ -14,6 +14,7 @@ use tlp_surge::report::memory::{human_bytes, AnalysisMemory};
 use tlp_surge::report::{compare_peaks, run_analysis, Analysis, AnalysisConfig, Solver};
 use tlp_surge::solve::hpm::forced::RootSearch;
 use tlp_surge::solve::integrate::IntegratorConfig;
+use tlp_surge::solve::OutputGrid;
 use tlp_surge::spectral::{Procedure, SpectrumAnalyzer, Window};
 
 use super::checks::{self, Named};
@@ -366,6 +367,8 @@ fn physical_memory_bytes() -> Option<u64> {
     let line = info.lines().find(|l| l.starts_with("MemTotal:"))?;
     let kb: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
     kb.checked_mul(1024)
+}
+
 /// About a second of fixed steps on this machine class (heun/rk4 run at roughly 1e8 steps/s on
 /// the paper's case): beyond it, a spinner shows that the run is alive.
 const SPINNER_STEPS: u64 = 20_000_000;
