@@ -378,14 +378,7 @@ fn execute<'py>(
     // The long part, without the GIL: every input is owned by this thread.
     let eom = case.as_ref().map(|c| &c.eom);
     let analysis = py
-        .detach(|| {
-            run_analysis(
-                &duffing,
-                initial,
-                eom,
-                &config,
-            )
-        })
+        .detach(|| run_analysis(&duffing, initial, eom, &config))
         .map_err(to_py)?;
     to_dict(py, analysis, &config, forced, case)
 }
