@@ -172,6 +172,115 @@ fn every_method_against_exact_free_over_1000_s() {
     for (name, (_, ex)) in ["hpm", "linear"].iter().zip(&measured) {
         assert!(*ex > 1.9 && *ex < 2.02, "{name} [0, 1000]: {ex}");
     }
+
+    // The phase each should have at T = 1000 s, from its known frequency: HPM's alpha of eq
+    // (17) in closed form, written here, alpha = (1/6) sqrt(20 w + 14 e + 2 sqrt(64 w² + 104 w e
+    // + 49 e²)) with w = wn², e = eps A²; linear's wn; the exact solution's Ω. Each record's
+    // fundamental, fitted over the last 20 s at its frequency, has the phase ω T (mod 2π), and
+    // HPM leads the exact solution by (alpha − Ω) T = 3.59 rad (−2.69 wrapped), not just "out
+    // of phase".
+    let (w, e) = (
+        case.wn() * case.wn(),
+        case.eps() * PAPER_FREE_AMPLITUDE.powi(2),
+    );
+    let alpha = (20.0 * w + 14.0 * e + 2.0 * (64.0 * w * w + 104.0 * w * e + 49.0 * e * e).sqrt())
+        .sqrt()
+        / 6.0;
+    let t_end = 1000.0;
+    let phase_hpm = fundamental_phase(&hpm, alpha, t_end, 20.0);
+    let phase_lin = fundamental_phase(&lin, case.wn(), t_end, 20.0);
+    let phase_exact = fundamental_phase(&reference, exact.frequency(), t_end, 20.0);
+    let lead = wrap(phase_hpm - phase_exact);
+    println!(
+        "phases at {t_end} s: hpm {phase_hpm:.12} (alpha T mod 2pi = {:.12}), linear \
+         {phase_lin:.12} (wn T = {:.12}), exact {phase_exact:.12}; hpm - exact {lead:.9} rad",
+        wrap(alpha * t_end),
+        wrap(case.wn() * t_end)
+    );
+    // Measured: HPM 1.1e-13 rad, linear 2e-14 rad (their records are their closed forms), the
+    // exact solution 2.1e-12 rad (its harmonics above the 9th leak into the 20-s fit). A
+    // frequency off by 1e-12 relative would move the phase by 1.2e-9 rad.
+    assert!(
+        (wrap(phase_hpm - alpha * t_end)).abs() < 1e-12,
+        "hpm phase {phase_hpm}"
+    );
+    assert!(
+        (wrap(phase_lin - case.wn() * t_end)).abs() < 1e-12,
+        "linear phase {phase_lin}"
+    );
+    assert!((wrap(phase_exact - exact.frequency() * t_end)).abs() < 1e-10);
+    let expected_lead = wrap((alpha - exact.frequency()) * t_end);
+    println!(
+        "phase errors: hpm {:.3e}, linear {:.3e}, exact {:.3e}, lead {:.3e} rad",
+        wrap(phase_hpm - alpha * t_end),
+        wrap(phase_lin - case.wn() * t_end),
+        wrap(phase_exact - exact.frequency() * t_end),
+        wrap(lead - expected_lead)
+    );
+    assert!(
+        (wrap(lead - expected_lead)).abs() < 1e-10,
+        "hpm leads the exact solution by {lead} rad, expected {expected_lead}"
+    );
+}
+
+/// Angle wrapped to (−π, π].
+fn wrap(a: f64) -> f64 {
+    let two_pi = 2.0 * std::f64::consts::PI;
+    let r = a.rem_euclid(two_pi);
+    if r > std::f64::consts::PI {
+        r - two_pi
+    } else {
+        r
+    }
+}
+
+/// The phase Φ at `t_end` of the fundamental of `traj` at frequency `omega` [rad/s]: least
+/// squares over the last `window` seconds of x ≈ Σ_{k odd ≤ 9} c_k cos(k ω τ) + s_k sin(k ω τ),
+/// τ = t − t_end, so that the fundamental is R cos(ω τ + Φ), Φ = atan2(−s_1, c_1).
+fn fundamental_phase(traj: &Trajectory, omega: f64, t_end: f64, window: f64) -> f64 {
+    const P: usize = 10;
+    let mut ata = [[0.0_f64; P]; P];
+    let mut atb = [0.0_f64; P];
+    for k in 0..traj.len() {
+        let tau = traj.t[k] - t_end;
+        if tau < -window - 1e-9 {
+            continue;
+        }
+        let mut row = [0.0; P];
+        for (h, pair) in row.chunks_mut(2).enumerate() {
+            let (sn, cs) = ((2 * h + 1) as f64 * omega * tau).sin_cos();
+            pair[0] = cs;
+            pair[1] = sn;
+        }
+        for i in 0..P {
+            atb[i] += row[i] * traj.x[k];
+            for j in 0..P {
+                ata[i][j] += row[i] * row[j];
+            }
+        }
+    }
+    // Gaussian elimination with partial pivoting.
+    for c in 0..P {
+        let p = (c..P)
+            .max_by(|&a, &b| ata[a][c].abs().total_cmp(&ata[b][c].abs()))
+            .unwrap();
+        ata.swap(c, p);
+        atb.swap(c, p);
+        for r in c + 1..P {
+            let f = ata[r][c] / ata[c][c];
+            let pivot = ata[c];
+            for (x, p) in ata[r][c..].iter_mut().zip(&pivot[c..]) {
+                *x -= f * p;
+            }
+            atb[r] -= f * atb[c];
+        }
+    }
+    let mut sol = [0.0; P];
+    for r in (0..P).rev() {
+        let s: f64 = (r + 1..P).map(|j| ata[r][j] * sol[j]).sum();
+        sol[r] = (atb[r] - s) / ata[r][r];
+    }
+    (-sol[1]).atan2(sol[0])
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -1,7 +1,8 @@
 //! Tests of the forced-vibration HPM solution (eqs 19-31): the frequency condition against an
 //! independent term-by-term sum (in f64 away from alpha = W, in double-double near it), the
-//! continued root against brute-force tracking, the residual order in eps, the analytic slope
-//! d alpha/d eps at 0, and the error cases.
+//! continued root against tracking by an independent root finder on that sum, the root's
+//! series in eps to third order (computer algebra), the residual order in eps, the analytic
+//! slope d alpha/d eps at 0, and the error cases.
 
 use approx::assert_abs_diff_eq;
 use tlp_surge::eom::{Duffing, DuffingParams};
@@ -172,8 +173,32 @@ fn paper_case_alpha_and_roots() {
         let size: f64 = r.iter().map(|v| v.abs()).sum();
         assert!(sum.abs() < 1e-10 * size, "root {a}: sum {sum}, size {size}");
     }
-    // first-order estimate alpha² = 1 + (9/4)(0.5)(1/9) = 1.125 is close (O(eps²) off)
-    assert!((h.alpha() - 1.125f64.sqrt()).abs() < 0.02);
+    // The first-order estimate alpha² = 1 + (9/4) eps R0², R0 = f / (wn² − W²) = −1/3, is
+    // O(eps²) off. The series of the root of Σ r_i (eqs 25-26, written out as in `naive_r`),
+    // by computer algebra (sympy: the numerator of Σ r_i at a = 1 + c1 e + c2 e² + c3 e³):
+    // alpha = 1 + eps/8 + (667/26880) eps² + (99679/9031680) eps³ + O(eps⁴), so
+    // alpha − √(1 + eps/4) = 0.0326265 eps² + 0.0100603 eps³ + O(eps⁴) = 0.009414 at eps = 0.5.
+    let series = |e: f64| 1.0 + e / 8.0 + 667.0 / 26880.0 * e * e + 99679.0 / 9031680.0 * e.powi(3);
+    // Measured: gap 0.010016, the remaining 6.0e-4 is the O(eps⁴) rest (its coefficient, from
+    // the small-eps errors below, is about 0.0065-0.0095, i.e. 4e-4 to 6e-4 at eps = 0.5).
+    let gap = h.alpha() - 1.125f64.sqrt();
+    eprintln!(
+        "alpha - first-order = {gap:.6e}; alpha - series = {:.3e}",
+        h.alpha() - series(0.5)
+    );
+    assert!(
+        (gap - 0.009414).abs() < 1e-3,
+        "alpha - first-order estimate = {gap}"
+    );
+    // The series error falls as eps⁴ (fitted slope), which pins c2 and c3.
+    let eps: Vec<f64> = (0..5).map(|k| 0.2 * 0.5f64.powi(k)).collect();
+    let errs: Vec<f64> = eps
+        .iter()
+        .map(|&e| (solve(&forced(1.0, e, 1.0, 2.0)).unwrap().alpha() - series(e)).abs())
+        .collect();
+    let p = log_slope(&eps, &errs);
+    eprintln!("series error {errs:?}, slope {p}");
+    assert!((p - 4.0).abs() < 0.15, "slope {p}: {errs:?}");
 }
 
 #[test]
@@ -280,30 +305,68 @@ fn condition_against_double_double_near_w() {
     assert!(!naive_r(wn, eps, f, om, om).iter().sum::<f64>().is_finite());
 }
 
-/// Brute force: track the nearest root of a full scan from alpha(0) = wn in 400 eps steps.
+/// The frequency condition with its poles cancelled, from this file's own terms: Σ r_i (eqs
+/// 25-26, `naive_r`) times `scaling`. Shares no code with the library.
+fn local_condition(wn: f64, eps: f64, f: f64, om: f64, a: f64) -> f64 {
+    naive_r(wn, eps, f, om, a).iter().sum::<f64>() * scaling(wn, f, om, a)
+}
+
+/// The root of `local_condition` nearest to `a0`: scan outwards from `a0` in steps of 1e-4 for a
+/// sign change (skipping the isolated points where the unscaled sum is 0/0), then bisect until
+/// the bracket ends are adjacent floats.
+fn nearest_local_root(wn: f64, eps: f64, f: f64, om: f64, a0: f64) -> f64 {
+    let g = |a: f64| local_condition(wn, eps, f, om, a);
+    let h = 1e-4;
+    let bracket = (0..100_000)
+        .find_map(|j| {
+            let j = f64::from(j);
+            [
+                (a0 + j * h, a0 + (j + 1.0) * h),
+                (a0 - (j + 1.0) * h, a0 - j * h),
+            ]
+            .into_iter()
+            .find(|&(lo, hi)| {
+                let (gl, gh) = (g(lo), g(hi));
+                gl.is_finite() && gh.is_finite() && (gl == 0.0 || gl * gh < 0.0)
+            })
+        })
+        .expect("a sign change near the previous root");
+    let (mut lo, mut hi) = bracket;
+    let glo = g(lo);
+    loop {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            return lo;
+        }
+        if (g(mid) < 0.0) == (glo < 0.0) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+}
+
+/// Continuation from alpha(0) = wn against tracking with an independent root finder: follow the
+/// nearest root of this file's own condition in 400 eps steps (never calling the library).
 #[test]
-fn continuation_matches_brute_force_tracking() {
+fn continuation_matches_independent_tracking() {
     for (wn, eps, f, om) in [
         (1.0, 0.5, 1.0, 2.0),
         (1.0, -0.5, 1.0, 2.0),
         (1.0, 2.0, 1.0, 0.5),
     ] {
         let d = forced(wn, eps, f, om);
-        let search = RootSearch::for_duffing(&d);
         let mut a = wn;
         for k in 1..=400 {
-            let e = eps * k as f64 / 400.0;
-            let roots = HpmForced::new(&forced(wn, e, f, om), &search)
-                .unwrap()
-                .roots()
-                .to_vec();
-            a = *roots
-                .iter()
-                .min_by(|x, y| (*x - a).abs().total_cmp(&(*y - a).abs()))
-                .unwrap();
+            a = nearest_local_root(wn, eps * f64::from(k) / 400.0, f, om, a);
         }
-        let h = HpmForced::new(&d, &search).unwrap();
-        assert_abs_diff_eq!(h.alpha(), a, epsilon = 1e-13);
+        let h = HpmForced::new(&d, &RootSearch::for_duffing(&d)).unwrap();
+        eprintln!(
+            "{wn} {eps} {f} {om}: library {:.16}, tracked {a:.16}",
+            h.alpha()
+        );
+        // Measured: equal or one ulp apart.
+        assert_abs_diff_eq!(h.alpha(), a, epsilon = 4.0 * f64::EPSILON);
     }
 }
 
