@@ -7,7 +7,9 @@
 # The CLI goes through report::run_analysis, which dispatches once on the equation's type, so
 # its integration loop is the library's: the cli/library ratio should be within 10% of 1.
 # Each program runs REPEATS times (alternating, default 3) and the best rate of each is kept,
-# which damps the noise of a shared machine. Not run by CI.
+# which damps the noise of a shared machine. Wall clock on a loaded machine still scatters by
+# ~10%, so when valgrind is installed the script also counts the instructions of both whole
+# processes at 1e6 steps (callgrind), which do not depend on the load. Not run by CI.
 # Usage: bench/compare-rk4-c.sh [N] [REPEATS]   (N default 1e8, a multiple of 10)
 set -euo pipefail
 N="${1:-100000000}"
@@ -64,3 +66,11 @@ print(f"ratio library/c = {rs / cs:.3f}; cli/library = {ls / rs:.3f} "
       f"({'within' if abs(ls / rs - 1) <= 0.10 else 'NOT within'} 10%)")
 sys.exit(0 if diff < 1e-6 and same else 1)
 PY
+if command -v valgrind > /dev/null; then
+  ir() { valgrind --tool=callgrind --callgrind-out-file=/dev/null "$@" 2>&1 >/dev/null \
+    | awk '/Collected/ { print $4 }'; }
+  lib_ir="$(ir target/release/examples/rk4_steps 1000000)"
+  cli_ir="$(ir target/release/tlp-surge free --method rk4 --dt 1e-3 --duration 1000.0 \
+    --output-dt 100.0 --spectrum paper --json)"
+  python3 -c "l, c = $lib_ir, $cli_ir; print(f'instructions at 1e6 steps (whole process): library {l}, cli {c}; cli/library = {c / l:.4f}')"
+fi

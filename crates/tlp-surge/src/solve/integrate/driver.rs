@@ -83,6 +83,11 @@ fn is_finite(s: &Sample) -> bool {
 
 /// Runs `stepper` over `grid`, handing every output sample to `sink` in time order. `config`
 /// has been validated and `initial` is finite.
+///
+/// Never inlined: every caller (a bench, an example, the CLI through `report::run_analysis`)
+/// then runs this same function, compiled on its own from the same types, rather than a copy
+/// specialised into the caller's surroundings.
+#[inline(never)]
 pub(super) fn run<E: EquationOfMotion + ?Sized, S: Stepper, K: FnMut(Sample)>(
     eom: &E,
     initial: State,
