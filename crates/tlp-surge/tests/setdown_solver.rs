@@ -261,13 +261,17 @@ fn two_residual_evaluations_per_call_over_a_trajectory() {
     // before): two per call, one near x = 0 where the quartic guess is already converged
     // (|x| below about 2 m, a tenth of the time of a 10 m oscillation).
     let (mean, max, calls) = count_over_trajectory(&mit(), 10.0);
+    eprintln!("10 m: mean {mean}, max {max}, calls {calls}");
     assert_eq!(max, 2);
     assert!(calls > 4000);
-    assert!((1.85..=1.95).contains(&mean), "mean {mean}");
+    // Measured 1.8990 (7598 evaluations in 4001 calls).
+    assert!((1.89..=1.91).contains(&mean), "mean {mean}");
     // At 30 m (0.2 l0) still two at most.
     let (mean, max, _) = count_over_trajectory(&mit(), 30.0);
+    eprintln!("30 m: mean {mean}, max {max}");
     assert_eq!(max, 2);
-    assert!((1.9..=2.0).contains(&mean), "mean {mean}");
+    // Measured 1.9660.
+    assert!((1.96..=1.97).contains(&mean), "mean {mean}");
 }
 
 #[test]
