@@ -33,10 +33,13 @@
 //! # Cost
 //!
 //! Memory is the preallocated [`Trajectory`] (32 bytes per output sample: t, x, v, a); nothing
-//! is allocated per step. [`integrate_with`] streams the samples to a closure instead and keeps
-//! nothing, for records too long to keep or consumers that need one sample at a time. Every method reuses
-//! the acceleration at the end of a step as the first stage of the next (FSAL). [`Stats`]
-//! counts the evaluations in three parts:
+//! is allocated per step. [`integrate_into`] refills a trajectory the caller keeps from record
+//! to record (no allocation after the first), and [`integrate_with`] streams the samples to a
+//! closure and keeps nothing, for records too long to keep or consumers that need one sample at
+//! a time (statistics, rainflow counting).
+//!
+//! Every method reuses the acceleration at the end of a step as the first stage of the next
+//! (FSAL). [`Stats`] counts the evaluations in three parts:
 //!
 //! - [`Stats::rhs_evaluations`], the method's own: `1 + k * steps` with k = 2 (Heun), 4 (RK4),
 //!   1 (Verlet), 3 (Yoshida4); for DOP853 `2 + 11 * steps + accepted_steps`, as in Hairer's
@@ -339,6 +342,44 @@ pub fn integrate<E: EquationOfMotion + ?Sized>(
     let mut trajectory = Trajectory::with_capacity(grid.output_dt(), grid.len());
     let stats = integrate_with(eom, initial, grid, config, |s| trajectory.push(s))?;
     Ok(Solution { trajectory, stats })
+}
+
+/// Integrates like [`integrate`] into a trajectory the caller owns, reusing its buffers: `out`
+/// is cleared, grown only if its capacity is below `grid.len()`, and refilled. A study of many
+/// records of the same length (sea states, Monte Carlo seeds) then allocates nothing after the
+/// first record.
+///
+/// ```
+/// use tlp_surge::solve::integrate::{integrate, integrate_into, IntegratorConfig};
+/// use tlp_surge::solve::{OutputGrid, Trajectory};
+/// use tlp_surge::samples::{paper_free, paper_free_state};
+///
+/// let eom = paper_free().equation();
+/// let grid = OutputGrid::new(10.0, 0.01).unwrap();
+/// let config = IntegratorConfig::default();
+/// let mut record = Trajectory::default();
+/// integrate_into(&eom, paper_free_state(), &grid, &config, &mut record).unwrap();
+/// let capacity = record.x.capacity();
+/// integrate_into(&eom, paper_free_state(), &grid, &config, &mut record).unwrap();
+/// assert_eq!(record.x.capacity(), capacity); // no new allocation
+/// assert_eq!(record, integrate(&eom, paper_free_state(), &grid, &config).unwrap().trajectory);
+/// ```
+///
+/// # Errors
+/// As [`integrate`]; `out` then holds the samples before the failure.
+pub fn integrate_into<E: EquationOfMotion + ?Sized>(
+    eom: &E,
+    initial: State,
+    grid: &OutputGrid,
+    config: &IntegratorConfig,
+    out: &mut Trajectory,
+) -> Result<Stats, IntegrateError> {
+    out.output_dt = grid.output_dt();
+    for column in [&mut out.t, &mut out.x, &mut out.v, &mut out.a] {
+        column.clear();
+        column.reserve_exact(grid.len());
+    }
+    integrate_with(eom, initial, grid, config, |s| out.push(s))
 }
 
 /// Integrates like [`integrate`] but hands each output sample to `sink`, in time order, instead
