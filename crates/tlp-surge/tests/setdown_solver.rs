@@ -312,3 +312,27 @@ fn constant_heave_models_report_no_solve() {
         );
     }
 }
+/// Offsets far beyond any real platform's (up to 1000 l0) still solve to the bisection's answer;
+/// at 1.5 l0 on MIT/NREL plain Newton leaves the admissible range and the bracketed fallback
+/// takes over (32 evaluations).
+#[test]
+fn extreme_offsets_solve_including_the_bracketed_fallback() {
+    let mut fallback_seen = false;
+    for (name, p) in [("mit", mit()), ("soft", soft())] {
+        let t = p.tendons(TendonModel::SetDown).unwrap();
+        let pp = params(&p);
+        for f in [0.8, 1.0, 1.5, 2.0, 5.0, 20.0, 1e3] {
+            let x = f * pp.2;
+            let sol = t.setdown_solution(x);
+            let s_ref = bisect(pp, x);
+            assert!(
+                (sol.setdown_m - s_ref).abs() <= 4.0 * f64::EPSILON * s_ref,
+                "{name} x = {f} l0: s = {} vs {s_ref}",
+                sol.setdown_m
+            );
+            assert!(sol.residual_evaluations <= 40, "{name} x = {f} l0: {sol:?}");
+            fallback_seen |= sol.residual_evaluations > 8;
+        }
+    }
+    assert!(fallback_seen, "no offset exercised the bracketed fallback");
+}
