@@ -261,13 +261,17 @@ fn two_residual_evaluations_per_call_over_a_trajectory() {
     // before): two per call, one near x = 0 where the quartic guess is already converged
     // (|x| below about 2 m, a tenth of the time of a 10 m oscillation).
     let (mean, max, calls) = count_over_trajectory(&mit(), 10.0);
+    eprintln!("10 m: mean {mean}, max {max}, calls {calls}");
     assert_eq!(max, 2);
     assert!(calls > 4000);
-    assert!((1.85..=1.95).contains(&mean), "mean {mean}");
+    // Measured 1.8990 (7598 evaluations in 4001 calls).
+    assert!((1.89..=1.91).contains(&mean), "mean {mean}");
     // At 30 m (0.2 l0) still two at most.
     let (mean, max, _) = count_over_trajectory(&mit(), 30.0);
+    eprintln!("30 m: mean {mean}, max {max}");
     assert_eq!(max, 2);
-    assert!((1.9..=2.0).contains(&mean), "mean {mean}");
+    // Measured 1.9660.
+    assert!((1.96..=1.97).contains(&mean), "mean {mean}");
 }
 
 #[test]
@@ -307,4 +311,28 @@ fn constant_heave_models_report_no_solve() {
             0
         );
     }
+}
+/// Offsets far beyond any real platform's (up to 1000 l0) still solve to the bisection's answer;
+/// at 1.5 l0 on MIT/NREL plain Newton leaves the admissible range and the bracketed fallback
+/// takes over (32 evaluations).
+#[test]
+fn extreme_offsets_solve_including_the_bracketed_fallback() {
+    let mut fallback_seen = false;
+    for (name, p) in [("mit", mit()), ("soft", soft())] {
+        let t = p.tendons(TendonModel::SetDown).unwrap();
+        let pp = params(&p);
+        for f in [0.8, 1.0, 1.5, 2.0, 5.0, 20.0, 1e3] {
+            let x = f * pp.2;
+            let sol = t.setdown_solution(x);
+            let s_ref = bisect(pp, x);
+            assert!(
+                (sol.setdown_m - s_ref).abs() <= 4.0 * f64::EPSILON * s_ref,
+                "{name} x = {f} l0: s = {} vs {s_ref}",
+                sol.setdown_m
+            );
+            assert!(sol.residual_evaluations <= 40, "{name} x = {f} l0: {sol:?}");
+            fallback_seen |= sol.residual_evaluations > 8;
+        }
+    }
+    assert!(fallback_seen, "no offset exercised the bracketed fallback");
 }
