@@ -36,6 +36,7 @@ pub fn is_usage(e: &Error) -> bool {
             SpectralError::Invalid(_) | SpectralError::UnknownName { .. }
         ),
         Error::Model(m) => !matches!(m.kind(), ModelError::SetDownNoConvergence { .. }),
+        Error::Fatigue(f) => f.is_usage(),
         _ => false,
     }
 }

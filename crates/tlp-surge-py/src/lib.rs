@@ -25,6 +25,7 @@
 //!   The message is the one the CLI prints after `error: `.
 
 mod errors;
+mod fatigue;
 mod platform;
 mod run;
 
@@ -96,5 +97,9 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(run::forced, m)?)?;
     m.add_class::<platform::Platform>()?;
     m.add_class::<platform::Tendons>()?;
+    m.add_function(wrap_pyfunction!(fatigue::rainflow, m)?)?;
+    m.add_function(wrap_pyfunction!(fatigue::damage, m)?)?;
+    m.add_function(wrap_pyfunction!(fatigue::spectral_damage, m)?)?;
+    m.add_class::<fatigue::SnCurve>()?;
     Ok(())
 }

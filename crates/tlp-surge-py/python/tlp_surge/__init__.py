@@ -25,6 +25,9 @@ Conventions:
 - Spectral peak amplitudes are one-sided sinusoid amplitudes (A of A cos(w t)), not PSD values.
 - Series are new, read-only ``float64`` numpy arrays. Results are frozen dataclasses and pickle.
 - Long computations release the GIL, so threads (and Dask's threaded workers) run in parallel.
+- Fatigue: stress ranges in MPa; :func:`rainflow` counts cycles (ASTM E1049), :func:`sn_curve`
+  gives DNV-RP-C203:2016 curves, :func:`damage` sums Miner's rule, :func:`spectral_damage`
+  evaluates narrow-band, Dirlik and Jiao-Moan damage of a stress PSD.
 - Errors: :class:`InvalidParameterError` (a :class:`ValueError`) for bad input,
   :class:`TlpSurgeError` for failed computations, with the message the CLI prints.
 """
@@ -36,11 +39,11 @@ from dataclasses import dataclass, field
 from typing import Any, Dict, Iterable, Mapping, Optional, Tuple, Union
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from . import _native
 from ._errors import InvalidParameterError, TlpSurgeError
-from ._native import Platform, Tendons
+from ._native import Platform, SnCurve, Tendons
 
 __all__ = [
     "__version__",
@@ -59,10 +62,17 @@ __all__ = [
     "Run",
     "Platform",
     "Tendons",
+    "SnCurve",
+    "Cycles",
+    "SpectralDamage",
     "frequency",
     "table1",
     "free",
     "forced",
+    "rainflow",
+    "sn_curve",
+    "damage",
+    "spectral_damage",
     "METHODS",
     "TENDON_MODELS",
 ]
@@ -499,4 +509,145 @@ def forced(
             platform=_platform(platform),
             tendon=tendon,
         )
+    )
+
+
+@dataclass(frozen=True, eq=False)
+class Cycles:
+    """Rainflow cycles in extraction order (ASTM E1049-85 5.4.4) and their summary."""
+
+    range: FloatArray
+    """Range |a - b| of each cycle (unit of the series, e.g. MPa)."""
+    mean: FloatArray
+    """Mean (a + b) / 2 of each cycle (unit of the series)."""
+    count: FloatArray
+    """1 for a full cycle, 0.5 for a half cycle."""
+    samples: int
+    """Samples of the series counted."""
+    residue: str
+    """"half" or "repeat"."""
+    total_cycles: float
+    """Sum of the counts."""
+    full_cycles: int
+    """Number of full cycles."""
+    half_cycles: int
+    """Number of half cycles."""
+    max_range: float
+    """Largest range (0 without cycles)."""
+    range_count_sum: float
+    """Sum of range x count, in extraction order."""
+
+
+@dataclass(frozen=True)
+class SpectralDamage:
+    """Fatigue damage of a stress PSD over a duration, by three methods, and the PSD's moments."""
+
+    m0: float
+    """Variance [MPa^2]."""
+    m1: float
+    """First moment [MPa^2 rad/s]."""
+    m2: float
+    """Second moment [MPa^2 (rad/s)^2]."""
+    m4: float
+    """Fourth moment [MPa^2 (rad/s)^4]."""
+    nu0_hz: float
+    """Mean zero up-crossing rate [Hz]."""
+    nu_p_hz: float
+    """Peak rate [Hz]."""
+    irregularity: float
+    """Irregularity factor m2 / sqrt(m0 m4)."""
+    jiao_moan_split_rad_s: Optional[float]
+    """Split frequency the Jiao-Moan method used [rad/s] (None: unimodal)."""
+    narrow_band: float
+    """Narrow-band (Rayleigh) damage."""
+    dirlik: float
+    """Dirlik's damage."""
+    jiao_moan: float
+    """Jiao-Moan bimodal damage."""
+
+
+def rainflow(series: ArrayLike, residue: str = "half") -> Cycles:
+    """Rainflow-counts a series (the CLI's ``rainflow``; ASTM E1049-85 5.4.4 on exact values).
+
+    Args:
+        series: the load or stress history (any array-like of floats; flattened in C order).
+        residue: "half" (each open range at the end is a half cycle, the ASTM default) or
+            "repeat" (the record is one period of a periodic load: the residue closes into
+            full cycles).
+
+    Raises:
+        InvalidParameterError: an empty series, a non-finite value, an unknown residue.
+    """
+    d = _native.rainflow(series, residue=residue)
+    return Cycles(
+        range=_frozen(d.pop("range")),
+        mean=_frozen(d.pop("mean")),
+        count=_frozen(d.pop("count")),
+        **d,
+    )
+
+
+def sn_curve(name: str, thickness_mm: Optional[float] = None) -> SnCurve:
+    """An S-N curve by name (the CLI's ``sn --curve``): ``DNV-RP-C203:2016:<detail>:<air|
+    seawater-cp|free-corrosion>``, or custom ``m=3,log_a=12.164`` or
+    ``m1=..,log_a1=..,m2=..,log_a2=..,n_switch=..``; ``thickness_mm`` [mm] applies the
+    thickness correction (t / t_ref)^k above t_ref. Stress ranges in MPa.
+
+    Raises:
+        InvalidParameterError: an unknown or malformed name, an invalid thickness.
+    """
+    return SnCurve(name, thickness_mm)
+
+
+def _curve(curve: Union[SnCurve, str]) -> SnCurve:
+    return curve if isinstance(curve, SnCurve) else SnCurve(curve)
+
+
+def damage(
+    cycles: Union[Cycles, ArrayLike],
+    curve: Union[SnCurve, str],
+    counts: Optional[ArrayLike] = None,
+) -> float:
+    """Miner damage sum(count / N(range)) of rainflow cycles on an S-N curve.
+
+    Args:
+        cycles: a :class:`Cycles` from :func:`rainflow`, or stress ranges [MPa].
+        curve: an :class:`SnCurve` or its name.
+        counts: cycle counts of the ranges (default 1 each); not with a :class:`Cycles`.
+
+    Raises:
+        InvalidParameterError: negative or non-finite ranges or counts, mismatched lengths.
+    """
+    c = _curve(curve)
+    if isinstance(cycles, Cycles):
+        if counts is not None:
+            raise InvalidParameterError("counts cannot be given with a Cycles result")
+        return _native.damage(cycles.range, cycles.count, c)
+    ranges = np.asarray(cycles, dtype=np.float64).ravel()
+    n = np.ones_like(ranges) if counts is None else counts
+    return _native.damage(ranges, n, c)
+
+
+def spectral_damage(
+    omega: ArrayLike,
+    psd: ArrayLike,
+    curve: Union[SnCurve, str],
+    duration: float,
+    split: Optional[float] = None,
+) -> SpectralDamage:
+    """Spectral fatigue damage of a one-sided stress PSD (the CLI's ``damage``).
+
+    Args:
+        omega: angular frequencies [rad/s], strictly increasing.
+        psd: one-sided stress PSD S(omega) [MPa^2 s/rad] (m0 = integral of S d omega).
+        curve: an :class:`SnCurve` or its name.
+        duration: exposure time [s], > 0.
+        split: Jiao-Moan split frequency [rad/s] (default: the lowest S between the two largest
+            peaks).
+
+    Raises:
+        InvalidParameterError: an invalid table, duration or split.
+    """
+    return SpectralDamage(
+        **_native.spectral_damage(omega, psd, _curve(curve), float(duration), split=split)
     )
