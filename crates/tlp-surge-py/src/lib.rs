@@ -27,6 +27,7 @@
 mod errors;
 mod fatigue;
 mod platform;
+mod response;
 mod run;
 
 use numpy::PyArray1;
@@ -101,5 +102,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(fatigue::damage, m)?)?;
     m.add_function(wrap_pyfunction!(fatigue::spectral_damage, m)?)?;
     m.add_class::<fatigue::SnCurve>()?;
+    m.add_function(wrap_pyfunction!(response::response, m)?)?;
     Ok(())
 }

@@ -25,6 +25,8 @@ Conventions:
 - Spectral peak amplitudes are one-sided sinusoid amplitudes (A of A cos(w t)), not PSD values.
 - Series are new, read-only ``float64`` numpy arrays. Results are frozen dataclasses and pickle.
 - Long computations release the GIL, so threads (and Dask's threaded workers) run in parallel.
+- :func:`response` traces the steady-state frequency-response curve by harmonic balance
+  (continuation, Hill stability, folds, peaks, backbone).
 - Fatigue: stress ranges in MPa; :func:`rainflow` counts cycles (ASTM E1049), :func:`sn_curve`
   gives DNV-RP-C203:2016 curves, :func:`damage` sums Miner's rule, :func:`spectral_damage`
   evaluates narrow-band, Dirlik and Jiao-Moan damage of a stress PSD.
@@ -65,10 +67,14 @@ __all__ = [
     "SnCurve",
     "Cycles",
     "SpectralDamage",
+    "FrequencyResponse",
+    "Fold",
+    "ResponsePeak",
     "frequency",
     "table1",
     "free",
     "forced",
+    "response",
     "rainflow",
     "sn_curve",
     "damage",
@@ -650,4 +656,157 @@ def spectral_damage(
     """
     return SpectralDamage(
         **_native.spectral_damage(omega, psd, _curve(curve), float(duration), split=split)
+    )
+
+
+@dataclass(frozen=True)
+class Fold:
+    """A fold (turning point in W) of a frequency-response curve: where a sweep jumps."""
+
+    omega: float
+    """Fold frequency [rad/s]."""
+    amp1: float
+    """First-harmonic amplitude at the fold [m]."""
+    max_abs_x: float
+    """max|x| at the fold [m]."""
+    sweep: str
+    """The sweep that jumps here: "up" or "down"."""
+    jump_to: Optional[Tuple[float, float]]
+    """(amp1, max|x|) [m] on the branch the response lands on, when found."""
+
+
+@dataclass(frozen=True)
+class ResponsePeak:
+    """The peak of a frequency-response curve."""
+
+    omega: float
+    """Frequency of the peak [rad/s]."""
+    max_abs_x: float
+    """max|x| there [m]."""
+    amp1: float
+    """First-harmonic amplitude there [m]."""
+
+
+@dataclass(frozen=True, eq=False)
+class FrequencyResponse:
+    """A steady-state frequency-response curve by harmonic balance, in continuation order."""
+
+    harmonics: int
+    """Harmonics H used."""
+    parity: str
+    """"odd" (odd harmonics only) or "all"."""
+    samples_per_period: int
+    """AFT samples per period."""
+    omega: FloatArray
+    """Forcing frequency W of each point [rad/s]."""
+    amp1: FloatArray
+    """First-harmonic amplitude sqrt(a1^2 + b1^2) [m]."""
+    max_abs_x: FloatArray
+    """max over t of |x(t)| [m]."""
+    x0: FloatArray
+    """Displacement of the periodic orbit at t = 0 [m]."""
+    v0: FloatArray
+    """Velocity of the periodic orbit at t = 0 [m/s]."""
+    stable: NDArray[np.bool_]
+    """Both Floquet multipliers |mu| <= 1 + 1e-9 (Hill's method)."""
+    multipliers: FloatArray
+    """Multipliers, shape (n, 2, 2): [point, multiplier (largest modulus first), (re, im)]."""
+    folds: Tuple[Fold, ...]
+    """The folds along the curve."""
+    peak: ResponsePeak
+    """The peak of max|x|."""
+    peak_amp1: ResponsePeak
+    """The peak of amp1."""
+    backbone_omega: FloatArray
+    """Backbone: free-vibration frequency by harmonic balance [rad/s]."""
+    backbone_amplitude: FloatArray
+    """Backbone: amplitude max|x| [m]."""
+    backbone_omega_exact: FloatArray
+    """Backbone: the exact free-vibration frequency [rad/s]."""
+    max_floquet_difference: Optional[float]
+    """Largest |mu_Hill - mu_Floquet| over the curve, when checked."""
+    stats: Tuple[int, int, int]
+    """Continuation (accepted steps, rejected steps, Newton iterations)."""
+
+
+def response(
+    *,
+    wn: Optional[float] = None,
+    eps: Optional[float] = None,
+    zeta: Optional[float] = None,
+    force: Optional[float] = None,
+    omega_from: float = 0.5,
+    omega_to: float = 3.5,
+    harmonics: int = 13,
+    parity: str = "odd",
+    oversampling: Optional[int] = None,
+    backbone_points: int = 60,
+    floquet_check: bool = True,
+    platform: Optional[PlatformLike] = None,
+    tendon: str = "paper",
+) -> FrequencyResponse:
+    """The steady-state frequency-response curve of x'' + 2 zeta wn x' + g(x) = f cos(W t) by
+    harmonic balance with pseudo-arclength continuation in W.
+
+    Args:
+        wn: linear natural frequency [rad/s] (default 1).
+        eps: cubic coefficient [1/(m^2 s^2)] (default 0.5).
+        zeta: damping ratio in [0, 1) (default 0.05, the library's damped paper case; with a
+            platform, its damping ratio).
+        force: forcing amplitude per unit mass f [m/s^2], non-zero (default 1).
+        omega_from: start frequency W0 [rad/s], > 0.
+        omega_to: end frequency W1 [rad/s], > W0.
+        harmonics: H, an odd integer in [1, 99] for parity "odd", any in [1, 99] for "all".
+        parity: "odd" (odd harmonics only) or "all".
+        oversampling: AFT oversampling factor (default 1 for the cubic, exact; 4 for a
+            platform's non-polynomial tendon force).
+        backbone_points: backbone points (0: none).
+        floquet_check: check every point's Hill multipliers against a Floquet integration.
+        platform: a :class:`Platform` or case-file path (its exact tendon force, its wave force
+            F / M and damping) instead of wn/eps/force.
+        tendon: tendon model of ``platform``.
+
+    Raises:
+        InvalidParameterError: an invalid value.
+        TlpSurgeError: the continuation or Newton's method failed.
+    """
+    d = _native.response(
+        wn=wn,
+        eps=eps,
+        zeta=zeta,
+        force=force,
+        omega_from=float(omega_from),
+        omega_to=float(omega_to),
+        harmonics=harmonics,
+        parity=parity,
+        oversampling=oversampling,
+        backbone_points=backbone_points,
+        floquet_check=floquet_check,
+        platform=_platform(platform),
+        tendon=tendon,
+    )
+    arrays: Dict[str, Any] = {
+        k: _frozen(d.pop(k))
+        for k in (
+            "omega",
+            "amp1",
+            "max_abs_x",
+            "x0",
+            "v0",
+            "multipliers",
+            "backbone_omega",
+            "backbone_amplitude",
+            "backbone_omega_exact",
+        )
+    }
+    stable = np.asarray(d.pop("stable"), dtype=np.bool_)
+    stable.flags.writeable = False
+    return FrequencyResponse(
+        stable=stable,
+        folds=tuple(Fold(**f) for f in d.pop("folds")),
+        peak=ResponsePeak(*d.pop("peak")),
+        peak_amp1=ResponsePeak(*d.pop("peak_amp1")),
+        stats=tuple(d.pop("stats")),
+        **arrays,
+        **d,
     )

@@ -17,6 +17,7 @@ __all__ = [
     "free",
     "frequency",
     "rainflow",
+    "response",
     "spectral_damage",
     "table1",
 ]
@@ -144,6 +145,22 @@ class Tendons:
     @overload
     def potential(self, x: ArrayLike) -> NDArray[np.float64]: ...
 
+def response(
+    *,
+    wn: Optional[float] = None,
+    eps: Optional[float] = None,
+    zeta: Optional[float] = None,
+    force: Optional[float] = None,
+    omega_from: float = 0.5,
+    omega_to: float = 3.5,
+    harmonics: int = 13,
+    parity: str = "odd",
+    oversampling: Optional[int] = None,
+    backbone_points: int = 60,
+    floquet_check: bool = True,
+    platform: Optional[Platform] = None,
+    tendon: str = "paper",
+) -> Dict[str, Any]: ...
 def rainflow(series: ArrayLike, residue: str = "half") -> Dict[str, Any]: ...
 def damage(ranges: ArrayLike, counts: ArrayLike, curve: SnCurve) -> float: ...
 def spectral_damage(

@@ -1,0 +1,200 @@
+//! `response(...)`: the steady-state frequency-response curve by harmonic balance (the
+//! library's `response` module): curve, Hill stability, folds, peaks, backbone.
+
+use crate::errors::{failure, invalid};
+use crate::platform::Platform;
+use numpy::{PyArray1, PyArrayMethods};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+use tlp_surge::eom::RestoringForce;
+use tlp_surge::model::TendonModel;
+use tlp_surge::response::{
+    frequency_response, FrcConfig, FrequencyResponse, Harmonics, Oscillator, Parity, ResponseError,
+};
+
+fn response_error(e: ResponseError) -> PyErr {
+    match e {
+        ResponseError::Invalid(_) => invalid(e.to_string()),
+        other => failure(other.to_string()),
+    }
+}
+
+/// The steady-state frequency-response curve of x'' + 2 zeta wn x' + g(x) = f cos(W t) over
+/// W in [omega_from, omega_to] rad/s, as a dict of arrays and lists.
+#[pyfunction]
+#[pyo3(signature = (
+    *, wn=None, eps=None, zeta=None, force=None, omega_from=0.5, omega_to=3.5, harmonics=13,
+    parity="odd", oversampling=None, backbone_points=60, floquet_check=true, platform=None,
+    tendon="paper"
+))]
+#[allow(clippy::too_many_arguments)]
+pub fn response<'py>(
+    py: Python<'py>,
+    wn: Option<f64>,
+    eps: Option<f64>,
+    zeta: Option<f64>,
+    force: Option<f64>,
+    omega_from: f64,
+    omega_to: f64,
+    harmonics: usize,
+    parity: &str,
+    oversampling: Option<usize>,
+    backbone_points: usize,
+    floquet_check: bool,
+    platform: Option<PyRef<'py, Platform>>,
+    tendon: &str,
+) -> PyResult<Bound<'py, PyDict>> {
+    let parity = match parity {
+        "odd" => Parity::Odd,
+        "all" => Parity::All,
+        other => {
+            return Err(invalid(format!(
+                "invalid parity = {other:?}: must be \"odd\" or \"all\""
+            )))
+        }
+    };
+    let mut config = FrcConfig::new(omega_from, omega_to);
+    config.harmonics = Harmonics::Fixed(harmonics);
+    config.parity = parity;
+    config.backbone_points = backbone_points;
+    config.floquet_check = floquet_check;
+    if let Some(p) = platform {
+        for (key, given) in [
+            ("wn", wn.is_some()),
+            ("eps", eps.is_some()),
+            ("force", force.is_some()),
+        ] {
+            if given {
+                return Err(invalid(format!(
+                    "`{key}` cannot be given together with `platform` (the platform defines it)"
+                )));
+            }
+        }
+        let model: TendonModel = tendon
+            .parse()
+            .map_err(|e| invalid(format!("invalid tendon = {tendon:?}: {e}")))?;
+        let origin = p.origin().to_string();
+        let platform = p.case().platform();
+        let in_case = |e: tlp_surge::model::ModelError| {
+            invalid(format!("{origin}: {}", tlp_surge::Error::from(e)))
+        };
+        let restoring = platform.restoring(model).map_err(in_case)?;
+        let wave = platform.wave().ok_or_else(|| {
+            invalid(format!(
+                "{origin}: a frequency-response curve needs a [wave] table with force_n"
+            ))
+        })?;
+        let z = zeta.unwrap_or(platform.damping_ratio());
+        if !(z.is_finite() && (0.0..1.0).contains(&z)) {
+            return Err(crate::errors::to_py(tlp_surge::InvalidParameter::new(
+                "zeta",
+                z,
+                "a finite number in [0, 1)",
+            )));
+        }
+        let c = 2.0 * z * restoring.tangent(0.0).sqrt();
+        let f = wave.force_n() / platform.mass_kg();
+        // Non-polynomial restoring forces alias in the AFT: oversample (as the CLI will).
+        config.oversampling = oversampling.unwrap_or(4);
+        let osc = Oscillator::new(restoring, c, f).map_err(response_error)?;
+        let frc = py
+            .detach(|| frequency_response(&osc, &config))
+            .map_err(response_error)?;
+        return to_dict(py, frc);
+    }
+    let d = tlp_surge::eom::Duffing::new(tlp_surge::eom::DuffingParams {
+        wn: wn.unwrap_or(1.0),
+        eps: eps.unwrap_or(0.5),
+        zeta: zeta.unwrap_or(tlp_surge::samples::PAPER_FRC_ZETA),
+        force: force.unwrap_or(1.0),
+        omega: 1.0,
+    })
+    .map_err(crate::errors::to_py)?;
+    config.oversampling = oversampling.unwrap_or(1);
+    let osc = Oscillator::from_duffing(&d);
+    let frc = py
+        .detach(|| frequency_response(&osc, &config))
+        .map_err(response_error)?;
+    to_dict(py, frc)
+}
+
+fn to_dict<'py>(py: Python<'py>, r: FrequencyResponse) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("harmonics", r.harmonics)?;
+    d.set_item(
+        "parity",
+        match r.parity {
+            Parity::Odd => "odd",
+            _ => "all",
+        },
+    )?;
+    d.set_item("samples_per_period", r.samples_per_period)?;
+    let col = |f: &dyn Fn(&tlp_surge::response::CurvePoint) -> f64| -> Vec<f64> {
+        r.curve.iter().map(f).collect()
+    };
+    d.set_item("omega", crate::array(py, col(&|p| p.omega)))?;
+    d.set_item("amp1", crate::array(py, col(&|p| p.amp1)))?;
+    d.set_item("max_abs_x", crate::array(py, col(&|p| p.max_abs_x)))?;
+    d.set_item("x0", crate::array(py, col(&|p| p.x0)))?;
+    d.set_item("v0", crate::array(py, col(&|p| p.v0)))?;
+    let stable: Vec<bool> = r.curve.iter().map(|p| p.stable).collect();
+    d.set_item("stable", PyArray1::from_vec(py, stable))?;
+    let mult: Vec<f64> = r
+        .curve
+        .iter()
+        .flat_map(|p| {
+            [
+                p.multipliers[0][0],
+                p.multipliers[0][1],
+                p.multipliers[1][0],
+                p.multipliers[1][1],
+            ]
+        })
+        .collect();
+    let n = r.curve.len();
+    d.set_item(
+        "multipliers",
+        PyArray1::from_vec(py, mult).reshape([n, 2, 2])?,
+    )?;
+    let folds = PyList::empty(py);
+    for f in &r.folds {
+        let fd = PyDict::new(py);
+        fd.set_item("omega", f.omega)?;
+        fd.set_item("amp1", f.amp1)?;
+        fd.set_item("max_abs_x", f.max_abs_x)?;
+        fd.set_item("sweep", f.sweep)?;
+        match &f.jump_to {
+            Some(j) => fd.set_item("jump_to", (j.amp1, j.max_abs_x))?,
+            None => fd.set_item("jump_to", py.None())?,
+        }
+        folds.append(fd)?;
+    }
+    d.set_item("folds", folds)?;
+    d.set_item("peak", (r.peak.omega, r.peak.max_abs_x, r.peak.amp1))?;
+    d.set_item(
+        "peak_amp1",
+        (r.peak_amp1.omega, r.peak_amp1.max_abs_x, r.peak_amp1.amp1),
+    )?;
+    d.set_item(
+        "backbone_omega",
+        crate::array(py, r.backbone.iter().map(|b| b.omega).collect()),
+    )?;
+    d.set_item(
+        "backbone_amplitude",
+        crate::array(py, r.backbone.iter().map(|b| b.amplitude).collect()),
+    )?;
+    d.set_item(
+        "backbone_omega_exact",
+        crate::array(py, r.backbone.iter().map(|b| b.omega_exact).collect()),
+    )?;
+    d.set_item("max_floquet_difference", r.max_floquet_difference)?;
+    d.set_item(
+        "stats",
+        (
+            r.stats.accepted,
+            r.stats.rejected,
+            r.stats.newton_iterations,
+        ),
+    )?;
+    Ok(d)
+}
