@@ -9,11 +9,16 @@ from numpy.typing import ArrayLike, NDArray
 
 __all__ = [
     "Platform",
+    "SnCurve",
     "Tendons",
     "__version__",
+    "damage",
     "forced",
     "free",
     "frequency",
+    "rainflow",
+    "response",
+    "spectral_damage",
     "table1",
 ]
 __version__: str
@@ -139,3 +144,57 @@ class Tendons:
     def potential(self, x: float) -> float: ...
     @overload
     def potential(self, x: ArrayLike) -> NDArray[np.float64]: ...
+
+def response(
+    *,
+    wn: Optional[float] = None,
+    eps: Optional[float] = None,
+    zeta: Optional[float] = None,
+    force: Optional[float] = None,
+    omega_from: float = 0.5,
+    omega_to: float = 3.5,
+    harmonics: int = 13,
+    parity: str = "odd",
+    oversampling: Optional[int] = None,
+    backbone_points: int = 60,
+    floquet_check: bool = True,
+    platform: Optional[Platform] = None,
+    tendon: str = "paper",
+) -> Dict[str, Any]: ...
+def rainflow(series: ArrayLike, residue: str = "half") -> Dict[str, Any]: ...
+def damage(ranges: ArrayLike, counts: ArrayLike, curve: SnCurve) -> float: ...
+def spectral_damage(
+    omega: ArrayLike,
+    psd: ArrayLike,
+    curve: SnCurve,
+    duration: float,
+    split: Optional[float] = None,
+) -> Dict[str, Any]: ...
+@final
+class SnCurve:
+    """An S-N curve (DNV-RP-C203:2016 by name, or custom), with its thickness correction."""
+
+    def __new__(cls, name: str, thickness_mm: Optional[float] = None) -> SnCurve: ...
+    def __getnewargs__(self) -> Tuple[str, Optional[float]]: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def m1(self) -> float: ...
+    @property
+    def log_a1(self) -> float: ...
+    @property
+    def m2(self) -> Optional[float]: ...
+    @property
+    def log_a2(self) -> Optional[float]: ...
+    @property
+    def log_a2_printed(self) -> Optional[float]: ...
+    @property
+    def n_switch(self) -> Optional[float]: ...
+    @property
+    def knee_mpa(self) -> Optional[float]: ...
+    @property
+    def thickness_factor(self) -> float: ...
+    @overload
+    def cycles(self, stress: float) -> float: ...
+    @overload
+    def cycles(self, stress: ArrayLike) -> NDArray[np.float64]: ...
