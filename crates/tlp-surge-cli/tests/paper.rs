@@ -10,22 +10,35 @@ fn cmd() -> Command {
     Command::cargo_bin("tlp-surge").unwrap()
 }
 
-const FIGURES: [&str; 12] = [
+const FIGURES: [&str; 22] = [
     "fig2-alpha-vs-amplitude",
+    "fig2b-alpha-vs-amplitude-wide",
     "fig3-alpha-vs-eps",
+    "fig3b-alpha-vs-eps-wide",
     "frequency-accuracy",
     "free-history",
     "fig6-free-displacement-fft",
+    "fig6-free-displacement-fft-zoom",
     "fig7-free-velocity-from-displacement",
+    "fig7-free-velocity-from-displacement-zoom",
     "fig8-free-velocity-fft",
+    "fig8-free-velocity-fft-zoom",
     "fig9-free-acceleration-fft",
+    "fig9-free-acceleration-fft-zoom",
+    "fig-bins-100s",
     "forced-history",
     "fig10-forced-displacement-fft",
+    "fig10-forced-displacement-fft-zoom",
     "fig11-forced-velocity-fft",
+    "fig11-forced-velocity-fft-zoom",
     "fig12-forced-acceleration-fft",
+    "fig12-forced-acceleration-fft-zoom",
 ];
 
-const TABLES: [(&str, &str); 14] = [
+const TABLES: [(&str, &str); 17] = [
+    ("search_best", "rank,score,misfit,record [s]"),
+    ("search_targets", "target,printed,setting 1"),
+    ("bin_spectra_100s", "omega [rad/s],exact x amplitude [m]"),
     (
         "free_histories",
         "t [s],exact x [m],exact v [m/s],exact a [m/s^2],hpm x [m]",
@@ -134,7 +147,25 @@ fn paper_writes_a_complete_deterministic_report() {
     ] {
         assert!(v.get(key).is_some(), "results.json lacks {key}");
     }
-    assert!(!text.contains("NaN"));
+    assert!(!text.contains("NaN") && !text.contains("null"));
+    assert_eq!(v["percentages"].as_array().unwrap().len(), 26);
+    for key in [
+        "eq17_vs_he",
+        "hpm_frequency_sign",
+        "misprint_29b",
+        "contradictions",
+        "search_best",
+        "search_never",
+        "fft_bins",
+    ] {
+        let f = &v["findings"][key];
+        assert!(
+            f["title"].is_string() && f["text"].is_string(),
+            "finding {key}"
+        );
+        assert!(html.contains(f["title"].as_str().unwrap().split('“').next().unwrap()));
+    }
+    assert!(v["search"]["best"].as_array().unwrap().len() >= 3);
 
     // Independent references: the exact frequencies by mpmath (50 digits):
     // omega = pi sqrt(wn^2 + eps A^2) / (2 K(m)), m = eps A^2 / (2 (wn^2 + eps A^2)).

@@ -136,15 +136,20 @@ pub struct Percentage {
     pub printed: f64,
     /// Ours under the search's best reading setting, computed as the paper did
     /// ([`paper_search::paper_percent`]) [%].
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub best_setting: Option<f64>,
     /// Ours, accurate procedure (1000 s records), against Heun [%].
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub accurate_procedure: Option<f64>,
     /// Ours against the exact solution's harmonic (free case only) [%].
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub exact: Option<f64>,
     /// The two-decimal readings (numerical, this method) the printed number decodes to, when
     /// the sentence decodes (see [`paper_search::decode`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub decoded: Option<(f64, f64)>,
     /// Why the printed number contradicts another of the paper's numbers, if it does.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub contradiction: Option<String>,
 }
 
@@ -312,6 +317,11 @@ fn linspace(a: f64, b: f64, n: usize) -> Vec<f64> {
     (0..n)
         .map(|i| a + (b - a) * i as f64 / (n - 1) as f64)
         .collect()
+}
+
+fn joined(mut a: Vec<f64>, b: Vec<f64>) -> Vec<f64> {
+    a.extend(b);
+    a
 }
 
 fn curve(
@@ -483,13 +493,15 @@ pub fn paper_results(mut progress: impl FnMut(&str)) -> Result<PaperResults, Err
     let figure2 = curve(
         "amplitude",
         vec![("wn", 1.0), ("eps", 0.1)],
-        linspace(0.0, 32.0, 161),
+        // Fine over the paper's range (Table 1: A <= 3 m), coarse beyond.
+        joined(linspace(0.0, 3.2, 65), linspace(3.4, 32.0, 144)),
         |a| (1.0, 0.1, a),
     )?;
     let figure3 = curve(
         "eps",
         vec![("wn", 1.0), ("amplitude", 1.0)],
-        linspace(0.0, 100.0, 201),
+        // Fine over the paper's range (Table 1: eps <= 0.1), coarse beyond.
+        joined(linspace(0.0, 0.105, 43), linspace(0.5, 100.0, 200)),
         |e| (1.0, e, 1.0),
     )?;
     let accuracy = accuracy()?;

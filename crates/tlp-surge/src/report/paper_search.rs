@@ -327,6 +327,7 @@ pub struct Decoded {
     /// The numerical (Heun) reading n and the HPM and ODM readings m with
     /// [`paper_percent`]`(m, n)` equal to the printed pair, n nearest `expected`; `None` when no
     /// two-decimal triple gives both printed numbers.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub readings: Option<(f64, f64, f64)>,
     /// The numerical value the decoding was centred on (our accurate-procedure Heun value).
     pub expected: f64,
