@@ -303,24 +303,105 @@ fn line_style(c: Color) -> ShapeStyle {
     }
 }
 
+/// Placeholder text of the `idx`-th sub-pixel SVG polyline, replaced by the polyline itself
+/// once plotters has written the document (see [`render_svg`]).
+fn placeholder(idx: usize) -> String {
+    format!("tlpsurgepolyline{idx}end")
+}
+
+std::thread_local! {
+    /// The sub-pixel polylines of the SVG being rendered on this thread (`None` when drawing
+    /// a PNG).
+    static SVG_POLYLINES: std::cell::RefCell<Option<Vec<String>>> =
+        const { std::cell::RefCell::new(None) };
+}
+
 /// Draws a polyline in one of the line styles.
+///
+/// SVG: written with sub-pixel coordinates (two decimals) and round joins, in drawing order,
+/// rather than through plotters, whose backend rounds to whole pixels. PNG: solid lines segment
+/// by segment, so that a sharp turn has no miter join reaching beyond the clipped points.
 fn draw_path<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     pts: &[(f64, f64)],
     style: LineStyle,
     color: Color,
 ) -> Result<(), PlotError> {
-    let pts: Vec<(i32, i32)> = pts.iter().map(|&p| ipt(p)).collect();
+    let svg = SVG_POLYLINES.with(|c| c.borrow().is_some());
+    if svg {
+        let (bx, by) = root.get_base_pixel();
+        let points = pts
+            .iter()
+            .map(|&(x, y)| format!("{},{}", coord(x + f64::from(bx)), coord(y + f64::from(by))))
+            .collect::<Vec<_>>()
+            .join(" ");
+        let dash = match style {
+            LineStyle::Dashed => " stroke-dasharray=\"10 6\"",
+            LineStyle::Dotted => " stroke-dasharray=\"3 4\"",
+            _ => "",
+        };
+        let element = format!(
+            "<polyline fill=\"none\" stroke=\"#{:02X}{:02X}{:02X}\" stroke-width=\"{LINE_WIDTH}\" stroke-linejoin=\"round\"{dash} points=\"{points}\"/>",
+            color.0, color.1, color.2
+        );
+        let idx = SVG_POLYLINES.with(|c| {
+            let mut c = c.borrow_mut();
+            let v = c.as_mut().expect("collecting");
+            v.push(element);
+            v.len() - 1
+        });
+        return root
+            .draw(&Text::new(placeholder(idx), (0, 0), font(10.0)))
+            .map_err(backend_err);
+    }
+    let ipts: Vec<(i32, i32)> = pts.iter().map(|&p| ipt(p)).collect();
     let st = line_style(color);
     match style {
         LineStyle::Dashed => root
-            .draw(&DashedPathElement::new(pts, 10, 6, st))
+            .draw(&DashedPathElement::new(ipts, 10, 6, st))
             .map_err(backend_err),
         LineStyle::Dotted => root
-            .draw(&DashedPathElement::new(pts, 3, 4, st))
+            .draw(&DashedPathElement::new(ipts, 3, 4, st))
             .map_err(backend_err),
-        _ => root.draw(&PathElement::new(pts, st)).map_err(backend_err),
+        _ => {
+            for w in ipts.windows(2) {
+                root.draw(&PathElement::new(vec![w[0], w[1]], st))
+                    .map_err(backend_err)?;
+            }
+            Ok(())
+        }
     }
+}
+
+/// An SVG coordinate: two decimals, trailing zeros dropped (whole pixels print as integers).
+fn coord(v: f64) -> String {
+    let s = format!("{v:.2}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" {
+        "0".into()
+    } else {
+        s.into()
+    }
+}
+
+/// Replaces each placeholder `<text>` element of `svg` by its polyline.
+fn insert_polylines(svg: &str, polylines: &[String]) -> String {
+    let mut out =
+        String::with_capacity(svg.len() + polylines.iter().map(String::len).sum::<usize>());
+    let mut rest = svg;
+    for (idx, element) in polylines.iter().enumerate() {
+        let key = placeholder(idx);
+        let Some(at) = rest.find(&key) else { continue };
+        let (Some(open), Some(close)) = (rest[..at].rfind("<text"), rest[at..].find("</text>"))
+        else {
+            continue;
+        };
+        out.push_str(&rest[..open]);
+        out.push_str(element);
+        rest = &rest[at + close + "</text>".len()..];
+    }
+    out.push_str(rest);
+    out
 }
 
 /// Samples of pixels covered by drawn data, to place the legend away from them.
@@ -359,10 +440,15 @@ fn draw_series<DB: DrawingBackend>(
         LineStyle::Solid | LineStyle::Dashed | LineStyle::Dotted => {
             for run in &p.runs {
                 let px: Vec<(f64, f64)> = run.iter().map(|&q| map.map(q)).collect();
+                // Time histories and spectra keep sub-pixel positions (at most four points per
+                // pixel column); a curve that goes back and forth is reduced to whole pixels.
                 let px = if is_monotone_x(&px) {
                     decimate_min_max(&px)
                 } else {
                     dedup_pixels(&px)
+                        .into_iter()
+                        .map(|(x, y)| (x.round(), y.round()))
+                        .collect()
                 };
                 for piece in clip_polyline(&px, &rect) {
                     for w in piece.windows(2) {
@@ -872,16 +958,21 @@ pub fn render_svg(fig: &Figure) -> Result<String, PlotError> {
     ensure_font()?;
     let plan = plan(fig)?;
     let mut out = String::new();
-    {
+    SVG_POLYLINES.with(|c| *c.borrow_mut() = Some(Vec::new()));
+    let drawn = (|| {
         let root = SVGBackend::with_string(&mut out, (fig.width, fig.height)).into_drawing_area();
         let mut texts = Texts {
             svg: true,
             ops: Vec::new(),
         };
         draw_figure(&root, fig, &plan, &mut texts)?;
-        root.present().map_err(backend_err)?;
-    }
-    Ok(out)
+        root.present().map_err(backend_err)
+    })();
+    let polylines = SVG_POLYLINES
+        .with(|c| c.borrow_mut().take())
+        .unwrap_or_default();
+    drawn?;
+    Ok(insert_polylines(&out, &polylines))
 }
 
 /// Renders a figure as an 8-bit RGB PNG of `fig.width` x `fig.height` pixels.

@@ -1643,6 +1643,7 @@ fn inline_html(s: &str) -> String {
 const CSS: &str = "body{font-family:-apple-system,Segoe UI,Helvetica,Arial,sans-serif;max-width:1000px;margin:2em auto;padding:0 1em;color:#222;line-height:1.5}\
 h1{font-size:1.7em;border-bottom:2px solid #ccc}h2{margin-top:2em;border-bottom:1px solid #ddd}\
 table{border-collapse:collapse;margin:1em 0;font-size:0.9em}th,td{border:1px solid #ccc;padding:4px 8px;text-align:right}\
+td{white-space:nowrap}td.text{white-space:normal;text-align:left;min-width:16em}.scroll{overflow-x:auto}\
 th{background:#f3f3f3}td:first-child{text-align:left}figure{margin:1.5em 0}figure img{width:100%;max-width:900px;border:1px solid #eee}\
 figcaption{font-size:0.9em;color:#555}code{background:#f4f4f4;padding:0 3px}li{margin:0.5em 0}";
 
@@ -1673,7 +1674,7 @@ fn documents(r: &PaperResults, findings: &[Finding], figs: &[Fig]) -> (String, S
             Block::Table(header, rows) => {
                 let _ = writeln!(md, "| {} |", header.join(" | "));
                 let _ = writeln!(md, "|{}", "---|".repeat(header.len()));
-                html.push_str("<table><thead><tr>");
+                html.push_str("<div class=\"scroll\"><table><thead><tr>");
                 for h in &header {
                     let _ = write!(html, "<th>{}</th>", escape(h));
                 }
@@ -1682,12 +1683,18 @@ fn documents(r: &PaperResults, findings: &[Finding], figs: &[Fig]) -> (String, S
                     let _ = writeln!(md, "| {} |", row.join(" | "));
                     html.push_str("<tr>");
                     for c in &row {
-                        let _ = write!(html, "<td>{}</td>", escape(c));
+                        // Numbers never wrap; only prose cells (long, with spaces) do.
+                        let class = if c.chars().count() > 40 && c.contains(' ') {
+                            " class=\"text\""
+                        } else {
+                            ""
+                        };
+                        let _ = write!(html, "<td{class}>{}</td>", escape(c));
                     }
                     html.push_str("</tr>\n");
                 }
                 md.push('\n');
-                html.push_str("</tbody></table>\n");
+                html.push_str("</tbody></table></div>\n");
             }
             Block::Figure(file, caption) => {
                 let _ = writeln!(
