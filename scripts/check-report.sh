@@ -1,36 +1,133 @@
 #!/usr/bin/env bash
-# Renders the paper report in headless Chromium and saves a screenshot, to check that index.html
-# shows as a person would see it (figures load, tables lay out). Not part of CI.
+# Checks the paper report as a reader's browser shows it, in headless Chromium (run by .ci/run).
 #
-#   scripts/check-report.sh [REPORT_DIR] [SCREENSHOT.png]
+#   scripts/check-report.sh [REPORT_DIR] [SHOTS_DIR]
 #
-# Builds the report with `tlp-surge paper` when REPORT_DIR does not exist; installs Debian's
-# chromium when it is missing.
+# REPORT_DIR (default target/report-check) is built with `tlp-surge paper --force` when it has
+# no index.html. Installs Debian's chromium with apt-get when it is missing (needs root).
+# Fails (exit 1) unless:
+#   - every <img> and figure link of index.html names an existing, non-empty file;
+#   - Chromium loads the page with no console error, no failed resource and no script error;
+#   - every image decodes and is laid out at a non-zero size (at least 300 x 150 px in a
+#     1200 px wide window, the size a reader sees);
+#   - the page text contains the heading "Findings" and every finding title of results.json.
+# It also writes a screenshot of the page top and one of every SVG figure as Chromium draws it
+# at 900 x 560 px into SHOTS_DIR (default target/report-check-shots), each checked non-blank.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dir=${1:-target/report-check}
-shot=${2:-target/report-check.png}
+shots=${2:-target/report-check-shots}
 if [ ! -f "$dir/index.html" ]; then
-  cargo run --release --quiet -- paper --out "$dir" --force
+  cargo run --release --quiet -p tlp-surge-cli -- paper --out "$dir" --force >/dev/null
 fi
 if ! command -v chromium >/dev/null 2>&1; then
-  apt-get install -y chromium >/dev/null || { apt-get update >/dev/null && apt-get install -y chromium >/dev/null; }
+  echo "installing chromium (Debian package)"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get install -y chromium >/dev/null 2>&1 ||
+    { apt-get update >/dev/null && apt-get install -y chromium >/dev/null; }
 fi
 abs() { case "$1" in /*) echo "$1" ;; *) echo "$PWD/$1" ;; esac; }
-shot=$(abs "$shot")
 dir=$(abs "$dir")
+shots=$(abs "$shots")
+mkdir -p "$shots"
 profile=$(mktemp -d)
-trap 'rm -rf "$profile"' EXIT
-chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
-  --disable-background-networking --disable-component-update --disable-sync \
-  --user-data-dir="$profile" --hide-scrollbars --window-size=1200,4000 \
-  --screenshot="$shot" "file://$dir/index.html" 2>/dev/null
-python3 - "$shot" <<'PY'
-import struct, sys, zlib
-data = open(sys.argv[1], 'rb').read()
-assert data[:8] == b'\x89PNG\r\n\x1a\n', 'not a PNG'
-w, h = struct.unpack('>II', data[16:24])
-print(f'screenshot {sys.argv[1]}: {w}x{h}, {len(data)} bytes')
-assert len(data) > 50_000, 'screenshot looks blank'
+check_page="$dir/.check-$$.html"
+dom=$(mktemp)
+trap 'rm -rf "$profile" "$check_page" "$dom"' EXIT
+browser() {
+  chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
+    --disable-background-networking --disable-component-update --disable-sync \
+    --user-data-dir="$profile" --hide-scrollbars "$@" 2>/dev/null
+}
+
+# 1. Static: every referenced file exists and is not empty.
+python3 - "$dir" <<'PY'
+import html.parser, os, sys
+d = sys.argv[1]
+refs = []
+class P(html.parser.HTMLParser):
+    def handle_starttag(self, tag, attrs):
+        a = dict(attrs)
+        if tag == 'img':
+            refs.append(a.get('src', ''))
+        if tag == 'a' and a.get('href', '').startswith('figures/'):
+            refs.append(a['href'])
+P().feed(open(os.path.join(d, 'index.html'), encoding='utf-8').read())
+bad = [r for r in refs if not r or not os.path.isfile(os.path.join(d, r))
+       or os.path.getsize(os.path.join(d, r)) == 0]
+assert refs, 'index.html references no figures'
+assert not bad, f'missing or empty: {bad}'
+print(f'{len(refs)} figure references resolve')
 PY
-echo "report renders: look at $shot"
+
+# 2. In the browser: errors, image sizes, text. The probe is injected at the top of a copy of
+# index.html beside it (so relative paths resolve) and removed on exit.
+python3 - "$dir/index.html" "$check_page" <<'PY'
+import sys
+probe = """<script>
+window.__errors = [];
+window.addEventListener('error', function (e) {
+  var t = e.target;
+  window.__errors.push(t && (t.src || t.href) ? 'failed to load ' + (t.src || t.href) : String(e.message));
+}, true);
+var __ce = console.error;
+console.error = function () { window.__errors.push(Array.prototype.join.call(arguments, ' ')); __ce.apply(console, arguments); };
+window.addEventListener('load', function () {
+  var bad = [];
+  Array.prototype.forEach.call(document.images, function (i) {
+    var r = i.getBoundingClientRect();
+    if (!i.complete || i.naturalWidth === 0 || r.width < 300 || r.height < 150)
+      bad.push(i.getAttribute('src') + ' natural ' + i.naturalWidth + 'x' + i.naturalHeight + ' shown ' + Math.round(r.width) + 'x' + Math.round(r.height));
+  });
+  var out = document.createElement('pre');
+  out.id = 'tlp-check';
+  out.textContent = JSON.stringify({images: document.images.length, bad: bad, errors: window.__errors, text: document.body.innerText});
+  document.body.appendChild(out);
+});
+</script>"""
+src = open(sys.argv[1], encoding='utf-8').read()
+open(sys.argv[2], 'w', encoding='utf-8').write(src.replace('<head>', '<head>' + probe, 1))
+PY
+browser --window-size=1200,900 --virtual-time-budget=15000 --dump-dom "file://$check_page" >"$dom"
+python3 - "$dom" "$dir/results.json" <<'PY'
+import html, json, re, sys
+dom = open(sys.argv[1], encoding='utf-8').read()
+m = re.search(r'<pre id="tlp-check">(.*?)</pre>', dom, re.S)
+assert m, 'the page did not finish loading (no probe output)'
+r = json.loads(html.unescape(m.group(1)))
+assert r['images'] > 0, 'no images on the page'
+assert not r['errors'], f"browser errors: {r['errors']}"
+assert not r['bad'], f"images not shown at a readable size: {r['bad']}"
+text = r['text']
+assert 'Findings' in text, 'no Findings heading'
+findings = json.load(open(sys.argv[2], encoding='utf-8'))['findings']
+missing = [f['title'] for f in findings.values() if f['title'] not in text]
+assert not missing, f'findings missing from the page: {missing}'
+print(f"{r['images']} images shown, no browser errors, {len(findings)} findings in the page text")
+PY
+
+# 3. Screenshots: the page top, and every SVG figure as Chromium draws it.
+browser --window-size=1200,3000 --screenshot="$shots/report-top.png" "file://$dir/index.html"
+for svg in "$dir"/figures/*.svg; do
+  name=$(basename "$svg" .svg)
+  browser --window-size=900,560 --screenshot="$shots/$name.png" "file://$svg"
+done
+python3 - "$shots" <<'PY'
+import os, struct, sys, zlib
+d = sys.argv[1]
+def pixels(path):
+    data = open(path, 'rb').read()
+    assert data[:8] == b'\x89PNG\r\n\x1a\n', f'{path}: not a PNG'
+    w, h = struct.unpack('>II', data[16:24])
+    return w, h, len(data)
+n = 0
+for f in sorted(os.listdir(d)):
+    if not f.endswith('.png'):
+        continue
+    w, h, size = pixels(os.path.join(d, f))
+    assert w > 0 and h > 0, f'{f}: empty screenshot'
+    assert size > 8_000, f'{f}: {size} bytes, looks blank'
+    n += 1
+print(f'{n} screenshots in {d}')
+PY
+echo "report renders: screenshots in $shots"

@@ -33,6 +33,9 @@
 //!   column). Polylines whose x goes back and forth (phase portraits) drop consecutive
 //!   points on the same pixel instead; points are drawn once per pixel and stems once per
 //!   pixel column (the tallest). A 10⁵-point time history gives an SVG of a few tens of kB.
+//! - **Sub-pixel lines**: SVG data lines are written with two-decimal coordinates and round
+//!   joins (curves whose x goes back and forth with whole pixels); PNG lines are drawn segment
+//!   by segment, so a sharp spike has no miter join reaching past the plot frame.
 //! - **Layout**: title 22 px, axis labels 18.5 px, tick labels and legend 17 px, marker
 //!   labels 16 px (SVG font-size), 2 px lines, light major/minor grid, a frame around the
 //!   plot area. The legend (semi-transparent white box) goes to the corner of the plot area that hides the fewest
