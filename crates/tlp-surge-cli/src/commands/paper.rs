@@ -9,7 +9,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use serde_json::{json, Value};
 use std::fmt::Write as _;
 use std::time::Duration;
-use tlp_surge::report::paper::{paper_results, PaperResults, Percentage, HISTORY};
+use tlp_surge::report::paper::{paper_results, PaperResults, Percentage, HISTORY, PRINTED};
 use tlp_surge::report::paper_search::{reproduces, Derivatives, Setting};
 use tlp_surge::report::Solver;
 use tlp_surge_plot::{
@@ -724,44 +724,79 @@ fn findings(r: &PaperResults) -> Vec<Finding> {
         numbers: serde_json::to_value(&r.decoded).unwrap_or(Value::Null),
     });
 
-    let contradictions: Vec<String> = r
+    let flagged = r
         .percentages
         .iter()
-        .filter_map(|p| {
-            p.contradiction
-                .as_ref()
-                .map(|c| format!("{} ({:+}%): {c}", percentage_label(p), p.printed))
+        .filter(|p| p.contradiction.is_some())
+        .count();
+    let printed_pair = |q: &str| {
+        PRINTED
+            .iter()
+            .find(|row| row.0 == "forced" && row.1 == q && row.2 == "frequency")
+            .map_or((f64::NAN, f64::NAN), |row| (row.4, row.5))
+    };
+    let (xh, xo) = printed_pair("displacement");
+    let (vh, vo) = printed_pair("velocity");
+    let (ah, ao) = printed_pair("acceleration");
+    let joined = |v: &[f64]| {
+        v.iter()
+            .map(|x| format!("{x:.2}"))
+            .collect::<Vec<_>>()
+            .join(" or ")
+    };
+    let undecoded: Vec<String> = r
+        .decoded
+        .iter()
+        .filter(|d| d.readings.is_none())
+        .map(|d| {
+            let row = PRINTED[d.sentence];
+            format!(
+                "The {} {} sentence pairs HPM {:+}% (numerical reading {}) with ODM {:+}% (numerical reading {})",
+                row.1,
+                row.2,
+                row.4,
+                joined(&d.hpm_alone),
+                row.5,
+                joined(&d.odm_alone)
+            )
         })
         .collect();
+    let free_amp = |q: &str| {
+        PRINTED
+            .iter()
+            .position(|row| row.0 == "free" && row.1 == q && row.2 == "amplitude")
+            .and_then(|i| r.decoded[i].readings)
+            .map_or(f64::NAN, |d| d.1)
+    };
     out.push(Finding {
         key: "contradictions",
         title: format!(
-            "{} of the 26 printed percentages contradict another printed number",
-            contradictions.len()
+            "{flagged} of the 26 printed percentages contradict another printed number (marked ⚠ in the table)"
         ),
         text: format!(
-            "The forced perturbed frequency is one peak of one spectrum, yet it is printed as +1.9% (displacement, velocity) and −0.92% (acceleration) for HPM and as −4.76% and −7.4% for ODM. In detail: {}.",
-            contradictions.join("; ")
+            "The forced perturbed frequency is one peak, yet HPM is printed {xh:+}% (displacement), {vh:+}% (velocity) and {ah:+}% (acceleration), ODM {xo:+}%, {vo:+}% and {ao:+}%. {}. The free velocity and acceleration amplitudes decode to HPM {:.2} m/s and {:.2} m/s², against the paper's own 1.13 and 1.32.",
+            undecoded.join(". "),
+            free_amp("velocity"),
+            free_amp("acceleration"),
         ),
-        numbers: json!(contradictions),
+        numbers: json!(r
+            .percentages
+            .iter()
+            .filter_map(|p| p.contradiction.as_ref().map(|c| {
+                json!({"number": percentage_label(p), "printed": p.printed, "why": c})
+            }))
+            .collect::<Vec<_>>()),
     });
 
     let s = &r.search;
     let n_targets = s.outcomes.len();
     if let Some(b) = s.best.first() {
-        let missed: Vec<String> = s
+        let hit: Vec<String> = s
             .outcomes
             .iter()
             .zip(&b.values)
-            .filter(|(o, v)| !reproduces(**v, &o.target))
-            .map(|(o, v)| {
-                format!(
-                    "{} (printed {}, reads {})",
-                    o.target.name,
-                    o.target.printed,
-                    trim(*v)
-                )
-            })
+            .filter(|(o, v)| reproduces(**v, &o.target))
+            .map(|(o, _)| o.target.name.replace(" [%]", "").replace(" [rad/s]", ""))
             .collect();
         out.push(Finding {
             key: "search_best",
@@ -770,14 +805,14 @@ fn findings(r: &PaperResults) -> Vec<Finding> {
                 b.score
             ),
             text: format!(
-                "The search tried {} settings (record 20-1000 s, start, sampling step, window, Heun step, how v and a are read). The best, {}, reads HPM {:.4} and Heun {:.4} rad/s and an HPM displacement peak of {:.4} m, and reproduces {} numbers; it misses {}.",
+                "The search tried {} settings (record 20-1000 s, start, sampling step, window, Heun step, how v and a are read). The best, {}, reads HPM {:.4} and Heun {:.4} rad/s and an HPM displacement peak of {:.4} m, and reproduces {}: {}. Every value of the best five is in the search table below.",
                 s.settings,
                 setting_text(&b.setting),
                 b.values[0],
                 b.values[1],
                 b.values[2],
                 b.score,
-                missed.join(", ")
+                hit.join(", ")
             ),
             numbers: json!({"best": s.best}),
         });
@@ -908,11 +943,6 @@ fn sci(v: f64) -> String {
     let k = a.log10().floor() as i32;
     let m = v / 10f64.powi(k);
     format!("{m:.3}×10^{k}")
-}
-
-/// A value with 4 decimals, trailing zeros kept.
-fn trim(v: f64) -> String {
-    format!("{v:.4}")
 }
 
 /// The offset d in bin widths, 0 <= d <= 1/2, at which a rectangular window reads a fraction
