@@ -98,7 +98,14 @@ pub enum PlotError {
         /// The height given.
         height: u32,
     },
+    /// The scale of [`render_png_scaled`](crate::render_png_scaled) is out of range.
+    #[error("invalid PNG scale {scale}: must be a finite number in 0.25..=8")]
+    InvalidScale {
+        /// The scale given.
+        scale: f64,
+    },
     /// The bundled font could not be loaded (a build problem, not a user error).
+
     #[error("the bundled font could not be registered")]
     Font,
     /// The plotters drawing backend failed.

@@ -64,4 +64,4 @@ mod ticks;
 pub use color::{method_color, Color, FALLBACK_COLORS, METHOD_COLORS};
 pub use error::{Axis, PlotError};
 pub use figure::{Figure, LineStyle, Marker, Scale, Series};
-pub use render::{render_png, render_svg, FONT_FAMILY, LOG_AUTO_MAX_DECADES};
+pub use render::{render_png, render_png_scaled, render_svg, FONT_FAMILY, LOG_AUTO_MAX_DECADES};

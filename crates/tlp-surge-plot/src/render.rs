@@ -1025,3 +1025,61 @@ pub fn render_png(fig: &Figure) -> Result<Vec<u8>, PlotError> {
     }
     Ok(out)
 }
+
+/// Renders a figure as an 8-bit RGBA PNG at `scale` times its size (e.g. 2 for print: a
+/// 900 x 560 figure gives 1800 x 1120 pixels), by rasterising the SVG of [`render_svg`] with
+/// resvg. Text uses the bundled DejaVu Sans only (no system fonts); lines and text stay sharp
+/// at any scale. Deterministic: the same figure and scale give the same bytes.
+///
+/// # Errors
+/// As [`render_svg`]; [`PlotError::InvalidScale`] when `scale` is not finite or outside
+/// [0.25, 8]; [`PlotError::Png`] if the SVG cannot be rasterised or the PNG encoded.
+///
+/// ```
+/// use tlp_surge_plot::{render_png_scaled, Figure, LineStyle, Series};
+/// let fig = Figure::new("t", "time [s]", "x [m]")
+///     .with_series(Series::for_method("rk4", LineStyle::Solid, [(0.0, 0.0), (1.0, 1.0)]));
+/// let png = render_png_scaled(&fig, 2.0)?;
+/// assert_eq!(&png[1..4], b"PNG");
+/// // The width in the IHDR chunk is twice the figure's.
+/// assert_eq!(u32::from_be_bytes([png[16], png[17], png[18], png[19]]), 2 * fig.width);
+/// # Ok::<(), tlp_surge_plot::PlotError>(())
+/// ```
+pub fn render_png_scaled(fig: &Figure, scale: f64) -> Result<Vec<u8>, PlotError> {
+    if !(scale.is_finite() && (0.25..=8.0).contains(&scale)) {
+        return Err(PlotError::InvalidScale { scale });
+    }
+    let svg = render_svg(fig)?;
+    let mut options = resvg::usvg::Options::default();
+    {
+        let db = options.fontdb_mut();
+        db.load_font_data(FONT_BYTES.to_vec());
+        db.set_sans_serif_family("DejaVu Sans");
+    }
+    let tree = resvg::usvg::Tree::from_str(&svg, &options)
+        .map_err(|e| PlotError::Png(format!("SVG not understood by the rasteriser: {e}")))?;
+    let w = (f64::from(fig.width) * scale).round() as u32;
+    let h = (f64::from(fig.height) * scale).round() as u32;
+    let mut pixmap = resvg::tiny_skia::Pixmap::new(w, h)
+        .ok_or_else(|| PlotError::Png(format!("cannot allocate {w} x {h} pixels")))?;
+    pixmap.fill(resvg::tiny_skia::Color::WHITE);
+    resvg::render(
+        &tree,
+        resvg::tiny_skia::Transform::from_scale(scale as f32, scale as f32),
+        &mut pixmap.as_mut(),
+    );
+    let mut out = Vec::new();
+    {
+        let mut enc = png::Encoder::new(&mut out, w, h);
+        enc.set_color(png::ColorType::Rgba);
+        enc.set_depth(png::BitDepth::Eight);
+        let mut writer = enc
+            .write_header()
+            .map_err(|e| PlotError::Png(e.to_string()))?;
+        writer
+            .write_image_data(pixmap.data())
+            .map_err(|e| PlotError::Png(e.to_string()))?;
+        writer.finish().map_err(|e| PlotError::Png(e.to_string()))?;
+    }
+    Ok(out)
+}

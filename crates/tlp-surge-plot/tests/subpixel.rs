@@ -86,3 +86,33 @@ fn lines_stay_inside_the_plot_area_with_a_clipped_range() {
         "{ymax} below the frame at {frame_bottom}"
     );
 }
+
+#[test]
+fn scaled_png_is_twice_the_size_and_refuses_bad_scales() {
+    use tlp_surge_plot::{render_png_scaled, PlotError};
+    let fig = Figure::new("scaled", "x [-]", "y [-]").with_series(Series::for_method(
+        "hpm",
+        LineStyle::Dashed,
+        (0..50).map(|i| (i as f64, (i as f64 / 5.0).sin())),
+    ));
+    let png = render_png_scaled(&fig, 2.0).unwrap();
+    let decoder = png::Decoder::new(std::io::Cursor::new(&png));
+    let mut reader = decoder.read_info().unwrap();
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    assert_eq!((info.width, info.height), (2 * fig.width, 2 * fig.height));
+    // Not blank: dark text pixels and the method's colour are both present.
+    let px: Vec<&[u8]> = buf[..info.buffer_size()].chunks(4).collect();
+    assert!(px.iter().any(|p| p[0] < 60 && p[1] < 60 && p[2] < 60));
+    assert!(
+        px.iter().any(|p| p[0] > 180 && p[1] < 120 && p[2] < 40),
+        "no HPM orange"
+    );
+    // Deterministic.
+    assert_eq!(png, render_png_scaled(&fig, 2.0).unwrap());
+    for bad in [0.0, -1.0, 100.0, f64::NAN] {
+        let e = render_png_scaled(&fig, bad).unwrap_err();
+        assert!(matches!(e, PlotError::InvalidScale { .. }), "{bad}: {e}");
+        assert!(e.to_string().contains("0.25..=8"));
+    }
+}

@@ -13,8 +13,11 @@ use tlp_surge::report::paper::{paper_results, PaperResults, Percentage, HISTORY,
 use tlp_surge::report::paper_search::{reproduces, Derivatives, Setting};
 use tlp_surge::report::Solver;
 use tlp_surge_plot::{
-    method_color, render_png, render_svg, Color, Figure, LineStyle, Marker, Scale, Series,
+    method_color, render_png_scaled, render_svg, Color, Figure, LineStyle, Marker, Scale, Series,
 };
+
+/// Scale of the report's PNG figures relative to their SVG size.
+const PNG_SCALE: f64 = 2.0;
 
 /// A finding: a headline and the sentences that back it, with numbers.
 struct Finding {
@@ -43,7 +46,9 @@ pub fn run(a: PaperArgs) -> Result<()> {
     for f in &figures {
         let svg = render_svg(&f.figure).with_context(|| format!("drawing {}", f.file))?;
         out.write(&format!("figures/{}.svg", f.file), svg)?;
-        let png = render_png(&f.figure).with_context(|| format!("drawing {}", f.file))?;
+        // PNGs at twice the SVG size, for print (1800 x 1120 px for the default figure).
+        let png = render_png_scaled(&f.figure, PNG_SCALE)
+            .with_context(|| format!("drawing {}", f.file))?;
         out.write(&format!("figures/{}.png", f.file), png)?;
     }
     bar.set_message("writing tables and report");
@@ -1735,7 +1740,7 @@ fn documents(r: &PaperResults, findings: &[Finding], figs: &[Fig]) -> (String, S
                 );
                 let _ = writeln!(
                     html,
-                    "<figure><img src=\"figures/{file}.svg\" alt=\"{0}\"><figcaption>{0} (<a href=\"figures/{file}.png\">PNG</a>)</figcaption></figure>",
+                    "<figure><img src=\"figures/{file}.svg\" alt=\"{0}\"><figcaption>{0} (<a href=\"figures/{file}.png\">PNG, 2×</a>)</figcaption></figure>",
                     escape(&caption)
                 );
             }
