@@ -1615,7 +1615,10 @@ fn blocks(r: &PaperResults, findings: &[Finding], figs: &[Fig]) -> Vec<Block> {
 fn peaks_table(peaks: &[tlp_surge::report::paper::PeakTable]) -> Block {
     let mut rows = Vec::new();
     for p in peaks {
-        for (name, set) in [("paper", &p.paper), ("accurate", &p.accurate)] {
+        for (name, set) in [
+            ("100 s rectangular, N = 10001", &p.paper),
+            ("1000 s accurate, N = 100001", &p.accurate),
+        ] {
             let cell = |k: usize| {
                 set[k]
                     .iter()
