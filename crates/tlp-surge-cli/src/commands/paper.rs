@@ -610,8 +610,13 @@ fn findings(r: &PaperResults) -> Vec<Finding> {
             "Eq (17) does not reproduce Table 1".into()
         },
         text: format!(
-            "Largest |ours − printed| over the nine entries: {} rad/s (the table prints 4 decimals). Without the outer square root (misprint 1) the values are far off.",
-            sci(t1_dev)
+            "Largest |ours − printed| over the nine entries: {} rad/s (the table prints 4 decimals). Read without the outer square root (misprint 1), eq (17) gives alpha² instead, off the printed values by up to {} rad/s.",
+            sci(t1_dev),
+            sci(r
+                .table1
+                .iter()
+                .map(|e| (e.alpha * e.alpha - e.printed).abs())
+                .fold(0.0, f64::max))
         ),
         numbers: json!({"table1_reproduced": printed_ok, "max_deviation": t1_dev}),
     });
@@ -1381,14 +1386,14 @@ fn blocks(r: &PaperResults, findings: &[Finding], figs: &[Fig]) -> Vec<Block> {
         "Free vibration (wn = 1 rad/s, eps = 0.5, A = 1 m)".into(),
     ));
     b.push(Para(format!(
-        "Exact frequency {:.6} rad/s; eq (17) alpha {:.6} rad/s; He {:.6} rad/s. Errors against the exact solution, amplitude and phase apart (accurate procedure over 1000 s; the largest |x − x_exact| over the first five periods, {:.1} s):",
+        "Exact frequency {:.6} rad/s; eq (17) alpha {:.6} rad/s; He {:.6} rad/s. Errors against the exact solution, amplitude and phase apart (accurate procedure over 1000 s; the largest deviation from the exact x over the first five periods, {:.1} s):",
         r.free.exact_frequency, r.free.hpm_alpha, r.free.he_frequency,
         r.free.errors.first().map_or(0.0, |e| e.periods_span)
     )));
     b.push(Table(
         [
             "method",
-            "max |x − x_exact|, first 5 periods [m]",
+            "largest deviation from exact, first 5 periods [m]",
             "amplitude error [m]",
             "frequency error [rad/s]",
             "phase drift after 1000 s [rad]",
