@@ -837,12 +837,19 @@ fn findings(r: &PaperResults) -> Vec<Finding> {
     out.push(Finding {
         key: "search_never",
         title: match never.as_slice() {
-            [] => "Each printed number alone is reproduced by some setting, but never all together"
-                .into(),
-            [one] => format!("One printed number is reproduced by no setting at all: {one}"),
+            [] => format!(
+                "Each printed number alone is reproduced by one of the {} settings, but never all together",
+                s.settings
+            ),
+            [one] => format!(
+                "One printed number is reproduced by none of the {} settings: {}",
+                s.settings,
+                one.replace(" [%]", "")
+            ),
             many => format!(
-                "{} printed numbers are reproduced by no setting at all",
-                many.len()
+                "{} printed numbers are reproduced by none of the {} settings",
+                many.len(),
+                s.settings
             ),
         },
         text: format!(

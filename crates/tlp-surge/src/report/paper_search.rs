@@ -142,7 +142,7 @@ pub fn search_records() -> Vec<f64> {
 }
 
 /// Record starts of the search [s].
-pub const STARTS: [f64; 3] = [0.0, 50.0, 100.0];
+pub const STARTS: [f64; 4] = [0.0, 50.0, 100.0, 200.0];
 /// Sampling steps of the search [s].
 pub const SAMPLING: [f64; 3] = [0.01, 0.05, 0.1];
 /// Heun steps of the search [s].
