@@ -9,12 +9,15 @@ use indicatif::{ProgressBar, ProgressStyle};
 use serde_json::{json, Value};
 use std::fmt::Write as _;
 use std::time::Duration;
-use tlp_surge::report::paper::{paper_results, PaperResults, Percentage, HISTORY};
+use tlp_surge::report::paper::{paper_results, PaperResults, Percentage, HISTORY, PRINTED};
 use tlp_surge::report::paper_search::{reproduces, Derivatives, Setting};
 use tlp_surge::report::Solver;
 use tlp_surge_plot::{
-    method_color, render_png, render_svg, Figure, LineStyle, Marker, Scale, Series,
+    method_color, render_png_scaled, render_svg, Color, Figure, LineStyle, Marker, Scale, Series,
 };
+
+/// Scale of the report's PNG figures relative to their SVG size.
+const PNG_SCALE: f64 = 2.0;
 
 /// A finding: a headline and the sentences that back it, with numbers.
 struct Finding {
@@ -26,7 +29,7 @@ struct Finding {
 
 /// One figure of the report.
 struct Fig {
-    file: &'static str,
+    file: String,
     caption: String,
     figure: Figure,
 }
@@ -50,7 +53,9 @@ pub fn run(a: PaperArgs) -> Result<()> {
     for f in &figures {
         let svg = render_svg(&f.figure).with_context(|| format!("drawing {}", f.file))?;
         out.write(&format!("figures/{}.svg", f.file), svg)?;
-        let png = render_png(&f.figure).with_context(|| format!("drawing {}", f.file))?;
+        // PNGs at twice the SVG size, for print (1800 x 1120 px for the default figure).
+        let png = render_png_scaled(&f.figure, PNG_SCALE)
+            .with_context(|| format!("drawing {}", f.file))?;
         out.write(&format!("figures/{}.png", f.file), png)?;
     }
     bar.set_message("writing tables and report");
@@ -173,66 +178,173 @@ fn spectrum_figure(
     f
 }
 
+fn fig(file: &str, caption: String, figure: Figure) -> Fig {
+    Fig {
+        file: file.to_string(),
+        caption,
+        figure,
+    }
+}
+
+/// A linear-axis zoom of spectra on [lo, hi] rad/s: the points inside, y from 0 to 115 % of the
+/// largest (head-room for the legend), with `markers`.
+#[allow(clippy::too_many_arguments)]
+fn zoom_figure(
+    title: &str,
+    y_label: &str,
+    markers: &[Marker],
+    spectra: &[tlp_surge::report::paper::MethodSpectra],
+    methods: &[Solver],
+    pick: usize,
+    (lo, hi): (f64, f64),
+    stems: bool,
+) -> Figure {
+    let mut f = figure(title, "frequency ω [rad/s]", y_label);
+    f.markers = markers.to_vec();
+    f.x_range = Some((lo, hi));
+    let mut top = 0.0f64;
+    for &m in methods {
+        let Some(s) = spectra.iter().find(|s| s.method == m) else {
+            continue;
+        };
+        let ys = match pick {
+            0 => &s.displacement,
+            1 => &s.velocity,
+            2 => &s.acceleration,
+            _ => &s.velocity_from_displacement,
+        };
+        let (xs, ys): (Vec<f64>, Vec<f64>) = s
+            .omega
+            .iter()
+            .zip(ys)
+            .filter(|(w, _)| **w >= lo && **w <= hi)
+            .map(|(w, y)| (*w, *y))
+            .unzip();
+        top = ys.iter().fold(top, |t, y| t.max(*y));
+        let st = if stems {
+            if m == Solver::Exact {
+                LineStyle::Stems
+            } else {
+                LineStyle::Points
+            }
+        } else {
+            style(m)
+        };
+        f.series.push(series(label(m), m.name(), st, &xs, &ys));
+    }
+    f.y_range = Some((0.0, 1.3 * top.max(1e-12)));
+    f
+}
+
 fn figures(r: &PaperResults) -> Vec<Fig> {
     let mut figs = Vec::new();
-    // Figures 2 and 3.
-    for (curve, file, title, xl) in [
+    // Figures 2 and 3: the paper's range with Table 1's printed values, and a wide range.
+    let t1 = |pick: &dyn Fn(&tlp_surge::report::Table1Entry) -> Option<f64>| -> Vec<(f64, f64)> {
+        r.table1
+            .iter()
+            .filter_map(|e| pick(e).map(|x| (x, e.printed)))
+            .collect()
+    };
+    let fig2_points = t1(&|e| ((e.eps - 0.1).abs() < 1e-12).then_some(e.amplitude));
+    let fig3_points = t1(&|e| ((e.amplitude - 1.0).abs() < 1e-12).then_some(e.eps));
+    for (curve, file, title, xl, paper_range, points) in [
         (
             &r.figure2,
             "fig2-alpha-vs-amplitude",
             "Fig. 2: perturbed frequency against initial amplitude (wn = 1 rad/s, eps = 0.1)",
             "initial amplitude A [m]",
+            (0.0, 3.2),
+            &fig2_points,
         ),
         (
             &r.figure3,
             "fig3-alpha-vs-eps",
             "Fig. 3: perturbed frequency against eps (wn = 1 rad/s, A = 1 m)",
             "eps [1/(m² s²)]",
+            (0.0, 0.105),
+            &fig3_points,
         ),
     ] {
-        let mut f = figure(title, xl, "frequency [rad/s]");
-        f.series = vec![
-            series(
-                "exact (elliptic)",
-                "exact",
-                LineStyle::Solid,
-                &curve.values,
-                &curve.exact,
-            ),
-            series(
-                "HPM, eq (17)",
-                "hpm",
-                LineStyle::Dashed,
-                &curve.values,
-                &curve.hpm,
-            ),
-            series(
-                "He's HPM √(wn² + 3εA²/4)",
-                "he",
-                LineStyle::Dotted,
-                &curve.values,
-                &curve.he,
-            ),
-        ];
-        figs.push(Fig {
-            file,
-            caption: format!(
-                "{title}. The paper's eq (17), He's classic first-order HPM and the exact frequency; \
-                 the range reaches eps A²/wn² = 100 so the curves part."
-            ),
-            figure: f,
-        });
+        for wide in [false, true] {
+            let mut f = figure(
+                &format!("{title}{}", if wide { ", wide range" } else { "" }),
+                xl,
+                "frequency [rad/s]",
+            );
+            // The paper's range: curves sampled afresh on it (the stored curve is coarse there).
+            let (xs, keep): (Vec<f64>, Vec<usize>) = curve
+                .values
+                .iter()
+                .enumerate()
+                .filter(|(_, v)| wide || **v <= paper_range.1 + 1e-12)
+                .map(|(i, v)| (*v, i))
+                .unzip();
+            let col = |c: &[f64]| keep.iter().map(|&i| c[i]).collect::<Vec<f64>>();
+            f.series = vec![
+                series(
+                    "exact (elliptic)",
+                    "exact",
+                    LineStyle::Solid,
+                    &xs,
+                    &col(&curve.exact),
+                ),
+                series(
+                    "HPM, eq (17)",
+                    "hpm",
+                    LineStyle::Dashed,
+                    &xs,
+                    &col(&curve.hpm),
+                ),
+                series(
+                    "He's HPM √(wn² + 3εA²/4)",
+                    "he",
+                    LineStyle::Dotted,
+                    &xs,
+                    &col(&curve.he),
+                ),
+            ];
+            if wide {
+                f.series.push(Series {
+                    label: "printed Table 1".into(),
+                    color: Color(0, 0, 0),
+                    style: LineStyle::Points,
+                    points: points.clone(),
+                });
+                figs.push(fig(
+                    &format!("{}b{}-wide", &file[..4], &file[4..]),
+                    format!(
+                        "{title}, wide range (eps A²/wn² up to 100) where the formulas part; the Table 1 region is the first tenth of the axis."
+                    ),
+                    f,
+                ));
+            } else {
+                f.x_range = Some(paper_range);
+                f.series.push(Series {
+                    label: "printed Table 1".into(),
+                    color: Color(0, 0, 0),
+                    style: LineStyle::Points,
+                    points: points.clone(),
+                });
+                figs.push(fig(
+                    file,
+                    format!(
+                        "{title}, over the paper's range, with the values printed in Table 1 as points. At this scale eq (17), He's formula and the exact frequency differ by at most {:.2}%.",
+                        100.0 * r.table1.iter().map(|e| e.alpha_error.abs()).fold(0.0, f64::max)
+                    ),
+                    f,
+                ));
+            }
+        }
     }
     let acc = &r.accuracy;
     let mut f = figure(
         "Accuracy of the frequency formulas against the exact frequency",
-        "eps A² / wn²",
+        "log10(eps A² / wn²)",
         "|relative error|",
     );
     f.y_scale = Scale::Log10;
     let abs = |v: &[f64]| v.iter().map(|e| e.abs()).collect::<Vec<_>>();
     let lx: Vec<f64> = acc.nonlinearity.iter().map(|l| l.log10()).collect();
-    f.x_label = "log10(eps A² / wn²)".to_string();
     f.series = vec![
         series(
             "HPM, eq (17)",
@@ -250,13 +362,14 @@ fn figures(r: &PaperResults) -> Vec<Fig> {
             &abs(&acc.lindstedt),
         ),
     ];
-    figs.push(Fig {
-        file: "frequency-accuracy",
-        caption: "Relative error of each frequency formula against the exact elliptic frequency, \
-                  over five decades of the nonlinearity eps A²/wn²."
-            .into(),
-        figure: f,
-    });
+    figs.push(fig(
+        "frequency-accuracy",
+        format!(
+            "Relative error of each frequency formula against the exact elliptic frequency, over five decades of the nonlinearity eps A²/wn². The eq (17) curve lies a factor {:.2}-{:.2} above He's everywhere.",
+            acc.ratio_range.0, acc.ratio_range.1
+        ),
+        f,
+    ));
 
     // Free vibration.
     let mut f = figure(
@@ -268,20 +381,41 @@ fn figures(r: &PaperResults) -> Vec<Fig> {
         f.series
             .push(series(label(*s), s.name(), style(*s), &tr.t, &tr.x));
     }
-    // Head-room above the curves for the legend.
     f.y_range = Some((-1.15, 2.2));
-    figs.push(Fig {
-        file: "free-history",
-        caption: format!(
+    figs.push(fig(
+        "free-history",
+        format!(
             "Free vibration, first {HISTORY} s of the 1000 s records: the linear solution runs at wn = 1 rad/s and is soon out of phase; HPM runs {:+.2}% fast (alpha against the exact frequency) and drifts ahead slowly; Heun (dt = 0.01 s) and DOP853 lie on the exact solution.",
             100.0 * (r.free.hpm_alpha / r.free.exact_frequency - 1.0)
         ),
-        figure: f,
-    });
+        f,
+    ));
     let markers_free = vec![Marker {
         x: r.free.exact_frequency,
         label: format!("exact {:.4} rad/s", r.free.exact_frequency),
     }];
+    let markers_zoom = vec![
+        Marker {
+            x: r.free.exact_frequency,
+            label: format!("exact {:.4}", r.free.exact_frequency),
+        },
+        Marker {
+            x: r.free.hpm_alpha,
+            label: format!("HPM α {:.4}", r.free.hpm_alpha),
+        },
+        Marker {
+            x: 1.17,
+            label: "printed 1.17".into(),
+        },
+        Marker {
+            x: 1.19,
+            label: "printed 1.19".into(),
+        },
+    ];
+    let coincide = format!(
+        " Figs 7 and 8 coincide by construction (v = dx/dt, so the velocity spectrum is ω times the displacement spectrum up to leakage): at the fundamental they differ by {} relative.",
+        sci(r.free.fig7_fig8_peak_difference)
+    );
     for (file, title, yl, pick) in [
         (
             "fig6-free-displacement-fft",
@@ -308,12 +442,50 @@ fn figures(r: &PaperResults) -> Vec<Fig> {
             2,
         ),
     ] {
-        figs.push(Fig {
+        let extra = if pick == 1 || pick == 3 {
+            coincide.as_str()
+        } else {
+            ""
+        };
+        figs.push(fig(
             file,
-            caption: format!("{title}: HPM, the numerical method (modified Euler) and the linear solution; 1000 s record sampled at 0.01 s, Hann window, amplitude spectrum (a sinusoid of amplitude A reads A)."),
-            figure: spectrum_figure(title, yl, &markers_free, &r.free.spectra, pick, 1e-7),
-        });
+            format!("{title}: HPM, the numerical method (modified Euler) and the linear solution; 1000 s record sampled at 0.01 s (N = 100001), Hann window, amplitude spectrum (a sinusoid of amplitude A reads A).{extra}"),
+            spectrum_figure(title, yl, &markers_free, &r.free.spectra, pick, 1e-7),
+        ));
+        figs.push(fig(
+            &format!("{file}-zoom"),
+            format!("{title}, linear zoom on the fundamental: HPM's peak sits at alpha, {:+.2}% above the exact frequency, with Heun's on the exact one; the paper's 1.17 and 1.19 are marked. Same spectra as above (1000 s, Hann, bins {:.4} rad/s apart).", 100.0 * (r.free.hpm_alpha / r.free.exact_frequency - 1.0), r.accurate_settings.resolution),
+            zoom_figure(
+                &format!("{title}: zoom"),
+                yl,
+                &markers_zoom,
+                &r.free.spectra,
+                &[Solver::Exact, Solver::Heun, Solver::Hpm],
+                pick,
+                (1.135, 1.205),
+                false,
+            ),
+        ));
     }
+    figs.push(fig(
+        "fig-bins-100s",
+        format!(
+            "The rectangular-window bin spectrum the FFT-bin finding rests on: the displacement of the exact, HPM and Heun responses over the 100 s record sampled every 0.01 s (N = 10001 samples, bins {:.4} rad/s apart). Every method's largest bin is the same bin at {:.4} rad/s, and its amplitude is {:.0}% below the tone's (scalloping).",
+            r.paper_settings.resolution,
+            r.free.bins.iter().find(|b| (b.record - 100.0).abs() < 1e-9).map_or(f64::NAN, |b| b.frequency),
+            r.free.bins.iter().find(|b| (b.record - 100.0).abs() < 1e-9).map_or(f64::NAN, |b| 100.0 * (1.0 - b.amplitude / r.free.exact_harmonics[0].1)),
+        ),
+        zoom_figure(
+            "Displacement bins of the 100 s record (rectangular window, N = 10001)",
+            "bin amplitude [m]",
+            &markers_zoom,
+            &r.free.bin_spectra,
+            &[Solver::Exact, Solver::Heun, Solver::Hpm],
+            0,
+            (0.95, 1.45),
+            true,
+        ),
+    ));
 
     // Forced vibration.
     let mut f = figure(
@@ -328,35 +500,37 @@ fn figures(r: &PaperResults) -> Vec<Fig> {
             .push(series(label(*s), s.name(), style(*s), &tr.t, &tr.x));
     }
     f.y_range = Some((-1.1 * top, 2.0 * top));
-    figs.push(Fig {
-        file: "forced-history",
-        caption: {
-            let x_of = |m: Solver| {
-                r.forced
-                    .histories
-                    .iter()
-                    .find(|(s, _)| *s == m)
-                    .map(|(_, tr)| tr)
-            };
-            let gap = |until: f64| match (x_of(Solver::Hpm), x_of(Solver::Dop853)) {
-                (Some(h), Some(d)) => h
-                    .t
-                    .iter()
-                    .zip(h.x.iter().zip(&d.x))
-                    .take_while(|(t, _)| **t <= until)
-                    .map(|(_, (a, b))| (a - b).abs())
-                    .fold(0.0, f64::max),
-                _ => f64::NAN,
-            };
-            format!(
-                "Forced vibration, first {HISTORY} s. The first-order HPM response stays within {:.3} m of the converged one over the first 10 s and within {:.3} m over {HISTORY} s; the linear solution misses the nonlinear frequency shift.",
-                gap(10.0),
-                gap(HISTORY)
-            )
-        },
-        figure: f,
-    });
-    let markers_forced = vec![
+    let x_of = |m: Solver| {
+        r.forced
+            .histories
+            .iter()
+            .find(|(s, _)| *s == m)
+            .map(|(_, tr)| tr)
+    };
+    let gap = |until: f64| match (x_of(Solver::Hpm), x_of(Solver::Dop853)) {
+        (Some(h), Some(d)) => {
+            h.t.iter()
+                .zip(h.x.iter().zip(&d.x))
+                .take_while(|(t, _)| **t <= until)
+                .map(|(_, (a, b))| (a - b).abs())
+                .fold(0.0, f64::max)
+        }
+        _ => f64::NAN,
+    };
+    figs.push(fig(
+        "forced-history",
+        format!(
+            "Forced vibration, first {HISTORY} s. The first-order HPM response stays within {:.3} m of the converged one over the first 10 s and within {:.3} m over {HISTORY} s; the linear solution misses the nonlinear frequency shift.",
+            gap(10.0),
+            gap(HISTORY)
+        ),
+        f,
+    ));
+    let markers_forced = vec![Marker {
+        x: r.forced.excitation,
+        label: format!("excitation Ω = {}", r.forced.excitation),
+    }];
+    let markers_forced_zoom = vec![
         Marker {
             x: r.forced.hpm_alpha,
             label: format!("HPM α = {:.4}", r.forced.hpm_alpha),
@@ -364,10 +538,6 @@ fn figures(r: &PaperResults) -> Vec<Fig> {
         Marker {
             x: r.forced.measured_perturbed,
             label: format!("measured {:.4}", r.forced.measured_perturbed),
-        },
-        Marker {
-            x: r.forced.excitation,
-            label: format!("excitation Ω = {}", r.forced.excitation),
         },
     ];
     for (file, title, yl, pick) in [
@@ -390,11 +560,25 @@ fn figures(r: &PaperResults) -> Vec<Fig> {
             2,
         ),
     ] {
-        figs.push(Fig {
+        figs.push(fig(
             file,
-            caption: format!("{title}, with the HPM perturbed frequency α, the perturbed frequency measured on the converged response and the excitation frequency marked; 1000 s record, Hann window."),
-            figure: spectrum_figure(title, yl, &markers_forced, &r.forced.spectra, pick, 1e-6),
-        });
+            format!("{title}: HPM, the numerical method (modified Euler) and the linear solution, excitation frequency marked; 1000 s record (N = 100001), Hann window. The perturbed peak near 1.07 rad/s is zoomed below."),
+            spectrum_figure(title, yl, &markers_forced, &r.forced.spectra, pick, 1e-6),
+        ));
+        figs.push(fig(
+            &format!("{file}-zoom"),
+            format!("{title}, linear zoom on the perturbed peak: the HPM peak at its alpha = {:.4} rad/s and the numerical one at {:.4} rad/s (measured on the converged response) are {:.4} rad/s apart, {:.0} bins of the 1000 s record.", r.forced.hpm_alpha, r.forced.measured_perturbed, r.forced.hpm_alpha - r.forced.measured_perturbed, (r.forced.hpm_alpha - r.forced.measured_perturbed) / r.accurate_settings.resolution),
+            zoom_figure(
+                &format!("{title}: perturbed peak"),
+                yl,
+                &markers_forced_zoom,
+                &r.forced.spectra,
+                &[Solver::Linear, Solver::Heun, Solver::Hpm],
+                pick,
+                (0.985, 1.115),
+                false,
+            ),
+        ));
     }
     figs
 }
@@ -433,8 +617,13 @@ fn findings(r: &PaperResults) -> Vec<Finding> {
             "Eq (17) does not reproduce Table 1".into()
         },
         text: format!(
-            "Largest |ours − printed| over the nine entries: {} rad/s (the table prints 4 decimals). Without the outer square root (misprint 1) the values are far off.",
-            sci(t1_dev)
+            "Largest |ours − printed| over the nine entries: {} rad/s (the table prints 4 decimals). Read without the outer square root (misprint 1), eq (17) gives alpha² instead, off the printed values by up to {} rad/s.",
+            sci(t1_dev),
+            sci(r
+                .table1
+                .iter()
+                .map(|e| (e.alpha * e.alpha - e.printed).abs())
+                .fold(0.0, f64::max))
         ),
         numbers: json!({"table1_reproduced": printed_ok, "max_deviation": t1_dev}),
     });
@@ -552,44 +741,79 @@ fn findings(r: &PaperResults) -> Vec<Finding> {
         numbers: serde_json::to_value(&r.decoded).unwrap_or(Value::Null),
     });
 
-    let contradictions: Vec<String> = r
+    let flagged = r
         .percentages
         .iter()
-        .filter_map(|p| {
-            p.contradiction
-                .as_ref()
-                .map(|c| format!("{} ({:+}%): {c}", percentage_label(p), p.printed))
+        .filter(|p| p.contradiction.is_some())
+        .count();
+    let printed_pair = |q: &str| {
+        PRINTED
+            .iter()
+            .find(|row| row.0 == "forced" && row.1 == q && row.2 == "frequency")
+            .map_or((f64::NAN, f64::NAN), |row| (row.4, row.5))
+    };
+    let (xh, xo) = printed_pair("displacement");
+    let (vh, vo) = printed_pair("velocity");
+    let (ah, ao) = printed_pair("acceleration");
+    let joined = |v: &[f64]| {
+        v.iter()
+            .map(|x| format!("{x:.2}"))
+            .collect::<Vec<_>>()
+            .join(" or ")
+    };
+    let undecoded: Vec<String> = r
+        .decoded
+        .iter()
+        .filter(|d| d.readings.is_none())
+        .map(|d| {
+            let row = PRINTED[d.sentence];
+            format!(
+                "The {} {} sentence pairs HPM {:+}% (numerical reading {}) with ODM {:+}% (numerical reading {})",
+                row.1,
+                row.2,
+                row.4,
+                joined(&d.hpm_alone),
+                row.5,
+                joined(&d.odm_alone)
+            )
         })
         .collect();
+    let free_amp = |q: &str| {
+        PRINTED
+            .iter()
+            .position(|row| row.0 == "free" && row.1 == q && row.2 == "amplitude")
+            .and_then(|i| r.decoded[i].readings)
+            .map_or(f64::NAN, |d| d.1)
+    };
     out.push(Finding {
         key: "contradictions",
         title: format!(
-            "{} of the 26 printed percentages contradict another printed number",
-            contradictions.len()
+            "{flagged} of the 26 printed percentages contradict another printed number (marked ⚠ in the table)"
         ),
         text: format!(
-            "The forced perturbed frequency is one peak of one spectrum, yet it is printed as +1.9% (displacement, velocity) and −0.92% (acceleration) for HPM and as −4.76% and −7.4% for ODM. In detail: {}.",
-            contradictions.join("; ")
+            "The forced perturbed frequency is one peak, yet HPM is printed {xh:+}% (displacement), {vh:+}% (velocity) and {ah:+}% (acceleration), ODM {xo:+}%, {vo:+}% and {ao:+}%. {}. The free velocity and acceleration amplitudes decode to HPM {:.2} m/s and {:.2} m/s², against the paper's own 1.13 and 1.32.",
+            undecoded.join(". "),
+            free_amp("velocity"),
+            free_amp("acceleration"),
         ),
-        numbers: json!(contradictions),
+        numbers: json!(r
+            .percentages
+            .iter()
+            .filter_map(|p| p.contradiction.as_ref().map(|c| {
+                json!({"number": percentage_label(p), "printed": p.printed, "why": c})
+            }))
+            .collect::<Vec<_>>()),
     });
 
     let s = &r.search;
     let n_targets = s.outcomes.len();
     if let Some(b) = s.best.first() {
-        let missed: Vec<String> = s
+        let hit: Vec<String> = s
             .outcomes
             .iter()
             .zip(&b.values)
-            .filter(|(o, v)| !reproduces(**v, &o.target))
-            .map(|(o, v)| {
-                format!(
-                    "{} (printed {}, reads {})",
-                    o.target.name,
-                    o.target.printed,
-                    trim(*v)
-                )
-            })
+            .filter(|(o, v)| reproduces(**v, &o.target))
+            .map(|(o, _)| o.target.name.replace(" [%]", "").replace(" [rad/s]", ""))
             .collect();
         out.push(Finding {
             key: "search_best",
@@ -598,14 +822,14 @@ fn findings(r: &PaperResults) -> Vec<Finding> {
                 b.score
             ),
             text: format!(
-                "The search tried {} settings (record 20-1000 s, start, sampling step, window, Heun step, how v and a are read). The best, {}, reads HPM {:.4} and Heun {:.4} rad/s and an HPM displacement peak of {:.4} m, and reproduces {} numbers; it misses {}.",
+                "The search tried {} settings (record 20-1000 s, start, sampling step, window, Heun step, how v and a are read). The best, {}, reads HPM {:.4} and Heun {:.4} rad/s and an HPM displacement peak of {:.4} m, and reproduces {}: {}. Every value of the best five is in the search table below.",
                 s.settings,
                 setting_text(&b.setting),
                 b.values[0],
                 b.values[1],
                 b.values[2],
                 b.score,
-                missed.join(", ")
+                hit.join(", ")
             ),
             numbers: json!({"best": s.best}),
         });
@@ -620,12 +844,19 @@ fn findings(r: &PaperResults) -> Vec<Finding> {
     out.push(Finding {
         key: "search_never",
         title: match never.as_slice() {
-            [] => "Each printed number alone is reproduced by some setting, but never all together"
-                .into(),
-            [one] => format!("One printed number is reproduced by no setting at all: {one}"),
+            [] => format!(
+                "Each printed number alone is reproduced by one of the {} settings, but never all together",
+                s.settings
+            ),
+            [one] => format!(
+                "One printed number is reproduced by none of the {} settings: {}",
+                s.settings,
+                one.replace(" [%]", "")
+            ),
             many => format!(
-                "{} printed numbers are reproduced by no setting at all",
-                many.len()
+                "{} printed numbers are reproduced by none of the {} settings",
+                many.len(),
+                s.settings
             ),
         },
         text: format!(
@@ -736,11 +967,6 @@ fn sci(v: f64) -> String {
     let k = a.log10().floor() as i32;
     let m = v / 10f64.powi(k);
     format!("{m:.3}×10^{k}")
-}
-
-/// A value with 4 decimals, trailing zeros kept.
-fn trim(v: f64) -> String {
-    format!("{v:.4}")
 }
 
 /// The offset d in bin widths, 0 <= d <= 1/2, at which a rectangular window reads a fraction
@@ -1114,7 +1340,7 @@ enum Block {
     Heading(u8, String),
     Para(String),
     Table(Vec<String>, Vec<Vec<String>>),
-    Figure(&'static str, String),
+    Figure(String, String),
     List(Vec<String>),
 }
 
@@ -1122,7 +1348,7 @@ fn blocks(r: &PaperResults, findings: &[Finding], figs: &[Fig]) -> Vec<Block> {
     use Block::*;
     let fig = |file: &str| {
         let f = figs.iter().find(|f| f.file == file).expect("figure exists");
-        Figure(f.file, f.caption.clone())
+        Figure(f.file.clone(), f.caption.clone())
     };
     let mut b = vec![
         Heading(1, "Tabeshpour & Shoghi (2014), reproduced by tlp-surge".into()),
@@ -1165,21 +1391,23 @@ fn blocks(r: &PaperResults, findings: &[Finding], figs: &[Fig]) -> Vec<Block> {
         "Figures 2 and 3: frequency against amplitude and against eps".into(),
     ));
     b.push(fig("fig2-alpha-vs-amplitude"));
+    b.push(fig("fig2b-alpha-vs-amplitude-wide"));
     b.push(fig("fig3-alpha-vs-eps"));
+    b.push(fig("fig3b-alpha-vs-eps-wide"));
     b.push(fig("frequency-accuracy"));
     b.push(Heading(
         2,
         "Free vibration (wn = 1 rad/s, eps = 0.5, A = 1 m)".into(),
     ));
     b.push(Para(format!(
-        "Exact frequency {:.6} rad/s; eq (17) alpha {:.6} rad/s; He {:.6} rad/s. Errors against the exact solution, amplitude and phase apart (accurate procedure over 1000 s; the largest |x − x_exact| over the first five periods, {:.1} s):",
+        "Exact frequency {:.6} rad/s; eq (17) alpha {:.6} rad/s; He {:.6} rad/s. Errors against the exact solution, amplitude and phase apart (accurate procedure over 1000 s; the largest deviation from the exact x over the first five periods, {:.1} s):",
         r.free.exact_frequency, r.free.hpm_alpha, r.free.he_frequency,
         r.free.errors.first().map_or(0.0, |e| e.periods_span)
     )));
     b.push(Table(
         [
             "method",
-            "max |x − x_exact|, first 5 periods [m]",
+            "largest deviation from exact, first 5 periods [m]",
             "amplitude error [m]",
             "frequency error [rad/s]",
             "phase drift after 1000 s [rad]",
@@ -1208,7 +1436,9 @@ fn blocks(r: &PaperResults, findings: &[Finding], figs: &[Fig]) -> Vec<Block> {
         "fig9-free-acceleration-fft",
     ] {
         b.push(fig(f));
+        b.push(fig(&format!("{f}-zoom")));
     }
+    b.push(fig("fig-bins-100s"));
     b.push(peaks_table(&r.free.peaks));
     b.push(Heading(
         2,
@@ -1228,6 +1458,7 @@ fn blocks(r: &PaperResults, findings: &[Finding], figs: &[Fig]) -> Vec<Block> {
         "fig12-forced-acceleration-fft",
     ] {
         b.push(fig(f));
+        b.push(fig(&format!("{f}-zoom")));
     }
     b.push(peaks_table(&r.forced.peaks));
     b.push(Heading(2, "The paper's 26 percentages, re-measured".into()));
@@ -1403,7 +1634,10 @@ fn blocks(r: &PaperResults, findings: &[Finding], figs: &[Fig]) -> Vec<Block> {
 fn peaks_table(peaks: &[tlp_surge::report::paper::PeakTable]) -> Block {
     let mut rows = Vec::new();
     for p in peaks {
-        for (name, set) in [("paper", &p.paper), ("accurate", &p.accurate)] {
+        for (name, set) in [
+            ("100 s rectangular, N = 10001", &p.paper),
+            ("1000 s accurate, N = 100001", &p.accurate),
+        ] {
             let cell = |k: usize| {
                 set[k]
                     .iter()
@@ -1466,6 +1700,7 @@ fn inline_html(s: &str) -> String {
 const CSS: &str = "body{font-family:-apple-system,Segoe UI,Helvetica,Arial,sans-serif;max-width:1000px;margin:2em auto;padding:0 1em;color:#222;line-height:1.5}\
 h1{font-size:1.7em;border-bottom:2px solid #ccc}h2{margin-top:2em;border-bottom:1px solid #ddd}\
 table{border-collapse:collapse;margin:1em 0;font-size:0.9em}th,td{border:1px solid #ccc;padding:4px 8px;text-align:right}\
+td{white-space:nowrap}td.text{white-space:normal;text-align:left;min-width:16em}.scroll{overflow-x:auto}\
 th{background:#f3f3f3}td:first-child{text-align:left}figure{margin:1.5em 0}figure img{width:100%;max-width:900px;border:1px solid #eee}\
 figcaption{font-size:0.9em;color:#555}code{background:#f4f4f4;padding:0 3px}li{margin:0.5em 0}";
 
@@ -1496,7 +1731,7 @@ fn documents(r: &PaperResults, findings: &[Finding], figs: &[Fig]) -> (String, S
             Block::Table(header, rows) => {
                 let _ = writeln!(md, "| {} |", header.join(" | "));
                 let _ = writeln!(md, "|{}", "---|".repeat(header.len()));
-                html.push_str("<table><thead><tr>");
+                html.push_str("<div class=\"scroll\"><table><thead><tr>");
                 for h in &header {
                     let _ = write!(html, "<th>{}</th>", escape(h));
                 }
@@ -1505,12 +1740,18 @@ fn documents(r: &PaperResults, findings: &[Finding], figs: &[Fig]) -> (String, S
                     let _ = writeln!(md, "| {} |", row.join(" | "));
                     html.push_str("<tr>");
                     for c in &row {
-                        let _ = write!(html, "<td>{}</td>", escape(c));
+                        // Numbers never wrap; only prose cells (long, with spaces) do.
+                        let class = if c.chars().count() > 40 && c.contains(' ') {
+                            " class=\"text\""
+                        } else {
+                            ""
+                        };
+                        let _ = write!(html, "<td{class}>{}</td>", escape(c));
                     }
                     html.push_str("</tr>\n");
                 }
                 md.push('\n');
-                html.push_str("</tbody></table>\n");
+                html.push_str("</tbody></table></div>\n");
             }
             Block::Figure(file, caption) => {
                 let _ = writeln!(
@@ -1521,7 +1762,7 @@ fn documents(r: &PaperResults, findings: &[Finding], figs: &[Fig]) -> (String, S
                 );
                 let _ = writeln!(
                     html,
-                    "<figure><img src=\"figures/{file}.svg\" alt=\"{0}\"><figcaption>{0} (<a href=\"figures/{file}.png\">PNG</a>)</figcaption></figure>",
+                    "<figure><img src=\"figures/{file}.svg\" alt=\"{0}\"><figcaption>{0} (<a href=\"figures/{file}.png\">PNG, 2×</a>)</figcaption></figure>",
                     escape(&caption)
                 );
             }

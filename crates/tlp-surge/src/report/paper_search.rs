@@ -142,7 +142,7 @@ pub fn search_records() -> Vec<f64> {
 }
 
 /// Record starts of the search [s].
-pub const STARTS: [f64; 3] = [0.0, 50.0, 100.0];
+pub const STARTS: [f64; 4] = [0.0, 50.0, 100.0, 200.0];
 /// Sampling steps of the search [s].
 pub const SAMPLING: [f64; 3] = [0.01, 0.05, 0.1];
 /// Heun steps of the search [s].
@@ -327,6 +327,7 @@ pub struct Decoded {
     /// The numerical (Heun) reading n and the HPM and ODM readings m with
     /// [`paper_percent`]`(m, n)` equal to the printed pair, n nearest `expected`; `None` when no
     /// two-decimal triple gives both printed numbers.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub readings: Option<(f64, f64, f64)>,
     /// The numerical value the decoding was centred on (our accurate-procedure Heun value).
     pub expected: f64,
