@@ -17,8 +17,19 @@ mod tol {
     pub const DFT: f64 = 1e-12;
     /// On-bin tone amplitude.
     pub const ON_BIN: f64 = 1e-12;
-    /// Accurate procedure on noiseless tones: relative frequency and amplitude errors.
-    pub const ACCURATE: f64 = 1e-6;
+    /// Accurate procedure on noiseless off-bin tones sampled exactly: relative frequency and
+    /// amplitude errors (module doc, "Measured accuracy").
+    pub const NOISELESS: f64 = 1e-11;
+    /// The paper's forced case: the lines at W and 3W, relative frequency error.
+    pub const FORCED_LINE: f64 = 1e-10;
+    /// The paper's forced case: combination tones n alpha + m W, relative to the tone.
+    pub const COMBINATION: f64 = 1e-9;
+    /// The free case sampled exactly, first three harmonics: relative frequency error.
+    pub const FREE_FREQUENCY: f64 = 1e-10;
+    /// The free case sampled exactly, first three harmonics: relative amplitude error.
+    pub const FREE_AMPLITUDE: f64 = 1e-9;
+    /// Noisy tones: every error within this many predicted standard deviations.
+    pub const SIGMAS: f64 = 5.0;
 }
 
 /// splitmix64: a fixed-seed generator so the "random" series are reproducible.
@@ -34,6 +45,12 @@ impl Rng {
     }
     fn series(&mut self, n: usize) -> Vec<f64> {
         (0..n).map(|_| self.next_f64()).collect()
+    }
+    /// A standard normal deviate (Box-Muller).
+    fn gaussian(&mut self) -> f64 {
+        let u = 0.5 * (self.next_f64() + 1.0);
+        let v = 0.5 * (self.next_f64() + 1.0);
+        (-2.0 * (1.0 - u).ln()).sqrt() * (TAU * v).cos()
     }
 }
 
@@ -193,8 +210,8 @@ fn off_bin_single_tone_accurate_and_paper() {
         rel(acc[0].frequency, w),
         rel(acc[0].amplitude, amp)
     );
-    assert!(rel(acc[0].frequency, w) < tol::ACCURATE);
-    assert!(rel(acc[0].amplitude, amp) < tol::ACCURATE);
+    assert!(rel(acc[0].frequency, w) < tol::NOISELESS);
+    assert!(rel(acc[0].amplitude, amp) < tol::NOISELESS);
 
     let paper = analyzer.series_peaks(&x, dt, Procedure::Paper, 1).unwrap();
     let err = (paper[0].frequency - w).abs();
@@ -232,7 +249,7 @@ fn paper_frequency_error_bounded_by_half_the_bin_spacing_for_many_record_lengths
         let a = analyzer
             .series_peaks(&x, dt, Procedure::Accurate, 1)
             .unwrap();
-        assert!(rel(a[0].frequency, w) < tol::ACCURATE);
+        assert!(rel(a[0].frequency, w) < tol::NOISELESS);
     }
     eprintln!("paper: worst frequency error over T = 50..400 s: {worst:.3} bin");
 }
@@ -253,8 +270,8 @@ fn two_off_bin_tones() {
             rel(p.frequency, w),
             rel(p.amplitude, a)
         );
-        assert!(rel(p.frequency, w) < tol::ACCURATE);
-        assert!(rel(p.amplitude, a) < tol::ACCURATE);
+        assert!(rel(p.frequency, w) < tol::NOISELESS);
+        assert!(rel(p.amplitude, a) < tol::NOISELESS);
     }
     let bin = TAU / (n as f64 * dt);
     let paper = analyzer.series_peaks(&x, dt, Procedure::Paper, 2).unwrap();
@@ -275,7 +292,7 @@ fn weak_second_tone_ratio_one_to_0_05_is_found() {
         .series_peaks(&x, dt, Procedure::Accurate, 1)
         .unwrap();
     assert_eq!(one.len(), 1);
-    assert!(rel(one[0].frequency, 1.1734) < tol::ACCURATE);
+    assert!(rel(one[0].frequency, 1.1734) < tol::NOISELESS);
     let two = analyzer
         .series_peaks(&x, dt, Procedure::Accurate, 5)
         .unwrap();
@@ -286,8 +303,8 @@ fn weak_second_tone_ratio_one_to_0_05_is_found() {
             rel(p.frequency, w),
             rel(p.amplitude, a)
         );
-        assert!(rel(p.frequency, w) < tol::ACCURATE);
-        assert!(rel(p.amplitude, a) < tol::ACCURATE);
+        assert!(rel(p.frequency, w) < tol::NOISELESS);
+        assert!(rel(p.amplitude, a) < tol::NOISELESS);
     }
 }
 
@@ -303,35 +320,91 @@ fn accurate_ignores_a_mean_offset() {
         .series_peaks(&x, dt, Procedure::Accurate, 4)
         .unwrap();
     assert_eq!(p.len(), 1, "{p:?}");
-    assert!(rel(p[0].frequency, 0.9) < tol::ACCURATE && rel(p[0].amplitude, 0.5) < tol::ACCURATE);
+    assert!(rel(p[0].frequency, 0.9) < tol::NOISELESS && rel(p[0].amplitude, 0.5) < tol::NOISELESS);
+}
+
+/// Predicted standard deviations (frequency [rad/s], amplitude) of the Hann-weighted
+/// least-squares estimates of a tone of amplitude `amp` in white noise of standard deviation
+/// `sigma`, N samples every `dt` s, to first order in sigma for separated tones.
+///
+/// Derivation: the fit minimises sum w_n r_n^2 with w_n = sin^2(pi (n + 1/2) / N) and
+/// tau_n = (n - (N-1)/2) dt. Linearised, an estimate p solves sum w d_n (e_n - d_n dp) = 0 for
+/// noise e and the model's derivative d_n, so var(dp) = sigma^2 sum w^2 d^2 / (sum w d^2)^2
+/// when p decouples from the other parameters (it does here: the grid is symmetric and the
+/// tones are separated). For the amplitude along the phase, d_n = cos(w tau_n + phi) with mean
+/// square 1/2: var(A) = 2 sigma^2 sum w^2 / (sum w)^2. For the frequency,
+/// d_n = -A tau_n sin(w tau_n + phi): var(w) = 2 sigma^2 sum w^2 tau^2 / (A^2 (sum w tau^2)^2).
+/// (With w = 1 these are the Cramer-Rao bounds 2 sigma^2 / N and 24 sigma^2 / (A^2 N^3 dt^2).)
+fn hann_ls_std(n: usize, dt: f64, amp: f64, sigma: f64) -> (f64, f64) {
+    let (mut s1, mut s2, mut t1, mut t2) = (0.0, 0.0, 0.0, 0.0);
+    for k in 0..n {
+        let w = (PI * (k as f64 + 0.5) / n as f64).sin().powi(2);
+        let tau = (k as f64 - (n as f64 - 1.0) / 2.0) * dt;
+        s1 += w;
+        s2 += w * w;
+        t1 += w * tau * tau;
+        t2 += w * w * tau * tau;
+    }
+    let frequency = (2.0 * sigma * sigma * t2 / (amp * amp * t1 * t1)).sqrt();
+    let amplitude = (2.0 * sigma * sigma * s2 / (s1 * s1)).sqrt();
+    (frequency, amplitude)
 }
 
 #[test]
-fn noisy_tone_frequency_error_near_the_cramer_rao_bound() {
-    // Tone of amplitude 1 plus uniform noise of standard deviation s = 0.01/sqrt(3). For one
-    // sinusoid in white noise the least-squares frequency has standard deviation
-    // sqrt(12 s^2 / (A^2 N^3 dt^2)) (Rife & Boorstyn 1974), here 1.6e-6 rad/s.
-    let (n, dt, w) = (4000, 0.05, 1.1734);
-    let mut rng = Rng(3);
-    let x: Vec<f64> = tone(n, dt, &[(w, 1.0, 0.2)])
-        .iter()
-        .map(|v| v + 0.01 * rng.next_f64())
-        .collect();
-    let sigma = 0.01 / 3f64.sqrt();
-    let bound = (12.0 * sigma * sigma / ((n as f64).powi(3) * dt * dt)).sqrt();
+fn noisy_tones_errors_match_the_predicted_least_squares_scatter() {
+    // One and two off-bin tones in Gaussian white noise, 40 fixed-seed realisations each. Every
+    // error must lie within tol::SIGMAS predicted standard deviations, and the RMS error over
+    // the realisations within [0.6, 1.5] of the prediction (chi-square with 40 degrees of
+    // freedom: the RMS ratio lies in [0.75, 1.25] with probability 0.98), i.e. the fit is
+    // unbiased and as efficient as the weighted least squares it implements.
+    let (n, dt) = (4000, 0.05);
+    type Tones = Vec<(f64, f64, f64)>;
+    let cases: [(&str, Tones, f64); 3] = [
+        ("one tone", vec![(1.1734, 1.0, 0.2)], 0.01),
+        ("one tone, more noise", vec![(1.1734, 1.0, 0.2)], 0.1),
+        (
+            "two tones",
+            vec![(1.1734, 1.0, 0.3), (2.0517, 0.3, -1.1)],
+            0.01,
+        ),
+    ];
+    let realisations = 40;
     let mut analyzer = SpectrumAnalyzer::new();
-    let p = analyzer
-        .series_peaks(&x, dt, Procedure::Accurate, 3)
-        .unwrap();
-    let err = (p[0].frequency - w).abs();
-    eprintln!(
-        "noisy tone: frequency error {err:.2e} rad/s (CRB sigma {bound:.2e}), \
-         amplitude error {:.2e}",
-        (p[0].amplitude - 1.0).abs()
-    );
-    assert!(err < 6.0 * bound);
-    assert!((p[0].amplitude - 1.0).abs() < 1e-3);
-    assert!(p.iter().skip(1).all(|q| q.amplitude < 1e-3), "{p:?}");
+    for (seed, (name, terms, sigma)) in cases.into_iter().enumerate() {
+        let mut rng = Rng(17 + seed as u64);
+        let clean = tone(n, dt, &terms);
+        let mut sum_sq = vec![(0.0, 0.0); terms.len()];
+        for _ in 0..realisations {
+            let x: Vec<f64> = clean.iter().map(|v| v + sigma * rng.gaussian()).collect();
+            let p = analyzer
+                .series_peaks(&x, dt, Procedure::Accurate, 5)
+                .unwrap();
+            assert_eq!(p.len(), terms.len(), "{name}: {p:?}");
+            for (j, &(w, amp, _)) in terms.iter().enumerate() {
+                let (sw, sa) = hann_ls_std(n, dt, amp, sigma);
+                let (ew, ea) = (p[j].frequency - w, p[j].amplitude - amp);
+                assert!(
+                    ew.abs() < tol::SIGMAS * sw && ea.abs() < tol::SIGMAS * sa,
+                    "{name}, tone {w}: errors {ew:.2e} rad/s, {ea:.2e} (std {sw:.2e}, {sa:.2e})"
+                );
+                sum_sq[j].0 += ew * ew;
+                sum_sq[j].1 += ea * ea;
+            }
+        }
+        for (j, &(w, amp, _)) in terms.iter().enumerate() {
+            let (sw, sa) = hann_ls_std(n, dt, amp, sigma);
+            let rms_w = (sum_sq[j].0 / realisations as f64).sqrt();
+            let rms_a = (sum_sq[j].1 / realisations as f64).sqrt();
+            eprintln!(
+                "{name} (sigma {sigma}), tone {w}: RMS errors {rms_w:.2e} rad/s \
+                 (predicted {sw:.2e}, ratio {:.2}), {rms_a:.2e} (predicted {sa:.2e}, ratio {:.2})",
+                rms_w / sw,
+                rms_a / sa
+            );
+            assert!((0.6..1.5).contains(&(rms_w / sw)), "{name}: frequency");
+            assert!((0.6..1.5).contains(&(rms_a / sa)), "{name}: amplitude");
+        }
+    }
 }
 
 #[test]
@@ -465,8 +538,11 @@ fn duffing_like_signal_velocity_and_acceleration_follow_the_derivative() {
                 rel(p.frequency, f),
                 rel(p.amplitude, amplitude)
             );
-            assert!(rel(p.frequency, f) < tol::ACCURATE, "{what}: {p:?}");
-            assert!(rel(p.amplitude, amplitude) < tol::ACCURATE, "{what}: {p:?}");
+            assert!(rel(p.frequency, f) < tol::NOISELESS, "{what}: {p:?}");
+            assert!(
+                rel(p.amplitude, amplitude) < tol::NOISELESS,
+                "{what}: {p:?}"
+            );
         }
     };
     expect(&p.displacement, 0, "displacement");
@@ -543,12 +619,24 @@ fn paper_free_case_against_the_fourier_series_of_the_exact_solution() {
         p.displacement[1].amplitude,
         p.displacement[1].frequency
     );
-    assert!(rel(fundamental.frequency, w) < tol::ACCURATE);
-    assert!(rel(fundamental.amplitude, harmonic(0)) < tol::ACCURATE);
-    assert!(rel(p.displacement[1].frequency, 3.0 * w) < tol::ACCURATE);
-    assert!(rel(p.displacement[1].amplitude, harmonic(1)) < 1e-4);
-    assert!(rel(p.velocity[0].amplitude, w * harmonic(0)) < tol::ACCURATE);
-    assert!(rel(p.acceleration[0].amplitude, w * w * harmonic(0)) < tol::ACCURATE);
+    eprintln!(
+        "RK4 free case: rel errors w {:.1e}, a1 {:.1e}, 3w {:.1e}, a3 {:.1e}, v1 {:.1e}, a1 {:.1e}",
+        rel(fundamental.frequency, w),
+        rel(fundamental.amplitude, harmonic(0)),
+        rel(p.displacement[1].frequency, 3.0 * w),
+        rel(p.displacement[1].amplitude, harmonic(1)),
+        rel(p.velocity[0].amplitude, w * harmonic(0)),
+        rel(p.acceleration[0].amplitude, w * w * harmonic(0)),
+    );
+    // The RK4 error (h = 0.005 s) limits these: its phase error, about (w h)^4 w / 120 =
+    // 1e-11 rad/s, shifts the frequencies (measured 1.8e-11 relative); amplitudes measured
+    // 4e-12 (fundamental) and 3e-10 (third harmonic).
+    assert!(rel(fundamental.frequency, w) < 5e-11);
+    assert!(rel(fundamental.amplitude, harmonic(0)) < 1e-10);
+    assert!(rel(p.displacement[1].frequency, 3.0 * w) < 5e-11);
+    assert!(rel(p.displacement[1].amplitude, harmonic(1)) < 1e-9);
+    assert!(rel(p.velocity[0].amplitude, w * harmonic(0)) < 1e-10);
+    assert!(rel(p.acceleration[0].amplitude, w * w * harmonic(0)) < 1e-10);
 
     // The paper's reading of the same motion over T = 100 s: bin 19 = 1.1938 rad/s (their
     // "1.19 rad/s"), while the exact value is 1.1708.
@@ -564,6 +652,74 @@ fn paper_free_case_against_the_fourier_series_of_the_exact_solution() {
         paper[0]
     );
     assert!((paper[0].frequency - 19.0 * TAU / 100.0).abs() < 1e-12);
+}
+
+#[test]
+fn paper_free_case_sampled_exactly_first_three_harmonics() {
+    // The exact solution x = A cn(w0 t, m) sampled every 0.05 s over 200 s (no integrator
+    // error). Oracles for its odd harmonics (2j+1) W, j = 0, 1, 2: the frequency
+    // W = pi w0 / (2 K(m)) and the nome-series amplitudes
+    // A (2 pi / (sqrt(m) K)) q^(j+1/2) / (1 + q^(2j+1)), computed here from a test-local AGM,
+    // and cross-checked against a direct projection of the library's elliptic functions over
+    // one period (trapezoidal rule on a periodic analytic function: exact to rounding).
+    use tlp_surge::solve::exact::ExactFree;
+    let (wn, eps, amp) = (1.0_f64, 0.5_f64, 1.0_f64);
+    let w0 = (wn * wn + eps * amp * amp).sqrt();
+    let m = eps * amp * amp / (2.0 * w0 * w0);
+    let (k, kp) = (ellip_k(m), ellip_k(1.0 - m));
+    let q = (-PI * kp / k).exp();
+    let w = PI * w0 / (2.0 * k);
+    let harmonic =
+        |j: i32| amp * TAU / (m.sqrt() * k) * q.powf(j as f64 + 0.5) / (1.0 + q.powi(2 * j + 1));
+    let exact = ExactFree::new(&tlp_surge::samples::paper_free(), amp).unwrap();
+    assert!(rel(exact.frequency(), w) < 1e-14);
+    let points = 256;
+    let period = TAU / w;
+    for j in 0..3 {
+        let f = (2 * j + 1) as f64 * w;
+        let projection: f64 = (0..points)
+            .map(|i| {
+                let t = period * i as f64 / points as f64;
+                exact.sample(t).x * (f * t).cos()
+            })
+            .sum::<f64>()
+            * 2.0
+            / points as f64;
+        assert!(
+            (projection - harmonic(j)).abs() < 1e-14,
+            "harmonic {j}: projection {projection} vs nome series {}",
+            harmonic(j)
+        );
+    }
+
+    let traj = exact.trajectory(&OutputGrid::new(200.0, 0.05).unwrap());
+    let mut analyzer = SpectrumAnalyzer::new();
+    let p = analyzer.peaks(&traj, Procedure::Accurate, 3).unwrap();
+    for (name, peaks, power) in [
+        ("x", &p.displacement, 0),
+        ("v", &p.velocity, 1),
+        ("a", &p.acceleration, 2),
+    ] {
+        assert_eq!(peaks.len(), 3, "{name}: {peaks:?}");
+        for (j, q) in peaks.iter().enumerate() {
+            let f = (2 * j + 1) as f64 * w;
+            let want = harmonic(j as i32) * f.powi(power);
+            eprintln!(
+                "exact free case, {name}, harmonic {}: rel errors frequency {:.1e}, amplitude {:.1e}",
+                2 * j + 1,
+                rel(q.frequency, f),
+                rel(q.amplitude, want)
+            );
+            assert!(
+                rel(q.frequency, f) < tol::FREE_FREQUENCY,
+                "{name}: {q:?} vs {f}"
+            );
+            assert!(
+                rel(q.amplitude, want) < tol::FREE_AMPLITUDE,
+                "{name}: {q:?} vs {want}"
+            );
+        }
+    }
 }
 
 #[test]
@@ -786,112 +942,101 @@ fn paper_forced_trajectory() -> Trajectory {
     .trajectory
 }
 
-/// Test-local Hann reading of a peak near `omega`: the largest bin within 2 bins of it, and the
-/// ratio interpolation for the Hann main lobe, r = a[k+1]/a[k] = (1 + d)/(2 - d), amplitude
-/// a[k] (1 - d^2) pi d / sin(pi d).
-fn hann_reading(s: &Spectrum, omega: f64) -> Peak {
-    let centre = (omega / s.resolution).round() as usize;
-    let k = (centre - 2..=centre + 2)
-        .max_by(|&i, &j| s.amplitude[i].total_cmp(&s.amplitude[j]))
-        .unwrap();
-    let (l, c, r) = (s.amplitude[k - 1], s.amplitude[k], s.amplitude[k + 1]);
-    let (ratio, sign) = if r >= l { (r / c, 1.0) } else { (l / c, -1.0) };
-    let d: f64 = sign * (2.0 * ratio - 1.0) / (ratio + 1.0);
-    let gain = if d.abs() < 1e-12 {
-        1.0
-    } else {
-        (PI * d).sin() / (PI * d) / (1.0 - d * d)
-    };
-    Peak {
-        frequency: (k as f64 + d) * s.resolution,
-        amplitude: c / gain,
-    }
-}
-
 #[test]
-fn paper_forced_case_peaks_are_sane() {
+fn paper_forced_case_lines_at_their_exact_frequencies() {
+    // Undamped, forced from rest: the response is quasi-periodic with lines at n alpha + m W,
+    // alpha the perturbed free frequency. Oracles: the forcing line is at W = 2 rad/s and its
+    // third harmonic at 3W = 6 rad/s exactly (the forcing is an explicit function of t); every
+    // combination tone lies at n alpha + m W exactly, with the same alpha in x, v and a; and
+    // v = x', a = v', so a line of amplitude X in x reads omega X in v and omega^2 X in a.
     use tlp_surge::solve::hpm::forced::{HpmForced, RootSearch};
     let duffing = tlp_surge::samples::paper_forced();
-    let alpha = HpmForced::new(&duffing, &RootSearch::for_duffing(&duffing))
+    let hpm_alpha = HpmForced::new(&duffing, &RootSearch::for_duffing(&duffing))
         .unwrap()
         .alpha();
-    assert!((alpha - 1.0707).abs() < 1e-3, "HPM alpha {alpha}");
+    assert!((hpm_alpha - 1.0707).abs() < 1e-3, "HPM alpha {hpm_alpha}");
     let traj = paper_forced_trajectory();
     let dt = traj.output_dt;
     let bin = TAU / (traj.x.len() as f64 * dt);
     let mut analyzer = SpectrumAnalyzer::new();
-    let p = analyzer.peaks(&traj, Procedure::Accurate, 6).unwrap();
-    for (name, series, peaks) in [
-        ("x", &traj.x, &p.displacement),
-        ("v", &traj.v, &p.velocity),
-        ("a", &traj.a, &p.acceleration),
+    let p = analyzer.peaks(&traj, Procedure::Accurate, 16).unwrap();
+    let line = |peaks: &[Peak], f: f64| -> Peak {
+        *peaks
+            .iter()
+            .find(|q| (q.frequency - f).abs() < 0.5 * bin)
+            .unwrap_or_else(|| panic!("no line near {f} rad/s in {peaks:?}"))
+    };
+    // alpha: the strongest line other than W, in the displacement.
+    let alpha = p
+        .displacement
+        .iter()
+        .find(|q| (q.frequency - 2.0).abs() > bin)
+        .unwrap()
+        .frequency;
+    assert!(
+        rel(alpha, hpm_alpha) < 0.02,
+        "alpha {alpha} vs HPM {hpm_alpha}"
+    );
+    for (name, series, peaks, power) in [
+        ("x", &traj.x, &p.displacement, 0),
+        ("v", &traj.v, &p.velocity, 1),
+        ("a", &traj.a, &p.acceleration, 2),
     ] {
-        assert_eq!(peaks.len(), 6, "{name}: {peaks:?}");
+        assert!(peaks.len() >= 10, "{name}: {peaks:?}");
         let mean = series.iter().sum::<f64>() / series.len() as f64;
-        let centred: Vec<f64> = series.iter().map(|v| v - mean).collect();
-        let swing = centred.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-        let spectrum = analyzer
-            .amplitude_spectrum(&centred, dt, Window::Hann)
-            .unwrap();
+        let swing = series.iter().fold(0.0_f64, |m, v| m.max((v - mean).abs()));
         for q in peaks.iter() {
-            let h = hann_reading(&spectrum, q.frequency);
-            eprintln!(
-                "forced {name}: accurate {:.9} rad/s {:.9e}; Hann {:.9} rad/s {:.9e}",
-                q.frequency, q.amplitude, h.frequency, h.amplitude
-            );
             // No spurious component near DC, and no amplitude beyond the motion's own swing.
             assert!(q.frequency > bin, "{name}: near-DC peak {q:?}");
             assert!(
                 q.amplitude <= swing,
                 "{name}: {q:?} exceeds the swing {swing}"
             );
-            // The fit agrees with the Hann reading of the same peak (the weak tones are
-            // perturbed by the leakage of the strong ones at the 1e-4 level).
-            assert!(
-                (q.frequency - h.frequency).abs() < 0.01 * bin,
-                "{name}: {q:?} vs Hann {h:?}"
+        }
+        for (f, what) in [(2.0, "W"), (6.0, "3W")] {
+            let q = line(peaks, f);
+            eprintln!(
+                "forced {name}, {what}: {:.12} rad/s (rel error {:.1e}), amplitude {:.6e}",
+                q.frequency,
+                rel(q.frequency, f),
+                q.amplitude
             );
             assert!(
-                rel(q.amplitude, h.amplitude) < 1e-3,
-                "{name}: {q:?} vs Hann {h:?}"
+                rel(q.frequency, f) < tol::FORCED_LINE,
+                "{name}, {what}: {q:?}"
             );
         }
-        // The two strongest tones: the forcing frequency W = 2 rad/s exactly (an undamped
-        // linear-in-forcing response locks to it) and the perturbed free frequency, near the
-        // HPM alpha (the HPM is a first-order approximation: within a few percent).
-        let mut top: Vec<Peak> = peaks[..2].to_vec();
-        top.sort_by(|a, b| a.frequency.total_cmp(&b.frequency));
-        assert!((top[1].frequency - 2.0).abs() < 1e-5, "{name}: {top:?}");
-        assert!(rel(top[0].frequency, alpha) < 0.02, "{name}: {top:?}");
-        // Combination tones of the cubic, at their own frequencies (2 alpha - W ~ 0.13 rad/s
-        // is not taken for DC).
-        let perturbed = top[0].frequency;
-        let combination = 2.0 * perturbed - 2.0;
-        assert!(
-            peaks
-                .iter()
-                .any(|q| (q.frequency - (4.0 - perturbed)).abs() < 1e-3 * bin),
-            "{name}: no 2W - alpha tone in {peaks:?}"
-        );
-        if name != "a" {
-            assert!(
-                peaks
-                    .iter()
-                    .any(|q| (q.frequency - combination).abs() < 1e-3 * bin),
-                "{name}: no 2 alpha - W tone in {peaks:?}"
+        // Combination tones at their own frequencies (2 alpha - W ~ 0.13 rad/s is not taken
+        // for DC), with the alpha of the displacement.
+        for (na, nw) in [
+            (1, 0),
+            (2, -1),
+            (-1, 2),
+            (-3, 2),
+            (2, 1),
+            (3, 0),
+            (1, 2),
+            (5, -2),
+            (-4, 3),
+            (4, -1),
+        ] {
+            let f = na as f64 * alpha + nw as f64 * 2.0;
+            let q = line(peaks, f);
+            eprintln!(
+                "forced {name}, {na} alpha + {nw} W: error {:.1e} bin, amplitude {:.3e}",
+                (q.frequency - f) / bin,
+                q.amplitude
             );
-        }
-    }
-    // Velocity and acceleration peaks are the displacement's times omega and omega^2.
-    for (power, peaks) in [(1, &p.velocity), (2, &p.acceleration)] {
-        for d in &p.displacement[..2] {
-            let q = peaks
-                .iter()
-                .find(|q| (q.frequency - d.frequency).abs() < 1e-3 * bin)
-                .unwrap();
             assert!(
-                rel(q.amplitude, d.frequency.powi(power) * d.amplitude) < 1e-4,
-                "{q:?} vs {d:?}"
+                rel(q.frequency, f) < tol::COMBINATION,
+                "{name}: {na} alpha + {nw} W = {f}: {q:?} (rel {:.1e})",
+                rel(q.frequency, f)
+            );
+            // The derivative relation, to the integrator's accuracy.
+            let d = line(&p.displacement, f);
+            assert!(
+                rel(q.amplitude, d.amplitude * f.powi(power)) < 1e-6,
+                "{name}: {q:?} vs displacement {d:?}"
             );
         }
     }

@@ -44,24 +44,56 @@
 //! between 1.17 (HPM) and 1.19 (MEM), 0.02 rad/s, is a third of a bin at T = 100 s: such readings
 //! cannot resolve it. [`Procedure::Accurate`] gives resolution-independent values.
 //!
-//! # Measured accuracy of [`Procedure::Accurate`] (tests/spectral.rs)
+//! # How [`Procedure::Accurate`] works, and why it does not bias a line
 //!
-//! * Noiseless off-bin tones (one, two, and 1 : 0.05), 200 s at dt = 0.05 s: frequency exact to
-//!   the last bit in these cases, amplitude to 1e-14 relative; the Hann interpolation alone that
-//!   starts the fit is good to about 3e-8 relative in frequency for an isolated tone and 5e-5
-//!   for the weak tone of the 1 : 0.05 pair.
-//! * The paper's free case integrated by RK4 (h = 0.005 s, 200 s), against the Fourier series of
-//!   the exact cn solution: fundamental frequency 3e-12, its amplitude 3e-10, third harmonic
-//!   amplitude 5e-8 relative (the RK4 error).
-//! * A unit tone in uniform noise of standard deviation 0.0058: frequency error 1.1e-6 rad/s,
-//!   within the Cramer-Rao standard deviation 1.6e-6 rad/s.
+//! 1. The Hann spectrum of the series (mean removed) gives the local maxima above the leakage
+//!    floor: [`FIT_RELATIVE_THRESHOLD`] of the largest and [`NOISE_FLOOR_FACTOR`] times the
+//!    median bin, at least [`MIN_SEPARATION_BINS`] apart, at most [`MAX_FIT_COMPONENTS`].
+//! 2. Each is read by Hann interpolation (three bins): the starting value, good to ~3e-8
+//!    relative in frequency for an isolated tone, worse next to strong lines.
+//! 3. **All** of them are modelled in one least-squares fit of `c + sum (a_i cos + b_i sin)` to
+//!    the raw series, **weighted by a Hann window** centred on the record: the frequencies of
+//!    the tones above [`FREQUENCY_FIT_THRESHOLD`] of the largest are fitted, weaker ones are
+//!    held at their interpolated frequencies (only their amplitudes and phases are fitted).
+//!    Modelling every detected line removes its content from the residual; the weight makes
+//!    whatever remains (lines below the floor, noise) leak into a fitted line as through a
+//!    Hann window, with a bias falling as 1/d^3 with the distance d in bins, instead of the 1/d
+//!    of an unweighted fit (see the fit's notes in `fit.rs`).
+//! 4. The `max_peaks` largest fitted tones above [`RELATIVE_THRESHOLD`] are reported.
+//!
+//! In white noise of standard deviation sigma, a tone of amplitude A fitted from N samples
+//! every dt seconds has, to first order in sigma, standard deviations
+//! `sqrt(2 sigma^2 S(w^2 tau^2) / (A^2 S(w tau^2)^2))` rad/s in frequency and
+//! `sqrt(2 sigma^2 S(w^2) / S(w)^2)` in amplitude (S a sum over the samples, w the weights,
+//! tau the time from mid-record): 1.53 and 1.22 times the Cramer-Rao bounds
+//! `sqrt(24 sigma^2 / (A^2 N^3 dt^2))` and `sqrt(2 sigma^2 / N)` of an unweighted fit, the
+//! price of the leakage suppression.
+//!
+//! # Measured accuracy of [`Procedure::Accurate`] (asserted in tests/spectral.rs)
+//!
+//! * Noiseless off-bin tones sampled exactly (one; two; 1 : 0.05; a tone and its third
+//!   harmonic), 200 s at dt = 0.05 s: frequency and amplitude to 1e-11 relative (measured
+//!   1e-13 or better).
+//! * The paper's free case **sampled exactly** (x = A cn, 200 s at dt = 0.05 s), against the
+//!   nome series of its Fourier coefficients: the first three harmonics W, 3W, 5W in x, v and
+//!   a to 1e-10 relative in frequency (measured 1e-14) and 1e-9 in amplitude (measured 8e-12,
+//!   for the 5W line of x at 1.3e-4 of the fundamental).
+//! * The same motion integrated by RK4 (h = 0.005 s): the fundamental to 5e-11 in frequency
+//!   (measured 1.8e-11: the RK4 phase error itself, about (w h)^4 w / 120) and 1e-10 in
+//!   amplitude, the third harmonic to 1e-9 in amplitude.
 //! * The paper's forced case (W = 2 rad/s from rest, DOP853, 1000 s at dt = 0.01 s, 100001
-//!   samples): displacement tones at 2.000000 (0.3481 m), 1.062753 (0.3314 m, the perturbed
-//!   free frequency, 0.7 % below the HPM alpha 1.0707) and 2 alpha - W = 0.125506 rad/s
-//!   (0.0127 m), then 2W - 3 alpha, 2W - alpha, 2 alpha + W; against the Hann reading the two
-//!   strongest agree to 4e-6 bin in frequency and 1e-6 in amplitude, all six to 1e-3 bin and
-//!   2e-4; no component within a bin of DC. The fit of 10 tones to the three series takes
-//!   about 50 ms (release build).
+//!   samples): the forcing line at W and the 3W line in x, v and a to 1e-10 relative in
+//!   frequency (measured 4e-13 or better; the Hann interpolation alone is off by 1.2e-9 at 3W
+//!   in x); ten combination tones n alpha + m W (alpha = 1.062753 rad/s, the perturbed free
+//!   frequency, 0.7 % below the HPM alpha 1.0707) at their exact combination frequencies to
+//!   1e-9 relative (measured 5e-8 bin or better), the same in x, v and a, with the v and a
+//!   amplitudes omega and omega^2 times those of x to 1e-6.
+//! * One and two tones in Gaussian white noise, 40 realisations each: every error within 5
+//!   predicted standard deviations (formulas above) and the RMS errors within 0.86 to 1.07 of
+//!   them.
+//! * Cost: O(N K) per Gauss-Newton iteration for N samples and K modelled tones; the forced
+//!   case above (about 30 tones per series) takes about 0.3 s for x, v and a together
+//!   (release build), a single tone in 4000 samples well under a millisecond.
 
 //! # Example
 //!
@@ -87,8 +119,9 @@ mod window;
 pub use fft::{Spectrum, SpectrumAnalyzer, MIN_SAMPLES};
 pub use peaks::{find_peaks, Peak};
 pub use procedure::{
-    Peaks, Procedure, EXTRA_FIT_COMPONENTS, MAX_DRIFT_BINS, MAX_FIT_COMPONENTS, MIN_FREQUENCY_BINS,
-    MIN_SEPARATION_BINS, NOISE_FLOOR_FACTOR, RELATIVE_THRESHOLD,
+    Peaks, Procedure, FIT_RELATIVE_THRESHOLD, FREQUENCY_FIT_THRESHOLD, MAX_DRIFT_BINS,
+    MAX_FIT_COMPONENTS, MIN_FREQUENCY_BINS, MIN_SEPARATION_BINS, NOISE_FLOOR_FACTOR,
+    RELATIVE_THRESHOLD,
 };
 pub use window::Window;
 

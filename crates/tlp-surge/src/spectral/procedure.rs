@@ -2,7 +2,7 @@
 //! accurate, resolution-independent estimate.
 
 use super::fft::check_series;
-use super::fit::fit_sinusoids;
+use super::fit::{fit_sinusoids, hann_weights, Bounds};
 use super::peaks::{find_peaks, hann_interpolate, screened_maxima};
 use super::{Peak, SpectralError, SpectrumAnalyzer, Window};
 use crate::error::{positive, InvalidParameter};
@@ -11,23 +11,31 @@ use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::str::FromStr;
 
-/// Peaks weaker than this fraction of the largest are ignored by [`Procedure::Accurate`].
+/// Peaks weaker than this fraction of the largest are not reported by [`Procedure::Accurate`]
+/// (they are still modelled by its fit, down to [`FIT_RELATIVE_THRESHOLD`]).
 pub const RELATIVE_THRESHOLD: f64 = 1e-4;
-/// [`Procedure::Accurate`] also ignores peaks below this multiple of the median bin of the
-/// spectrum, an estimate of the noise floor (noise alone exceeds 10 times its median amplitude
-/// with probability about e^-69 per bin for Gaussian noise, so noise maxima are not fitted).
+/// [`Procedure::Accurate`] models every detected tone down to this fraction of the largest
+/// (and above the noise floor set by [`NOISE_FLOOR_FACTOR`]), so that weak lines do not leak
+/// into the fitted ones; only those above [`RELATIVE_THRESHOLD`] are reported.
+pub const FIT_RELATIVE_THRESHOLD: f64 = 1e-10;
+/// [`Procedure::Accurate`] fits the frequencies of the tones above this fraction of the
+/// largest; weaker modelled tones are held at their interpolated frequencies (their amplitudes
+/// and phases are fitted), which takes their content out of the residual without making the
+/// problem ill-conditioned. At most [`RELATIVE_THRESHOLD`], so that every reported peak has a
+/// fitted frequency.
+pub const FREQUENCY_FIT_THRESHOLD: f64 = 1e-6;
+/// [`Procedure::Accurate`] ignores peaks below this multiple of the median bin of the
+/// spectrum, an estimate of the noise (or leakage) floor: noise alone exceeds 10 times its
+/// median amplitude with probability e^-69 per bin for Gaussian noise (Rayleigh-distributed bin
+/// amplitudes), so noise maxima are not fitted.
 pub const NOISE_FLOOR_FACTOR: f64 = 10.0;
 /// [`Procedure::Accurate`] takes a local maximum for a tone only this many bins or more from
 /// every larger one (the Hann main lobe is 4 bins wide, 2 on each side).
 pub const MIN_SEPARATION_BINS: usize = 3;
-/// Largest number of sinusoids fitted jointly by [`Procedure::Accurate`] (more when
-/// `max_peaks` asks for more).
-pub const MAX_FIT_COMPONENTS: usize = 16;
-/// [`Procedure::Accurate`] fits jointly the `max_peaks + EXTRA_FIT_COMPONENTS` strongest
-/// detected tones (at most [`MAX_FIT_COMPONENTS`] unless `max_peaks` is larger), so that the
-/// strongest weaker neighbours do not bias the reported ones; weaker tones are left in the
-/// residual.
-pub const EXTRA_FIT_COMPONENTS: usize = 4;
+/// Largest number of sinusoids modelled jointly by [`Procedure::Accurate`] (more when
+/// `max_peaks` asks for more): the strongest detected tones above the thresholds; weaker ones
+/// are left in the residual, where the Hann weighting of the fit keeps their leakage down.
+pub const MAX_FIT_COMPONENTS: usize = 32;
 /// [`Procedure::Accurate`] ignores tones below this many bins (frequency below
 /// `MIN_FREQUENCY_BINS * 2 pi / (N dt)` rad/s): within a bin of DC a sinusoid cannot be told
 /// from the constant and a slow drift over the record, and its fitted amplitude is meaningless.
@@ -56,12 +64,13 @@ pub enum Procedure {
     /// and up to 36 % (scalloping loss) in amplitude.
     Paper,
     /// Each quantity's own Hann spectrum (mean removed), local maxima screened by
-    /// [`RELATIVE_THRESHOLD`], [`NOISE_FLOOR_FACTOR`], [`MIN_SEPARATION_BINS`] and
-    /// [`MIN_FREQUENCY_BINS`], Hann interpolation, then a joint nonlinear least-squares fit of
-    /// the strongest `max_peaks + `[`EXTRA_FIT_COMPONENTS`] detected sinusoids plus a constant
-    /// to the raw series: accurate to the limit of the data, independent of the bin spacing.
-    /// The fit costs O(N K) per Gauss-Newton iteration for N samples and K tones (a few
-    /// iterations from the interpolated start).
+    /// [`FIT_RELATIVE_THRESHOLD`], [`NOISE_FLOOR_FACTOR`], [`MIN_SEPARATION_BINS`] and
+    /// [`MIN_FREQUENCY_BINS`], Hann interpolation, then a joint Hann-weighted nonlinear
+    /// least-squares fit of all of them (at most [`MAX_FIT_COMPONENTS`]) plus a constant to the
+    /// raw series; the `max_peaks` largest fitted tones above [`RELATIVE_THRESHOLD`] are
+    /// reported. Accurate to the limit of the data, independent of the bin spacing (see the
+    /// module doc for the measured accuracy). The fit costs O(N K) per Gauss-Newton iteration
+    /// for N samples and K tones (a few iterations from the interpolated start).
     #[default]
     Accurate,
 }
@@ -262,11 +271,11 @@ impl SpectrumAnalyzer {
         let mean = series.iter().sum::<f64>() / series.len() as f64;
         let centred: Vec<f64> = series.iter().map(|x| x - mean).collect();
         let spectrum = self.amplitude_spectrum(&centred, dt, Window::Hann)?;
-        let count = (max_peaks + EXTRA_FIT_COMPONENTS).min(MAX_FIT_COMPONENTS.max(max_peaks));
+        let count = MAX_FIT_COMPONENTS.max(max_peaks);
         let lowest = MIN_FREQUENCY_BINS * spectrum.resolution;
         let bins = screened_maxima(
             &spectrum.amplitude,
-            RELATIVE_THRESHOLD,
+            FIT_RELATIVE_THRESHOLD,
             NOISE_FLOOR_FACTOR,
             MIN_SEPARATION_BINS,
             count + 1,
@@ -278,35 +287,57 @@ impl SpectrumAnalyzer {
             .take(count)
             .collect();
         let mut peaks = refine(series, dt, spectrum.resolution, &starts).unwrap_or(starts);
+        let largest = peaks.iter().fold(0.0_f64, |m, p| m.max(p.amplitude));
+        peaks.retain(|p| p.amplitude >= RELATIVE_THRESHOLD * largest);
         sort_largest_first(&mut peaks);
         peaks.truncate(max_peaks);
         Ok(peaks)
     }
 }
 
-/// Least-squares refinement of the interpolated `starts`, dropping components that the fit
-/// shows to be spurious (singular problem, frequency below [`MIN_FREQUENCY_BINS`] or above
-/// Nyquist, drift over
-/// [`MAX_DRIFT_BINS`] from the start, amplitude under [`RELATIVE_THRESHOLD`] of the largest,
-/// or within half a bin of a larger one) and refitting the rest. `None` when nothing survives.
+/// Hann-weighted least-squares refinement of the interpolated `starts` (largest first): the
+/// frequencies of those above [`FREQUENCY_FIT_THRESHOLD`] of the largest are fitted, the others
+/// held. Drops components that the fit shows to be spurious (singular problem, frequency below
+/// [`MIN_FREQUENCY_BINS`] or above Nyquist, drift over [`MAX_DRIFT_BINS`] from the start,
+/// amplitude under [`FIT_RELATIVE_THRESHOLD`] of the largest, or within half a bin of a larger
+/// one) and refits the rest from where the fit left them. Returns the components with fitted
+/// frequencies, `None` when none survives.
 fn refine(series: &[f64], dt: f64, resolution: f64, starts: &[Peak]) -> Option<Vec<Peak>> {
     let nyquist = std::f64::consts::PI / dt;
-    let mut kept: Vec<Peak> = starts.to_vec();
-    while !kept.is_empty() {
-        let start: Vec<f64> = kept.iter().map(|p| p.frequency).collect();
-        let Some(fit) = fit_sinusoids(series, dt, &start) else {
+    let weight = hann_weights(series.len());
+    let strongest = starts.iter().fold(0.0_f64, |m, p| m.max(p.amplitude));
+    // (interpolated start, current starting frequency, frequency fitted) of each component,
+    // those with fitted frequencies first.
+    let mut kept: Vec<(f64, f64, bool)> = starts
+        .iter()
+        .map(|p| {
+            let free = p.amplitude >= FREQUENCY_FIT_THRESHOLD * strongest;
+            (p.frequency, p.frequency, free)
+        })
+        .collect();
+    kept.sort_by_key(|k| !k.2);
+    while kept.iter().any(|k| k.2) {
+        let centre: Vec<f64> = kept.iter().map(|k| k.0).collect();
+        let start: Vec<f64> = kept.iter().map(|k| k.1).collect();
+        let free = kept.iter().filter(|k| k.2).count();
+        let bounds = Bounds {
+            centre: &centre,
+            max_drift: MAX_DRIFT_BINS * resolution,
+            min_relative: FIT_RELATIVE_THRESHOLD,
+        };
+        let Some(fit) = fit_sinusoids(series, &weight, dt, &start, free, &bounds) else {
             // Singular: drop the weakest start and try again.
             kept.pop();
             continue;
         };
         let largest = fit.iter().fold(0.0_f64, |m, c| m.max(c.amplitude));
         let mut good = vec![true; fit.len()];
-        for (i, c) in fit.iter().enumerate() {
-            let drift = (c.frequency - start[i]).abs() / resolution;
+        for (i, c) in fit.iter().enumerate().take(free) {
+            let drift = (c.frequency - centre[i]).abs() / resolution;
             good[i] = c.frequency >= MIN_FREQUENCY_BINS * resolution
                 && c.frequency < nyquist
                 && drift <= MAX_DRIFT_BINS
-                && c.amplitude >= RELATIVE_THRESHOLD * largest;
+                && c.amplitude >= FIT_RELATIVE_THRESHOLD * largest;
         }
         for i in 0..fit.len() {
             for j in 0..fit.len() {
@@ -323,6 +354,7 @@ fn refine(series: &[f64], dt: f64, resolution: f64, starts: &[Peak]) -> Option<V
         if good.iter().all(|&g| g) {
             return Some(
                 fit.iter()
+                    .take(free)
                     .map(|c| Peak {
                         frequency: c.frequency,
                         amplitude: c.amplitude,
@@ -332,8 +364,8 @@ fn refine(series: &[f64], dt: f64, resolution: f64, starts: &[Peak]) -> Option<V
         }
         kept = kept
             .into_iter()
-            .zip(good)
-            .filter_map(|(p, g)| g.then_some(p))
+            .zip(fit.iter().zip(good))
+            .filter_map(|((origin, _, free), (c, g))| g.then_some((origin, c.frequency, free)))
             .collect();
     }
     None
