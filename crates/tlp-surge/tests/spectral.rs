@@ -359,14 +359,15 @@ fn noisy_tones_errors_match_the_predicted_least_squares_scatter() {
     // unbiased and as efficient as the weighted least squares it implements.
     let (n, dt) = (4000, 0.05);
     type Tones = Vec<(f64, f64, f64)>;
-    let cases: [(&str, Tones, f64); 3] = [
+    // At sigma = 1e-6 the predicted scatter (6e-10 rad/s) is 60 times below the error of the
+    // Hann interpolation that starts the fit (3.5e-8 rad/s): only an unbiased fit passes.
+    let two = vec![(1.1734, 1.0, 0.3), (2.0517, 0.3, -1.1)];
+    let cases: [(&str, Tones, f64); 5] = [
         ("one tone", vec![(1.1734, 1.0, 0.2)], 0.01),
         ("one tone, more noise", vec![(1.1734, 1.0, 0.2)], 0.1),
-        (
-            "two tones",
-            vec![(1.1734, 1.0, 0.3), (2.0517, 0.3, -1.1)],
-            0.01,
-        ),
+        ("one tone, little noise", vec![(1.1734, 1.0, 0.2)], 1e-6),
+        ("two tones", two.clone(), 0.01),
+        ("two tones, little noise", two, 1e-6),
     ];
     let realisations = 40;
     let mut analyzer = SpectrumAnalyzer::new();

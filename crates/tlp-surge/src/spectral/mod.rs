@@ -88,9 +88,11 @@
 //!   frequency, 0.7 % below the HPM alpha 1.0707) at their exact combination frequencies to
 //!   1e-9 relative (measured 5e-8 bin or better), the same in x, v and a, with the v and a
 //!   amplitudes omega and omega^2 times those of x to 1e-6.
-//! * One and two tones in Gaussian white noise, 40 realisations each: every error within 5
-//!   predicted standard deviations (formulas above) and the RMS errors within 0.86 to 1.07 of
-//!   them.
+//! * One and two tones in Gaussian white noise (sigma = 1e-6, 0.01 and 0.1 for unit
+//!   amplitude), 40 realisations each: every error within 5 predicted standard deviations
+//!   (formulas above) and the RMS errors within 0.85 to 1.23 of them (asserted: 0.6 to 1.5).
+//!   At sigma = 1e-6 the predicted scatter, 6e-10 rad/s, is 60 times below the error of the
+//!   Hann interpolation alone.
 //! * Cost: O(N K) per Gauss-Newton iteration for N samples and K modelled tones; the forced
 //!   case above (about 30 tones per series) takes about 0.3 s for x, v and a together
 //!   (release build), a single tone in 4000 samples well under a millisecond.
