@@ -52,6 +52,8 @@ struct Plan {
     output: Vec<Complex<f64>>,
     scratch: Vec<Complex<f64>>,
     hann: Option<Vec<f64>>,
+    /// The weights of the accurate procedure's least-squares fit (`fit::hann_weights`).
+    fit_weights: Option<Vec<f64>>,
 }
 
 /// Computes amplitude spectra, caching one realfft plan, one Hann window and the FFT buffers per
@@ -161,6 +163,23 @@ impl SpectrumAnalyzer {
         })
     }
 
+    /// The least-squares weights for records of `n` samples, built on first use and cached
+    /// with the plan for that length (the plan exists: a spectrum of that length was computed).
+    /// Hand them back with [`SpectrumAnalyzer::return_fit_weights`].
+    pub(crate) fn take_fit_weights(&mut self, n: usize) -> Vec<f64> {
+        self.plans
+            .get_mut(&n)
+            .and_then(|plan| plan.fit_weights.take())
+            .unwrap_or_else(|| super::fit::hann_weights(n))
+    }
+
+    /// Puts back weights taken by [`SpectrumAnalyzer::take_fit_weights`].
+    pub(crate) fn return_fit_weights(&mut self, weights: Vec<f64>) {
+        if let Some(plan) = self.plans.get_mut(&weights.len()) {
+            plan.fit_weights = Some(weights);
+        }
+    }
+
     /// Windowed forward real DFT of `series` (already validated); calls `sink(k, X_k)` for
     /// k = 0..=N/2.
     fn transform(
@@ -179,6 +198,7 @@ impl SpectrumAnalyzer {
                 scratch: fft.make_scratch_vec(),
                 fft,
                 hann: None,
+                fit_weights: None,
             }
         });
         match window {

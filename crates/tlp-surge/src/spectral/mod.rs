@@ -76,8 +76,8 @@
 //!   1e-13 or better).
 //! * The paper's free case **sampled exactly** (x = A cn, 200 s at dt = 0.05 s), against the
 //!   nome series of its Fourier coefficients: the first three harmonics W, 3W, 5W in x, v and
-//!   a to 1e-10 relative in frequency (measured 1e-14) and 1e-9 in amplitude (measured 8e-12,
-//!   for the 5W line of x at 1.3e-4 of the fundamental).
+//!   a to 1e-10 relative in frequency (measured 1.3e-13 or better) and 1e-9 in amplitude
+//!   (measured 6e-12 or better; the hardest is the 5W line of x, 1.3e-4 of the fundamental).
 //! * The same motion integrated by RK4 (h = 0.005 s): the fundamental to 5e-11 in frequency
 //!   (measured 1.8e-11: the RK4 phase error itself, about (w h)^4 w / 120) and 1e-10 in
 //!   amplitude, the third harmonic to 1e-9 in amplitude.
@@ -93,9 +93,12 @@
 //!   (formulas above) and the RMS errors within 0.85 to 1.23 of them (asserted: 0.6 to 1.5).
 //!   At sigma = 1e-6 the predicted scatter, 6e-10 rad/s, is 60 times below the error of the
 //!   Hann interpolation alone.
-//! * Cost: O(N K) per Gauss-Newton iteration for N samples and K modelled tones; the forced
-//!   case above (about 30 tones per series) takes about 0.3 s for x, v and a together
-//!   (release build), a single tone in 4000 samples well under a millisecond.
+//! * Cost: O(N K) per Gauss-Newton iteration for N samples and K modelled tones (a handful of
+//!   iterations). The forced case above (32 modelled tones per series, 15 to 20 with fitted
+//!   frequencies) takes 0.42 to 0.46 s for x, v and a together, where the former unweighted
+//!   fit of 10 tones took 0.19 to 0.22 s in the same run (release build, loaded 2-core
+//!   machine); the HPM free response of the `solvers` bench (2 tones, 100001 samples) 88 to 96
+//!   ms against 78 to 90 ms, mostly the FFTs.
 
 //! # Example
 //!

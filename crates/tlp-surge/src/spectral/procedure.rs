@@ -2,7 +2,7 @@
 //! accurate, resolution-independent estimate.
 
 use super::fft::check_series;
-use super::fit::{fit_sinusoids, hann_weights, Bounds};
+use super::fit::{fit_sinusoids, Bounds};
 use super::peaks::{find_peaks, hann_interpolate, screened_maxima};
 use super::{Peak, SpectralError, SpectrumAnalyzer, Window};
 use crate::error::{positive, InvalidParameter};
@@ -23,7 +23,7 @@ pub const FIT_RELATIVE_THRESHOLD: f64 = 1e-10;
 /// and phases are fitted), which takes their content out of the residual without making the
 /// problem ill-conditioned. At most [`RELATIVE_THRESHOLD`], so that every reported peak has a
 /// fitted frequency.
-pub const FREQUENCY_FIT_THRESHOLD: f64 = 1e-6;
+pub const FREQUENCY_FIT_THRESHOLD: f64 = 1e-5;
 /// [`Procedure::Accurate`] ignores peaks below this multiple of the median bin of the
 /// spectrum, an estimate of the noise (or leakage) floor: noise alone exceeds 10 times its
 /// median amplitude with probability e^-69 per bin for Gaussian noise (Rayleigh-distributed bin
@@ -286,7 +286,10 @@ impl SpectrumAnalyzer {
             .filter(|p| p.frequency >= lowest)
             .take(count)
             .collect();
-        let mut peaks = refine(series, dt, spectrum.resolution, &starts).unwrap_or(starts);
+        let weights = self.take_fit_weights(series.len());
+        let refined = refine(series, &weights, dt, spectrum.resolution, &starts);
+        self.return_fit_weights(weights);
+        let mut peaks = refined.unwrap_or(starts);
         let largest = peaks.iter().fold(0.0_f64, |m, p| m.max(p.amplitude));
         peaks.retain(|p| p.amplitude >= RELATIVE_THRESHOLD * largest);
         sort_largest_first(&mut peaks);
@@ -295,16 +298,21 @@ impl SpectrumAnalyzer {
     }
 }
 
-/// Hann-weighted least-squares refinement of the interpolated `starts` (largest first): the
-/// frequencies of those above [`FREQUENCY_FIT_THRESHOLD`] of the largest are fitted, the others
-/// held. Drops components that the fit shows to be spurious (singular problem, frequency below
+/// Least-squares refinement, weighted by `weight` (`fit::hann_weights`), of the interpolated
+/// `starts` (largest first): the frequencies of those above [`FREQUENCY_FIT_THRESHOLD`] of the
+/// largest are fitted, the others held. Drops components that the fit shows to be spurious (singular problem, frequency below
 /// [`MIN_FREQUENCY_BINS`] or above Nyquist, drift over [`MAX_DRIFT_BINS`] from the start,
 /// amplitude under [`FIT_RELATIVE_THRESHOLD`] of the largest, or within half a bin of a larger
 /// one) and refits the rest from where the fit left them. Returns the components with fitted
 /// frequencies, `None` when none survives.
-fn refine(series: &[f64], dt: f64, resolution: f64, starts: &[Peak]) -> Option<Vec<Peak>> {
+fn refine(
+    series: &[f64],
+    weight: &[f64],
+    dt: f64,
+    resolution: f64,
+    starts: &[Peak],
+) -> Option<Vec<Peak>> {
     let nyquist = std::f64::consts::PI / dt;
-    let weight = hann_weights(series.len());
     let strongest = starts.iter().fold(0.0_f64, |m, p| m.max(p.amplitude));
     // (interpolated start, current starting frequency, frequency fitted) of each component,
     // those with fitted frequencies first.
@@ -325,7 +333,7 @@ fn refine(series: &[f64], dt: f64, resolution: f64, starts: &[Peak]) -> Option<V
             max_drift: MAX_DRIFT_BINS * resolution,
             min_relative: FIT_RELATIVE_THRESHOLD,
         };
-        let Some(fit) = fit_sinusoids(series, &weight, dt, &start, free, &bounds) else {
+        let Some(fit) = fit_sinusoids(series, weight, dt, &start, free, &bounds) else {
             // Singular: drop the weakest start and try again.
             kept.pop();
             continue;
