@@ -67,10 +67,13 @@ pub enum Procedure {
     /// [`FIT_RELATIVE_THRESHOLD`], [`NOISE_FLOOR_FACTOR`], [`MIN_SEPARATION_BINS`] and
     /// [`MIN_FREQUENCY_BINS`], Hann interpolation, then a joint Hann-weighted nonlinear
     /// least-squares fit of all of them (at most [`MAX_FIT_COMPONENTS`]) plus a constant to the
-    /// raw series; the `max_peaks` largest fitted tones above [`RELATIVE_THRESHOLD`] are
-    /// reported. Accurate to the limit of the data, independent of the bin spacing (see the
-    /// module doc for the measured accuracy). The fit costs O(N K) per Gauss-Newton iteration
-    /// for N samples and K tones (a few iterations from the interpolated start).
+    /// raw series, with the frequencies of the tones above [`FREQUENCY_FIT_THRESHOLD`] fitted
+    /// and the weaker ones held at their interpolated values; the `max_peaks` largest fitted
+    /// tones above [`RELATIVE_THRESHOLD`] are reported (the interpolated values, should the fit
+    /// fail altogether). Accurate to the limit of the data, independent of the bin spacing (see
+    /// the module doc for the method and the measured accuracy). The fit costs O(N K) per
+    /// Gauss-Newton iteration for N samples and K tones (a few iterations from the
+    /// interpolated start).
     #[default]
     Accurate,
 }
