@@ -83,11 +83,11 @@
 //!   amplitude, the third harmonic to 1e-9 in amplitude.
 //! * The paper's forced case (W = 2 rad/s from rest, DOP853, 1000 s at dt = 0.01 s, 100001
 //!   samples): the forcing line at W and the 3W line in x, v and a to 1e-10 relative in
-//!   frequency (measured 4e-13 or better; the Hann interpolation alone is off by 1.2e-9 at 3W
-//!   in x); ten combination tones n alpha + m W (alpha = 1.062753 rad/s, the perturbed free
+//!   frequency (measured 4.5e-13 at worst; the Hann interpolation alone is off by 1.2e-9 at
+//!   3W in x); ten combination tones n alpha + m W (alpha = 1.062753 rad/s, the perturbed free
 //!   frequency, 0.7 % below the HPM alpha 1.0707) at their exact combination frequencies to
-//!   1e-9 relative (measured 5e-8 bin or better), the same in x, v and a, with the v and a
-//!   amplitudes omega and omega^2 times those of x to 1e-6.
+//!   1e-9 relative (measured 5.2e-8 bin, 2e-10 relative, at worst), the same in x, v and a,
+//!   with the v and a amplitudes omega and omega^2 times those of x to 1e-6.
 //! * One and two tones in Gaussian white noise (sigma = 1e-6, 0.01 and 0.1 for unit
 //!   amplitude), 40 realisations each: every error within 5 predicted standard deviations
 //!   (formulas above) and the RMS errors within 0.85 to 1.23 of them (asserted: 0.6 to 1.5).
