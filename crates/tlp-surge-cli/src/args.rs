@@ -130,14 +130,14 @@ pub struct RunArgs {
     #[arg(long)]
     pub json: bool,
     /// Refuse runs whose fixed-step methods would take more steps than this (duration / dt per
-    /// method; raise it for long runs: about 1e8 steps take a few seconds).
+    /// method; raise it for long runs: 1e7 RK4 steps take about half a second).
     #[arg(long, default_value_t = DEFAULT_MAX_STEPS, value_name = "N",
           allow_hyphen_values = true, value_parser = count(1, 1_000_000_000_000))]
     pub max_steps: u64,
 }
 
 /// Default of `--max-steps`.
-pub const DEFAULT_MAX_STEPS: u64 = 100_000_000;
+pub const DEFAULT_MAX_STEPS: u64 = 10_000_000;
 
 /// Flags of `free`.
 #[derive(Debug, Args)]

@@ -299,7 +299,8 @@ fn item6_steps_beyond_the_record_or_the_stability_limit_are_refused() {
         "--json",
     ]);
     // RK4 is stable up to wn dt = 2 sqrt(2): on the hardening case the local frequency
-    // sqrt(wn^2 + 3 eps A^2) = sqrt(1 + 3 * 2 * 4) = 5 rad/s, so dt = 0.59 (5 dt = 2.95) is refused.
+    // sqrt(wn^2 + 3 eps A^2) = sqrt(1 + 3 * 2 * 4) = 5 rad/s, so dt = 0.57 (5 dt = 2.85) is refused while the output step still resolves the exact
+    // frequency 2.73 rad/s.
     refused(
         &[
             "free",
@@ -308,9 +309,9 @@ fn item6_steps_beyond_the_record_or_the_stability_limit_are_refused() {
             "--amplitude",
             "2",
             "--dt",
-            "0.59",
+            "0.57",
             "--output-dt",
-            "0.59",
+            "0.57",
             "--duration",
             "600",
             "--method",

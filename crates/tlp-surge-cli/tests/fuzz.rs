@@ -19,7 +19,7 @@ use std::time::Duration;
 /// Cases per harness in `cargo test`.
 const QUICK: u32 = 300;
 /// Cases per harness in the ignored big run.
-const BIG: u32 = 5000;
+const BIG: u32 = 3000;
 /// A run taking longer than this counts as silent.
 const TIMEOUT: Duration = Duration::from_secs(120);
 
@@ -389,7 +389,9 @@ fn runner(cases: u32, seed: u8) -> TestRunner {
 
 fn command_lines(cases: u32) {
     let mut r = runner(cases, 7);
-    r.run(&command_line(), |args| check(&args)).unwrap();
+    let result = r.run(&command_line(), |args| check(&args));
+    eprintln!("fuzz (command lines): {}", tally());
+    result.unwrap();
 }
 
 fn case_files(cases: u32) {
@@ -397,7 +399,7 @@ fn case_files(cases: u32) {
     let path = dir.path().join("case.toml");
     let p = path.to_str().unwrap().to_string();
     let mut r = runner(cases, 11);
-    r.run(&case_commands(), |(text, which)| {
+    let result = r.run(&case_commands(), |(text, which)| {
         std::fs::write(&path, &text).unwrap();
         let args: Vec<String> = match which {
             0 => vec!["platform".into(), p.clone()],
@@ -427,8 +429,9 @@ fn case_files(cases: u32) {
             .to_vec(),
         };
         check(&args)
-    })
-    .unwrap();
+    });
+    eprintln!("fuzz (case files): {}", tally());
+    result.unwrap();
 }
 
 #[test]

@@ -74,8 +74,8 @@ pub struct Frequencies {
 }
 
 /// Checks that the scales of the motion are finite f64 numbers and returns its frequencies.
-/// `amplitude` is the largest known displacement (A for free vibration, |x0| when forced),
-/// `inputs` the user's values for messages.
+/// The largest displacement A is estimated from the initial energy (A itself for free
+/// vibration); `inputs` are the user's values for messages.
 ///
 /// # Errors
 /// [`UsageError`] naming the inputs when wn^2 A, eps A^3, the exact frequency or the forcing
@@ -87,26 +87,44 @@ pub fn scales(
     inputs: &[(&str, f64)],
 ) -> Result<Frequencies> {
     let (wn, eps) = (duffing.wn(), duffing.eps());
-    let a = initial.x.abs();
+    let x0 = initial.x.abs();
     let v = initial.v.abs();
-    finite_result("wn^2 x0 (the linear restoring force)", wn * wn * a, inputs)?;
+    finite_result("wn^2 x0 (the linear restoring force)", wn * wn * x0, inputs)?;
     finite_result(
         "eps x0^3 (the cubic restoring force)",
-        eps * a * a * a,
+        eps * x0 * x0 * x0,
         inputs,
     )?;
     finite_result(
         "eps x0^2 / wn^2 (the nonlinearity)",
-        eps * a * a / (wn * wn),
+        eps * x0 * x0 / (wn * wn),
         inputs,
     )?;
+    // The largest displacement A that the initial energy E = v0^2/2 + wn^2 x0^2/2 + eps x0^4/4
+    // reaches without forcing: the root of wn^2 A^2/2 + eps A^4/4 = E,
+    // A^2 = 4E / (wn^2 (1 + sqrt(1 + 4 (eps/wn^2)(E/wn^2)))) (exact for undamped free motion;
+    // beyond the softening barrier, the linear 2E/wn^2).
+    let energy = finite_result(
+        "v0^2/2 + wn^2 x0^2/2 + eps x0^4/4 (the energy)",
+        0.5 * v * v + 0.5 * wn * wn * x0 * x0 + 0.25 * eps * x0.powi(4),
+        inputs,
+    )?
+    .max(0.0);
+    let e = energy / (wn * wn);
+    let disc = 1.0 + 4.0 * (eps / (wn * wn)) * e;
+    let a = if disc >= 0.0 {
+        (4.0 * e / (1.0 + disc.sqrt())).sqrt()
+    } else {
+        (2.0 * e).sqrt()
+    };
+    let a = a.max(x0);
     finite_result(
-        "v0^2 + wn^2 x0^2 (the energy)",
-        v * v + wn * wn * a * a,
+        "eps A^3 (the cubic force at the largest displacement)",
+        eps * a * a * a,
         inputs,
     )?;
     let stiffest = finite_result(
-        "sqrt(wn^2 + 3 eps x0^2) (the local frequency)",
+        "sqrt(wn^2 + 3 eps A^2) (the local frequency)",
         (wn * wn + 3.0 * eps.max(0.0) * a * a).sqrt(),
         inputs,
     )?;

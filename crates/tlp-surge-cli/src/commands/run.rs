@@ -235,7 +235,13 @@ fn execute(
     };
     // Runs expected to take more than about a second show a spinner on stderr (only when stderr
     // is a terminal: indicatif draws nothing otherwise).
-    let spinner = (steps > SPINNER_STEPS).then(|| {
+    let methods = if solvers.is_empty() {
+        Solver::applicable(&duffing).len()
+    } else {
+        solvers.len()
+    } as u64;
+    let work = steps.saturating_add(grid.len() as u64 * methods);
+    let spinner = (work > SPINNER_STEPS).then(|| {
         let bar = indicatif::ProgressBar::new_spinner();
         if let Ok(style) = indicatif::ProgressStyle::with_template("{spinner} {msg} ({elapsed})") {
             bar.set_style(style);
@@ -309,8 +315,9 @@ fn execute(
     }
 }
 
-/// About a second of fixed steps on this machine class (heun/rk4 run at roughly 1e8 steps/s on
-/// the paper's case): beyond it, a spinner shows that the run is alive.
+/// About a second of work (fixed steps plus output samples of all methods; heun and rk4 run at
+/// roughly 5e7 steps/s on the paper's case): beyond it, a spinner on stderr shows that the run
+/// is alive.
 const SPINNER_STEPS: u64 = 20_000_000;
 
 /// The user's inputs, named as typed, for messages about results that overflow.
