@@ -6,7 +6,8 @@
 //!
 //! `cargo test -p tlp-surge-cli --release --test fuzz` runs [`QUICK`] cases of each harness
 //! (seconds); the bigger run is ignored:
-//! `cargo test -p tlp-surge-cli --release --test fuzz -- --ignored` ([`BIG`] cases each).
+//! `cargo test -p tlp-surge-cli --release --test fuzz -- --ignored` ([`BIG`] cases each, or
+//! `FUZZ_CASES` from the environment).
 //! Seeds are fixed (proptest's deterministic RNG), so a failure reproduces.
 #![allow(missing_docs)]
 
@@ -244,7 +245,9 @@ fn command_line() -> impl Strategy<Value = Vec<String>> {
 
 /// Runs one command line and checks the invariants of the module documentation.
 fn check(args: &[String]) -> Result<(), TestCaseError> {
-    RUNS.fetch_add(1, Ordering::Relaxed);
+    if (RUNS.fetch_add(1, Ordering::Relaxed) + 1) % 500 == 0 {
+        eprintln!("fuzz: {}", tally());
+    }
     let out = Command::cargo_bin("tlp-surge")
         .unwrap()
         .args(args)
@@ -450,7 +453,11 @@ fn mutated_case_files_never_panic_print_nan_or_fail_silently() {
 #[test]
 #[ignore]
 fn big_random_run() {
-    command_lines(BIG);
-    case_files(BIG);
+    let cases = std::env::var("FUZZ_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(BIG);
+    command_lines(cases);
+    case_files(cases);
     eprintln!("fuzz: {} in total", tally());
 }
