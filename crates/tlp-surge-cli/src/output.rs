@@ -30,6 +30,9 @@
 //! `.NAME.lock` created with `O_EXCL`; a replaced folder is moved aside to `.NAME.old-PID` first,
 //! and the next run restores it (if the new one never arrived) or deletes it.
 //!
+//! The environment variable `TLP_SURGE_RENAME_FALLBACK` (any value) forces the lock-file
+//! scheme; the tests use it to check both.
+//!
 //! Temporary siblings, moved-aside folders and lock files of runs whose process is gone (and
 //! that carry the marker) are cleaned by the next run on the same target.
 
@@ -414,6 +417,10 @@ mod atomic {
     use anyhow::{Context, Result};
     use std::path::Path;
 
+    /// Set (to anything) in the environment, the commit uses the lock-file fallback even where
+    /// `renameat2` is available, so that the fallback is tested too.
+    pub const FALLBACK_ENV: &str = "TLP_SURGE_RENAME_FALLBACK";
+
     /// The result of one attempt.
     pub enum Outcome {
         /// The folder is in place.
@@ -423,9 +430,12 @@ mod atomic {
     }
 
     pub fn commit(out: &OutputDir, action: Action) -> Result<Outcome> {
+        // FALLBACK_ENV forces the lock-file scheme (for its tests on systems with renameat2).
         #[cfg(target_os = "linux")]
-        if let Some(result) = renameat2(out, action) {
-            return result;
+        if std::env::var_os(FALLBACK_ENV).is_none() {
+            if let Some(result) = renameat2(out, action) {
+                return result;
+            }
         }
         // Not supported here: use the lock file.
         with_lock(out, action)

@@ -41,28 +41,41 @@ fn names(dir: &Path) -> Vec<String> {
 }
 
 /// 9(a): two runs started together on the same new --out: exactly one wins, the other is
-/// refused (exit 2); neither replaces the other's result silently.
+/// refused (exit 2); neither replaces the other's result silently. With renameat2 and with the
+/// lock-file fallback.
 #[test]
 fn item9a_concurrent_runs_one_wins_the_other_is_refused() {
+    concurrent_runs(false);
+}
+
+#[test]
+fn item9a_concurrent_runs_one_wins_the_other_is_refused_with_the_lock_fallback() {
+    concurrent_runs(true);
+}
+
+fn concurrent_runs(fallback: bool) {
     let bin = assert_cmd::cargo::cargo_bin("tlp-surge");
     for round in 0..3 {
         let tmp = tempfile::tempdir().unwrap();
         let shared = tmp.path().join("shared");
         let spawn = || {
-            std::process::Command::new(&bin)
-                .args([
-                    "free",
-                    "--duration",
-                    "100",
-                    "--method",
-                    "exact,rk4,dop853",
-                    "--out",
-                ])
-                .arg(&shared)
-                .stdout(Stdio::null())
-                .stderr(Stdio::piped())
-                .spawn()
-                .unwrap()
+            let mut c = std::process::Command::new(&bin);
+            if fallback {
+                c.env("TLP_SURGE_RENAME_FALLBACK", "1");
+            }
+            c.args([
+                "free",
+                "--duration",
+                "100",
+                "--method",
+                "exact,rk4,dop853",
+                "--out",
+            ])
+            .arg(&shared)
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap()
         };
         let (a, b) = (spawn(), spawn());
         let (a, b) = (a.wait_with_output().unwrap(), b.wait_with_output().unwrap());
@@ -149,14 +162,36 @@ fn item9bcd_leftovers_of_killed_runs_are_recovered_and_cleaned() {
 }
 
 /// 9(b): --overwrite replaces a result in one step: the new result is complete and nothing is
-/// left beside it.
+/// left beside it (renameat2 exchange, and the lock-file fallback).
 #[test]
 fn item9b_overwrite_exchanges_in_one_step() {
+    for fallback in [false, true] {
+        overwrite(fallback);
+    }
+}
+
+fn overwrite(fallback: bool) {
     let tmp = tempfile::tempdir().unwrap();
     let rep = tmp.path().join("rep");
     assert!(free(&rep, &[]).status.success());
     fs::write(rep.join("extra.txt"), "old").unwrap();
-    let out = free(&rep, &["--overwrite"]);
+    let mut c = cmd();
+    if fallback {
+        c.env("TLP_SURGE_RENAME_FALLBACK", "1");
+    }
+    let out = c
+        .args([
+            "free",
+            "--duration",
+            "20",
+            "--method",
+            "exact,rk4",
+            "--overwrite",
+            "--out",
+        ])
+        .arg(&rep)
+        .output()
+        .unwrap();
     assert!(
         out.status.success(),
         "{}",
