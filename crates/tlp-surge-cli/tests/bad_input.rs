@@ -402,9 +402,21 @@ fn item7_messages_name_the_right_thing() {
 }
 
 /// Item 8: a run whose step count exceeds --max-steps is refused at once, naming the flag
-/// that raises the limit.
+/// that raises the limit; DOP853, whose step count is not known before, stops at the limit
+/// and names the flag too (a failure, exit 1).
 #[test]
 fn item8_long_runs_are_refused_before_they_start() {
+    let (code, _, err) = run(&[
+        "free",
+        "--method",
+        "dop853",
+        "--max-steps",
+        "5",
+        "--duration",
+        "10",
+    ]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("--max-steps = 5 was reached"), "{err}");
     for dt in ["1e-9", "1e-300"] {
         let start = Instant::now();
         refused(

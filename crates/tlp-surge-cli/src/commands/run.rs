@@ -266,7 +266,23 @@ fn execute(
     if let Some(bar) = spinner {
         bar.finish_and_clear();
     }
-    let mut analysis = analysis?;
+    let mut analysis = analysis.map_err(|e| {
+        let limit = matches!(
+            e.innermost(),
+            tlp_surge::Error::Integrate(
+                tlp_surge::solve::integrate::IntegrateError::MaxSteps { .. }
+            )
+        );
+        let e = anyhow::Error::from(e);
+        if limit {
+            e.context(format!(
+                "the step limit --max-steps = {} was reached (raise it for a longer run)",
+                show(run.max_steps as f64)
+            ))
+        } else {
+            e
+        }
+    })?;
     if let Some(case) = case {
         let (k1, k3) = case.tendons.cubic();
         for m in &mut analysis.methods {
