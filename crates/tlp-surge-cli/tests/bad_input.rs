@@ -299,7 +299,8 @@ fn item6_steps_beyond_the_record_or_the_stability_limit_are_refused() {
         "--json",
     ]);
     // RK4 is stable up to wn dt = 2 sqrt(2): on the hardening case the local frequency
-    // sqrt(wn^2 + 3 eps A^2) = sqrt(1 + 3 * 2 * 4) = 5 rad/s, so dt = 0.59 (5 dt = 2.95) is refused.
+    // sqrt(wn^2 + 3 eps A^2) = sqrt(1 + 3 * 2 * 4) = 5 rad/s, so dt = 0.57 (5 dt = 2.85) is refused while the output step still resolves the exact
+    // frequency 2.73 rad/s.
     refused(
         &[
             "free",
@@ -308,9 +309,9 @@ fn item6_steps_beyond_the_record_or_the_stability_limit_are_refused() {
             "--amplitude",
             "2",
             "--dt",
-            "0.59",
+            "0.57",
             "--output-dt",
-            "0.59",
+            "0.57",
             "--duration",
             "600",
             "--method",
@@ -401,9 +402,21 @@ fn item7_messages_name_the_right_thing() {
 }
 
 /// Item 8: a run whose step count exceeds --max-steps is refused at once, naming the flag
-/// that raises the limit.
+/// that raises the limit; DOP853, whose step count is not known before, stops at the limit
+/// and names the flag too (a failure, exit 1).
 #[test]
 fn item8_long_runs_are_refused_before_they_start() {
+    let (code, _, err) = run(&[
+        "free",
+        "--method",
+        "dop853",
+        "--max-steps",
+        "5",
+        "--duration",
+        "10",
+    ]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("--max-steps = 5 was reached"), "{err}");
     for dt in ["1e-9", "1e-300"] {
         let start = Instant::now();
         refused(

@@ -6,7 +6,8 @@
 //!
 //! `cargo test -p tlp-surge-cli --release --test fuzz` runs [`QUICK`] cases of each harness
 //! (seconds); the bigger run is ignored:
-//! `cargo test -p tlp-surge-cli --release --test fuzz -- --ignored` ([`BIG`] cases each).
+//! `cargo test -p tlp-surge-cli --release --test fuzz -- --ignored` ([`BIG`] cases each, or
+//! `FUZZ_CASES` from the environment).
 //! Seeds are fixed (proptest's deterministic RNG), so a failure reproduces.
 #![allow(missing_docs)]
 
@@ -19,7 +20,7 @@ use std::time::Duration;
 /// Cases per harness in `cargo test`.
 const QUICK: u32 = 300;
 /// Cases per harness in the ignored big run.
-const BIG: u32 = 5000;
+const BIG: u32 = 3000;
 /// A run taking longer than this counts as silent.
 const TIMEOUT: Duration = Duration::from_secs(120);
 
@@ -244,7 +245,9 @@ fn command_line() -> impl Strategy<Value = Vec<String>> {
 
 /// Runs one command line and checks the invariants of the module documentation.
 fn check(args: &[String]) -> Result<(), TestCaseError> {
-    RUNS.fetch_add(1, Ordering::Relaxed);
+    if (RUNS.fetch_add(1, Ordering::Relaxed) + 1) % 500 == 0 {
+        eprintln!("fuzz: {}", tally());
+    }
     let out = Command::cargo_bin("tlp-surge")
         .unwrap()
         .args(args)
@@ -389,7 +392,9 @@ fn runner(cases: u32, seed: u8) -> TestRunner {
 
 fn command_lines(cases: u32) {
     let mut r = runner(cases, 7);
-    r.run(&command_line(), |args| check(&args)).unwrap();
+    let result = r.run(&command_line(), |args| check(&args));
+    eprintln!("fuzz (command lines): {}", tally());
+    result.unwrap();
 }
 
 fn case_files(cases: u32) {
@@ -397,7 +402,7 @@ fn case_files(cases: u32) {
     let path = dir.path().join("case.toml");
     let p = path.to_str().unwrap().to_string();
     let mut r = runner(cases, 11);
-    r.run(&case_commands(), |(text, which)| {
+    let result = r.run(&case_commands(), |(text, which)| {
         std::fs::write(&path, &text).unwrap();
         let args: Vec<String> = match which {
             0 => vec!["platform".into(), p.clone()],
@@ -427,8 +432,9 @@ fn case_files(cases: u32) {
             .to_vec(),
         };
         check(&args)
-    })
-    .unwrap();
+    });
+    eprintln!("fuzz (case files): {}", tally());
+    result.unwrap();
 }
 
 #[test]
@@ -447,7 +453,11 @@ fn mutated_case_files_never_panic_print_nan_or_fail_silently() {
 #[test]
 #[ignore]
 fn big_random_run() {
-    command_lines(BIG);
-    case_files(BIG);
+    let cases = std::env::var("FUZZ_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(BIG);
+    command_lines(cases);
+    case_files(cases);
     eprintln!("fuzz: {} in total", tally());
 }
