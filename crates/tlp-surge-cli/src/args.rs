@@ -38,6 +38,9 @@ pub enum Command {
     Sn(crate::commands::rainflow::SnArgs),
     /// Spectral fatigue damage of a stress PSD: narrow band, Dirlik, Jiao-Moan.
     Damage(crate::commands::rainflow::DamageArgs),
+    /// Long-term tendon fatigue over sea states and seeds (irregular seas), sharded for a
+    /// cluster; `fatigue merge` combines the shards.
+    Fatigue(crate::commands::fatigue::FatigueArgs),
 }
 
 /// Just `--json`.

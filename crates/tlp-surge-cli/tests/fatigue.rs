@@ -273,3 +273,173 @@ fn damage_json_contract_and_refusals() {
         "3 columns",
     );
 }
+
+fn case_path() -> String {
+    concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../cases/mit-nrel-5mw-tlp.toml"
+    )
+    .to_string()
+}
+
+/// The fields of a study result that must be identical between runs, shards and merges.
+fn numbers(v: &Value) -> Value {
+    serde_json::json!({
+        "sea_states": v["sea_states"], "annual_damage": v["annual_damage"],
+        "life_years": v["life_years"], "dff": v["dff"], "passes": v["passes"],
+        "records": v["records"], "fingerprint": v["fingerprint"],
+    })
+}
+
+#[test]
+fn fatigue_study_shards_and_merge() {
+    let dir = tempfile::tempdir().unwrap();
+    let scatter = write(
+        dir.path(),
+        "scatter.csv",
+        "hs,tp,probability\n3,8,0.6\n6,10,0.4\n",
+    );
+    let case = case_path();
+    let base = [
+        "fatigue",
+        "--case",
+        &case,
+        "--scatter",
+        &scatter,
+        "--seeds",
+        "2",
+        "--duration",
+        "300",
+    ];
+    let whole = json(&[&base[..], &["--threads", "2"]].concat());
+    let states = whole["sea_states"].as_array().unwrap();
+    assert_eq!(states.len(), 2);
+    for key in ["hs", "tp", "probability", "damage_mean", "damage_std"] {
+        assert!(states[0][key].is_number(), "{key}");
+    }
+    let seeds = states[1]["seeds"].as_array().unwrap();
+    assert_eq!(seeds.len(), 2);
+    for key in ["seed", "damage", "tension_max"] {
+        assert!(seeds[0][key].is_number(), "{key}");
+    }
+    for key in [
+        "annual_damage",
+        "life_years",
+        "dff",
+        "records",
+        "records_per_core_minute",
+    ] {
+        assert!(whole[key].is_number(), "{key}");
+    }
+    assert!(whole["passes"].is_boolean());
+    assert_eq!(whole["records"], 4);
+    // One thread gives the same numbers.
+    let serial = json(&[&base[..], &["--threads", "1"]].concat());
+    assert_eq!(numbers(&serial), numbers(&whole));
+    // Three shards, merged in another order.
+    let out = dir.path().join("shards");
+    std::fs::create_dir(&out).unwrap();
+    let out_s = out.to_string_lossy().into_owned();
+    for k in 0..3 {
+        let shard = format!("{k}/3");
+        json(&[&base[..], &["--shard", &shard, "--out", &out_s]].concat());
+    }
+    let f = |k: usize| {
+        out.join(format!("shard-{k}-of-3.json"))
+            .to_string_lossy()
+            .into_owned()
+    };
+    let merged = json(&["fatigue", "merge", &f(2), &f(0), &f(1)]);
+    assert_eq!(numbers(&merged), numbers(&whole));
+    // Missing and duplicate shards, an existing shard file.
+    fails(
+        &["fatigue", "merge", &f(0), &f(1)],
+        2,
+        "missing shard(s) 2/3",
+    );
+    fails(
+        &["fatigue", "merge", &f(0), &f(1), &f(1), &f(2)],
+        2,
+        "given twice",
+    );
+    fails(
+        &[&base[..], &["--shard", "0/3", "--out", &out_s]].concat(),
+        2,
+        "--overwrite",
+    );
+    // Output folder.
+    let res = dir.path().join("res");
+    let res_s = res.to_string_lossy().into_owned();
+    json(&[&base[..], &["--out", &res_s]].concat());
+    assert!(res.join("result.json").is_file() && res.join("seeds.csv").is_file());
+    fails(&[&base[..], &["--out", &res_s]].concat(), 2, "--overwrite");
+}
+
+#[test]
+fn fatigue_bad_input_exits_2() {
+    let dir = tempfile::tempdir().unwrap();
+    let case = case_path();
+    let bad_p = write(dir.path(), "s.csv", "3,8,0.6\n6,10,0.3\n");
+    fails(
+        &[
+            "fatigue",
+            "--case",
+            &case,
+            "--scatter",
+            &bad_p,
+            "--duration",
+            "100",
+        ],
+        2,
+        "probabilities sum to 0.8999",
+    );
+    fails(
+        &[
+            "fatigue",
+            "--case",
+            &case,
+            "--shard",
+            "3/3",
+            "--duration",
+            "100",
+        ],
+        2,
+        "invalid --shard = 3/3",
+    );
+    fails(
+        &["fatigue", "--case", &case, "--sn", "DNV-RP-C203:2016:Z:air"],
+        2,
+        "detail `Z`",
+    );
+    fails(
+        &[
+            "fatigue",
+            "--case",
+            &case,
+            "--dff",
+            "0.5",
+            "--duration",
+            "100",
+        ],
+        2,
+        "dff",
+    );
+    fails(
+        &[
+            "fatigue",
+            "--case",
+            &case,
+            "--hs",
+            "-1",
+            "--tp",
+            "10",
+            "--duration",
+            "100",
+        ],
+        2,
+        "hs = -1",
+    );
+    fails(&["fatigue", "--case", &case, "--seeds", "0"], 2, "--seeds");
+    let garbage = write(dir.path(), "g.json", "{}");
+    fails(&["fatigue", "merge", &garbage], 2, "not a shard file");
+}

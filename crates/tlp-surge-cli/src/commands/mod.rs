@@ -1,5 +1,6 @@
 //! One file per subcommand; each validates its flags into library types, runs, prints, exports.
 
+pub mod fatigue;
 mod frequency;
 mod paper;
 mod platform;
@@ -23,6 +24,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Rainflow(a) => rainflow::run_rainflow(a),
         Command::Sn(a) => rainflow::run_sn(a),
         Command::Damage(a) => rainflow::run_damage(a),
+        Command::Fatigue(a) => fatigue::run(a),
     }
 }
 

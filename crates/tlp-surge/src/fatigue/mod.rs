@@ -10,10 +10,10 @@
 //! | damage | [`miner`] | Σ n/N, annual damage, life, the DFF check |
 //! | spectral | [`spectral`] | narrow band (also bilinear), Dirlik, Jiao-Moan from a stress PSD |
 //! | records | [`synth`] | Gaussian records from a PSD (random phases), the portable random generator |
-
+//! | study | [`study`] | sea states × seeds in parallel, portable seeds, shards and their exact merge |
 //!
 //! Stress ranges are in MPa throughout; a tension record [N] becomes a stress record through the
-//! tendon's steel area.
+//! tendon's steel area ([`study::TendonStress`], from the case's `[fatigue]` section).
 //!
 //! ```
 //! use tlp_surge::fatigue::{miner, rainflow, sn::SnCurve};
@@ -29,6 +29,7 @@ pub mod miner;
 pub mod rainflow;
 pub mod sn;
 pub mod spectral;
+pub mod study;
 
 pub mod synth;
 

@@ -144,6 +144,7 @@ struct CaseFile {
     wind: Option<crate::sea::WindSpec>,
     drift: Option<crate::sea::DriftSpec>,
     sea: Option<crate::sea::SeaSpec>,
+    fatigue: Option<crate::fatigue::study::FatigueSpec>,
 }
 
 /// A case: a validated platform with its name and analysis settings, read from TOML.
@@ -159,6 +160,7 @@ pub struct Case {
     platform: Platform,
     analysis: Analysis,
     sea: crate::sea::SeaSections,
+    fatigue: Option<crate::fatigue::study::FatigueSpec>,
 }
 
 impl Case {
@@ -169,7 +171,22 @@ impl Case {
             platform,
             analysis,
             sea: crate::sea::SeaSections::default(),
+            fatigue: None,
         }
+    }
+
+    /// The `[fatigue]` section as read (validated by [`crate::fatigue::study::TendonStress::new`]).
+    pub fn fatigue_section(&self) -> Option<&crate::fatigue::study::FatigueSpec> {
+        self.fatigue.as_ref()
+    }
+
+    /// The case with this `[fatigue]` section.
+    pub fn with_fatigue_section(
+        mut self,
+        spec: Option<crate::fatigue::study::FatigueSpec>,
+    ) -> Self {
+        self.fatigue = spec;
+        self
     }
 
     /// The case with these sea-related sections (`[hydro]`, `[current]`, `[wind]`, `[drift]`,
@@ -246,6 +263,7 @@ impl Case {
                 drift: raw.drift,
                 sea: raw.sea,
             },
+            fatigue: raw.fatigue,
         })
     }
 
