@@ -32,6 +32,10 @@ pub enum Command {
     Forced(ForcedArgs),
     /// A physical platform from a case file: stiffness, natural period, tendon models side by side.
     Platform(PlatformArgs),
+    /// Regular-wave Morison loads on the fixed hull of a case with a [hydro] table.
+    Loads(LoadsArgs),
+    /// An irregular sea state: spectrum, synthesised record, loads, surge, set-down and tension.
+    Sea(SeaArgs),
 }
 
 /// Just `--json`.
@@ -220,4 +224,93 @@ pub struct PlatformArgs {
     /// Print one JSON document on stdout instead of tables.
     #[arg(long)]
     pub json: bool,
+}
+
+/// Flags of `loads`.
+#[derive(Debug, Args)]
+pub struct LoadsArgs {
+    /// The case file (TOML) with a [hydro] table.
+    #[arg(long, value_name = "CASE.toml")]
+    pub case: PathBuf,
+    /// Wave frequency W [rad/s], > 0.
+    #[arg(long, allow_negative_numbers = true)]
+    pub omega: f64,
+    /// Wave amplitude a [m] (half the wave height), > 0.
+    #[arg(long, allow_negative_numbers = true)]
+    pub amplitude: f64,
+    /// Print one JSON document on stdout instead of tables.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Flags of `sea` (sea-state defaults from the case's [sea] table).
+#[derive(Debug, Args)]
+pub struct SeaArgs {
+    /// The case file (TOML) with [hydro] and usually [sea] tables.
+    #[arg(long, value_name = "CASE.toml")]
+    pub case: PathBuf,
+    /// Tendon model: paper, geometric or setdown [default: setdown when the case gives
+    /// waterplane_area_m2, else geometric].
+    #[arg(long)]
+    pub tendon: Option<String>,
+    /// Significant wave height Hs [m], > 0 [default: the case's hs_m].
+    #[arg(long, allow_negative_numbers = true)]
+    pub hs: Option<f64>,
+    /// Peak period Tp [s], > 0 [default: the case's tp_s].
+    #[arg(long, allow_negative_numbers = true)]
+    pub tp: Option<f64>,
+    /// Spectrum: jonswap or pm [default: the case's, else jonswap].
+    #[arg(long)]
+    pub spectrum: Option<String>,
+    /// JONSWAP peak enhancement factor: a number from 1 to 20, or dnv (the DNV-RP-C205 rule
+    /// from Tp / sqrt(Hs)) [default: the case's, else dnv].
+    #[arg(long, allow_negative_numbers = true)]
+    pub gamma: Option<String>,
+    /// Rescale the spectrum so that 4 sqrt(m0) equals Hs exactly (off by default: the DNV form
+    /// with A_gamma as written).
+    #[arg(long)]
+    pub renormalise: bool,
+    /// Record length T [s] (the record's period) [default: the case's, else 10800].
+    #[arg(long, allow_negative_numbers = true)]
+    pub duration: Option<f64>,
+    /// Output step [s]; duration / dt must be an integer [default: the case's, else 0.1].
+    #[arg(long, allow_negative_numbers = true)]
+    pub dt: Option<f64>,
+    /// Highest component frequency [rad/s], at most pi/dt [default: the case's, else pi/dt].
+    #[arg(long, allow_negative_numbers = true)]
+    pub omega_max: Option<f64>,
+    /// Phase seed (ChaCha20) [default: the case's, else 1].
+    #[arg(long, conflicts_with = "phases")]
+    pub seed: Option<u64>,
+    /// Phases file: K phases in radians for k = 1..K, a 1-D float64 .npy or a one-column CSV.
+    #[arg(long, value_name = "FILE")]
+    pub phases: Option<PathBuf>,
+    /// Component amplitudes: deterministic or rayleigh [default: the case's, else
+    /// deterministic].
+    #[arg(long)]
+    pub amplitudes: Option<String>,
+    /// Start-up window before the record [s] [default: the case's transient_s, else the surge
+    /// mode's 1 % decay time, 5 to 40 natural periods].
+    #[arg(long, allow_negative_numbers = true)]
+    pub transient: Option<f64>,
+    /// Skip the platform response (spectrum, record and loads only).
+    #[arg(long)]
+    pub no_response: bool,
+    /// Times [s] at which to report eta and the fixed-hull wave force, comma-separated.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_negative_numbers = true,
+        value_name = "T,..."
+    )]
+    pub at: Vec<f64>,
+    /// Print one JSON document on stdout instead of tables.
+    #[arg(long)]
+    pub json: bool,
+    /// Write the records (CSV) and figures (SVG, PNG) into this folder.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Replace an existing non-empty --out folder.
+    #[arg(long, alias = "overwrite")]
+    pub force: bool,
 }

@@ -55,6 +55,7 @@ mod error;
 mod figure;
 mod geometry;
 mod render;
+pub mod sea;
 mod text;
 mod ticks;
 

@@ -1,9 +1,11 @@
 //! One file per subcommand; each validates its flags into library types, runs, prints, exports.
 
 mod frequency;
+mod loads;
 mod paper;
 mod platform;
 mod run;
+mod sea;
 mod table1;
 
 use crate::args::{Cli, Command};
@@ -18,6 +20,8 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Free(a) => run::free(a),
         Command::Forced(a) => run::forced(a),
         Command::Platform(a) => platform::run(a),
+        Command::Loads(a) => loads::run(a),
+        Command::Sea(a) => sea::run(a),
     }
 }
 
@@ -58,6 +62,7 @@ pub fn classify(cause: &(dyn std::error::Error + 'static)) -> Option<bool> {
                 SpectralError::Invalid(_) | SpectralError::UnknownName { .. }
             ),
             E::Model(m) => model(m),
+            E::Sea(s) => s.is_usage(),
             _ => false,
         });
     }
@@ -72,6 +77,9 @@ pub fn classify(cause: &(dyn std::error::Error + 'static)) -> Option<bool> {
     }
     if let Some(e) = cause.downcast_ref::<HpmError>() {
         return Some(hpm(e));
+    }
+    if let Some(e) = cause.downcast_ref::<tlp_surge::sea::SeaError>() {
+        return Some(e.is_usage());
     }
     if let Some(e) = cause.downcast_ref::<ModelError>() {
         return Some(model(e));

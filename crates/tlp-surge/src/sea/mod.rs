@@ -49,6 +49,7 @@ pub mod drift;
 pub mod gauss;
 pub mod kinematics;
 pub mod morison;
+pub mod phases;
 pub mod response;
 pub mod spectrum;
 pub mod synthesis;
@@ -60,6 +61,9 @@ pub use morison::{
     regular_loads, Column, ColumnLoads, ColumnSpec, CurrentSpec, Hydro, HydroSpec, RegularLoads,
     WindSpec,
 };
+pub use phases::read_phases;
+/// Complex numbers of the transfer functions (re-exported from `realfft`).
+pub use realfft::num_complex::Complex64;
 pub use response::{
     psd, static_offset, Environment, Sample, SeaRecord, SeaSimulator, SeaState, Stats, Summary,
     SurgeRestoring, Transient,
@@ -103,7 +107,7 @@ pub enum SeaError {
     OmegaMax {
         /// The value given [rad/s].
         omega_max: f64,
-        /// The lowest valid value [rad/s] (NaN when not computed: the value was above Nyquist).
+        /// The lowest valid value [rad/s].
         lowest: f64,
         /// π / Δt [rad/s].
         nyquist: f64,
@@ -164,9 +168,29 @@ pub enum SeaError {
         /// Record time [s].
         t_s: f64,
     },
+    /// A phases file that cannot be read.
+    #[error("invalid --phases = {path}: {message}")]
+    PhasesFile {
+        /// The path given.
+        path: String,
+        /// What is wrong.
+        message: String,
+    },
     /// The tendon model was rejected.
     #[error(transparent)]
     Model(#[from] ModelError),
+}
+
+impl SeaError {
+    /// Whether the error is caused by the input (a usage error) rather than by a failure of the
+    /// computation.
+    pub fn is_usage(&self) -> bool {
+        match self {
+            SeaError::Diverged { .. } | SeaError::StaticOffset { .. } => false,
+            SeaError::Model(m) => !matches!(m.kind(), ModelError::SetDownNoConvergence { .. }),
+            _ => true,
+        }
+    }
 }
 
 /// `gamma` in a `[sea]` table: a number or `"dnv"`.

@@ -144,6 +144,16 @@ impl Hydro {
             .map(|c| c.ca * self.rho * c.area_m2() * c.draft_m)
             .sum()
     }
+    /// Drag of a uniform current `current_m_s` [m/s] alone on the resting hull,
+    /// Σ ½ ρ Cd D d U_c |U_c| [N].
+    pub fn current_force_n(&self, current_m_s: f64) -> f64 {
+        self.columns
+            .iter()
+            .map(|c| 0.5 * self.rho * c.cd * c.diameter_m * c.draft_m)
+            .sum::<f64>()
+            * current_m_s
+            * current_m_s.abs()
+    }
     /// Inertia force per unit wave amplitude of column `c` at frequency ω with wavenumber k:
     /// ρ (1 + Ca) A ω² ∫_{−d}^0 C dz [N/m].
     pub fn inertia_per_amplitude(&self, c: &Column, omega: f64, k: f64) -> f64 {

@@ -484,6 +484,32 @@ impl SeaSimulator {
             .collect())
     }
 
+    /// The fixed-hull wave force [N] (inertia + drag with the current, x' = 0) at any time `t`
+    /// [s] by direct summation over the components (O(K) per drag point): for samples off the
+    /// grid, and the oracle of the FFT path.
+    ///
+    /// # Errors
+    /// [`SeaError::Invalid`] if a wavenumber cannot be computed.
+    pub fn fixed_hull_force_at(&self, comps: &Components, t: f64) -> Result<f64, SeaError> {
+        let hydro = &self.env.hydro;
+        let transfer: Vec<Complex64> = (0..comps.len())
+            .map(|i| self.inertia_transfer(comps.omega(i)))
+            .collect::<Result<_, _>>()?;
+        let ks: Vec<f64> = (0..comps.len())
+            .map(|i| hydro.airy().wavenumber(comps.omega(i)))
+            .collect::<Result<_, _>>()?;
+        let mut f = comps.evaluate(t, &|i, _| transfer[i]);
+        for (&(ci, z), w) in self.points.iter().zip(&self.weights) {
+            let c = hydro.columns()[ci];
+            let u = comps.evaluate(t, &|i, om| {
+                Complex64::from_polar(om * hydro.airy().velocity_factor(ks[i], z), -ks[i] * c.x_m)
+            });
+            let r = u + self.env.current_m_s;
+            f += w * r * r.abs();
+        }
+        Ok(f)
+    }
+
     /// Simulates one record and stores it.
     ///
     /// # Errors

@@ -168,15 +168,11 @@ impl Components {
             // Rayleigh amplitudes come from the seed's generator, not from a phases file.
             return Err(SeaError::RayleighNeedsSeed);
         }
-        if omega_max > grid.nyquist() * (1.0 + 1e-12) {
-            return Err(SeaError::OmegaMax {
-                omega_max,
-                lowest: f64::NAN,
-                nyquist: grid.nyquist(),
-            });
-        }
         let fraction = spectrum.energy_fraction_below(omega_max);
-        if fraction < MIN_ENERGY_FRACTION || omega_max < grid.d_omega() {
+        if omega_max > grid.nyquist() * (1.0 + 1e-12)
+            || fraction < MIN_ENERGY_FRACTION
+            || omega_max < grid.d_omega()
+        {
             let lowest = lowest_omega_max(spectrum);
             return Err(SeaError::OmegaMax {
                 omega_max,

@@ -1,0 +1,454 @@
+//! `tlp-surge sea`: an irregular sea state on a platform case.
+
+use super::{fmt, print_json};
+use crate::args::SeaArgs;
+use crate::output::{Csv, OutputDir, TextTable};
+use crate::UsageError;
+use anyhow::{Context, Result};
+use serde_json::{json, Map, Value};
+use std::path::Path;
+use tlp_surge::model::{Case, TendonModel};
+use tlp_surge::sea::{
+    parse_gamma, psd, read_phases, Phases, Renormalise, SeaCase, SeaSimulator, Stats,
+    SurgeRestoring, Synthesizer, Transient, RNG_NAME,
+};
+use tlp_surge_plot::{render_png, render_svg, Figure};
+
+/// Reads a case and validates its sea sections; every failure is the user's input (exit 2).
+pub(super) fn load_sea_case(path: &Path) -> Result<SeaCase> {
+    let case = Case::from_path(path).map_err(|e| UsageError(e.to_string()))?;
+    SeaCase::from_case(&case).map_err(|e| UsageError(format!("{}: {e}", path.display())).into())
+}
+
+fn usage(msg: String) -> anyhow::Error {
+    UsageError(msg).into()
+}
+
+fn stats_json(s: &Stats) -> Value {
+    json!({"mean": s.mean, "std": s.std, "min": s.min, "max": s.max})
+}
+
+/// Runs `sea`.
+pub fn run(a: SeaArgs) -> Result<()> {
+    let sc = load_sea_case(&a.case)?;
+    let platform = sc.platform().clone();
+    let model = match &a.tendon {
+        Some(t) => t
+            .parse::<TendonModel>()
+            .map_err(|e| usage(format!("invalid --tendon = {t:?}: {e}")))?,
+        None if platform.waterplane_area_m2().is_some() => TendonModel::SetDown,
+        None => TendonModel::Geometric,
+    };
+    let mut s = sc.settings().clone();
+    if let Some(v) = a.hs {
+        s.hs_m = Some(v);
+    }
+    if let Some(v) = a.tp {
+        s.tp_s = Some(v);
+    }
+    if let Some(k) = &a.spectrum {
+        s.kind = k
+            .parse()
+            .map_err(|e| usage(format!("invalid --spectrum = {k:?}: {e}")))?;
+    }
+    if let Some(g) = &a.gamma {
+        s.gamma = parse_gamma(g).map_err(|e| usage(format!("invalid --gamma = {g:?}: {e}")))?;
+    }
+    if a.renormalise {
+        s.renormalise = Renormalise::ToHs;
+    }
+    if let Some(v) = a.duration {
+        s.duration_s = v;
+    }
+    if let Some(v) = a.dt {
+        s.dt_s = v;
+    }
+    if let Some(v) = a.omega_max {
+        s.omega_max_rad_s = Some(v);
+    }
+    if let Some(am) = &a.amplitudes {
+        s.amplitudes = am
+            .parse()
+            .map_err(|e| usage(format!("invalid --amplitudes = {am:?}: {e}")))?;
+    }
+    if let Some(t) = a.transient {
+        if !(t.is_finite() && t >= 0.0) {
+            return Err(usage(format!(
+                "invalid --transient = {t}: must be a finite number >= 0 s"
+            )));
+        }
+        s.transient = Transient::Seconds(t);
+    }
+    let mut phases_file = None;
+    if let Some(seed) = a.seed {
+        s.phases = Phases::Seed(seed);
+    }
+    if let Some(p) = &a.phases {
+        let v = read_phases(p).map_err(|e| usage(e.to_string()))?;
+        s.phases = Phases::Given(v);
+        phases_file = Some(p.display().to_string());
+    }
+    if let Some(t) = a.at.iter().find(|t| !t.is_finite()) {
+        return Err(usage(format!(
+            "invalid --at = {t}: times must be finite numbers (s)"
+        )));
+    }
+    let phases = s.phases.clone();
+    let sea = s
+        .sea_state()
+        .map_err(tlp_surge::Error::from)
+        .context("sea state")?;
+    let tendons = platform
+        .tendons(model)
+        .map_err(tlp_surge::Error::from)
+        .with_context(|| a.case.display().to_string())?;
+    let env = sc.environment().clone();
+    let mut sim = SeaSimulator::new(
+        &platform,
+        SurgeRestoring::Tendons(tendons),
+        env.clone(),
+        sea.clone(),
+        s.transient,
+    )
+    .map_err(tlp_surge::Error::from)?;
+    let comps = sim
+        .components(&phases)
+        .map_err(tlp_surge::Error::from)
+        .context("record")?;
+    let grid = sea.grid;
+    let mut eta = vec![0.0; grid.len()];
+    Synthesizer::new(grid).elevation(&comps, &mut eta);
+    let eta_stats = Stats::of(&eta);
+    let upcrossings = (0..eta.len())
+        .filter(|&j| eta[j] < 0.0 && eta[(j + 1) % eta.len()] >= 0.0)
+        .count();
+    let tz_record = grid.duration() / upcrossings.max(1) as f64;
+    let fixed = sim
+        .fixed_hull_force(&phases)
+        .map_err(tlp_surge::Error::from)?;
+    let force_stats = Stats::of(&fixed);
+    let mut samples = Vec::new();
+    for &t in &a.at {
+        let one = |_: usize, _: f64| realfft_one();
+        let e = comps.evaluate(t, &one);
+        let f = sim
+            .fixed_hull_force_at(&comps, t)
+            .map_err(tlp_surge::Error::from)?;
+        samples.push(json!({"t": t, "eta": e, "force": f}));
+    }
+    let mean_drift = env.drift.as_ref().map_or(0.0, |d| d.mean_force(&comps));
+    let current_n = env.hydro.current_force_n(env.current_m_s);
+    let spec = &sea.spectrum;
+    let mut warnings = Vec::new();
+    let wp = spec.omega_peak();
+    let kp = env
+        .hydro
+        .airy()
+        .wavenumber(wp)
+        .map_err(tlp_surge::Error::from)?;
+    for c in env.hydro.columns() {
+        let ratio = c.diameter_m * kp / (2.0 * std::f64::consts::PI);
+        if ratio > tlp_surge::sea::morison::DIFFRACTION_LIMIT {
+            warnings.push(format!(
+                "column D = {} m: D / wavelength = {ratio:.3} > 0.2 at the peak frequency {wp:.4} \
+                 rad/s: Morison inertia (Cm = {}) is outside its range; MacCamy-Fuchs Cm = {:.4}",
+                c.diameter_m,
+                1.0 + c.ca,
+                tlp_surge::sea::bessel::maccamy_fuchs_cm(0.5 * kp * c.diameter_m)
+            ));
+        }
+    }
+    if platform.added_mass_kg() > 0.0 {
+        warnings.push(format!(
+            "added_mass_kg = {} kg is not used by `sea`: the [hydro] columns' Ca give the added \
+             mass ({} kg)",
+            platform.added_mass_kg(),
+            env.hydro.added_mass_kg()
+        ));
+    }
+    let response = if a.no_response {
+        None
+    } else {
+        Some(
+            sim.simulate(&phases)
+                .map_err(tlp_surge::Error::from)
+                .context("surge response")?,
+        )
+    };
+
+    let mut record = Map::new();
+    record.insert("components".into(), json!(comps.len()));
+    record.insert("d_omega".into(), json!(comps.d_omega()));
+    record.insert("omega_max".into(), json!(sea.omega_max));
+    if let Some(seed) = comps.seed() {
+        record.insert("seed".into(), json!(seed));
+    }
+    if let Some(p) = &phases_file {
+        record.insert("phases_file".into(), json!(p));
+    }
+    record.insert("rng".into(), json!(RNG_NAME));
+    record.insert("amplitudes".into(), json!(sea.amplitudes));
+    record.insert("duration".into(), json!(grid.duration()));
+    record.insert("dt".into(), json!(grid.dt()));
+    record.insert("discrete_m0".into(), json!(comps.discrete_m0()));
+    record.insert("eta_mean".into(), json!(eta_stats.mean));
+    record.insert("eta_var".into(), json!(eta_stats.std * eta_stats.std));
+    record.insert(
+        "tz_discrete".into(),
+        json!(2.0 * std::f64::consts::PI * (comps.discrete_m0() / comps.discrete_m2()).sqrt()),
+    );
+    record.insert("tz_record".into(), json!(tz_record));
+    record.insert("samples".into(), Value::Array(samples.clone()));
+    let mut doc = json!({
+        "case": a.case.display().to_string(),
+        "tendon": model.name(),
+        "spectrum": {
+            "kind": spec.kind().name(),
+            "hs": spec.hs(),
+            "tp": spec.tp(),
+            "gamma": spec.gamma(),
+            "a_gamma": spec.a_gamma(),
+            "renormalised": s.renormalise == Renormalise::ToHs,
+            "m0": spec.m0(),
+            "m1": spec.m1(),
+            "m2": spec.m2(),
+            "hs_m0": spec.hs_m0(),
+            "tz": spec.tz(),
+            "tm01": spec.tm01(),
+        },
+        "record": Value::Object(record),
+        "loads": {
+            "mean_drift_n": mean_drift,
+            "current_n": current_n,
+            "wind_n": env.wind_thrust_n,
+            "force_std": force_stats.std,
+        },
+        "warnings": warnings,
+    });
+    if let Some(rec) = &response {
+        let sm = &rec.summary;
+        doc["response"] = json!({
+            "surge": stats_json(&sm.surge),
+            "velocity": stats_json(&sm.velocity),
+            "setdown": stats_json(&sm.setdown),
+            "tension_per_tendon": stats_json(&sm.tension_per_tendon),
+            "force": stats_json(&sm.force),
+            "static_offset_m": sm.static_offset_m,
+            "mean_load_n": sm.mean_load_n,
+            "mean_drag_n": sm.mean_drag_n,
+            "transient_s": sm.transient_s,
+            "zeta_effective": sm.zeta_effective,
+            "mass_kg": sim.mass_kg(),
+            "steps": sm.steps,
+        });
+    }
+
+    if let Some(dir) = &a.out {
+        let out = OutputDir::create(dir, a.force, "--force")?;
+        let mut csv = Csv::new(match &response {
+            Some(_) => &[
+                "t_s",
+                "eta_m",
+                "fixed_hull_force_n",
+                "surge_m",
+                "velocity_m_s",
+                "setdown_m",
+                "tension_per_tendon_n",
+                "force_n",
+            ][..],
+            None => &["t_s", "eta_m", "fixed_hull_force_n"][..],
+        });
+        for j in 0..grid.len() {
+            let t = j as f64 * grid.dt();
+            match &response {
+                Some(r) => csv.row(&[
+                    t,
+                    eta[j],
+                    fixed[j],
+                    r.surge[j],
+                    r.velocity[j],
+                    r.setdown[j],
+                    r.tension_n[j],
+                    r.force[j],
+                ]),
+                None => csv.row(&[t, eta[j], fixed[j]]),
+            }
+        }
+        out.write("records.csv", csv.into_string())?;
+        let (w, s_rec) = psd(&eta, grid.dt());
+        let keep = w.iter().take_while(|&&x| x <= sea.omega_max).count();
+        let w = &w[..keep];
+        let s_rec = &s_rec[..keep];
+        let s_target: Vec<f64> = w.iter().map(|&x| spec.density(x)).collect();
+        let mut csv = Csv::new(&["omega_rad_s", "s_target_m2_s_rad", "s_record_m2_s_rad"]);
+        for i in 0..keep {
+            csv.row(&[w[i], s_target[i], s_rec[i]]);
+        }
+        out.write("spectrum.csv", csv.into_string())?;
+        let mut figures: Vec<(&str, Figure)> = Vec::new();
+        let plot = |e: tlp_surge_plot::PlotError| anyhow::Error::from(e);
+        figures.push((
+            "spectrum",
+            tlp_surge_plot::sea::spectrum(
+                "Wave spectrum: target and record",
+                "S(ω) [m² s/rad]",
+                w,
+                &[("target", &s_target), ("record", s_rec)],
+            )
+            .map_err(plot)?,
+        ));
+        let excerpt = grid.len().min((600.0 / grid.dt()).round() as usize).max(2);
+        let t: Vec<f64> = (0..grid.len()).map(|j| j as f64 * grid.dt()).collect();
+        figures.push((
+            "record",
+            tlp_surge_plot::sea::history(
+                "Wave elevation (first 600 s)",
+                "η [m]",
+                &t[..excerpt],
+                &[("eta", &eta[..excerpt])],
+            )
+            .map_err(plot)?,
+        ));
+        figures.push((
+            "force",
+            tlp_surge_plot::sea::history(
+                "Wave force on the fixed hull (first 600 s)",
+                "force [N]",
+                &t[..excerpt],
+                &[("fixed hull", &fixed[..excerpt])],
+            )
+            .map_err(plot)?,
+        ));
+        if let Some(r) = &response {
+            figures.push((
+                "surge",
+                tlp_surge_plot::sea::history("Surge", "x [m]", &t, &[("surge", &r.surge)])
+                    .map_err(plot)?,
+            ));
+            figures.push((
+                "tension",
+                tlp_surge_plot::sea::history(
+                    "Tension per tendon",
+                    "T [N]",
+                    &t,
+                    &[("tension", &r.tension_n)],
+                )
+                .map_err(plot)?,
+            ));
+            let (w, sx) = psd(&r.surge, grid.dt());
+            let (_, st) = psd(&r.tension_n, grid.dt());
+            let keep = w.iter().take_while(|&&x| x <= sea.omega_max).count();
+            let mut csv = Csv::new(&["omega_rad_s", "surge_psd_m2_s_rad", "tension_psd_n2_s_rad"]);
+            for i in 0..keep {
+                csv.row(&[w[i], sx[i], st[i]]);
+            }
+            out.write("response_spectra.csv", csv.into_string())?;
+            figures.push((
+                "surge_spectrum",
+                tlp_surge_plot::sea::spectrum(
+                    "Surge spectrum",
+                    "S_x(ω) [m² s/rad]",
+                    &w[..keep],
+                    &[("surge", &sx[..keep])],
+                )
+                .map_err(plot)?,
+            ));
+            figures.push((
+                "tension_spectrum",
+                tlp_surge_plot::sea::spectrum(
+                    "Tension spectrum",
+                    "S_T(ω) [N² s/rad]",
+                    &w[..keep],
+                    &[("tension", &st[..keep])],
+                )
+                .map_err(plot)?,
+            ));
+        }
+        for (name, fig) in &figures {
+            let svg = render_svg(fig).with_context(|| format!("drawing {name}"))?;
+            out.write(&format!("{name}.svg"), svg)?;
+            let png = render_png(fig).with_context(|| format!("drawing {name}"))?;
+            out.write(&format!("{name}.png"), png)?;
+        }
+        out.write("results.json", serde_json::to_string_pretty(&doc)?)?;
+        let path = out.commit()?;
+        if !a.json {
+            println!("wrote {}", path.display());
+        }
+    }
+
+    if a.json {
+        return print_json(&doc);
+    }
+    println!(
+        "{} sea Hs = {} m, Tp = {} s, gamma = {} (A_gamma = {}) on {} with {} tendons",
+        spec.kind().name(),
+        spec.hs(),
+        spec.tp(),
+        fmt(spec.gamma(), 4),
+        fmt(spec.a_gamma(), 4),
+        a.case.display(),
+        model.name()
+    );
+    println!(
+        "spectrum: m0 = {} m², Hs_m0 = {} m, Tz = {} s, Tm01 = {} s",
+        fmt(spec.m0(), 6),
+        fmt(spec.hs_m0(), 4),
+        fmt(spec.tz(), 4),
+        fmt(spec.tm01(), 4)
+    );
+    println!(
+        "record: T = {} s, dt = {} s, K = {} components up to {} rad/s, var(eta) = {} m², \
+         Tz from up-crossings = {} s",
+        grid.duration(),
+        grid.dt(),
+        comps.len(),
+        sea.omega_max,
+        fmt(eta_stats.std * eta_stats.std, 6),
+        fmt(tz_record, 3)
+    );
+    println!(
+        "loads: mean drift {} N, current {} N, wind {} N, wave force std {} N",
+        fmt(mean_drift, 1),
+        fmt(current_n, 1),
+        fmt(env.wind_thrust_n, 1),
+        fmt(force_stats.std, 1)
+    );
+    for sm in &samples {
+        println!(
+            "  t = {} s: eta = {} m, force = {} N",
+            sm["t"], sm["eta"], sm["force"]
+        );
+    }
+    if let Some(rec) = &response {
+        let sm = &rec.summary;
+        println!(
+            "response (after a {} s start-up window, from the static offset {} m):",
+            fmt(sm.transient_s, 1),
+            fmt(sm.static_offset_m, 4)
+        );
+        let mut t = TextTable::new(&["", "mean", "std", "min", "max"]);
+        for (name, st) in [
+            ("surge [m]", &sm.surge),
+            ("set-down [m]", &sm.setdown),
+            ("tension per tendon [N]", &sm.tension_per_tendon),
+        ] {
+            t.row(vec![
+                name.to_string(),
+                format!("{:.6e}", st.mean),
+                format!("{:.6e}", st.std),
+                format!("{:.6e}", st.min),
+                format!("{:.6e}", st.max),
+            ]);
+        }
+        print!("{}", t.render());
+    }
+    for w in doc["warnings"].as_array().into_iter().flatten() {
+        eprintln!("warning: {}", w.as_str().unwrap_or_default());
+    }
+    Ok(())
+}
+
+fn realfft_one() -> tlp_surge::sea::Complex64 {
+    tlp_surge::sea::Complex64::new(1.0, 0.0)
+}
