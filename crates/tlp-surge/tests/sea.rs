@@ -584,8 +584,9 @@ fn record_starts_at_static_offset_under_wind_and_current() {
         "{} vs {x}",
         sum.surge.mean
     );
-    assert!(rel(rec.tension_n[0], tendons.tension_per_tendon(x)) < 1e-14);
-    assert!(rel(rec.setdown[0], tendons.setdown(x)) < 1e-14);
+    // outputs come from the set-down tables (ForceEvaluation::TabulatedSetDown)
+    assert!((rec.tension_n[0] - tendons.tension_per_tendon(x)).abs() < 1e-6);
+    assert!((rec.setdown[0] - tendons.setdown(x)).abs() < 1e-12);
 }
 
 /// The linear frequency-domain surge std: sqrt(Σ |H(ω_k)|² |F_k|² / 2).
@@ -753,4 +754,61 @@ fn rk4_matches_dop853_and_converges_at_fourth_order() {
     );
     // the documented accuracy at dt = 0.1 s: about 1e-6 m
     assert!(errors[3] < 1e-6, "{errors:?}");
+}
+
+#[test]
+fn set_down_tables_match_exact_model() {
+    let p = mit().platform().clone();
+    let t = p.tendons(TendonModel::SetDown).unwrap();
+    let l0 = p.tendon_length_m();
+    let (k1, _) = t.cubic();
+    let table = tabulated_state(&t, l0);
+    let (mut wf, mut ws, mut wt) = (0.0f64, 0.0f64, 0.0f64);
+    let mut state: u64 = 12345;
+    for _ in 0..20_000 {
+        // xorshift: offsets uniform on [-0.55 l0, 0.55 l0] (some outside the table)
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        let x = ((state >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 1.1 * l0;
+        let exact = t.at(x);
+        let (f, s, tn) = table(x);
+        wf = wf.max((f - exact.force_n).abs() / exact.force_n.abs().max(k1));
+        ws = ws.max((s - exact.setdown_m).abs());
+        wt = wt.max((tn - exact.tension_n).abs());
+    }
+    eprintln!("set-down tables: force {wf:e} (relative), set-down {ws:e} m, tension {wt:e} N");
+    assert!(wf < 1e-13, "{wf}");
+    assert!(ws < 1e-12, "{ws} m");
+    assert!(wt < 1e-6, "{wt} N");
+}
+
+#[test]
+fn tabulated_and_exact_records_agree() {
+    let sc = SeaCase::from_case(&mit()).unwrap();
+    let edit = |s: &mut SeaSettings| {
+        s.duration_s = 300.0;
+        s.dt_s = 0.25;
+        s.transient = Transient::Seconds(60.0);
+    };
+    let a = sc
+        .simulator(TendonModel::SetDown, edit)
+        .unwrap()
+        .simulate(&Phases::Seed(8))
+        .unwrap();
+    let b = sc
+        .simulator(TendonModel::SetDown, edit)
+        .unwrap()
+        .with_force_evaluation(ForceEvaluation::Exact)
+        .simulate(&Phases::Seed(8))
+        .unwrap();
+    let diff = |p: &[f64], q: &[f64]| {
+        p.iter()
+            .zip(q)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max)
+    };
+    assert!(diff(&a.surge, &b.surge) < 1e-12);
+    assert!(diff(&a.setdown, &b.setdown) < 1e-12);
+    assert!(diff(&a.tension_n, &b.tension_n) < 1e-6);
 }

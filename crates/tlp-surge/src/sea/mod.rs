@@ -65,8 +65,8 @@ pub use phases::read_phases;
 /// Complex numbers of the transfer functions (re-exported from `realfft`).
 pub use realfft::num_complex::Complex64;
 pub use response::{
-    psd, static_offset, Environment, Sample, SeaRecord, SeaSimulator, SeaState, Stats, Summary,
-    SurgeRestoring, Transient,
+    psd, static_offset, tabulated_state, Environment, ForceEvaluation, Sample, SeaRecord,
+    SeaSimulator, SeaState, Stats, Summary, SurgeRestoring, Transient,
 };
 pub use spectrum::{Gamma, Renormalise, Spectrum, SpectrumKind, SpectrumSpec};
 pub use synthesis::{Amplitudes, Components, Grid, Phases, Synthesizer, RNG_NAME};

@@ -97,6 +97,135 @@ impl SurgeRestoring {
     }
 }
 
+/// How the RK4 stages evaluate the tendon force.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[non_exhaustive]
+pub enum ForceEvaluation {
+    /// The set-down model's force, set-down and tension from cubic Hermite tables on
+    /// |x| ≤ l0/2 (4000 intervals; exact evaluation outside): the force with its exact tangent
+    /// stiffness, set-down and tension with fourth-order finite-difference slopes. The other
+    /// models are always evaluated exactly. On the MIT/NREL case the force error is below
+    /// 1e-13 of max(|F|, k1 · 1 m), the tension error below 1e-6 N (of 3.8e6 N) and the set-down
+    /// error below 1e-12 m (test `set_down_tables_match_exact_model`); records agree with exact
+    /// evaluation to 1e-12 m. About 4x faster than exact. Default.
+    #[default]
+    TabulatedSetDown,
+    /// Every evaluation exact (one set-down solve per RK4 stage: about 4x slower).
+    Exact,
+}
+
+/// Cubic Hermite tables of F(x) (with its exact derivative, the tangent stiffness) and of the
+/// set-down s(x) and tension T(x) (derivatives by fourth-order finite differences of the nodes).
+#[derive(Debug, Clone)]
+struct ForceTable {
+    x0: f64,
+    h: f64,
+    f: Vec<f64>,
+    k: Vec<f64>,
+    s: Vec<f64>,
+    ds: Vec<f64>,
+    t: Vec<f64>,
+    dt: Vec<f64>,
+}
+
+/// Fourth-order finite-difference derivative of nodes `y` with spacing `h`.
+fn derivative(y: &[f64], h: f64) -> Vec<f64> {
+    let n = y.len();
+    (0..n)
+        .map(|i| {
+            if i >= 2 && i + 2 < n {
+                (y[i - 2] - 8.0 * y[i - 1] + 8.0 * y[i + 1] - y[i + 2]) / (12.0 * h)
+            } else if i + 4 < n {
+                (-25.0 * y[i] + 48.0 * y[i + 1] - 36.0 * y[i + 2] + 16.0 * y[i + 3]
+                    - 3.0 * y[i + 4])
+                    / (12.0 * h)
+            } else {
+                (25.0 * y[i] - 48.0 * y[i - 1] + 36.0 * y[i - 2] - 16.0 * y[i - 3] + 3.0 * y[i - 4])
+                    / (12.0 * h)
+            }
+        })
+        .collect()
+}
+
+impl ForceTable {
+    const INTERVALS: usize = 4000;
+
+    fn new(t: &Tendons, half_range: f64) -> Self {
+        let n = Self::INTERVALS;
+        let h = 2.0 * half_range / n as f64;
+        let x0 = -half_range;
+        let states: Vec<TendonState> = (0..=n).map(|i| t.at(x0 + i as f64 * h)).collect();
+        let f: Vec<f64> = states.iter().map(|s| s.force_n).collect();
+        let k: Vec<f64> = states.iter().map(|s| s.stiffness_n_m).collect();
+        let s: Vec<f64> = states.iter().map(|s| s.setdown_m).collect();
+        let tn: Vec<f64> = states.iter().map(|s| s.tension_n).collect();
+        Self {
+            x0,
+            h,
+            ds: derivative(&s, h),
+            dt: derivative(&tn, h),
+            f,
+            k,
+            s,
+            t: tn,
+        }
+    }
+
+    #[inline]
+    fn locate(&self, x: f64) -> Option<(usize, [f64; 4])> {
+        let u = (x - self.x0) / self.h;
+        if !(u >= 0.0 && u < Self::INTERVALS as f64) {
+            return None;
+        }
+        let i = u as usize;
+        let s = u - i as f64;
+        let s2 = s * s;
+        let s3 = s2 * s;
+        Some((
+            i,
+            [
+                2.0 * s3 - 3.0 * s2 + 1.0,
+                (s3 - 2.0 * s2 + s) * self.h,
+                -2.0 * s3 + 3.0 * s2,
+                (s3 - s2) * self.h,
+            ],
+        ))
+    }
+
+    #[inline]
+    fn eval(&self, x: f64) -> Option<f64> {
+        let (i, w) = self.locate(x)?;
+        Some(w[0] * self.f[i] + w[2] * self.f[i + 1] + w[1] * self.k[i] + w[3] * self.k[i + 1])
+    }
+
+    /// (force [N], set-down [m], tension [N]) at `x`.
+    #[inline]
+    fn eval_state(&self, x: f64) -> Option<(f64, f64, f64)> {
+        let (i, w) = self.locate(x)?;
+        let h =
+            |y: &[f64], d: &[f64]| w[0] * y[i] + w[2] * y[i + 1] + w[1] * d[i] + w[3] * d[i + 1];
+        Some((
+            h(&self.f, &self.k),
+            h(&self.s, &self.ds),
+            h(&self.t, &self.dt),
+        ))
+    }
+}
+
+/// The tabulated set-down state (force [N], set-down [m], tension per tendon [N]) at x [m] as
+/// the simulator uses it (see [`ForceEvaluation::TabulatedSetDown`]), built once for `tendons`
+/// over |x| ≤ `tendon_length_m` / 2 (exact outside). For tests and comparisons.
+pub fn tabulated_state(tendons: &Tendons, tendon_length_m: f64) -> impl Fn(f64) -> (f64, f64, f64) {
+    let table = ForceTable::new(tendons, 0.5 * tendon_length_m);
+    let t = *tendons;
+    move |x| {
+        table.eval_state(x).unwrap_or_else(|| {
+            let s = t.at(x);
+            (s.force_n, s.setdown_m, s.tension_n)
+        })
+    }
+}
+
 /// The environment: hydrodynamics, current, wind and drift.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Environment {
@@ -296,6 +425,8 @@ pub struct SeaSimulator {
     mass: f64,
     damping: f64,
     transient: Transient,
+    table: Option<ForceTable>,
+    half_range: f64,
     fine: Synthesizer,
     drift_syn: Option<DriftSynthesizer>,
     // per-record buffers on the fine grid (2N)
@@ -353,8 +484,16 @@ impl SeaSimulator {
                 }
             }
         }
+        let table = match restoring {
+            SurgeRestoring::Tendons(t) if t.model() == crate::model::TendonModel::SetDown => {
+                Some(ForceTable::new(&t, 0.5 * platform.tendon_length_m()))
+            }
+            _ => None,
+        };
         let q = weights.len();
         Ok(Self {
+            table,
+            half_range: 0.5 * platform.tendon_length_m(),
             restoring,
             mass,
             damping: platform.damping_n_s_m(),
@@ -371,6 +510,18 @@ impl SeaSimulator {
             env,
             sea,
         })
+    }
+
+    /// The simulator evaluating the tendon force as `how` says.
+    pub fn with_force_evaluation(mut self, how: ForceEvaluation) -> Self {
+        if how == ForceEvaluation::Exact {
+            self.table = None;
+        } else if let (None, SurgeRestoring::Tendons(t)) = (&self.table, self.restoring) {
+            if t.model() == crate::model::TendonModel::SetDown {
+                self.table = Some(ForceTable::new(&t, self.half_range));
+            }
+        }
+        self
     }
 
     /// Total surge mass M + Σ Ca ρ A d [kg].
@@ -593,6 +744,8 @@ impl SeaSimulator {
         };
         let n_tr = (transient / dt - 1e-9).ceil().max(0.0) as usize;
         let r = &self.restoring;
+        let table = self.table.as_ref();
+        let force = |x: f64| table.and_then(|t| t.eval(x)).unwrap_or_else(|| r.force(x));
         let accel = |j: usize, v: f64, fx: f64| -> f64 {
             (self.inertia[j] + self.drift[j] + wind + self.drag(j, v) - c * v - fx) / m
         };
@@ -605,13 +758,13 @@ impl SeaSimulator {
             let a1 = accel(j, v1, fx);
             let x2 = x1 + 0.5 * dt * v1;
             let v2 = v1 + 0.5 * dt * a1;
-            let a2 = accel(j1, v2, r.force(x2));
+            let a2 = accel(j1, v2, force(x2));
             let x3 = x1 + 0.5 * dt * v2;
             let v3 = v1 + 0.5 * dt * a2;
-            let a3 = accel(j1, v3, r.force(x3));
+            let a3 = accel(j1, v3, force(x3));
             let x4 = x1 + dt * v3;
             let v4 = v1 + dt * a3;
-            let a4 = accel(j2, v4, r.force(x4));
+            let a4 = accel(j2, v4, force(x4));
             *x = x1 + dt / 6.0 * (v1 + 2.0 * v2 + 2.0 * v3 + v4);
             *v = v1 + dt / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
         };
@@ -626,28 +779,31 @@ impl SeaSimulator {
         let mut acc = [StatsAcc::default(); 5];
         for i in 0..n {
             let jj = 2 * i;
-            let st = r.state(x);
+            let (fx, setdown, tension) = match table.and_then(|t| t.eval_state(x)) {
+                Some(v) => v,
+                None => {
+                    let st = r.state(x);
+                    (st.force_n, st.setdown_m, st.tension_n)
+                }
+            };
             let force = self.inertia[jj] + self.drag(jj, v);
             let s = Sample {
                 t: i as f64 * dt,
                 eta: self.eta[jj],
                 surge: x,
                 velocity: v,
-                setdown: st.setdown_m,
-                tension: st.tension_n,
+                setdown,
+                tension,
                 force,
             };
             if !(x.is_finite() && v.is_finite()) {
                 return Err(SeaError::Diverged { t_s: s.t });
             }
-            for (a, val) in acc
-                .iter_mut()
-                .zip([x, v, st.setdown_m, st.tension_n, force])
-            {
+            for (a, val) in acc.iter_mut().zip([x, v, setdown, tension, force]) {
                 a.push(val);
             }
             sink(&s);
-            step(jj, &mut x, &mut v, st.force_n);
+            step(jj, &mut x, &mut v, fx);
         }
         Ok(Summary {
             static_offset_m: x0,
