@@ -138,6 +138,10 @@ fn sea_json_contract_and_exact_record_moments() {
     }
     assert!(num(&l["force_std"]) > 0.0);
     assert!(v.get("response").is_none());
+    let hy = &v["hydro"];
+    assert!(rel(num(&hy["added_mass_kg"]), 1025.0 * PI * 81.0 * 47.89) < 1e-14);
+    let cm = num(&hy["columns"][0]["cm_maccamy_fuchs_at_peak"]);
+    assert!(cm > 1.9 && cm < 2.1, "{cm}");
     // same seed, same record; another seed, another record
     let again = run_json(short_sea().args(["--no-response", "--seed", "4", "--at", "0,10.25"]));
     assert_eq!(again["record"], v["record"]);

@@ -622,6 +622,8 @@ fn linear_surge_std_matches_frequency_domain() {
     let rec = sim.simulate(&phases).unwrap();
     let comps = sim.components(&phases).unwrap();
     let m = sim.mass_kg();
+    // hull mass plus Ca rho (pi D^2 / 4) draft of the 18 m column, Ca = 1
+    assert!(rel(m, 9_358_024.0 + 1025.0 * PI * 81.0 * 47.89) < 1e-14);
     let c = p.damping_n_s_m();
     let mut var = 0.0;
     for i in 0..comps.len() {

@@ -146,8 +146,16 @@ pub fn run(a: SeaArgs) -> Result<()> {
         .airy()
         .wavenumber(wp)
         .map_err(tlp_surge::Error::from)?;
+    let mut columns = Vec::new();
     for c in env.hydro.columns() {
         let ratio = c.diameter_m * kp / (2.0 * std::f64::consts::PI);
+        columns.push(json!({
+            "diameter_m": c.diameter_m,
+            "diameter_over_wavelength_at_peak": ratio,
+            "cm_morison": 1.0 + c.ca,
+            "cm_maccamy_fuchs_at_peak":
+                tlp_surge::sea::bessel::maccamy_fuchs_cm(0.5 * kp * c.diameter_m),
+        }));
         if ratio > tlp_surge::sea::morison::DIFFRACTION_LIMIT {
             warnings.push(format!(
                 "column D = {} m: D / wavelength = {ratio:.3} > 0.2 at the peak frequency {wp:.4} \
@@ -222,6 +230,13 @@ pub fn run(a: SeaArgs) -> Result<()> {
             "current_n": current_n,
             "wind_n": env.wind_thrust_n,
             "force_std": force_stats.std,
+        },
+        "hydro": {
+            "water_depth_m": env.hydro.airy().depth(),
+            "added_mass_kg": env.hydro.added_mass_kg(),
+            "omega_peak": wp,
+            "wavelength_at_peak": 2.0 * std::f64::consts::PI / kp,
+            "columns": columns,
         },
         "warnings": warnings,
     });
