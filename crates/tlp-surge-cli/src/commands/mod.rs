@@ -2,10 +2,12 @@
 
 pub mod fatigue;
 mod frequency;
+mod loads;
 mod paper;
 mod platform;
 pub mod rainflow;
 mod run;
+mod sea;
 mod series;
 mod table1;
 
@@ -25,6 +27,8 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Sn(a) => rainflow::run_sn(a),
         Command::Damage(a) => rainflow::run_damage(a),
         Command::Fatigue(a) => fatigue::run(a),
+        Command::Loads(a) => loads::run(a),
+        Command::Sea(a) => sea::run(a),
     }
 }
 
@@ -66,6 +70,7 @@ pub fn classify(cause: &(dyn std::error::Error + 'static)) -> Option<bool> {
             ),
             E::Model(m) => model(m),
             E::Fatigue(f) => f.is_usage(),
+            E::Sea(s) => s.is_usage(),
             _ => false,
         });
     }
@@ -80,6 +85,9 @@ pub fn classify(cause: &(dyn std::error::Error + 'static)) -> Option<bool> {
     }
     if let Some(e) = cause.downcast_ref::<HpmError>() {
         return Some(hpm(e));
+    }
+    if let Some(e) = cause.downcast_ref::<tlp_surge::sea::SeaError>() {
+        return Some(e.is_usage());
     }
     if let Some(e) = cause.downcast_ref::<ModelError>() {
         return Some(model(e));
