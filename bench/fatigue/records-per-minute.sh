@@ -13,26 +13,25 @@ mkdir -p target/fatigue-bench
 CASE=target/fatigue-bench/mit-dt0.1.toml
 sed -e 's/^dt_s = 0.25 .*/dt_s = 0.1/' cases/mit-nrel-5mw-tlp.toml > "$CASE"
 grep -q '^dt_s = 0.1$' "$CASE"
+# CPU time (user + system) of the whole process, from bash's `time`: on a busy shared machine
+# wall-clock time overstates the cost; the CLI's own records_per_core_minute is wall x threads.
+TIMEFORMAT="%U %S %R"
 run() {
-  local t0 t1
-  t0=$(date +%s.%N)
-  target/release/tlp-surge fatigue --case "$CASE" --hs 6 --tp 10 --duration 10800 \
-    --seeds "$SEEDS" --threads "$1" --json > "target/fatigue-bench/threads-$1.json"
-  t1=$(date +%s.%N)
-  echo "$t0 $t1"
+  { time target/release/tlp-surge fatigue --case "$CASE" --hs 6 --tp 10 --duration 10800 \
+      --seeds "$SEEDS" --threads "$1" --json > "target/fatigue-bench/threads-$1.json" ; } 2>&1
 }
-read -r a0 a1 < <(run 1)
-read -r b0 b1 < <(run 2)
-python3 - "$a0" "$a1" "$b0" "$b1" "$SEEDS" <<'PY'
+read -r u1 s1 w1 < <(run 1)
+read -r u2 s2 w2 < <(run 2)
+python3 - "$u1" "$s1" "$w1" "$u2" "$s2" "$w2" "$SEEDS" <<'PY'
 import json, sys
-a0, a1, b0, b1 = map(float, sys.argv[1:5]); seeds = int(sys.argv[5])
+u1, s1, w1, u2, s2, w2 = map(float, sys.argv[1:7]); seeds = int(sys.argv[7])
 one = json.load(open("target/fatigue-bench/threads-1.json"))
 two = json.load(open("target/fatigue-bench/threads-2.json"))
 assert one["sea_states"] == two["sea_states"] and one["annual_damage"] == two["annual_damage"]
 print(f"{seeds} records of 10800 s at 0.1 s (108,000 samples each)")
-print(f"1 thread : {one['records_per_core_minute']:.0f} records per core-minute "
-      f"(wall {a1 - a0:.2f} s incl. start-up)")
-print(f"2 threads: {two['records_per_core_minute']:.0f} records per core-minute, wall "
-      f"{b1 - b0:.2f} s: speed-up {(a1 - a0) / (b1 - b0):.2f}x on 2 threads")
+print(f"1 thread : {seeds * 60 / (u1 + s1):.0f} records per CPU-minute (CPU {u1 + s1:.2f} s, "
+      f"wall {w1:.2f} s; CLI wall-clock figure {one['records_per_core_minute']:.0f})")
+print(f"2 threads: {seeds * 60 / (u2 + s2):.0f} records per CPU-minute (CPU {u2 + s2:.2f} s, "
+      f"wall {w2:.2f} s): wall-clock speed-up {w1 / w2:.2f}x")
 print("results identical for 1 and 2 threads:", one["sea_states"] == two["sea_states"])
 PY

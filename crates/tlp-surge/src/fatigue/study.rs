@@ -57,6 +57,7 @@ use crate::error::{positive, InvalidParameter};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
+use std::sync::Mutex;
 
 /// Allowed |Σ p - 1| of a scatter diagram.
 pub const PROBABILITY_TOLERANCE: f64 = 1e-6;
@@ -380,8 +381,9 @@ impl StudyConfig {
     }
 }
 
-/// Simulates tension records of one sea state; one per thread and sea state, reused for seeds.
-pub trait TensionSimulator {
+/// Simulates tension records of one sea state; one per worker thread and sea state, reused for
+/// the seeds that thread runs.
+pub trait TensionSimulator: Send {
     /// Streams the tension per tendon [N] of the record with phase seed `seed` into `sink`.
     ///
     /// # Errors
@@ -459,11 +461,21 @@ pub fn run_tasks(
 ) -> Result<Vec<TaskResult>, FatigueError> {
     let tasks: Vec<usize> = (0..config.tasks()).filter(|&t| shard.owns(t)).collect();
     let scale = stress.mpa_per_newton();
+    // One simulator per (worker thread, sea state), built on first use and reused: building
+    // plans and tables is not repeated per record. Results do not depend on which simulator runs
+    // a task (a record is a function of its seed only).
+    type Cache = HashMap<usize, Box<dyn TensionSimulator>>;
+    let workers: Vec<Mutex<Cache>> = (0..rayon::current_num_threads() + 1)
+        .map(|_| Mutex::new(HashMap::new()))
+        .collect();
     let results: Vec<Result<TaskResult, FatigueError>> = tasks
         .par_iter()
-        .map_init(
-            HashMap::<usize, Box<dyn TensionSimulator>>::new,
-            |cache, &t| {
+        .map(|&t| {
+            let slot = rayon::current_thread_index().map_or(workers.len() - 1, |i| i);
+            let mut cache = workers[slot.min(workers.len() - 1)]
+                .lock()
+                .unwrap_or_else(|poisoned| poisoned.into_inner());
+            {
                 let (i, j) = (t / config.seeds, t % config.seeds);
                 let state = config.sea_states[i];
                 let err = |message: String| FatigueError::Record {
@@ -504,8 +516,8 @@ pub fn run_tasks(
                     damage: miner.damage(),
                     tension_max: tmax,
                 })
-            },
-        )
+            }
+        })
         .collect();
     results.into_iter().collect()
 }
