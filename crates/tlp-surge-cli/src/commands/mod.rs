@@ -1,11 +1,14 @@
 //! One file per subcommand; each validates its flags into library types, runs, prints, exports.
 
 pub mod checks;
+pub mod fatigue;
 mod frequency;
+mod loads;
 mod paper;
 mod platform;
 pub mod rainflow;
 mod run;
+mod sea;
 mod series;
 mod table1;
 
@@ -24,6 +27,9 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Rainflow(a) => rainflow::run_rainflow(a),
         Command::Sn(a) => rainflow::run_sn(a),
         Command::Damage(a) => rainflow::run_damage(a),
+        Command::Fatigue(a) => fatigue::run(a),
+        Command::Loads(a) => loads::run(a),
+        Command::Sea(a) => sea::run(a),
     }
 }
 
@@ -65,6 +71,7 @@ pub fn classify(cause: &(dyn std::error::Error + 'static)) -> Option<bool> {
             ),
             E::Model(m) => model(m),
             E::Fatigue(f) => f.is_usage(),
+            E::Sea(s) => s.is_usage(),
             _ => false,
         });
     }
@@ -79,6 +86,9 @@ pub fn classify(cause: &(dyn std::error::Error + 'static)) -> Option<bool> {
     }
     if let Some(e) = cause.downcast_ref::<HpmError>() {
         return Some(hpm(e));
+    }
+    if let Some(e) = cause.downcast_ref::<tlp_surge::sea::SeaError>() {
+        return Some(e.is_usage());
     }
     if let Some(e) = cause.downcast_ref::<ModelError>() {
         return Some(model(e));
