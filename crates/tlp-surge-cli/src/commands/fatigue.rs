@@ -199,7 +199,14 @@ pub fn run(a: FatigueArgs) -> Result<()> {
         None
     };
     let out_dir = match (&a.out, &shard_target) {
-        (Some(dir), None) => Some(OutputDir::create(dir, a.overwrite, "--overwrite")?),
+        (Some(dir), None) => Some(OutputDir::create(
+            dir,
+            "fatigue",
+            crate::output::Replace::WithFlag {
+                flag: "--overwrite",
+                given: a.overwrite,
+            },
+        )?),
         _ => None,
     };
     let source = SeaTensionSource::new(sea, model);

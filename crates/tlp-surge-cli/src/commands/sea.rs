@@ -259,7 +259,14 @@ pub fn run(a: SeaArgs) -> Result<()> {
     }
 
     if let Some(dir) = &a.out {
-        let out = OutputDir::create(dir, a.force, "--force")?;
+        let out = OutputDir::create(
+            dir,
+            "sea",
+            crate::output::Replace::WithFlag {
+                flag: "--force",
+                given: a.force,
+            },
+        )?;
         let mut csv = Csv::new(match &response {
             Some(_) => &[
                 "t_s",
