@@ -250,6 +250,19 @@ fn case_with(extra: &str, replace: (&str, &str)) -> (tempfile::TempDir, PathBuf)
 #[test]
 fn bad_inputs_exit_2_naming_the_key() {
     fails_with(short_sea().args(["--hs", "0"]), 2, "invalid hs = 0");
+    fails_with(
+        short_sea().args(["--transient", "1e9"]),
+        2,
+        "invalid transient = 1000000000",
+    );
+    fails_with(
+        cmd()
+            .args(["sea", "--case"])
+            .arg(mit_case())
+            .args(["--duration", "1e6", "--dt", "0.01"]),
+        2,
+        "invalid dt = 0.01",
+    );
     fails_with(short_sea().args(["--tp", "-1"]), 2, "invalid tp = -1");
     fails_with(
         &mut sea_with_omega_max("7"),

@@ -452,7 +452,8 @@ impl SeaSimulator {
     /// Builds a simulator.
     ///
     /// # Errors
-    /// [`SeaError::Invalid`] naming `transient` (finite, >= 0), `current_speed_m_s` or
+    /// [`SeaError::Invalid`] naming `transient` (finite, >= 0, at most 10 durations),
+    /// `current_speed_m_s` or
     /// `wind_thrust_n` (finite).
     pub fn new(
         platform: &Platform,
@@ -462,10 +463,13 @@ impl SeaSimulator {
         transient: Transient,
     ) -> Result<Self, SeaError> {
         if let Transient::Seconds(s) = transient {
-            if !(s.is_finite() && s >= 0.0) {
-                return Err(
-                    crate::InvalidParameter::new("transient", s, "a finite number >= 0 s").into(),
-                );
+            if !(s.is_finite() && s >= 0.0 && s <= 10.0 * sea.grid.duration()) {
+                return Err(crate::InvalidParameter::new(
+                    "transient",
+                    s,
+                    "a finite number >= 0 s, at most 10 times the record's duration",
+                )
+                .into());
             }
         }
         finite("current_speed_m_s", env.current_m_s)?;

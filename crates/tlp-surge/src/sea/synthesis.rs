@@ -67,6 +67,10 @@ pub enum Phases {
     Given(Vec<f64>),
 }
 
+/// Most samples a record may have (memory: the response keeps about 2 × 8 × (Q + 4) bytes per
+/// sample, Q the drag points).
+pub const MAX_SAMPLES: usize = 4_000_000;
+
 /// The record's grid; see [`Grid::new`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Grid {
@@ -77,7 +81,7 @@ pub struct Grid {
 
 impl Grid {
     /// Record length T = `duration_s` [s] and output step `dt_s` [s]; T / Δt must be an integer
-    /// (to 1e-9 relative), at least 2.
+    /// (to 1e-9 relative) from 2 to [`MAX_SAMPLES`].
     ///
     /// # Errors
     /// [`SeaError::Invalid`] naming `duration` or `dt`.
@@ -86,11 +90,11 @@ impl Grid {
         positive("dt", dt_s, "a finite number > 0 s")?;
         let ratio = duration_s / dt_s;
         let n = ratio.round();
-        if n < 2.0 || (ratio - n).abs() > 1e-9 * ratio || n > 1e9 {
+        if n < 2.0 || (ratio - n).abs() > 1e-9 * ratio || n > MAX_SAMPLES as f64 {
             return Err(InvalidParameter::new(
                 "dt",
                 dt_s,
-                "a divisor of duration giving 2 to 1e9 samples (duration / dt an integer)",
+                "a divisor of duration giving 2 to 4000000 samples (duration / dt an integer)",
             )
             .into());
         }
