@@ -7,7 +7,7 @@
 //! - η(t) = Σ_k A_k cos(ω_k t + φ_k) with A_k = √(2 S(ω_k) dω) ([`Amplitudes::Deterministic`],
 //!   the default) or A_k = √(2 S(ω_k) dω) √(−ln U_k) ([`Amplitudes::Rayleigh`]: Rayleigh
 //!   distributed with E[A_k²] = 2 S(ω_k) dω).
-//! - Phases φ_k = 2π U_k from the ChaCha20 generator of `rand_chacha` (`ChaCha20Rng`, a portable,
+//! - Phases φ_k = 2π U_k from the ChaCha20 generator of `rand_chacha` 0.9 (`ChaCha20Rng`, a portable,
 //!   documented stream) seeded by `seed_from_u64(seed)`: first K draws for the phases
 //!   (k = 1..K), then, for Rayleigh amplitudes, K more draws for the amplitudes. A draw is one
 //!   `next_u64`; its top 53 bits b give U = b 2⁻⁵³ ∈ [0, 1) for phases and
@@ -21,7 +21,7 @@
 use super::spectrum::Spectrum;
 use super::SeaError;
 use crate::error::{positive, InvalidParameter};
-use rand_chacha::rand_core::{Rng, SeedableRng};
+use rand_chacha::rand_core::{RngCore, SeedableRng};
 use rand_chacha::ChaCha20Rng;
 use realfft::num_complex::Complex64;
 use realfft::{ComplexToReal, RealFftPlanner};
@@ -30,7 +30,7 @@ use std::f64::consts::PI;
 use std::sync::Arc;
 
 /// The name of the phase generator, as reported in results.
-pub const RNG_NAME: &str = "ChaCha20Rng (rand_chacha 0.10), seed_from_u64";
+pub const RNG_NAME: &str = "ChaCha20Rng (rand_chacha 0.9), seed_from_u64";
 
 /// How the component amplitudes are drawn.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
