@@ -264,6 +264,16 @@ fn given_phases_reproduce_the_seeded_record_and_bad_lengths_are_refused() {
             expected: c.len()
         }
     );
+    let e = Components::new(
+        &s,
+        &grid,
+        3.0,
+        Amplitudes::Rayleigh,
+        &Phases::Given(c.phases().to_vec()),
+    )
+    .unwrap_err();
+    assert_eq!(e, SeaError::RayleighNeedsSeed);
+    assert!(e.is_usage());
 }
 
 #[test]
