@@ -132,9 +132,12 @@ fn jonswap_moments_by_two_independent_quadratures() {
 
 #[test]
 fn hs_m0_differs_by_a_gamma_error_and_renormalises() {
+    // the documented A_gamma errors (spectrum module doc)
+    for (g, err) in [(2.0, -0.0011), (3.3, 0.0012), (7.0, -0.0088)] {
+        let e = jonswap(6.0, 10.0, g).hs_m0() / 6.0 - 1.0;
+        assert!((e - err).abs() < 0.00005, "gamma {g}: {e}");
+    }
     let s = jonswap(6.0, 10.0, 3.3);
-    let e = s.hs_m0() / 6.0 - 1.0;
-    assert!(e > 0.0 && e < 0.01, "{e}");
     let r = Spectrum::new(SpectrumSpec {
         kind: SpectrumKind::Jonswap,
         hs_m: 6.0,

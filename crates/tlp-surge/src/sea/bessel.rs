@@ -4,7 +4,8 @@
 //! J_n(x) = (1/π) ∫₀^π cos(n τ − x sin τ) dτ,
 //! Y_n(x) = (1/π) ∫₀^π sin(x sin τ − n τ) dτ − (1/π) ∫₀^∞ (e^{nt} + (−1)ⁿ e^{−nt}) e^{−x sinh t} dt,
 //!
-//! each by composite 20-point Gauss-Legendre (about 1e-13 absolute for 0 < x ≤ 50).
+//! each by composite 20-point Gauss-Legendre (tested to 1e-13 against tabulated values at x = 1
+//! and x = 10, and against the small-x series of the MacCamy-Fuchs coefficient).
 
 use super::gauss::GaussLegendre;
 use std::f64::consts::PI;

@@ -35,6 +35,9 @@
 //! | [`morison`] | columns, inertia in closed form, relative drag by Gauss-Legendre, MacCamy-Fuchs Cm |
 //! | [`drift`] | Newman's slow drift in Standing's form (two complex inverse FFTs) |
 //! | [`response`] | the time-domain surge: static offset, start-up window, RK4, statistics, PSD |
+//! | [`phases`] | reading `--phases` files (.npy float64 or one-column CSV) |
+//! | [`gauss`] | Gauss-Legendre rules (the quadratures above) |
+//! | [`bessel`] | J0, J1, Y0, Y1 and the MacCamy-Fuchs coefficient |
 //!
 //! # Conventions
 //!

@@ -16,7 +16,7 @@
 //! Morison inertia with Cm = 1 + Ca is valid for D / L below about 0.2 (L the wavelength); above,
 //! diffraction matters and the MacCamy-Fuchs coefficient
 //! Cm_MF = 4 / (π (kR)² |H1'(kR)|) (R = D/2) shows by how much Cm = 2 errs
-//! ([`column_loads`] reports it; it is not used in the force).
+//! ([`regular_loads`] and `tlp-surge sea` report it; it is not used in the force).
 
 use super::bessel::maccamy_fuchs_cm;
 use super::gauss::GaussLegendre;

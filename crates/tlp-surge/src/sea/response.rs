@@ -21,7 +21,7 @@
 //! All wave quantities are synthesised once per record by inverse FFT on a grid of Δt/2
 //! (so every RK4 stage falls on a grid point: exact forcing, no interpolation); the equation is
 //! then stepped by the classical fixed-step RK4 with step Δt (the output step). The RK4 error
-//! falls as Δt⁴ (Δt^3.5 measured between 0.25 and 0.1 s, where the drag's r|r|, only once
+//! falls as Δt⁴ (Δt^4.2 measured from 1 to 0.5 s, Δt^3.5 from 0.5 to 0.1 s, where the drag's r|r|, only once
 //! differentiable, limits it); on the MIT/NREL case (set-down tendons, JONSWAP Hs 6 m, 2.6 m of
 //! surge motion) the surge differs from DOP853 at rtol 1e-12 by at most 7e-7 m at Δt = 0.1 s and
 //! 2e-5 m at Δt = 0.25 s (test `rk4_matches_dop853_and_converges_at_fourth_order`).
@@ -107,7 +107,8 @@ pub enum ForceEvaluation {
     /// models are always evaluated exactly. On the MIT/NREL case the force error is below
     /// 1e-13 of max(|F|, k1 · 1 m), the tension error below 1e-6 N (of 3.8e6 N) and the set-down
     /// error below 1e-12 m (test `set_down_tables_match_exact_model`); records agree with exact
-    /// evaluation to 1e-12 m. About 4x faster than exact. Default.
+    /// evaluation to 1e-12 m. Three of the four RK4 stages and the outputs skip the set-down
+    /// solve. Default.
     #[default]
     TabulatedSetDown,
     /// Every evaluation exact (one set-down solve per RK4 stage: about 4x slower).

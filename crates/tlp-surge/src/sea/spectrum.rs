@@ -9,10 +9,11 @@
 //!   A_γ = 1 − 0.287 ln γ and σ = 0.07 for ω ≤ ωp, 0.09 above.
 //!
 //! A_γ is an approximation: for γ ≠ 1 the spectrum's own Hs_m0 = 4 √m0 differs from the input
-//! Hs by its error (+0.4 % at γ = 3.3, −1.5 % at γ = 7). [`Renormalise::ToHs`] rescales S so that
+//! Hs by its error (−0.11 % at γ = 2, +0.12 % at γ = 3.3, −0.88 % at γ = 7). [`Renormalise::ToHs`] rescales S so that
 //! Hs_m0 = Hs exactly; the default [`Renormalise::No`] keeps the DNV form as written.
 //!
-//! Moments m_n = ∫₀^∞ ωⁿ S(ω) dω are computed to about 1e-12 relative for n = 0..3: composite
+//! Moments m_n = ∫₀^∞ ωⁿ S(ω) dω are computed to better than 1e-10 relative for n = 0..3
+//! (tested against the PM closed form and two independent quadratures): composite
 //! 20-point Gauss-Legendre over [ωp/4, 8 ωp] (split at ωp, where σ jumps), plus the tail above
 //! 8 ωp in closed form (the peak factor there is 1 to 1e-300, so the tail is A_γ times a PM tail,
 //! a lower incomplete gamma function evaluated by its series), and nothing below ωp/4
