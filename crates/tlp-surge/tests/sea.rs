@@ -647,7 +647,12 @@ fn linear_surge_std_matches_frequency_domain() {
     }
     let std = var.sqrt();
     let got = rec.summary.surge.std;
-    assert!(rel(got, std) < 1e-3, "{got} vs {std}: {}", rel(got, std));
+    eprintln!(
+        "linear surge std {got} m, frequency domain {std} m, relative {:e}",
+        rel(got, std)
+    );
+    // the issue asks 1e-3; measured 2e-8 (transient decayed, RK4 error (w dt)^4)
+    assert!(rel(got, std) < 1e-6, "{got} vs {std}: {}", rel(got, std));
     assert!(rec.summary.surge.mean.abs() < 1e-3 * std);
 }
 
