@@ -132,9 +132,12 @@ fn jonswap_moments_by_two_independent_quadratures() {
 
 #[test]
 fn hs_m0_differs_by_a_gamma_error_and_renormalises() {
+    // the documented A_gamma errors (spectrum module doc)
+    for (g, err) in [(2.0, -0.0011), (3.3, 0.0012), (7.0, -0.0088)] {
+        let e = jonswap(6.0, 10.0, g).hs_m0() / 6.0 - 1.0;
+        assert!((e - err).abs() < 0.00005, "gamma {g}: {e}");
+    }
     let s = jonswap(6.0, 10.0, 3.3);
-    let e = s.hs_m0() / 6.0 - 1.0;
-    assert!(e > 0.0 && e < 0.01, "{e}");
     let r = Spectrum::new(SpectrumSpec {
         kind: SpectrumKind::Jonswap,
         hs_m: 6.0,
@@ -264,6 +267,16 @@ fn given_phases_reproduce_the_seeded_record_and_bad_lengths_are_refused() {
             expected: c.len()
         }
     );
+    let e = Components::new(
+        &s,
+        &grid,
+        3.0,
+        Amplitudes::Rayleigh,
+        &Phases::Given(c.phases().to_vec()),
+    )
+    .unwrap_err();
+    assert_eq!(e, SeaError::RayleighNeedsSeed);
+    assert!(e.is_usage());
 }
 
 #[test]
@@ -634,7 +647,12 @@ fn linear_surge_std_matches_frequency_domain() {
     }
     let std = var.sqrt();
     let got = rec.summary.surge.std;
-    assert!(rel(got, std) < 1e-3, "{got} vs {std}: {}", rel(got, std));
+    eprintln!(
+        "linear surge std {got} m, frequency domain {std} m, relative {:e}",
+        rel(got, std)
+    );
+    // the issue asks 1e-3; measured 2e-8 (transient decayed, RK4 error (w dt)^4)
+    assert!(rel(got, std) < 1e-6, "{got} vs {std}: {}", rel(got, std));
     assert!(rec.summary.surge.mean.abs() < 1e-3 * std);
 }
 
