@@ -390,7 +390,7 @@ fn out_folder_written_atomically_and_not_overwritten() {
     fails_with(
         short_sea().arg("--out").arg(&out),
         2,
-        "folder exists and is not empty",
+        "holds an earlier result written by `tlp-surge sea`; pass --force",
     );
     let o = short_sea()
         .args(["--no-response", "--force"])
