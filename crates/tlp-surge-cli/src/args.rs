@@ -32,6 +32,9 @@ pub enum Command {
     Forced(ForcedArgs),
     /// A physical platform from a case file: stiffness, natural period, tendon models side by side.
     Platform(PlatformArgs),
+    /// Steady-state frequency-response curve by harmonic balance: stability, folds, jumps, peak,
+    /// backbone, and time-domain sweeps.
+    Response(ResponseArgs),
 }
 
 /// Just `--json`.
@@ -217,6 +220,74 @@ pub struct PlatformArgs {
     /// Amplitude [m] at which eps A^2 / wn^2 is reported [default: the case's, else 10 m].
     #[arg(long, allow_negative_numbers = true)]
     pub amplitude: Option<f64>,
+    /// Print one JSON document on stdout instead of tables.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Flags of `response`.
+#[derive(Debug, Args)]
+pub struct ResponseArgs {
+    /// Linear natural frequency wn [rad/s], > 0 [default: 1, the paper's case].
+    #[arg(long, allow_hyphen_values = true)]
+    pub wn: Option<f64>,
+    /// Cubic coefficient eps [1/(m^2 s^2)] [default: 0.5, the paper's case].
+    #[arg(long, allow_hyphen_values = true)]
+    pub eps: Option<f64>,
+    /// A platform case file (TOML) instead of --wn/--eps: physical units (m, s, N).
+    #[arg(long, value_name = "CASE.toml", conflicts_with_all = ["wn", "eps"])]
+    pub case: Option<PathBuf>,
+    /// Tendon model for --case: paper, geometric or setdown (the exact forces go through AFT).
+    #[arg(long, default_value = "paper", requires = "case")]
+    pub tendon: String,
+    /// Damping ratio zeta in [0, 1) [default: 0, or the case file's damping with --case].
+    #[arg(long, allow_hyphen_values = true)]
+    pub zeta: Option<f64>,
+    /// Forcing amplitude: f [m/s^2] of the normalised equation [default: 1], or with --case the
+    /// force F [N] [default: the case's wave force_n].
+    #[arg(long, allow_hyphen_values = true)]
+    pub force: Option<f64>,
+    /// Start of the frequency range W0 [rad/s], > 0.
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        required_unless_present = "backbone_only"
+    )]
+    pub from: Option<f64>,
+    /// End of the frequency range W1 [rad/s], > W0.
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        required_unless_present = "backbone_only"
+    )]
+    pub to: Option<f64>,
+    /// Number of harmonics H (odd unless --all-harmonics), or `auto`: raise H until the
+    /// amplitudes change by less than --tol from H - 2.
+    #[arg(long, default_value = "auto")]
+    pub harmonics: String,
+    /// Tolerance of --harmonics auto [m], absolute up to a peak of 1 m, relative to the peak above.
+    #[arg(long, default_value = "1e-10", allow_hyphen_values = true)]
+    pub tol: f64,
+    /// Use every harmonic 0..H (with the mean) instead of the odd ones only.
+    #[arg(long)]
+    pub all_harmonics: bool,
+    /// Also run quasi-static up and down sweeps in the time domain (DOP853) and report the jumps.
+    #[arg(long)]
+    pub sweep: bool,
+    /// Only the backbone (free, undamped frequency against amplitude) up to --amplitude.
+    #[arg(long)]
+    pub backbone_only: bool,
+    /// Largest backbone amplitude [m] for --backbone-only [default: 1, or the case file's
+    /// amplitude_m].
+    #[arg(long, allow_hyphen_values = true)]
+    pub amplitude: Option<f64>,
+    /// Write curve.csv, folds.csv, backbone.csv, sweeps.csv, response.json and the figures (SVG
+    /// and PNG) into this folder.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Replace an existing non-empty --out folder.
+    #[arg(long, alias = "force-out")]
+    pub overwrite: bool,
     /// Print one JSON document on stdout instead of tables.
     #[arg(long)]
     pub json: bool,

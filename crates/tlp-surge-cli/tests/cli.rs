@@ -28,6 +28,7 @@ fn help_is_complete() {
         "free",
         "forced",
         "platform",
+        "response",
     ] {
         let mut c = cmd();
         if !sub.is_empty() {

@@ -53,6 +53,7 @@
 mod color;
 mod error;
 mod figure;
+pub mod frc;
 mod geometry;
 mod render;
 mod text;

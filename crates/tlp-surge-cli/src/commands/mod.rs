@@ -3,6 +3,8 @@
 mod frequency;
 mod paper;
 mod platform;
+mod response;
+mod response_figures;
 mod run;
 mod table1;
 
@@ -18,6 +20,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Free(a) => run::free(a),
         Command::Forced(a) => run::forced(a),
         Command::Platform(a) => platform::run(a),
+        Command::Response(a) => response::run(a),
     }
 }
 
