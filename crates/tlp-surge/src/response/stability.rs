@@ -119,33 +119,64 @@ impl<'a, R: RestoringForce> Hill<'a, R> {
         let full = self.hb.basis().embed(basis, coeffs);
         self.hb
             .evaluate(&full, omega, &mut self.r, Some(&mut self.jx), None);
-        let m = full.len();
         let c = self.hb.oscillator().damping;
-        let a = &mut self.companion;
-        a.fill_zero();
-        for i in 0..m {
-            a.set(i, m + i, 1.0);
-            for j in 0..m {
-                a.set(m + i, j, -self.jx.get(i, j));
-            }
-            a.set(m + i, m + i, -c);
-        }
-        // -2 D in the lower right block: D maps (a_k, b_k) to (k W b_k, -k W a_k).
         let fb = self.hb.basis().clone();
-        for (slot, &k) in fb.harmonics().iter().enumerate() {
-            if k == 0 {
-                continue;
+        // For an odd-only response g'(x(t)) has only even harmonics, so the Hill matrix couples
+        // odd perturbation harmonics only with odd ones and even (with the mean) only with even
+        // ones: its eigenvalues are those of the two blocks (every harmonic is still included).
+        let groups: Vec<Vec<usize>> = if basis.parity() == super::Parity::Odd {
+            (0..2)
+                .map(|parity| {
+                    let mut idx = Vec::new();
+                    for (slot, &k) in fb.harmonics().iter().enumerate() {
+                        if k % 2 == parity {
+                            let o = fb.offset(slot);
+                            idx.push(o);
+                            if k != 0 {
+                                idx.push(o + 1);
+                            }
+                        }
+                    }
+                    idx
+                })
+                .collect()
+        } else {
+            vec![(0..full.len()).collect()]
+        };
+        let mut ev = Vec::with_capacity(2 * full.len());
+        for idx in &groups {
+            let m = idx.len();
+            let a = &mut self.companion;
+            if a.rows() != 2 * m {
+                *a = Mat::zeros(2 * m, 2 * m);
+            } else {
+                a.fill_zero();
             }
-            let o = fb.offset(slot);
-            let kw = k as f64 * omega;
-            a.add(m + o, m + o + 1, -2.0 * kw);
-            a.add(m + o + 1, m + o, 2.0 * kw);
+            for (i, &gi) in idx.iter().enumerate() {
+                a.set(i, m + i, 1.0);
+                for (j, &gj) in idx.iter().enumerate() {
+                    a.set(m + i, j, -self.jx.get(gi, gj));
+                }
+                a.set(m + i, m + i, -c);
+            }
+            // -2 D in the lower right block: D maps (a_k, b_k) to (k W b_k, -k W a_k); the pair
+            // (a_k, b_k) sits at consecutive positions of `idx`.
+            for (slot, &k) in fb.harmonics().iter().enumerate() {
+                if k == 0 {
+                    continue;
+                }
+                let o = fb.offset(slot);
+                if let Some(i) = idx.iter().position(|&g| g == o) {
+                    let kw = k as f64 * omega;
+                    a.add(m + i, m + i + 1, -2.0 * kw);
+                    a.add(m + i + 1, m + i, 2.0 * kw);
+                }
+            }
+            ev.extend(eigenvalues(a).ok_or(ResponseError::NoConvergence {
+                omega,
+                what: "Hill eigenvalues",
+            })?);
         }
-        let ev = eigenvalues(a).ok_or(ResponseError::NoConvergence {
-            omega,
-            what: "Hill eigenvalues",
-        })?;
-        let mut ev = ev;
         ev.sort_by(|x, y| x.1.abs().total_cmp(&y.1.abs()).then(y.0.total_cmp(&x.0)));
         Ok(Multipliers::from_exponents([ev[0], ev[1]], TAU / omega))
     }

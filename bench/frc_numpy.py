@@ -1,0 +1,406 @@
+"""numpy/scipy baseline for examples/frc_timing.rs (run by bench/compare-response-numpy.sh).
+
+The same algorithm as tlp_surge::response, written with numpy: NLvib's Duffing example
+(x'' + 0.05 x' + x + 0.1 x^3 = 0.18 cos(W t), W in [0.5, 1.6] rad/s), odd harmonics 1..13,
+AFT with N = 64 (numpy.fft.irfft / rfft), the analytic Jacobian from the Fourier coefficients of
+the tangent stiffness (product-to-sum, vectorised with index arrays), pseudo-arclength
+continuation in scaled variables with the same step control (initial 0.02, max 0.05, halving on
+failure or a tangent turn above 0.2 rad, growth 1.5 after <= 3 Newton iterations, exact end at
+W1), Moore-Spence folds, the peak of amp1 and of max|x| by Illinois root finding of the slope
+along the arclength, Hill's method at every point (all harmonics, split into the odd and the
+even block, numpy.linalg.eigvals), and the jump targets. Then the sweep kernel with scipy's
+solve_ivp (DOP853, rtol 1e-10, atol 1e-13), one call per period until steady to 1e-9 m.
+Prints the same keys as the Rust example.
+"""
+import time
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+WN, EPS, C, F = 1.0, 0.1, 0.05, 0.18
+W0, W1 = 0.5, 1.6
+H = 13
+KS = np.arange(1, H + 1, 2)  # odd harmonics
+NS = 64
+XS = F / (C * WN)  # amplitude scale, as amplitude_scale() (clamped to [f/wn^2, 100 f/wn^2])
+XS = min(max(XS, F / WN**2), 100 * F / WN**2)
+WS = WN
+
+
+def g(x):
+    return x * (WN * WN + EPS * x * x)
+
+
+def gp(x):
+    return WN * WN + 3.0 * EPS * x * x
+
+
+def gpp(x):
+    return 6.0 * EPS * x
+
+
+class Hb:
+    """Residual and Jacobian in the basis `ks` (0 = the mean)."""
+
+    def __init__(self, ks):
+        self.ks = np.asarray(ks)
+        self.has0 = self.ks[0] == 0
+        self.kh = self.ks[self.ks > 0]
+        self.n = len(self.kh) * 2 + (1 if self.has0 else 0)
+        k = self.kh[:, None]
+        m = self.kh[None, :]
+        self.kmm = np.abs(k - m)
+        self.kpm = k + m
+        self.sgn = np.sign(k - m)
+
+    def synth(self, x):
+        spec = np.zeros(NS // 2 + 1, dtype=complex)
+        o = 0
+        if self.has0:
+            spec[0] = x[0] * NS
+            o = 1
+        a, b = x[o::2], x[o + 1::2]
+        spec[self.kh] = 0.5 * NS * (a - 1j * b)
+        return np.fft.irfft(spec, NS)
+
+    def weighted(self, q):
+        z = np.fft.rfft(q) / NS
+        cc, ss = z.real, -z.imag
+        nh = len(self.kh)
+        j = np.empty((2 * nh, 2 * nh))
+        ckm, ckp = cc[self.kmm], cc[self.kpm]
+        skm, skp = self.sgn * ss[self.kmm], ss[self.kpm]
+        j[0::2, 0::2] = ckm + ckp
+        j[0::2, 1::2] = skp - skm
+        j[1::2, 0::2] = skp + skm
+        j[1::2, 1::2] = ckm - ckp
+        if not self.has0:
+            return j
+        full = np.empty((self.n, self.n))
+        full[1:, 1:] = j
+        full[0, 0] = cc[0]
+        full[0, 1::2] = cc[self.kh]
+        full[0, 2::2] = ss[self.kh]
+        full[1::2, 0] = 2 * cc[self.kh]
+        full[2::2, 0] = 2 * ss[self.kh]
+        return full
+
+    def linear(self, w):
+        lin = np.zeros((self.n, self.n))
+        o = 1 if self.has0 else 0
+        for i, k in enumerate(self.kh):
+            kw = k * w
+            p = o + 2 * i
+            lin[p, p] = lin[p + 1, p + 1] = -kw * kw
+            lin[p, p + 1] = C * kw
+            lin[p + 1, p] = -C * kw
+        return lin
+
+    def eval(self, x, w, jac=True):
+        t = self.synth(x)
+        z = np.fft.rfft(g(t)) / NS
+        o = 1 if self.has0 else 0
+        a, b = x[o::2], x[o + 1::2]
+        kw = self.kh * w
+        r = np.empty(self.n)
+        if self.has0:
+            r[0] = z[0].real
+        r[o::2] = -kw * kw * a + C * kw * b + 2 * z.real[self.kh]
+        r[o + 1::2] = -kw * kw * b - C * kw * a - 2 * z.imag[self.kh]
+        r[o] -= F
+        if not jac:
+            return r
+        jw = np.empty(self.n)
+        if self.has0:
+            jw[0] = 0.0
+        jw[o::2] = -2 * self.kh**2 * w * a + C * self.kh * b
+        jw[o + 1::2] = -2 * self.kh**2 * w * b - C * self.kh * a
+        jx = self.weighted(gp(t)) + self.linear(w)
+        return r, jx, jw, t
+
+
+HB = Hb(KS)
+HB_ALL = Hb(np.arange(0, H + 1))
+N = HB.n
+RS = 1.0 / (WS * WS * XS)
+
+
+def tangent(x, w, prev):
+    _, jx, jw, _ = HB.eval(x, w)
+    a = np.zeros((N + 1, N + 1))
+    a[:N, :N] = jx * XS * RS
+    a[:N, N] = jw * WS * RS
+    a[N] = prev if prev is not None else np.eye(N + 1)[N]
+    rhs = np.zeros(N + 1)
+    rhs[N] = 1.0
+    t = np.linalg.solve(a, rhs)
+    return t / np.linalg.norm(t)
+
+
+def correct(y, t, y0, s, tol=1e-12, maxit=10):
+    y = y.copy()
+    for it in range(1, maxit + 1):
+        x, w = y[:N] * XS, y[N] * WS
+        if w <= 0:
+            return None, 0
+        r, jx, jw, _ = HB.eval(x, w)
+        a = np.empty((N + 1, N + 1))
+        a[:N, :N] = jx * XS * RS
+        a[:N, N] = jw * WS * RS
+        a[N] = t
+        rhs = np.empty(N + 1)
+        rhs[:N] = -r * RS
+        rhs[N] = s - t @ (y - y0)
+        d = np.linalg.solve(a, rhs)
+        step = np.max(np.abs(d))
+        if not np.isfinite(step) or step > 1e3:
+            return None, 0
+        y += d
+        if step < tol:
+            return y, it
+    return None, 0
+
+
+def solve_fixed(x, w, tol=1e-12, maxit=40):
+    x = x.copy()
+    for _ in range(maxit):
+        r, jx, _, _ = HB.eval(x, w)
+        d = np.linalg.solve(jx, -r)
+        f0 = np.max(np.abs(r))
+        lam = 1.0
+        while True:
+            xt = x + lam * d
+            if np.max(np.abs(HB.eval(xt, w, jac=False))) <= f0 or lam < 1 / 64 or f0 < 1e-14:
+                break
+            lam *= 0.5
+        x = xt
+        if np.max(np.abs(d)) * lam / XS < tol:
+            return x
+    raise RuntimeError("no convergence")
+
+
+def linear_guess(w):
+    k, c = WN * WN - w * w, C * w
+    d = k * k + c * c
+    x = np.zeros(N)
+    x[0], x[1] = F * k / d, F * c / d
+    return x
+
+
+def continuation():
+    x0 = solve_fixed(linear_guess(W0), W0)
+    pts = [(x0, W0, tangent(x0, W0, None))]
+    ds = 0.02
+    while True:
+        x, w, t = pts[-1]
+        y0 = np.append(x / XS, w / WS)
+        y, it = correct(y0 + ds * t, t, y0 + ds * t, 0.0)
+        ok = False
+        if y is not None:
+            xn, wn = y[:N] * XS, y[N] * WS
+            tn = tangent(xn, wn, t)
+            if np.arccos(np.clip(tn @ t, -1, 1)) <= 0.2:
+                ok = True
+        if not ok:
+            ds *= 0.5
+            if ds < 1e-8:
+                raise RuntimeError("stalled")
+            continue
+        if wn >= W1:
+            s = (W1 - w) / (wn - w)
+            xe = solve_fixed(x + s * (xn - x), W1)
+            pts.append((xe, W1, tangent(xe, W1, tn)))
+            return pts
+        pts.append((xn, wn, tn))
+        if it <= 3:
+            ds = min(ds * 1.5, 0.05)
+
+
+def moore_spence(x, w, t):
+    phi = t[:N].copy()
+    l = phi / (phi @ phi)
+    for _ in range(40):
+        r, jx, jw, tt = HB.eval(x, w)
+        yphi = HB.synth(phi)
+        hphi = HB.weighted(gpp(tt) * yphi)
+        hw = np.zeros(N)
+        a_, b_ = phi[0::2], phi[1::2]
+        hw[0::2] = -2 * KS**2 * w * a_ + C * KS * b_
+        hw[1::2] = -2 * KS**2 * w * b_ - C * KS * a_
+        big = np.zeros((2 * N + 1, 2 * N + 1))
+        big[:N, :N] = jx
+        big[:N, N] = jw
+        big[N:2 * N, :N] = hphi
+        big[N:2 * N, N] = hw
+        big[N:2 * N, N + 1:] = jx
+        big[2 * N, N + 1:] = l
+        rhs = np.concatenate([-r, -jx @ phi, [1 - l @ phi]])
+        d = np.linalg.solve(big, rhs)
+        x, w, phi = x + d[:N], w + d[N], phi + d[N + 1:]
+        if max(np.max(np.abs(d[:N])) / XS, abs(d[N]) / w) < 1e-14:
+            return x, w
+    raise RuntimeError("Moore-Spence")
+
+
+def series(x, th):
+    kth = np.outer(th, KS)
+    c, s = np.cos(kth), np.sin(kth)
+    a, b = x[0::2], x[1::2]
+    k2 = KS * KS
+    return c @ a + s @ b, -s @ (KS * a) + c @ (KS * b), -(c @ (k2 * a) + s @ (k2 * b))
+
+
+def max_abs(x):
+    m = 16 * (H + 1)
+    th = 2 * np.pi * np.arange(m) / m
+    v, _, _ = series(x, th)
+    j = np.argmax(np.abs(v))
+    best, tb = abs(v[j]), th[j]
+    h = 2 * np.pi / m
+    for _ in range(20):
+        _, d1, d2 = series(x, np.array([tb]))
+        step = np.clip(d1[0] / d2[0], -h, h)
+        tb -= step
+        if abs(step) < 1e-15:
+            break
+    v, _, _ = series(x, np.array([tb]))
+    return (abs(v[0]), tb) if abs(v[0]) >= best else (best, th[j])
+
+
+def value_slope(x, t, which):
+    if which == 0:
+        a = np.hypot(x[0], x[1])
+        return a, (x[0] * t[0] + x[1] * t[1]) / a
+    m, th = max_abs(x)
+    v, _, _ = series(x, np.array([th]))
+    vt, _, _ = series(t[:N], np.array([th]))
+    return m, np.sign(v[0]) * vt[0]
+
+
+def peak(pts, which):
+    vals = [value_slope(x, t, which) for x, _, t in pts]
+    i = int(np.argmax([v[0] for v in vals]))
+    j = i if vals[i][1] >= 0 else i - 1
+    (x0, w0, t0), (x1, w1, _) = pts[j], pts[j + 1]
+    y0, y1 = np.append(x0 / XS, w0 / WS), np.append(x1 / XS, w1 / WS)
+    length = t0 @ (y1 - y0)
+    a, ga, b, gb = 0.0, vals[j][1], length, vals[j + 1][1]
+    side, best = 0, w0
+    for _ in range(200):
+        s = (a * gb - b * ga) / (gb - ga) if gb != ga else 0.5 * (a + b)
+        if not (min(a, b) < s < max(a, b)):
+            s = 0.5 * (a + b)
+        y, _ = correct(y0 + s / length * (y1 - y0), t0, y0, s, 1e-13, 20)
+        x, w = y[:N] * XS, y[N] * WS
+        tn = tangent(x, w, t0)
+        _, gs = value_slope(x, tn, which)
+        best = w
+        if gs == 0 or abs(b - a) < 1e-14 * abs(length):
+            break
+        if (gs > 0) == (ga > 0):
+            a, ga = s, gs
+            if side == -1:
+                gb *= 0.5
+            side = -1
+        else:
+            b, gb = s, gs
+            if side == 1:
+                ga *= 0.5
+            side = 1
+    return best
+
+
+def hill(x, w):
+    full = np.zeros(HB_ALL.n)
+    full[1:][np.repeat(KS - 1, 2) * 2 + np.tile([0, 1], len(KS))] = x
+    _, jx, _, _ = HB_ALL.eval(full, w)
+    ev = []
+    for par in (1, 0):
+        idx = [0] if par == 0 else []
+        for k in range(1, H + 1):
+            if k % 2 == par:
+                idx += [2 * k - 1, 2 * k]
+        idx = np.array(idx)
+        m = len(idx)
+        a = np.zeros((2 * m, 2 * m))
+        a[:m, m:] = np.eye(m)
+        a[m:, :m] = -jx[np.ix_(idx, idx)]
+        a[m:, m:] = -C * np.eye(m)
+        for i, g_ in enumerate(idx):
+            if g_ > 0 and g_ % 2 == 1:  # a_k at 2k - 1, b_k next
+                kw = (g_ + 1) // 2 * w
+                a[m + i, m + i + 1] -= 2 * kw
+                a[m + i + 1, m + i] += 2 * kw
+        ev.extend(np.linalg.eigvals(a))
+    ev = np.array(ev)
+    ev = ev[np.lexsort((-ev.real, np.abs(ev.imag)))][:2]
+    mu = np.exp(ev * 2 * np.pi / w)
+    return mu, np.max(np.abs(mu)) <= 1 + 1e-9
+
+
+def frc():
+    pts = continuation()
+    folds = []
+    for i in range(len(pts) - 1):
+        if pts[i][2][N] * pts[i + 1][2][N] < 0:
+            p = pts[i] if abs(pts[i][2][N]) <= abs(pts[i + 1][2][N]) else pts[i + 1]
+            folds.append((i, moore_spence(*p)))
+    pk = peak(pts, 1)
+    pk1 = peak(pts, 0)
+    stab = [hill(x, w) for x, w, _ in pts]
+    for i, (xf, wf) in folds:
+        hill(xf, wf)
+        for j in range(len(pts) - 1):
+            if i - 1 <= j <= i + 1:
+                continue
+            wa, wb = pts[j][1], pts[j + 1][1]
+            if (wa - wf) * (wb - wf) > 0:
+                continue
+            s = (wf - wa) / (wb - wa)
+            xj = solve_fixed(pts[j][0] + s * (pts[j + 1][0] - pts[j][0]), wf)
+            hill(xj, wf)
+    return pts, folds, pk, pk1, stab
+
+
+def sweep():
+    s = np.array([0.0, 0.0])
+    periods = 0
+    for i in range(12):
+        w = 1.0 + 0.25 * i / 11
+        period = 2 * np.pi / w
+
+        def rhs(t, y, w=w):
+            return [y[1], F * np.cos(w * t) - C * y[1] - g(y[0])]
+
+        for _ in range(20000):
+            sol = solve_ivp(rhs, (0.0, period), s, method="DOP853", rtol=1e-10, atol=1e-13)
+            e = sol.y[:, -1]
+            periods += 1
+            change = abs(e[0] - s[0]) + abs(e[1] - s[1]) / w
+            s = e
+            if change <= 1e-9:
+                break
+    return periods, s[0]
+
+
+def main():
+    reps = 3
+    t0 = time.perf_counter()
+    for _ in range(reps):
+        pts, folds, pk, pk1, stab = frc()
+    per = (time.perf_counter() - t0) / reps
+    print(f"frc_seconds {per:e}")
+    print(f"frc_points {len(pts)}")
+    for k, (_, (_, w)) in enumerate(folds):
+        print(f"fold{k}_omega {w:.15f}")
+    print(f"peak_omega {pk:.15f}")
+    print(f"unstable_points {sum(1 for _, st in stab if not st)}")
+    t0 = time.perf_counter()
+    periods, last = sweep()
+    print(f"sweep_seconds {time.perf_counter() - t0:e}")
+    print(f"sweep_periods {periods}")
+    print(f"sweep_last_x0 {last:.12f}")
+
+
+if __name__ == "__main__":
+    main()
