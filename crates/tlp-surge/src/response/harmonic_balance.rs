@@ -306,21 +306,30 @@ impl<'a, R: RestoringForce> HarmonicBalance<'a, R> {
     }
 }
 
-/// Evaluates the series at phase theta [rad]: (x, dx/dtheta, d²x/dtheta²).
+/// Evaluates the series at phase theta [rad]: (x, dx/dtheta, d²x/dtheta²). cos(k theta) and
+/// sin(k theta) come from the rotation recurrence (one `sin_cos`; rounding grows like k ulp).
 pub fn series_at(basis: &Basis, coeffs: &[f64], theta: f64) -> (f64, f64, f64) {
     let (mut x, mut d1, mut d2) = (0.0, 0.0, 0.0);
+    let (s1, c1) = theta.sin_cos();
+    let (mut ck, mut sk) = (1.0, 0.0);
+    let mut k_now = 0;
     for (slot, &k) in basis.harmonics().iter().enumerate() {
         let off = basis.offset(slot);
         if k == 0 {
             x += coeffs[off];
-        } else {
-            let kf = k as f64;
-            let (s, c) = (kf * theta).sin_cos();
-            let (a, b) = (coeffs[off], coeffs[off + 1]);
-            x += a * c + b * s;
-            d1 += kf * (-a * s + b * c);
-            d2 += -kf * kf * (a * c + b * s);
+            continue;
         }
+        while k_now < k {
+            let c = ck * c1 - sk * s1;
+            sk = sk * c1 + ck * s1;
+            ck = c;
+            k_now += 1;
+        }
+        let kf = k as f64;
+        let (a, b) = (coeffs[off], coeffs[off + 1]);
+        x += a * ck + b * sk;
+        d1 += kf * (-a * sk + b * ck);
+        d2 += -kf * kf * (a * ck + b * sk);
     }
     (x, d1, d2)
 }
