@@ -354,24 +354,41 @@ fn hqr(a: &mut [f64], n: usize) -> Option<Vec<(f64, f64)>> {
                             z = r / s;
                             q /= p;
                             r /= p;
-                            for j in k..=nn {
-                                p = a[idx(k, j)] + q * a[idx(k + 1, j)];
+                            // row update on rows k, k + 1 (and k + 2), as slices
+                            {
+                                let (top, rest) = a.split_at_mut((k + 1) * w);
+                                let rk = &mut top[k * w + k..k * w + nn + 1];
+                                let (mid, bot) = rest.split_at_mut(w);
+                                let rk1 = &mut mid[k..nn + 1];
                                 if k != nn - 1 {
-                                    p += r * a[idx(k + 2, j)];
-                                    a[idx(k + 2, j)] -= p * z;
+                                    let rk2 = &mut bot[k..nn + 1];
+                                    for ((u0, u1), u2) in
+                                        rk.iter_mut().zip(rk1.iter_mut()).zip(rk2.iter_mut())
+                                    {
+                                        let t = *u0 + q * *u1 + r * *u2;
+                                        *u2 -= t * z;
+                                        *u1 -= t * y;
+                                        *u0 -= t * x;
+                                    }
+                                } else {
+                                    for (u0, u1) in rk.iter_mut().zip(rk1.iter_mut()) {
+                                        let t = *u0 + q * *u1;
+                                        *u1 -= t * y;
+                                        *u0 -= t * x;
+                                    }
                                 }
-                                a[idx(k + 1, j)] -= p * y;
-                                a[idx(k, j)] -= p * x;
                             }
                             let mmin = if nn < k + 3 { nn } else { k + 3 };
                             for i in l..=mmin {
-                                p = x * a[idx(i, k)] + y * a[idx(i, k + 1)];
+                                let len = if k != nn - 1 { 3 } else { 2 };
+                                let row = &mut a[i * w + k..i * w + k + len];
+                                let mut t = x * row[0] + y * row[1];
                                 if k != nn - 1 {
-                                    p += z * a[idx(i, k + 2)];
-                                    a[idx(i, k + 2)] -= p * r;
+                                    t += z * row[2];
+                                    row[2] -= t * r;
                                 }
-                                a[idx(i, k + 1)] -= p * q;
-                                a[idx(i, k)] -= p;
+                                row[1] -= t * q;
+                                row[0] -= t;
                             }
                         }
                         k += 1;
