@@ -204,8 +204,11 @@ fn elmhes(a: &mut [f64], n: usize) {
                 if y != 0.0 {
                     y /= x;
                     a[i * w + m - 1] = y;
-                    for j in m..=n {
-                        a[i * w + j] -= y * a[m * w + j];
+                    // row i -= y row m (i > m), as slices
+                    let (head, tail) = a.split_at_mut(i * w);
+                    let rm = &head[m * w + m..m * w + n + 1];
+                    for (u, v) in tail[m..n + 1].iter_mut().zip(rm) {
+                        *u -= y * v;
                     }
                     for j in 1..=n {
                         a[j * w + m] += y * a[j * w + i];
