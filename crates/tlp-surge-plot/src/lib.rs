@@ -56,6 +56,7 @@
 mod color;
 mod error;
 mod figure;
+pub mod frc;
 mod geometry;
 mod render;
 pub mod sea;

@@ -7,6 +7,8 @@ mod loads;
 mod paper;
 mod platform;
 pub mod rainflow;
+mod response;
+mod response_figures;
 mod run;
 mod sea;
 mod series;
@@ -30,6 +32,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Fatigue(a) => fatigue::run(a),
         Command::Loads(a) => loads::run(a),
         Command::Sea(a) => sea::run(a),
+        Command::Response(a) => response::run(a),
     }
 }
 
