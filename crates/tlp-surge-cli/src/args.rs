@@ -341,6 +341,8 @@ pub struct SeaArgs {
     /// Replace an existing non-empty --out folder.
     #[arg(long, alias = "overwrite")]
     pub force: bool,
+}
+
 /// Flags of `response`.
 #[derive(Debug, Args)]
 pub struct ResponseArgs {

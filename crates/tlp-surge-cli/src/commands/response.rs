@@ -275,7 +275,14 @@ fn execute<R: RestoringForce + Clone>(req: &Request, osc: &Oscillator<R>) -> Res
     };
     let doc = document(req, &frc, sw.as_ref());
     if let Some(out) = &req.out {
-        let dir = OutputDir::create(out, req.overwrite, "--overwrite")?;
+        let dir = OutputDir::create(
+            out,
+            "response",
+            crate::output::Replace::WithFlag {
+                flag: "--overwrite",
+                given: req.overwrite,
+            },
+        )?;
         write_outputs(&dir, &doc, &frc, sw.as_ref())?;
         let path = dir.commit()?;
         if !req.json {
@@ -307,7 +314,14 @@ fn backbone_only<R: RestoringForce + Clone>(
         })).collect::<Vec<_>>(),
     });
     if let Some(out) = &req.out {
-        let dir = OutputDir::create(out, req.overwrite, "--overwrite")?;
+        let dir = OutputDir::create(
+            out,
+            "response",
+            crate::output::Replace::WithFlag {
+                flag: "--overwrite",
+                given: req.overwrite,
+            },
+        )?;
         dir.write("response.json", serde_json::to_string_pretty(&doc)?)?;
         dir.write("backbone.csv", backbone_csv(&bb))?;
         dir.commit()?;
