@@ -335,10 +335,12 @@ fn execute<'py>(
         ..IntegratorConfig::default()
     };
     integrator.validate().map_err(to_py)?;
-    let procedure: Procedure = run
-        .spectrum
-        .parse()
-        .map_err(|e: tlp_surge::spectral::SpectralError| invalid(e.to_string()))?;
+    let procedure: Procedure =
+        run.spectrum
+            .parse()
+            .map_err(|e: tlp_surge::spectral::SpectralError| {
+                invalid(format!("invalid spectrum = {:?}: {e}", run.spectrum))
+            })?;
     let solvers = run
         .methods
         .unwrap_or_default()
@@ -452,6 +454,8 @@ fn to_dict<'py>(
                 sd.set_item("accepted_steps", st.accepted_steps)?;
                 sd.set_item("rejected_steps", st.rejected_steps)?;
                 sd.set_item("rhs_evaluations", st.rhs_evaluations)?;
+                sd.set_item("dense_evaluations", st.dense_evaluations)?;
+                sd.set_item("output_evaluations", st.output_evaluations)?;
                 e.set_item("stats", sd)?;
             }
             None => e.set_item("stats", py.None())?,

@@ -39,7 +39,7 @@ def check_against_cli(run: tlp_surge.Run, doc: Dict[str, Any], at: Sequence[floa
         for q in ("displacement", "velocity", "acceleration"):
             got = [(p.frequency, p.amplitude) for p in getattr(m.peaks, q)]
             assert got == [(p["frequency"], p["amplitude"]) for p in ref["peaks"][q]], (name, q)
-        if ref["stats"] is None:
+        if ref.get("stats") is None:
             assert m.stats is None
         else:
             assert m.stats is not None

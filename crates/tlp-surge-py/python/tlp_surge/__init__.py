@@ -189,7 +189,12 @@ class Stats:
     rejected_steps: int
     """Steps rejected by the error control (0 for fixed-step methods)."""
     rhs_evaluations: int
-    """Evaluations of the acceleration, including those of the output samples."""
+    """Evaluations of the acceleration by the integrator's steps (as scipy's nfev counts them,
+    without the rejected steps' final stage)."""
+    dense_evaluations: int
+    """Extra evaluations for DOP853's 7th-order dense output (0 for the other methods)."""
+    output_evaluations: int
+    """Evaluations of the acceleration at the output samples."""
 
 
 @dataclass(frozen=True)

@@ -231,7 +231,9 @@ impl Tendons {
         match self.model {
             TendonModel::Paper => {
                 let (k1, k3) = self.cubic();
-                x * (k1 + k3 * x * x)
+                // Same rounding as `state` (k3 times x², not (k3 x) x): force and state agree
+                // bit for bit.
+                x * (k1 + k3 * (x * x))
             }
             TendonModel::Geometric => {
                 let x2 = x * x;
