@@ -261,10 +261,10 @@ pub struct LoadsArgs {
     #[arg(long, value_name = "CASE.toml")]
     pub case: PathBuf,
     /// Wave frequency W [rad/s], > 0.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number(Range::positive("rad/s")))]
     pub omega: f64,
     /// Wave amplitude a [m] (half the wave height), > 0.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number(Range::positive("m")))]
     pub amplitude: f64,
     /// Print one JSON document on stdout instead of tables.
     #[arg(long)]
@@ -282,30 +282,30 @@ pub struct SeaArgs {
     #[arg(long)]
     pub tendon: Option<String>,
     /// Significant wave height Hs [m], > 0 [default: the case's hs_m].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number(Range::positive("m")))]
     pub hs: Option<f64>,
     /// Peak period Tp [s], > 0 [default: the case's tp_s].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number(Range::positive("s")))]
     pub tp: Option<f64>,
     /// Spectrum: jonswap or pm [default: the case's, else jonswap].
     #[arg(long)]
     pub spectrum: Option<String>,
     /// JONSWAP peak enhancement factor: a number from 1 to 20, or dnv (the DNV-RP-C205 rule
     /// from Tp / sqrt(Hs)) [default: the case's, else dnv].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub gamma: Option<String>,
     /// Rescale the spectrum so that 4 sqrt(m0) equals Hs exactly (off by default: the DNV form
     /// with A_gamma as written).
     #[arg(long)]
     pub renormalise: bool,
     /// Record length T [s] (the record's period) [default: the case's, else 10800].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number(Range::positive("s")))]
     pub duration: Option<f64>,
     /// Output step [s]; duration / dt must be an integer [default: the case's, else 0.1].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number(Range::positive("s")))]
     pub dt: Option<f64>,
     /// Highest component frequency [rad/s], at most pi/dt [default: the case's, else pi/dt].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number(Range::positive("rad/s")))]
     pub omega_max: Option<f64>,
     /// Phase seed (ChaCha20) [default: the case's, else 1].
     #[arg(long, conflicts_with = "phases")]
@@ -319,7 +319,7 @@ pub struct SeaArgs {
     pub amplitudes: Option<String>,
     /// Start-up window before the record [s] [default: the case's transient_s, else the surge
     /// mode's 1 % decay time, 5 to 40 natural periods].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number(Range::non_negative("s")))]
     pub transient: Option<f64>,
     /// Skip the platform response (spectrum, record and loads only).
     #[arg(long)]
@@ -328,7 +328,7 @@ pub struct SeaArgs {
     #[arg(
         long,
         value_delimiter = ',',
-        allow_negative_numbers = true,
+        allow_hyphen_values = true, value_parser = number(Range::non_negative("s")),
         value_name = "T,..."
     )]
     pub at: Vec<f64>,

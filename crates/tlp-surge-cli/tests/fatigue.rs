@@ -197,7 +197,7 @@ fn sn_json_contract() {
             "0",
         ],
         2,
-        "thickness_mm",
+        "invalid --thickness-mm = 0: must be a finite number > 0 mm",
     );
 }
 

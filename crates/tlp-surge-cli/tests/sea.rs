@@ -249,7 +249,11 @@ fn case_with(extra: &str, replace: (&str, &str)) -> (tempfile::TempDir, PathBuf)
 
 #[test]
 fn bad_inputs_exit_2_naming_the_key() {
-    fails_with(short_sea().args(["--hs", "0"]), 2, "invalid hs = 0");
+    fails_with(
+        short_sea().args(["--hs", "0"]),
+        2,
+        "invalid --hs = 0: must be a finite number > 0 m",
+    );
     fails_with(
         short_sea().args(["--transient", "1e9"]),
         2,
@@ -263,7 +267,11 @@ fn bad_inputs_exit_2_naming_the_key() {
         2,
         "invalid dt = 0.01",
     );
-    fails_with(short_sea().args(["--tp", "-1"]), 2, "invalid tp = -1");
+    fails_with(
+        short_sea().args(["--tp", "-1"]),
+        2,
+        "invalid --tp = -1: must be a finite number > 0 s",
+    );
     fails_with(
         &mut sea_with_omega_max("7"),
         2,
@@ -318,7 +326,7 @@ fn bad_inputs_exit_2_naming_the_key() {
             .arg(mit_case())
             .args(["--omega", "-1", "--amplitude", "1"]),
         2,
-        "invalid omega = -1",
+        "invalid --omega = -1: must be a finite number > 0 rad/s",
     );
 }
 

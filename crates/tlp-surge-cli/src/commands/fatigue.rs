@@ -2,6 +2,7 @@
 //! cluster; `tlp-surge fatigue merge`: combine shard files into the unsharded result.
 
 use super::print_json;
+use crate::numeric::{number, Range};
 use crate::output::{format_number, Csv, OutputDir, TextTable};
 use crate::UsageError;
 use anyhow::{Context, Result};
@@ -31,10 +32,10 @@ pub struct FatigueArgs {
     #[arg(long, default_value = "setdown")]
     pub tendon: String,
     /// Significant wave height Hs [m] of a single sea state [default: the case's [sea] hs_m].
-    #[arg(long, allow_negative_numbers = true, conflicts_with = "scatter")]
+    #[arg(long, allow_hyphen_values = true, value_parser = number(Range::positive("m")), conflicts_with = "scatter")]
     pub hs: Option<f64>,
     /// Peak period Tp [s] of a single sea state [default: the case's [sea] tp_s].
-    #[arg(long, allow_negative_numbers = true, conflicts_with = "scatter")]
+    #[arg(long, allow_hyphen_values = true, value_parser = number(Range::positive("s")), conflicts_with = "scatter")]
     pub tp: Option<f64>,
     /// Scatter diagram: CSV hs,tp,probability (header optional) or TOML [[sea_state]] tables
     /// (hs_m, tp_s, probability); probabilities sum to 1 within 1e-6.
@@ -44,13 +45,13 @@ pub struct FatigueArgs {
     #[arg(long, default_value_t = 10)]
     pub seeds: usize,
     /// Record length [s] [default: the case's [sea] duration_s, else 10800 (3 h)].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number(Range::positive("s")))]
     pub duration: Option<f64>,
     /// S-N curve [default: the case's [fatigue] sn_curve, else DNV-RP-C203:2016:D:seawater-cp].
     #[arg(long, value_name = "CURVE")]
     pub sn: Option<String>,
     /// Design fatigue factor, >= 1 [default: the case's [fatigue] dff, else 10].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number(Range::positive("")))]
     pub dff: Option<f64>,
     /// Worker threads [default: all cores].
     #[arg(long)]

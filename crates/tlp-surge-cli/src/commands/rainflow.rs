@@ -3,6 +3,7 @@
 
 use super::print_json;
 use super::series::{read_csv, read_series};
+use crate::numeric::{number, Range};
 use crate::output::{format_number, TextTable};
 use crate::UsageError;
 use anyhow::{Context, Result};
@@ -32,7 +33,7 @@ pub struct RainflowArgs {
     #[arg(
         long,
         value_delimiter = ',',
-        allow_negative_numbers = true,
+        allow_hyphen_values = true, value_parser = number(Range::finite("")),
         value_name = "E0,E1,..."
     )]
     pub bins: Vec<f64>,
@@ -56,14 +57,14 @@ pub struct SnArgs {
     #[arg(long, value_name = "CURVE")]
     pub curve: String,
     /// Plate or wall thickness [mm] for the thickness correction (t/t_ref)^k above t_ref.
-    #[arg(long, value_name = "T", allow_negative_numbers = true)]
+    #[arg(long, value_name = "T", allow_hyphen_values = true, value_parser = number(Range::positive("mm")))]
     pub thickness_mm: Option<f64>,
     /// Stress ranges [MPa], comma-separated, each > 0.
     #[arg(
         long,
         value_delimiter = ',',
         required = true,
-        allow_negative_numbers = true,
+        allow_hyphen_values = true, value_parser = number(Range::non_negative("MPa")),
         value_name = "S1,S2,..."
     )]
     pub stress: Vec<f64>,
@@ -83,11 +84,11 @@ pub struct DamageArgs {
     #[arg(long, value_name = "CURVE")]
     pub sn: String,
     /// Exposure time [s], > 0.
-    #[arg(long, value_name = "T", allow_negative_numbers = true)]
+    #[arg(long, value_name = "T", allow_hyphen_values = true, value_parser = number(Range::positive("s")))]
     pub duration: f64,
     /// Split frequency of the Jiao-Moan method [rad/s] [default: the lowest S between the two
     /// largest peaks].
-    #[arg(long, value_name = "W", allow_negative_numbers = true)]
+    #[arg(long, value_name = "W", allow_hyphen_values = true, value_parser = number(Range::positive("rad/s")))]
     pub split: Option<f64>,
     /// Print one JSON document on stdout instead of a table.
     #[arg(long)]

@@ -1,0 +1,63 @@
+//! Issue 8's parsing rules bind the commands added after it (sea, loads, sn, damage, fatigue):
+//! every number a user can type reaches the range check, and the refusal names the flag, the
+//! value as typed and the valid range.
+
+use assert_cmd::Command;
+use std::path::PathBuf;
+
+fn case() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../cases/mit-nrel-5mw-tlp.toml")
+}
+
+fn refused(args: &[&str], needle: &str) {
+    let out = Command::cargo_bin("tlp-surge")
+        .unwrap()
+        .args(args)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+    assert!(err.contains(needle), "{args:?}: {err:?} lacks {needle:?}");
+    assert!(!err.contains("unexpected argument"), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+}
+
+#[test]
+fn signed_exponents_and_infinities_reach_the_range_check() {
+    let c = case();
+    let c = c.to_str().unwrap();
+    refused(
+        &["sea", "--case", c, "--hs", "-1e-6", "--no-response"],
+        "invalid --hs = -1e-6: must be a finite number > 0 m",
+    );
+    refused(
+        &["sea", "--case", c, "--tp", "-inf", "--no-response"],
+        "invalid --tp = -inf: must be a finite number > 0 s",
+    );
+    refused(
+        &["sea", "--case", c, "--at", "-1.5e-3,2", "--no-response"],
+        "invalid --at = -1.5e-3: must be a finite number >= 0 s",
+    );
+    refused(
+        &["loads", "--case", c, "--omega", "-1e+6", "--amplitude", "1"],
+        "invalid --omega = -1e+6: must be a finite number > 0 rad/s",
+    );
+    refused(
+        &["loads", "--case", c, "--omega", "abc", "--amplitude", "1"],
+        "invalid --omega = abc: not a number; must be a finite number > 0 rad/s",
+    );
+    refused(
+        &[
+            "sn",
+            "--curve",
+            "DNV-RP-C203:2016:D:air",
+            "--stress",
+            "-1e-3",
+        ],
+        "invalid --stress = -1e-3: must be a finite number >= 0 MPa",
+    );
+    refused(
+        &["fatigue", "--case", c, "--hs", "-2.5e-1"],
+        "invalid --hs = -2.5e-1: must be a finite number > 0 m",
+    );
+}
