@@ -37,6 +37,7 @@ pub fn is_usage(e: &Error) -> bool {
         ),
         Error::Model(m) => !matches!(m.kind(), ModelError::SetDownNoConvergence { .. }),
         Error::Fatigue(f) => f.is_usage(),
+        Error::Sea(s) => s.is_usage(),
         _ => false,
     }
 }

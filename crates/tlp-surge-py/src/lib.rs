@@ -29,6 +29,7 @@ mod fatigue;
 mod platform;
 mod response;
 mod run;
+mod sea;
 
 use numpy::PyArray1;
 use pyo3::prelude::*;
@@ -103,5 +104,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(fatigue::spectral_damage, m)?)?;
     m.add_class::<fatigue::SnCurve>()?;
     m.add_function(wrap_pyfunction!(response::response, m)?)?;
+    m.add_function(wrap_pyfunction!(sea::loads, m)?)?;
+    m.add_function(wrap_pyfunction!(sea::sea, m)?)?;
     Ok(())
 }

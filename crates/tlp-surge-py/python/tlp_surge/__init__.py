@@ -27,6 +27,8 @@ Conventions:
 - Long computations release the GIL, so threads (and Dask's threaded workers) run in parallel.
 - :func:`response` traces the steady-state frequency-response curve by harmonic balance
   (continuation, Hill stability, folds, peaks, backbone).
+- :func:`loads` gives regular-wave Morison loads on the fixed hull; :func:`sea` an irregular
+  sea state (spectrum, record, loads, surge response and its series), as the CLI's --json.
 - Fatigue: stress ranges in MPa; :func:`rainflow` counts cycles (ASTM E1049), :func:`sn_curve`
   gives DNV-RP-C203:2016 curves, :func:`damage` sums Miner's rule, :func:`spectral_damage`
   evaluates narrow-band, Dirlik and Jiao-Moan damage of a stress PSD.
@@ -46,6 +48,7 @@ from numpy.typing import ArrayLike, NDArray
 from . import _native
 from ._errors import InvalidParameterError, TlpSurgeError
 from ._native import Platform, SnCurve, Tendons
+from ._sea import Loads, SeaState, loads, sea
 
 __all__ = [
     "__version__",
@@ -75,6 +78,10 @@ __all__ = [
     "free",
     "forced",
     "response",
+    "loads",
+    "sea",
+    "Loads",
+    "SeaState",
     "rainflow",
     "sn_curve",
     "damage",

@@ -16,8 +16,10 @@ __all__ = [
     "forced",
     "free",
     "frequency",
+    "loads",
     "rainflow",
     "response",
+    "sea",
     "spectral_damage",
     "table1",
 ]
@@ -160,6 +162,25 @@ def response(
     floquet_check: bool = True,
     platform: Optional[Platform] = None,
     tendon: str = "paper",
+) -> Dict[str, Any]: ...
+def loads(platform: Platform, *, omega: float, amplitude: float) -> Dict[str, Any]: ...
+def sea(
+    platform: Platform,
+    *,
+    tendon: Optional[str] = None,
+    hs: Optional[float] = None,
+    tp: Optional[float] = None,
+    spectrum: Optional[str] = None,
+    gamma: Optional[str] = None,
+    renormalise: bool = False,
+    duration: Optional[float] = None,
+    dt: Optional[float] = None,
+    omega_max: Optional[float] = None,
+    seed: Optional[int] = None,
+    phases: Optional[NDArray[np.float64]] = None,
+    amplitudes: Optional[str] = None,
+    transient: Optional[float] = None,
+    response: bool = True,
 ) -> Dict[str, Any]: ...
 def rainflow(series: ArrayLike, residue: str = "half") -> Dict[str, Any]: ...
 def damage(ranges: ArrayLike, counts: ArrayLike, curve: SnCurve) -> float: ...
