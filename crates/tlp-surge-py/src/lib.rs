@@ -30,6 +30,7 @@ mod platform;
 mod response;
 mod run;
 mod sea;
+mod study;
 
 use numpy::PyArray1;
 use pyo3::prelude::*;
@@ -106,5 +107,8 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(response::response, m)?)?;
     m.add_function(wrap_pyfunction!(sea::loads, m)?)?;
     m.add_function(wrap_pyfunction!(sea::sea, m)?)?;
+    m.add_function(wrap_pyfunction!(study::fatigue, m)?)?;
+    m.add_function(wrap_pyfunction!(study::fatigue_sea_state, m)?)?;
+    m.add_function(wrap_pyfunction!(study::fatigue_combine, m)?)?;
     Ok(())
 }

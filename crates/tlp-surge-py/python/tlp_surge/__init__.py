@@ -29,6 +29,8 @@ Conventions:
   (continuation, Hill stability, folds, peaks, backbone).
 - :func:`loads` gives regular-wave Morison loads on the fixed hull; :func:`sea` an irregular
   sea state (spectrum, record, loads, surge response and its series), as the CLI's --json.
+- :func:`fatigue` runs the long-term tendon fatigue study; :func:`fatigue_sea_state` and
+  :func:`fatigue_combine` split it into one task per sea state (Dask) and the reduction.
 - Fatigue: stress ranges in MPa; :func:`rainflow` counts cycles (ASTM E1049), :func:`sn_curve`
   gives DNV-RP-C203:2016 curves, :func:`damage` sums Miner's rule, :func:`spectral_damage`
   evaluates narrow-band, Dirlik and Jiao-Moan damage of a stress PSD.
@@ -49,6 +51,7 @@ from . import _native
 from ._errors import InvalidParameterError, TlpSurgeError
 from ._native import Platform, SnCurve, Tendons
 from ._sea import Loads, SeaState, loads, sea
+from ._study import FatigueStudy, fatigue, fatigue_combine, fatigue_sea_state
 
 __all__ = [
     "__version__",
@@ -82,6 +85,10 @@ __all__ = [
     "sea",
     "Loads",
     "SeaState",
+    "fatigue",
+    "fatigue_sea_state",
+    "fatigue_combine",
+    "FatigueStudy",
     "rainflow",
     "sn_curve",
     "damage",

@@ -1,0 +1,165 @@
+"""The long-term tendon fatigue study (the CLI's ``fatigue``): :func:`fatigue` runs it whole;
+:func:`fatigue_sea_state` runs every seed of one sea state (one task of a distributed run, e.g.
+on Dask) and :func:`fatigue_combine` reduces those tasks to the same result, bit for bit."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Dict, Iterable, Optional, Sequence, Tuple
+
+from . import _native
+from ._sea import PlatformLike, _platform
+
+ScatterRows = Sequence[Tuple[float, float, float]]
+
+
+@dataclass(frozen=True, eq=False)
+class FatigueStudy:
+    """Result of a fatigue study (the keys of the CLI's ``fatigue --json``)."""
+
+    source: str
+    """Case, name and tendon model of the records."""
+    fingerprint: str
+    """FNV-1a 64 of the study configuration (as the CLI's; shards and merges check it)."""
+    sn_curve: str
+    """S-N curve name."""
+    scf: float
+    """Stress concentration factor."""
+    thickness_factor: float
+    """Thickness correction (t / t_ref)^k of the curve."""
+    steel_area_m2: float
+    """Tendon steel area [m^2]."""
+    duration: float
+    """Record length [s]."""
+    study_seed: int
+    """The study seed."""
+    sea_states: Tuple[Dict[str, Any], ...]
+    """Per sea state: hs [m], tp [s], probability, damage_mean, damage_std (per record) and
+    seeds (seed, damage, tension_max [N])."""
+    annual_damage: float
+    """Long-term Miner damage per year."""
+    life_years: Optional[float]
+    """Fatigue life 1 / annual_damage [years]; None when unbounded (zero damage)."""
+    dff: float
+    """Design fatigue factor."""
+    design_life_years: float
+    """Design life [years]."""
+    passes: bool
+    """life_years >= dff x design_life_years."""
+    records: int
+    """Records simulated (sea states x seeds)."""
+
+
+def _args(
+    tendon: str,
+    hs: Optional[float],
+    tp: Optional[float],
+    scatter: Optional[ScatterRows],
+    seeds: int,
+    duration: Optional[float],
+    sn: Optional[str],
+    dff: Optional[float],
+    seed: int,
+) -> Dict[str, Any]:
+    return dict(
+        tendon=tendon,
+        hs=None if hs is None else float(hs),
+        tp=None if tp is None else float(tp),
+        scatter=None
+        if scatter is None
+        else [(float(h), float(t), float(p)) for h, t, p in scatter],
+        seeds=int(seeds),
+        duration=None if duration is None else float(duration),
+        sn=sn,
+        dff=None if dff is None else float(dff),
+        seed=int(seed),
+    )
+
+
+def _study(d: Dict[str, Any]) -> FatigueStudy:
+    d["sea_states"] = tuple(d["sea_states"])
+    return FatigueStudy(**d)
+
+
+def fatigue(
+    case: PlatformLike,
+    *,
+    tendon: str = "setdown",
+    hs: Optional[float] = None,
+    tp: Optional[float] = None,
+    scatter: Optional[ScatterRows] = None,
+    seeds: int = 10,
+    duration: Optional[float] = None,
+    sn: Optional[str] = None,
+    dff: Optional[float] = None,
+    threads: Optional[int] = None,
+    seed: int = 1,
+) -> FatigueStudy:
+    """Long-term tendon fatigue: rainflow + Miner damage of ``seeds`` irregular-sea tension
+    records per sea state, weighted by the probabilities, and the design check.
+
+    Args:
+        case: a :class:`Platform` or a case-file path (with ``[hydro]``; ``[sea]``,
+            ``[fatigue]`` optional).
+        tendon: tendon model ("paper", "geometric", "setdown").
+        hs, tp: one sea state [m], [s] (default: the case's ``[sea]``); or
+        scatter: sea states as (hs [m], tp [s], probability) rows, probabilities summing to 1.
+        seeds: records per sea state, >= 1.
+        duration: record length [s] (default: the case's ``[sea]`` duration_s, else 10800).
+        sn: S-N curve name (default: the case's, else DNV-RP-C203:2016:D:seawater-cp).
+        dff: design fatigue factor >= 1 (default: the case's, else 10).
+        threads: worker threads (default: all cores). The result does not depend on it.
+        seed: study seed; record (i, j) uses a portable hash of (seed, i, j).
+
+    Raises:
+        InvalidParameterError: an invalid value.
+        TlpSurgeError: a record's simulation failed.
+    """
+    a = _args(tendon, hs, tp, scatter, seeds, duration, sn, dff, seed)
+    return _study(_native.fatigue(_platform(case), threads=threads, **a))
+
+
+def fatigue_sea_state(
+    case: PlatformLike,
+    index: int,
+    *,
+    tendon: str = "setdown",
+    hs: Optional[float] = None,
+    tp: Optional[float] = None,
+    scatter: Optional[ScatterRows] = None,
+    seeds: int = 10,
+    duration: Optional[float] = None,
+    sn: Optional[str] = None,
+    dff: Optional[float] = None,
+    threads: Optional[int] = None,
+    seed: int = 1,
+) -> Tuple[Dict[str, Any], ...]:
+    """Every seed of sea state ``index`` (from 0) of the study :func:`fatigue` describes with
+    the same arguments: a tuple of task dicts (task, sea_state, seed_index, seed, damage,
+    tension_max [N]) for :func:`fatigue_combine`. One task of a distributed run."""
+    a = _args(tendon, hs, tp, scatter, seeds, duration, sn, dff, seed)
+    return tuple(_native.fatigue_sea_state(_platform(case), int(index), threads=threads, **a))
+
+
+def fatigue_combine(
+    case: PlatformLike,
+    tasks: Iterable[Dict[str, Any]],
+    *,
+    tendon: str = "setdown",
+    hs: Optional[float] = None,
+    tp: Optional[float] = None,
+    scatter: Optional[ScatterRows] = None,
+    seeds: int = 10,
+    duration: Optional[float] = None,
+    sn: Optional[str] = None,
+    dff: Optional[float] = None,
+    seed: int = 1,
+) -> FatigueStudy:
+    """Reduces the task dicts of every sea state (any order) to the study's result, equal to
+    :func:`fatigue` with the same arguments bit for bit.
+
+    Raises:
+        InvalidParameterError: a task missing or given twice, or an invalid value.
+    """
+    a = _args(tendon, hs, tp, scatter, seeds, duration, sn, dff, seed)
+    return _study(_native.fatigue_combine(_platform(case), list(tasks), **a))

@@ -1,0 +1,357 @@
+//! `fatigue(...)`: the long-term tendon fatigue study of the library's
+//! `tlp_surge::fatigue::study` (the CLI's `fatigue`), and its two halves for a distributed run:
+//! `fatigue_sea_state(...)` (every seed of one sea state: one Dask task) and
+//! `fatigue_combine(...)` (the reduction, in the library's fixed summation order, so the result
+//! equals the serial study bit for bit).
+
+use crate::errors::{invalid, to_py};
+use crate::platform::Platform;
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+use rayon::prelude::*;
+use tlp_surge::fatigue::study::{
+    aggregate, run_tasks, Scatter, SeaStateEntry, SeaTensionSource, Shard, StudyConfig,
+    StudyResult, TaskResult, TendonStress,
+};
+use tlp_surge::model::TendonModel;
+use tlp_surge::sea::SeaCase;
+
+/// A validated study: configuration, stress model and record source.
+struct Study {
+    config: StudyConfig,
+    stress: TendonStress,
+    source: SeaTensionSource,
+    threads: usize,
+}
+
+#[allow(clippy::too_many_arguments)]
+fn study(
+    p: &Platform,
+    tendon: &str,
+    hs: Option<f64>,
+    tp: Option<f64>,
+    scatter: Option<Vec<(f64, f64, f64)>>,
+    seeds: usize,
+    duration: Option<f64>,
+    sn: Option<&str>,
+    dff: Option<f64>,
+    threads: Option<usize>,
+    seed: u64,
+) -> PyResult<Study> {
+    let origin = p.origin();
+    let case = p.case();
+    let model: TendonModel = tendon
+        .parse()
+        .map_err(|e| invalid(format!("invalid tendon = {tendon}: {e}")))?;
+    let sea = SeaCase::from_case(case).map_err(|e| invalid(format!("{origin}: {e}")))?;
+    let spec = case.fatigue_section().cloned().unwrap_or_default();
+    let stress = TendonStress::new(&spec, case.platform(), sn, dff).map_err(|e| {
+        invalid(format!(
+            "{origin}: [fatigue]: {}",
+            tlp_surge::Error::from(e)
+        ))
+    })?;
+    let raw_sea = case.sea_sections().sea.clone().unwrap_or_default();
+    let scatter = match scatter {
+        Some(rows) => {
+            if hs.is_some() || tp.is_some() {
+                return Err(invalid(
+                    "`hs`/`tp` cannot be given together with `scatter`".to_string(),
+                ));
+            }
+            let states = rows
+                .into_iter()
+                .map(|(hs, tp, probability)| SeaStateEntry {
+                    hs,
+                    tp,
+                    probability,
+                })
+                .collect();
+            Scatter::new(states)
+                .map_err(|e| invalid(format!("scatter: {}", tlp_surge::Error::from(e))))?
+        }
+        None => {
+            let need = || invalid("give hs and tp, or scatter (or hs_m, tp_s in [sea])".into());
+            let hs = hs.or(raw_sea.hs_m).ok_or_else(need)?;
+            let tp = tp.or(raw_sea.tp_s).ok_or_else(need)?;
+            Scatter::single(hs, tp)
+                .map_err(|e| invalid(format!("invalid hs/tp: {}", tlp_surge::Error::from(e))))?
+        }
+    };
+    if seeds == 0 {
+        return Err(invalid("invalid seeds = 0: must be >= 1".to_string()));
+    }
+    let duration = duration.or(raw_sea.duration_s).unwrap_or(10800.0);
+    if !(duration.is_finite() && duration > 0.0) {
+        return Err(invalid(format!(
+            "invalid duration = {duration}: must be a finite number > 0 s"
+        )));
+    }
+    let threads = match threads {
+        Some(0) => return Err(invalid("invalid threads = 0: must be >= 1".to_string())),
+        Some(n) => n,
+        None => std::thread::available_parallelism().map_or(1, |n| n.get()),
+    };
+    let config = StudyConfig {
+        // The CLI's source text for `--case <origin>`: the fingerprints agree.
+        source: format!(
+            "{} ({}), tendon model {}",
+            origin,
+            case.name().unwrap_or("unnamed"),
+            model.name()
+        ),
+        sea_states: scatter.states().to_vec(),
+        seeds,
+        study_seed: seed,
+        duration_s: duration,
+        sn_curve: stress.curve.name().to_string(),
+        scf: stress.curve.scf(),
+        thickness_factor: stress.curve.thickness_factor(),
+        area_m2: stress.area_m2,
+        dff: stress.dff,
+        design_life_years: stress.design_life_years,
+    };
+    sea.simulator(model, |s| {
+        s.hs_m = Some(config.sea_states[0].hs);
+        s.tp_s = Some(config.sea_states[0].tp);
+        s.duration_s = duration;
+    })
+    .map_err(|e| invalid(format!("{origin}: {e}")))?;
+    Ok(Study {
+        config,
+        stress,
+        source: SeaTensionSource::new(sea, model),
+        threads,
+    })
+}
+
+impl Study {
+    /// Runs the tasks of sea state `only` (all with None) on a pool of `threads` threads.
+    fn run(&self, only: Option<usize>) -> Result<Vec<TaskResult>, Failed> {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(self.threads)
+            .build()
+            .map_err(|e| Failed::Pool(format!("starting the worker threads: {e}")))?;
+        pool.install(|| match only {
+            None => run_tasks(
+                &self.config,
+                &self.stress,
+                &self.source,
+                Shard::WHOLE,
+                &|| {},
+            )
+            .map_err(|e| Failed::Lib(e.into())),
+            Some(i) => {
+                // Task t alone is the shard t of n (the library's record seeds and results do
+                // not depend on the shard a task runs in).
+                let n = self.config.tasks();
+                let s = self.config.seeds;
+                let per: Result<Vec<Vec<TaskResult>>, _> = (i * s..(i + 1) * s)
+                    .into_par_iter()
+                    .map(|t| {
+                        let shard = Shard { index: t, count: n };
+                        run_tasks(&self.config, &self.stress, &self.source, shard, &|| {})
+                    })
+                    .collect();
+                Ok(per
+                    .map_err(|e| Failed::Lib(e.into()))?
+                    .into_iter()
+                    .flatten()
+                    .collect())
+            }
+        })
+    }
+}
+
+/// Why a run failed: the library, or the worker pool.
+enum Failed {
+    Lib(tlp_surge::Error),
+    Pool(String),
+}
+
+fn failed(e: Failed) -> PyErr {
+    match e {
+        Failed::Lib(e) => to_py(e),
+        Failed::Pool(m) => crate::errors::failure(m),
+    }
+}
+
+fn task_dict<'py>(py: Python<'py>, t: &TaskResult) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("task", t.task)?;
+    d.set_item("sea_state", t.sea_state)?;
+    d.set_item("seed_index", t.seed_index)?;
+    d.set_item("seed", t.seed)?;
+    d.set_item("damage", t.damage)?;
+    d.set_item("tension_max", t.tension_max)?;
+    Ok(d)
+}
+
+fn result_dict<'py>(py: Python<'py>, r: &StudyResult) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("source", &r.config.source)?;
+    d.set_item("fingerprint", r.config.fingerprint())?;
+    d.set_item("sn_curve", &r.config.sn_curve)?;
+    d.set_item("scf", r.config.scf)?;
+    d.set_item("thickness_factor", r.config.thickness_factor)?;
+    d.set_item("steel_area_m2", r.config.area_m2)?;
+    d.set_item("duration", r.config.duration_s)?;
+    d.set_item("study_seed", r.config.study_seed)?;
+    let states = PyList::empty(py);
+    for s in &r.sea_states {
+        let sd = PyDict::new(py);
+        sd.set_item("hs", s.state.hs)?;
+        sd.set_item("tp", s.state.tp)?;
+        sd.set_item("probability", s.state.probability)?;
+        sd.set_item("damage_mean", s.damage_mean)?;
+        sd.set_item("damage_std", s.damage_std)?;
+        let seeds = PyList::empty(py);
+        for t in &s.seeds {
+            let td = PyDict::new(py);
+            td.set_item("seed", t.seed)?;
+            td.set_item("damage", t.damage)?;
+            td.set_item("tension_max", t.tension_max)?;
+            seeds.append(td)?;
+        }
+        sd.set_item("seeds", seeds)?;
+        states.append(sd)?;
+    }
+    d.set_item("sea_states", states)?;
+    d.set_item("annual_damage", r.check.annual_damage)?;
+    // None for an unbounded life (the CLI prints "life_unbounded": true instead).
+    d.set_item(
+        "life_years",
+        r.check.life_years.is_finite().then_some(r.check.life_years),
+    )?;
+    d.set_item("dff", r.check.dff)?;
+    d.set_item("design_life_years", r.check.design_life_years)?;
+    d.set_item("passes", r.check.passes)?;
+    d.set_item("records", r.records)?;
+    Ok(d)
+}
+
+/// The whole study (every sea state × seed) on `threads` threads, as the CLI's `fatigue --json`.
+#[pyfunction]
+#[pyo3(signature = (
+    platform, *, tendon="setdown", hs=None, tp=None, scatter=None, seeds=10, duration=None,
+    sn=None, dff=None, threads=None, seed=1
+))]
+#[allow(clippy::too_many_arguments)]
+pub fn fatigue<'py>(
+    py: Python<'py>,
+    platform: PyRef<'py, Platform>,
+    tendon: &str,
+    hs: Option<f64>,
+    tp: Option<f64>,
+    scatter: Option<Vec<(f64, f64, f64)>>,
+    seeds: usize,
+    duration: Option<f64>,
+    sn: Option<&str>,
+    dff: Option<f64>,
+    threads: Option<usize>,
+    seed: u64,
+) -> PyResult<Bound<'py, PyDict>> {
+    let s = study(
+        &platform, tendon, hs, tp, scatter, seeds, duration, sn, dff, threads, seed,
+    )?;
+    let r = py
+        .detach(|| {
+            let tasks = s.run(None)?;
+            aggregate(&s.config, &tasks).map_err(|e| Failed::Lib(e.into()))
+        })
+        .map_err(failed)?;
+    result_dict(py, &r)
+}
+
+/// Every seed of sea state `index` (from 0) of the study: a list of task dicts (task,
+/// sea_state, seed_index, seed, damage, tension_max) for `fatigue_combine`.
+#[pyfunction]
+#[pyo3(signature = (
+    platform, index, *, tendon="setdown", hs=None, tp=None, scatter=None, seeds=10,
+    duration=None, sn=None, dff=None, threads=None, seed=1
+))]
+#[allow(clippy::too_many_arguments)]
+pub fn fatigue_sea_state<'py>(
+    py: Python<'py>,
+    platform: PyRef<'py, Platform>,
+    index: usize,
+    tendon: &str,
+    hs: Option<f64>,
+    tp: Option<f64>,
+    scatter: Option<Vec<(f64, f64, f64)>>,
+    seeds: usize,
+    duration: Option<f64>,
+    sn: Option<&str>,
+    dff: Option<f64>,
+    threads: Option<usize>,
+    seed: u64,
+) -> PyResult<Bound<'py, PyList>> {
+    let s = study(
+        &platform, tendon, hs, tp, scatter, seeds, duration, sn, dff, threads, seed,
+    )?;
+    let n = s.config.sea_states.len();
+    if index >= n {
+        return Err(invalid(format!(
+            "invalid index = {index}: the study has {n} sea state(s) (0..{n})"
+        )));
+    }
+    let tasks = py.detach(|| s.run(Some(index))).map_err(failed)?;
+    let list = PyList::empty(py);
+    for t in &tasks {
+        list.append(task_dict(py, t)?)?;
+    }
+    Ok(list)
+}
+
+/// Combines the task dicts of every sea state (any order) into the study's result.
+#[pyfunction]
+#[pyo3(signature = (
+    platform, tasks, *, tendon="setdown", hs=None, tp=None, scatter=None, seeds=10,
+    duration=None, sn=None, dff=None, seed=1
+))]
+#[allow(clippy::too_many_arguments)]
+pub fn fatigue_combine<'py>(
+    py: Python<'py>,
+    platform: PyRef<'py, Platform>,
+    tasks: Vec<Bound<'py, PyDict>>,
+    tendon: &str,
+    hs: Option<f64>,
+    tp: Option<f64>,
+    scatter: Option<Vec<(f64, f64, f64)>>,
+    seeds: usize,
+    duration: Option<f64>,
+    sn: Option<&str>,
+    dff: Option<f64>,
+    seed: u64,
+) -> PyResult<Bound<'py, PyDict>> {
+    let s = study(
+        &platform,
+        tendon,
+        hs,
+        tp,
+        scatter,
+        seeds,
+        duration,
+        sn,
+        dff,
+        Some(1),
+        seed,
+    )?;
+    let get = |d: &Bound<'py, PyDict>, k: &str| -> PyResult<Bound<'py, PyAny>> {
+        d.get_item(k)?
+            .ok_or_else(|| invalid(format!("a task dict lacks the key {k:?}")))
+    };
+    let mut all = Vec::with_capacity(tasks.len());
+    for d in &tasks {
+        all.push(TaskResult {
+            task: get(d, "task")?.extract()?,
+            sea_state: get(d, "sea_state")?.extract()?,
+            seed_index: get(d, "seed_index")?.extract()?,
+            seed: get(d, "seed")?.extract()?,
+            damage: get(d, "damage")?.extract()?,
+            tension_max: get(d, "tension_max")?.extract()?,
+        });
+    }
+    let r = aggregate(&s.config, &all).map_err(to_py)?;
+    result_dict(py, &r)
+}
