@@ -33,6 +33,10 @@ def test_mypy_on_the_example() -> None:
     mypy("mypy", str(REPO / "examples" / "dask_scatter.py"))
 
 
+def test_mypy_on_the_fatigue_example() -> None:
+    mypy("mypy", str(REPO / "examples" / "dask_fatigue.py"))
+
+
 def test_py_typed_and_stub_installed() -> None:
     assert (PACKAGE / "py.typed").exists()
     assert (PACKAGE / "_native.pyi").exists()
