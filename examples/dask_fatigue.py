@@ -57,7 +57,8 @@ SCATTER = (
     (7.0, 12.0, 0.06),
     (9.0, 13.5, 0.02),
 )
-FULL = Study(scatter=SCATTER, seeds=10, duration=3600.0)
+# About a second per task on one core (a 3-h record takes ~25 ms here).
+FULL = Study(scatter=SCATTER, seeds=40, duration=10800.0)
 QUICK = Study(
     scatter=((1.5, 6.0, 0.4), (3.0, 8.0, 0.3), (5.0, 10.5, 0.2), (7.0, 12.0, 0.1)),
     seeds=2,
