@@ -111,12 +111,14 @@ def test_errors_carry_the_cli_message(cli: Cli, case_path: Path) -> None:
     assert status == 2
     with pytest.raises(tlp_surge.InvalidParameterError) as e:
         tlp_surge.sea(case_path, hs=-1)
-    assert msg.endswith(str(e.value))
+    assert str(e.value) == "invalid hs = -1: must be a finite number > 0 m"
+    assert msg.startswith("invalid --hs = -1: must be a finite number > 0 m")
     status, msg = cli.error("loads", "--case", str(case_path), "--omega", "-1", "--amplitude", "2")
     assert status == 2
     with pytest.raises(tlp_surge.InvalidParameterError) as e:
         tlp_surge.loads(case_path, omega=-1, amplitude=2)
-    assert msg.endswith(str(e.value))
+    assert str(e.value).startswith("invalid omega = -1")
+    assert msg.startswith("invalid --omega = -1: must be a finite number > 0 rad/s")
     paper = REPO / "cases" / "paper.toml"
     status, msg = cli.error("sea", "--case", str(paper))
     with pytest.raises(tlp_surge.InvalidParameterError) as e:
