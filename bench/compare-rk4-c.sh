@@ -22,7 +22,9 @@ cargo build --release --quiet -p tlp-surge --example rk4_steps
 cargo build --release --quiet -p tlp-surge-cli
 field() { awk -v k="$1" '$1 == k { print $2 }'; }
 DURATION="$(python3 -c "print(repr($N * 1e-3))")"
-OUTPUT_DT="$(python3 -c "print(repr($N // 10 * 1e-3))")"
+# The output step must resolve the motion (the CLI refuses aliased records: pi/output_dt at least
+# twice the exact frequency 1.17 rad/s), so the CLI samples every 1.25 s: 1250 steps per sample.
+OUTPUT_DT=1.25
 rs_all=""; c_all=""; cli_all=""
 for _ in $(seq "$REPEATS"); do
   RUST_OUT="$(target/release/examples/rk4_steps "$N")"
@@ -31,7 +33,8 @@ for _ in $(seq "$REPEATS"); do
 import json, subprocess, sys, time
 n, duration, output_dt = int(float(sys.argv[1])), sys.argv[2], sys.argv[3]
 cmd = ["target/release/tlp-surge", "free", "--method", "rk4", "--dt", "1e-3",
-       "--duration", duration, "--output-dt", output_dt, "--spectrum", "paper", "--json"]
+       "--duration", duration, "--output-dt", output_dt, "--spectrum", "paper", "--json",
+       "--max-steps", str(n)]
 t0 = time.perf_counter()
 out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
 seconds = time.perf_counter() - t0
@@ -71,6 +74,6 @@ if command -v valgrind > /dev/null; then
     | awk '/Collected/ { print $4 }'; }
   lib_ir="$(ir target/release/examples/rk4_steps 1000000)"
   cli_ir="$(ir target/release/tlp-surge free --method rk4 --dt 1e-3 --duration 1000.0 \
-    --output-dt 100.0 --spectrum paper --json)"
+    --output-dt 1.25 --spectrum paper --json)"
   python3 -c "l, c = $lib_ir, $cli_ir; print(f'instructions at 1e6 steps (whole process): library {l}, cli {c}; cli/library = {c / l:.4f}')"
 fi
