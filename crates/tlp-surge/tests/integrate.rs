@@ -355,6 +355,22 @@ fn duffing_rk4_dop853_and_exact_agree() {
     assert!(exact_err < 1e-10, "DOP853 vs cn: {exact_err}");
 }
 
+/// A tiny absolute tolerance asks for a first step of about 1e-14 s at t = 0: it is taken (the
+/// underflow test is relative to t, as in Hairer's code), and the run is as accurate as the
+/// relative tolerance asks. Before, it failed with "step size underflow at t = 0".
+#[test]
+fn dop853_tiny_atol_starts_at_t_zero() {
+    let eom = duffing(DuffingParams::free(1.0, 0.5));
+    for atol in [1e-24, 1e-30] {
+        let dop = run(&eom, 1.0, 20.0, 0.1, adaptive(1e-10, atol));
+        let b = &dop.trajectory;
+        let err = (0..b.len())
+            .map(|k| (b.x[k] - duffing_exact(1.0, 0.5, 1.0, b.t[k])).abs())
+            .fold(0.0, f64::max);
+        assert!(err < 1e-9, "atol {atol}: DOP853 vs cn: {err}");
+    }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Energy.
 

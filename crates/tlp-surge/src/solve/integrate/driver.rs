@@ -15,7 +15,9 @@ const SAFETY: f64 = 0.9;
 const MIN_FACTOR: f64 = 0.333;
 /// Largest ratio new step / old step.
 const MAX_FACTOR: f64 = 6.0;
-/// An adaptive step below `UNDERFLOW * max(1, |t|)` is an error.
+/// An adaptive step below `UNDERFLOW * |t|` (or below the smallest normal double) is an error:
+/// relative to t, as Hairer's `0.1 |h| <= |t| uround`, so that a tiny first step at t = 0 (asked
+/// for by a tiny `atol`) is not refused.
 const UNDERFLOW: f64 = 1e-14;
 /// A grid time within `SNAP * max(|t1|, h)` of a step end takes the step-end values.
 const SNAP: f64 = 1e-13;
@@ -131,7 +133,7 @@ pub(super) fn run<E: EquationOfMotion + ?Sized, S: Stepper, K: FnMut(Sample)>(
             });
         }
         let (h_try, t1) = if S::ADAPTIVE {
-            if h < UNDERFLOW * cur.t.abs().max(1.0) {
+            if h < UNDERFLOW * cur.t.abs() || h < f64::MIN_POSITIVE {
                 return Err(IntegrateError::StepSizeUnderflow { t: cur.t, h });
             }
             if cur.t + 1.01 * h >= t_end {
