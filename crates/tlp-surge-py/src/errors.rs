@@ -8,38 +8,15 @@
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
 use pyo3::types::PyType;
-use tlp_surge::model::ModelError;
-use tlp_surge::solve::hpm::HpmError;
-use tlp_surge::solve::integrate::IntegrateError;
-use tlp_surge::spectral::SpectralError;
 use tlp_surge::Error;
 
 /// The Python module that defines the exception classes.
 const ERRORS_MODULE: &str = "tlp_surge._errors";
 
-/// Whether a library error is caused by the input (as the CLI's `commands::classify`).
+/// Whether a library error is caused by the input: the library's rule, [`Error::is_usage`],
+/// which the CLI's exit status follows too.
 pub fn is_usage(e: &Error) -> bool {
-    match e.innermost() {
-        Error::Invalid(_) | Error::Exact(_) | Error::Linear(_) => true,
-        Error::Hpm(h) => !matches!(
-            h,
-            HpmError::NoContinuation { .. }
-                | HpmError::ResonantTerm { .. }
-                | HpmError::OutsideSearch { .. }
-        ),
-        Error::Integrate(i) => matches!(
-            i,
-            IntegrateError::Invalid(_) | IntegrateError::SymplecticNeedsUndamped
-        ),
-        Error::Spectral(s) => matches!(
-            s,
-            SpectralError::Invalid(_) | SpectralError::UnknownName { .. }
-        ),
-        Error::Model(m) => !matches!(m.kind(), ModelError::SetDownNoConvergence { .. }),
-        Error::Fatigue(f) => f.is_usage(),
-        Error::Sea(s) => s.is_usage(),
-        _ => false,
-    }
+    e.is_usage()
 }
 
 /// An exception of class `name` from `tlp_surge._errors` carrying `message`.

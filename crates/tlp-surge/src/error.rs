@@ -187,4 +187,37 @@ impl Error {
             other => other,
         }
     }
+
+    /// Whether the error is caused by the input (an invalid value, a case the method cannot
+    /// carry) rather than by a computation that failed on valid input (no HPM continuation,
+    /// a set-down solve that did not converge, an integration that blew up). The CLI maps the
+    /// first to exit status 2 and the second to 1; the Python bindings to `InvalidParameterError`
+    /// and `TlpSurgeError`.
+    pub fn is_usage(&self) -> bool {
+        use crate::model::ModelError;
+        use crate::solve::hpm::HpmError;
+        use crate::solve::integrate::IntegrateError;
+        use crate::spectral::SpectralError;
+        match self.innermost() {
+            Error::Invalid(_) | Error::Exact(_) | Error::Linear(_) => true,
+            Error::Hpm(h) => !matches!(
+                h,
+                HpmError::NoContinuation { .. }
+                    | HpmError::ResonantTerm { .. }
+                    | HpmError::OutsideSearch { .. }
+            ),
+            Error::Integrate(i) => matches!(
+                i,
+                IntegrateError::Invalid(_) | IntegrateError::SymplecticNeedsUndamped
+            ),
+            Error::Spectral(s) => matches!(
+                s,
+                SpectralError::Invalid(_) | SpectralError::UnknownName { .. }
+            ),
+            Error::Model(m) => !matches!(m.kind(), ModelError::SetDownNoConvergence { .. }),
+            Error::Fatigue(f) => f.is_usage(),
+            Error::Sea(s) => s.is_usage(),
+            _ => false,
+        }
+    }
 }

@@ -62,21 +62,7 @@ pub fn classify(cause: &(dyn std::error::Error + 'static)) -> Option<bool> {
     };
     let model = |e: &ModelError| !matches!(e.kind(), ModelError::SetDownNoConvergence { .. });
     if let Some(e) = cause.downcast_ref::<E>() {
-        return Some(match e.innermost() {
-            E::Invalid(_) => true,
-            E::Exact(_) => true,
-            E::Hpm(h) => hpm(h),
-            E::Linear(_) => true,
-            E::Integrate(i) => integrate(i),
-            E::Spectral(s) => matches!(
-                s,
-                SpectralError::Invalid(_) | SpectralError::UnknownName { .. }
-            ),
-            E::Model(m) => model(m),
-            E::Fatigue(f) => f.is_usage(),
-            E::Sea(s) => s.is_usage(),
-            _ => false,
-        });
+        return Some(e.is_usage());
     }
     if cause
         .downcast_ref::<tlp_surge::InvalidParameter>()
