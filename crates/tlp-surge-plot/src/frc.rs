@@ -54,7 +54,7 @@ pub struct FrcData {
 
 /// The curve split into runs of equal stability, each run sharing its end points with its
 /// neighbours so the line is unbroken; labelled once per kind.
-fn stability_runs(curve: &[CurveSample], color: Color, what: &str) -> Vec<Series> {
+pub(crate) fn stability_runs(curve: &[CurveSample], color: Color, what: &str) -> Vec<Series> {
     let mut out: Vec<Series> = Vec::new();
     let (mut stable_done, mut unstable_done) = (false, false);
     let mut i = 0;

@@ -57,6 +57,7 @@ mod color;
 mod error;
 mod figure;
 pub mod frc;
+pub mod frc_compare;
 mod geometry;
 mod render;
 pub mod sea;

@@ -1,6 +1,8 @@
 //! `tlp-surge paper`: the whole paper reproduced as a report (HTML, Markdown, SVG/PNG figures,
 //! CSV tables and results.json), built in a temporary folder and renamed into place.
 
+mod frc;
+
 use super::print_json;
 use crate::args::PaperArgs;
 use crate::output::{Csv, OutputDir};
@@ -47,9 +49,14 @@ pub fn run(a: PaperArgs) -> Result<()> {
     bar.set_style(ProgressStyle::with_template("{spinner} {msg} ({elapsed})").expect("template"));
     bar.enable_steady_tick(Duration::from_millis(120));
     let results = paper_results(|step| bar.set_message(format!("computing {step}")))?;
+    bar.set_message("computing frequency-response curves");
+    let section = tlp_surge::report::paper_response::paper_response(&results.forced)
+        .context("the frequency-response section")?;
     bar.set_message("drawing figures");
-    let findings = findings(&results);
-    let figures = figures(&results);
+    let mut findings = findings(&results);
+    findings.extend(frc::findings(&section));
+    let mut figures = figures(&results);
+    figures.extend(frc::figures(&section));
     for f in &figures {
         let svg = render_svg(&f.figure).with_context(|| format!("drawing {}", f.file))?;
         out.write(&format!("figures/{}.svg", f.file), svg)?;
@@ -59,13 +66,19 @@ pub fn run(a: PaperArgs) -> Result<()> {
         out.write(&format!("figures/{}.png", f.file), png)?;
     }
     bar.set_message("writing tables and report");
-    for (name, csv) in tables(&results) {
+    for (name, csv) in tables(&results).into_iter().chain(frc::tables(&section)) {
         out.write(&format!("tables/{name}.csv"), csv)?;
     }
-    let doc = results_json(&results, &findings)?;
+    let mut doc = results_json(&results, &findings)?;
+    doc["frequency_response"] = serde_json::to_value(&section)?;
     let json_text = serde_json::to_string_pretty(&doc)? + "\n";
     out.write("results.json", &json_text)?;
-    let (md, html) = documents(&results, &findings, &figures);
+    let (md, html) = documents(
+        &results,
+        &findings,
+        &figures,
+        frc::blocks(&section, &figures),
+    );
     out.write("report.md", md)?;
     out.write("index.html", html)?;
     let path = out.commit()?;
@@ -1704,12 +1717,25 @@ td{white-space:nowrap}td.text{white-space:normal;text-align:left;min-width:16em}
 th{background:#f3f3f3}td:first-child{text-align:left}figure{margin:1.5em 0}figure img{width:100%;max-width:900px;border:1px solid #eee}\
 figcaption{font-size:0.9em;color:#555}code{background:#f4f4f4;padding:0 3px}li{margin:0.5em 0}";
 
-fn documents(r: &PaperResults, findings: &[Finding], figs: &[Fig]) -> (String, String) {
+/// The report's Markdown and HTML; `section` (the frequency-response blocks) goes before the
+/// closing "Files" heading.
+fn documents(
+    r: &PaperResults,
+    findings: &[Finding],
+    figs: &[Fig],
+    section: Vec<Block>,
+) -> (String, String) {
     let mut md = String::new();
     let mut html = format!(
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>tlp-surge: Tabeshpour &amp; Shoghi (2014) reproduced</title><style>{CSS}</style></head><body>\n"
     );
-    for block in blocks(r, findings, figs) {
+    let mut all = blocks(r, findings, figs);
+    let at = all
+        .iter()
+        .position(|b| matches!(b, Block::Heading(2, t) if t == "Files"))
+        .unwrap_or(all.len());
+    all.splice(at..at, section);
+    for block in all {
         match block {
             Block::Heading(level, text) => {
                 let _ = writeln!(md, "{} {text}\n", "#".repeat(level as usize));

@@ -6,6 +6,8 @@
 //! - [`compare`]: the paper-style tables of dominant peaks and percent differences.
 //! - [`memory`]: the memory an analysis will need, estimated before it runs.
 //! - [`paper`]: every number of the paper reproduction (`tlp-surge paper`).
+//! - [`paper_response`]: the report's frequency-response section (the paper's forced case on
+//!   its curve, the MIT/NREL TLP's curves for two tendon models).
 //! - [`paper_search`]: the search for the spectral reading that reproduces the paper's
 //!   printed numbers, and the decoding of its percentages.
 
@@ -14,6 +16,7 @@ pub mod compare;
 pub mod frequency;
 pub mod memory;
 pub mod paper;
+pub mod paper_response;
 pub mod paper_search;
 
 pub use analysis::{
