@@ -10,7 +10,8 @@
 #   - Chromium loads the page with no console error, no failed resource and no script error;
 #   - every image decodes and is laid out at a non-zero size (at least 300 x 150 px in a
 #     1200 px wide window, the size a reader sees);
-#   - the page text contains the heading "Findings" and every finding title of results.json.
+#   - the page text contains the heading "Findings", every finding title of results.json and
+#     every section heading (## and ###) of report.md (e.g. the frequency-response section).
 # It also writes a screenshot of the page top and one of every SVG figure as Chromium draws it
 # at 900 x 560 px into SHOTS_DIR (default target/report-check-shots), each checked non-blank.
 set -euo pipefail
@@ -89,7 +90,7 @@ src = open(sys.argv[1], encoding='utf-8').read()
 open(sys.argv[2], 'w', encoding='utf-8').write(src.replace('<head>', '<head>' + probe, 1))
 PY
 browser --window-size=1200,900 --virtual-time-budget=15000 --dump-dom "file://$check_page" >"$dom"
-python3 - "$dom" "$dir/results.json" <<'PY'
+python3 - "$dom" "$dir/results.json" "$dir/report.md" <<'PY'
 import html, json, re, sys
 dom = open(sys.argv[1], encoding='utf-8').read()
 m = re.search(r'<pre id="tlp-check">(.*?)</pre>', dom, re.S)
@@ -103,7 +104,12 @@ assert 'Findings' in text, 'no Findings heading'
 findings = json.load(open(sys.argv[2], encoding='utf-8'))['findings']
 missing = [f['title'] for f in findings.values() if f['title'] not in text]
 assert not missing, f'findings missing from the page: {missing}'
-print(f"{r['images']} images shown, no browser errors, {len(findings)} findings in the page text")
+headings = [l.lstrip('#').strip() for l in open(sys.argv[3], encoding='utf-8')
+            if l.startswith('## ') or l.startswith('### ')]
+missing = [h for h in headings if h not in text]
+assert not missing, f'section headings missing from the page: {missing}'
+assert any(h.startswith('Frequency-response curves') for h in headings), 'no frequency-response section'
+print(f"{r['images']} images shown, no browser errors, {len(findings)} findings and {len(headings)} section headings in the page text")
 PY
 
 # 3. Screenshots: the page top, and every SVG figure as Chromium draws it.
