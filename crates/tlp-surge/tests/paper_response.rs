@@ -192,17 +192,57 @@ fn paper_point_is_the_stable_lower_branch_and_every_orbit_at_w2_is_exact() {
     let o = shoot(&und, 2.0, State { x: x0, v: 2.0 * d1 }, tol::SHOOTING_STEPS).unwrap();
     // an odd-symmetric undamped orbit in phase with cos: x(0) = +-max|x|, v(0) = 0
     assert!(o.v0.abs() < 1e-9, "{}", o.v0);
+    // its first harmonic over one period (RK4, periodic trapezoid projection)
     let amp1_und = p.point.hb_amplitude_undamped;
+    let shot = first_harmonic(p.eps, p.force, 2.0, o.x0, o.v0);
     eprintln!(
-        "undamped lower orbit x0 {} (HB amp1 {amp1_und}), damped amp1 {}",
-        o.x0, lower.amp1
+        "undamped lower orbit amp1 {shot} (HB {amp1_und}), damped amp1 {}",
+        lower.amp1
     );
-    // x0 = max|x| holds the third harmonic too (measured 4e-4 relative)
-    assert!((o.x0.abs() - amp1_und).abs() < 2e-3 * amp1_und);
+    assert!(
+        (shot - amp1_und).abs() < tol::ORBIT * scale,
+        "{shot} vs {amp1_und}"
+    );
+    // the zoom passes through both points
+    let z = p
+        .zoom
+        .iter()
+        .find(|q| (q.omega - 2.0).abs() < 1e-15)
+        .unwrap();
+    assert!((z.amp1 - lower.amp1).abs() < 1e-12 && (z.amp1_undamped - amp1_und).abs() < 1e-12);
     // the linear steady state and |R| of the HPM, by hand
     assert!((p.point.linear - 1.0 / 3.0).abs() < 1e-15);
     let a = p.reference.hpm_alpha;
     assert!((p.point.hpm_r - 1.0 / (4.0 - a * a)).abs() < 1e-15);
+}
+
+/// First-harmonic amplitude of the undamped orbit of x'' + x + eps x³ = f cos(W t) from
+/// (x0, v0): one period by RK4 (4096 steps), projected on cos and sin by the trapezoid rule
+/// (spectrally accurate for a periodic integrand).
+fn first_harmonic(eps: f64, f: f64, w: f64, x0: f64, v0: f64) -> f64 {
+    let n = 4096;
+    let h = std::f64::consts::TAU / w / n as f64;
+    let rhs = |t: f64, y: [f64; 2]| [y[1], f * (w * t).cos() - y[0] - eps * y[0].powi(3)];
+    let (mut y, mut a, mut b) = ([x0, v0], 0.0, 0.0);
+    for k in 0..n {
+        let t = k as f64 * h;
+        a += y[0] * (w * t).cos();
+        b += y[0] * (w * t).sin();
+        let k1 = rhs(t, y);
+        let k2 = rhs(
+            t + h / 2.0,
+            [y[0] + h / 2.0 * k1[0], y[1] + h / 2.0 * k1[1]],
+        );
+        let k3 = rhs(
+            t + h / 2.0,
+            [y[0] + h / 2.0 * k2[0], y[1] + h / 2.0 * k2[1]],
+        );
+        let k4 = rhs(t + h, [y[0] + h * k3[0], y[1] + h * k3[1]]);
+        for i in 0..2 {
+            y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        }
+    }
+    (2.0 / n as f64) * a.hypot(b)
 }
 
 #[test]
