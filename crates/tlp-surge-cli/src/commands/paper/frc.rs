@@ -261,7 +261,7 @@ pub(super) fn findings(s: &ResponseSection) -> Vec<Finding> {
                 pt.hb_amplitude
             ),
             text: format!(
-                "Harmonic balance (H = {}) finds {} responses at W = {} rad/s; the paper's is {} (undamped: {:.4} m), the others are {}. The paper's response from rest, undamped, has {:.4} m at W (DOP853, 1000 s), {:+.1}% off the steady state because its free oscillation never decays; the HPM's |R| = f/|alpha² − W²| is {:.4} m. The curve folds at W = {:.4} rad/s (up-sweep jump) and {:.4} rad/s, peak max|x| {:.4} m at {:.4} rad/s. Figures: frc-paper-forced, frc-paper-forced-w2.",
+                "Harmonic balance (H = {}) finds {} responses at W = {} rad/s; the paper's is {} (undamped: {:.4} m), the others are {}. The paper's response from rest, undamped, has {:.4} m at W (DOP853, 1000 s), {:+.1}% off the undamped steady state (without damping its free oscillation never decays, and the cubic couples it to the forced one); the HPM's |R| = f/|alpha² − W²| is {:.4} m. The curve folds at W = {:.4} rad/s (up-sweep jump) and {:.4} rad/s, peak max|x| {:.4} m at {:.4} rad/s. Figures: frc-paper-forced, frc-paper-forced-w2.",
                 p.harmonics,
                 p.at_paper_omega.len(),
                 pt.omega,
