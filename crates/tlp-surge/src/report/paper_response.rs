@@ -69,6 +69,12 @@ pub enum SectionError {
     /// The shipped platform case could not give a tendon model.
     #[error("platform model: {0}")]
     Model(#[from] ModelError),
+    /// The curve does not reach the paper's forcing frequency.
+    #[error("the curve has no response at W = {omega} rad/s")]
+    NoResponseAt {
+        /// Forcing frequency [rad/s].
+        omega: f64,
+    },
 }
 
 /// One step of the automatic choice of H.
@@ -469,8 +475,9 @@ impl PaperReference {
 /// amplitude is nearest `reference.dop853_amplitude`.
 ///
 /// # Errors
-/// As [`frequency_response`] and [`responses_at`].
-pub fn paper_frc(reference: &PaperReference) -> Result<PaperFrc, ResponseError> {
+/// [`SectionError::Response`] as [`frequency_response`] and [`responses_at`];
+/// [`SectionError::NoResponseAt`] when the curve does not cross W.
+pub fn paper_frc(reference: &PaperReference) -> Result<PaperFrc, SectionError> {
     let d = paper_damped();
     let osc = Oscillator::from_duffing(&d);
     let frc = frequency_response(&osc, &auto_config(PAPER_RANGE.0, PAPER_RANGE.1, 1))?;
@@ -488,10 +495,7 @@ pub fn paper_frc(reference: &PaperReference) -> Result<PaperFrc, ResponseError> 
                 .abs()
                 .total_cmp(&(b.amp1 - dop853_amplitude).abs())
         })
-        .ok_or(ResponseError::NoConvergence {
-            omega: w,
-            what: "no response of the curve at the paper's frequency",
-        })?;
+        .ok_or(SectionError::NoResponseAt { omega: w })?;
     // the same orbit without damping: the paper's system
     let undamped = osc.undamped();
     let basis = Basis::new(frc.parity, frc.harmonics)?;
