@@ -119,6 +119,12 @@ impl<'a, R: RestoringForce> HarmonicBalance<'a, R> {
         false
     }
 
+    /// The mean C_0 = (1/N) sum_j g'(x_j) [1/s²] of the tangent stiffness along the orbit of the
+    /// last evaluation that computed the Jacobian (0 before the first).
+    pub fn tangent_mean(&self) -> f64 {
+        self.c[0]
+    }
+
     /// x [m] at the N sample phases theta_j = 2 pi j / N of the last evaluation.
     pub fn last_samples(&self) -> &[f64] {
         &self.samples

@@ -7,6 +7,8 @@
 //! The matrices here are at most a few hundred rows (the Hill matrix of H = 40 harmonics has
 //! 2 (2H + 1) = 162), so plain O(n³) loops are the right tool.
 
+use realfft::num_complex::Complex64;
+
 /// A dense row-major matrix of `rows` x `cols` entries.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Mat {
@@ -105,6 +107,167 @@ pub fn solve_in_place(a: &mut Mat, b: &mut [f64]) -> bool {
         b[k] = s / a.get(k, k);
     }
     b.iter().all(|v| v.is_finite())
+}
+
+/// The determinant of a square matrix as (sign, ln|det|) by LU with partial pivoting; A is
+/// overwritten by its factors. The sign is 0 (and the logarithm -inf) when a pivot is exactly
+/// zero, and NaN when A has a non-finite entry. The logarithm keeps the determinants of large
+/// Hill matrices (entries up to (H W)², H up to 99) from overflowing.
+///
+/// ```
+/// use tlp_surge::response::linalg::{log_det, Mat};
+/// let mut a = Mat::zeros(2, 2);
+/// a.set(0, 1, 2.0); // [[0, 2], [3, 1]]: det = -6
+/// a.set(1, 0, 3.0);
+/// a.set(1, 1, 1.0);
+/// let (sign, ln) = log_det(&mut a);
+/// assert_eq!(sign, -1.0);
+/// assert!((ln - 6f64.ln()).abs() < 1e-15);
+/// ```
+pub fn log_det(a: &mut Mat) -> (f64, f64) {
+    let n = a.rows;
+    debug_assert_eq!(a.cols, n);
+    let mut sign = 1.0;
+    let mut ln = 0.0;
+    for k in 0..n {
+        let mut p = k;
+        let mut best = a.data[k * n + k].abs();
+        for i in k + 1..n {
+            let v = a.data[i * n + k].abs();
+            if v > best {
+                best = v;
+                p = i;
+            }
+        }
+        if !best.is_finite() {
+            return (f64::NAN, f64::NAN);
+        }
+        if best == 0.0 {
+            return (0.0, f64::NEG_INFINITY);
+        }
+        if p != k {
+            for j in k..n {
+                a.data.swap(k * n + j, p * n + j);
+            }
+            sign = -sign;
+        }
+        let pivot = a.data[k * n + k];
+        if pivot < 0.0 {
+            sign = -sign;
+        }
+        ln += best.ln();
+        let (top, rest) = a.data.split_at_mut((k + 1) * n);
+        let rk = &top[k * n + k + 1..k * n + n];
+        for row in rest.chunks_exact_mut(n) {
+            let m = row[k] / pivot;
+            if m != 0.0 {
+                for (u, v) in row[k + 1..].iter_mut().zip(rk) {
+                    *u -= m * v;
+                }
+            }
+        }
+    }
+    (sign, ln)
+}
+
+/// LU factors with partial pivoting of a complex square matrix (row-major), for repeated
+/// solves: [`ComplexLu::factor`] then [`ComplexLu::solve`].
+///
+/// ```
+/// use realfft::num_complex::Complex64 as C;
+/// use tlp_surge::response::linalg::ComplexLu;
+/// // [[i, 1], [2, 0]] x = [1 + i, 2]: x = (1, 1)
+/// let mut lu = ComplexLu::new(2);
+/// let a = [C::new(0.0, 1.0), C::new(1.0, 0.0), C::new(2.0, 0.0), C::new(0.0, 0.0)];
+/// assert!(lu.factor(&a));
+/// let mut b = [C::new(1.0, 1.0), C::new(2.0, 0.0)];
+/// lu.solve(&mut b);
+/// assert!((b[0] - C::new(1.0, 0.0)).norm() < 1e-15 && (b[1] - C::new(1.0, 0.0)).norm() < 1e-15);
+/// ```
+#[derive(Debug, Clone)]
+pub struct ComplexLu {
+    n: usize,
+    lu: Vec<Complex64>,
+    piv: Vec<usize>,
+}
+
+impl ComplexLu {
+    /// Work space for n x n matrices.
+    pub fn new(n: usize) -> Self {
+        Self {
+            n,
+            lu: vec![Complex64::new(0.0, 0.0); n * n],
+            piv: vec![0; n],
+        }
+    }
+
+    /// Order n.
+    pub fn order(&self) -> usize {
+        self.n
+    }
+
+    /// Factors the row-major n x n matrix `a` (resizing the work space to its order); false
+    /// when a pivot is exactly zero or not finite.
+    ///
+    /// # Panics
+    /// When `a.len()` is not a square (a programmer error).
+    pub fn factor(&mut self, a: &[Complex64]) -> bool {
+        let n = (a.len() as f64).sqrt().round() as usize;
+        assert_eq!(n * n, a.len(), "a square matrix");
+        if n != self.n {
+            *self = Self::new(n);
+        }
+        self.lu.copy_from_slice(a);
+        let lu = &mut self.lu;
+        for k in 0..n {
+            let mut p = k;
+            let mut best = lu[k * n + k].norm_sqr();
+            for i in k + 1..n {
+                let v = lu[i * n + k].norm_sqr();
+                if v > best {
+                    best = v;
+                    p = i;
+                }
+            }
+            if best == 0.0 || !best.is_finite() {
+                return false;
+            }
+            self.piv[k] = p;
+            if p != k {
+                for j in 0..n {
+                    lu.swap(k * n + j, p * n + j);
+                }
+            }
+            let inv = lu[k * n + k].inv();
+            let (top, rest) = lu.split_at_mut((k + 1) * n);
+            let rk = &top[k * n + k + 1..k * n + n];
+            for row in rest.chunks_exact_mut(n) {
+                let m = row[k] * inv;
+                row[k] = m;
+                for (u, v) in row[k + 1..].iter_mut().zip(rk) {
+                    *u -= m * v;
+                }
+            }
+        }
+        true
+    }
+
+    /// Solves A x = b in place with the factors of the last [`ComplexLu::factor`].
+    pub fn solve(&self, b: &mut [Complex64]) {
+        let n = self.n;
+        let lu = &self.lu;
+        for k in 0..n {
+            b.swap(k, self.piv[k]);
+        }
+        for i in 1..n {
+            let s: Complex64 = (0..i).map(|j| lu[i * n + j] * b[j]).sum();
+            b[i] -= s;
+        }
+        for i in (0..n).rev() {
+            let s: Complex64 = (i + 1..n).map(|j| lu[i * n + j] * b[j]).sum();
+            b[i] = (b[i] - s) / lu[i * n + i];
+        }
+    }
 }
 
 /// The eigenvalues (re, im) of a general real square matrix, in no particular order; None when

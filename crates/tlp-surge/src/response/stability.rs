@@ -10,12 +10,43 @@
 //! **Hill's method** writes y = exp(lambda t) p(t) with p periodic, expanded in *all* harmonics
 //! 0, 1, .., H (the Hill matrix includes the even harmonics and the mean even when the response is
 //! odd-only, otherwise a symmetry-breaking instability would be missed). With D the derivative
-//! matrix of the real Fourier basis, (lambda + D)² p + c (lambda + D) p + G' p = 0, i.e. the
-//! quadratic eigenproblem lambda² p + lambda (2 D + c I) p + J p = 0 with J = D² + c D + G' the
-//! harmonic-balance Jacobian in the full basis. Its 2 (2H + 1) eigenvalues approximate the Floquet
-//! exponents lambda + i k W of every family; the two with the smallest |Im lambda| are kept and
-//! mu = exp(lambda T) (Peletan et al. 2013, Nonlinear Dynamics 75; Detroux et al. 2015, CMAME
-//! 296; NLvib's `HB_residual` stability option).
+//! matrix of the real Fourier basis, (lambda + D)² p + c (lambda + D) p + G' p = 0, i.e.
+//! L(lambda) p = 0 with L(lambda) = lambda² I + lambda (2 D + c I) + J and J = D² + c D + G' the
+//! harmonic-balance Jacobian in the full basis. For an odd-only response g'(x(t)) has only even
+//! harmonics, so J splits into an odd and an even block (perturbations of the odd harmonics, and
+//! of the mean with the even harmonics), and every determinant and eigenvalue below is that of
+//! the two blocks. Two ways to the multipliers:
+//!
+//! - [`HillMethod::Determinant`] (the default; Hill's own method, 1886; Whittaker & Watson, A
+//!   Course of Modern Analysis, 19.42). Normalise L(lambda) by L0(lambda), the same matrix for
+//!   the averaged equation y'' + c y' + q0 y = 0 (q0 the mean of g'(x(t)), so L0 is
+//!   block-diagonal in 2 x 2 blocks). f(lambda) = det L(lambda) / det L0(lambda) converges as
+//!   H grows (the off-diagonal entries fall like 1 / k²), is periodic in lambda with period i W,
+//!   vanishes where exp(lambda T) is a multiplier mu, has poles where exp(lambda T) is a
+//!   multiplier mu° of the averaged equation, and tends to 1 as Re lambda -> ±inf. As a function
+//!   of z = exp(lambda T) it is therefore (z - mu1)(z - mu2) / ((z - mu1°)(z - mu2°)), and at
+//!   lambda = 0, where L(0) = J:
+//!
+//!   ```text
+//!   (1 - mu1)(1 - mu2) = det J / det J0 * (1 - mu1°)(1 - mu2°),
+//!   det J0 = q0 prod_k ((q0 - (k W)²)² + (c k W)²),   mu1 mu2 = exp(-c T) (Liouville),
+//!   ```
+//!
+//!   so mu1 + mu2 = 1 + exp(-c T) - (1 - mu1)(1 - mu2), and the multipliers are the roots of
+//!   mu² - (mu1 + mu2) mu + exp(-c T) = 0. This is two LU factorisations of the blocks (sizes
+//!   about H each) instead of the eigenvalues of a 2 (2H + 1) matrix, and at a fold, where J is
+//!   singular, one multiplier is exactly 1. The determinants are accumulated as logarithms (no
+//!   overflow at large H W). (1 - mu1°)(1 - mu2°) has a closed form written without cancellation;
+//!   when det J0 = 0 (undamped, k W equal to sqrt(q0) exactly) the method falls back on the
+//!   eigenvalues.
+//! - [`HillMethod::Eigenvalues`]: the 2 (2H + 1) eigenvalues of the companion form of the
+//!   quadratic eigenproblem approximate the Floquet exponents lambda + i k W of every family;
+//!   the two with the smallest |Im lambda| are kept and mu = exp(lambda T) (Peletan et al. 2013,
+//!   Nonlinear Dynamics 75; Detroux et al. 2015, CMAME 296; NLvib's `HB_residual` stability
+//!   option).
+//!
+//! The two agree to 1e-10 in every multiplier at H = 13 on the NLvib, paper and tendon-model
+//! curves (tested in `tests/hill.rs`).
 //!
 //! **Floquet** integrates the variational equation along the harmonic-balance orbit with the
 //! library's DOP853 (relative tolerance 1e-12) from (1, 0) and (0, 1) over one period, giving M.
@@ -24,11 +55,12 @@
 //! cases (tested in `tests/response.rs`).
 
 use super::harmonic_balance::{series_at, HarmonicBalance};
-use super::linalg::{eigenvalues, Mat};
+use super::linalg::{eigenvalues, log_det, ComplexLu, Mat};
 use super::{Basis, Oscillator, ResponseError};
 use crate::eom::{EquationOfMotion, RestoringForce, State};
 use crate::solve::integrate::{integrate, IntegratorConfig, Method};
 use crate::solve::OutputGrid;
+use realfft::num_complex::Complex64 as C64;
 use serde::Serialize;
 use std::f64::consts::TAU;
 
@@ -40,8 +72,9 @@ pub type Complex = (f64, f64);
 pub struct Multipliers {
     /// The two multipliers mu = exp(lambda T), sorted by decreasing modulus.
     pub multipliers: [Complex; 2],
-    /// The two exponents lambda [1/s] (Hill's method; for the Floquet integration
-    /// lambda = ln(mu) / T with the principal logarithm).
+    /// The two exponents lambda [1/s]: lambda = ln(mu) / T with the principal logarithm
+    /// (Hill's determinant and the Floquet integration), or the Hill eigenvalues with the
+    /// smallest |Im lambda| ([`HillMethod::Eigenvalues`]).
     pub exponents: [Complex; 2],
 }
 
@@ -57,6 +90,18 @@ impl Multipliers {
     /// True when both |mu| <= [`STABLE_MODULUS`].
     pub fn is_stable(&self) -> bool {
         self.max_modulus() <= STABLE_MODULUS
+    }
+
+    /// From the two multipliers: lambda = ln(mu) / T with the principal logarithm.
+    fn from_multipliers(mut m: [Complex; 2], period: f64) -> Self {
+        if m[1].0.hypot(m[1].1) > m[0].0.hypot(m[0].1) {
+            m.swap(0, 1);
+        }
+        let ln = |z: Complex| ((z.0.hypot(z.1)).ln() / period, z.1.atan2(z.0) / period);
+        Self {
+            multipliers: m,
+            exponents: [ln(m[0]), ln(m[1])],
+        }
     }
 
     fn from_exponents(mut exps: [Complex; 2], period: f64) -> Self {
@@ -77,17 +122,113 @@ impl Multipliers {
     }
 }
 
+/// How [`Hill`] turns the Hill matrix into the two multipliers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "lowercase")]
+#[non_exhaustive]
+pub enum HillMethod {
+    /// The default: Hill's determinant predicts the multipliers, then Newton's method on the
+    /// quadratic eigenproblem corrects the dominant exponent to the Hill eigenvalue (the same
+    /// eigenvalue [`HillMethod::Eigenvalues`] finds), the other multiplier following from
+    /// Liouville's formula mu1 mu2 = exp(-c T). Falls back on
+    /// [`HillMethod::Eigenvalues`] when the correction fails or strays from the prediction by
+    /// more than [`PREDICTION_TOLERANCE`].
+    #[default]
+    Newton,
+    /// Hill's infinite determinant alone: (1 - mu1)(1 - mu2) from det J / det J0 and the
+    /// closed-form multipliers of the averaged equation, mu1 mu2 = exp(-c T). Two LU
+    /// factorisations, but the truncated determinant converges only algebraically in H (about
+    /// 1e-5 in the multipliers at H = 13 on NLvib's example): a predictor, not a result.
+    Determinant,
+    /// The 2 (2H + 1) eigenvalues of the quadratic eigenproblem by Hessenberg QR, the two with
+    /// the smallest |Im lambda| kept.
+    Eigenvalues,
+}
+
+/// Index layout of one block of the Hill matrix.
+struct Block {
+    /// Positions in the full basis.
+    idx: Vec<usize>,
+    /// (position in the block of a_k, harmonic k) of every cosine-sine pair.
+    pairs: Vec<(usize, usize)>,
+}
+
+impl Block {
+    fn new(basis: &Basis, keep: impl Fn(usize) -> bool) -> Self {
+        let (mut idx, mut pairs) = (Vec::new(), Vec::new());
+        for (slot, &k) in basis.harmonics().iter().enumerate() {
+            if keep(k) {
+                let o = basis.offset(slot);
+                if k != 0 {
+                    pairs.push((idx.len(), k));
+                }
+                idx.push(o);
+                if k != 0 {
+                    idx.push(o + 1);
+                }
+            }
+        }
+        Self { idx, pairs }
+    }
+}
+
+/// How far Newton's correction may move the exponent predicted by Hill's determinant before
+/// [`HillMethod::Newton`] falls back on the eigenvalues, as a fraction of W (the spacing of the
+/// exponents lambda + i k W of one family): |lambda - lambda_predicted| <= 0.05 W. Within it
+/// lie only the predicted exponent and, near a collision of the pair, its partner (which gives
+/// the same pair by Liouville's formula). The prediction's error is 1e-7 W to 1e-2 W at H = 13
+/// on the test cases (largest on the paper's case at W = 0.5 rad/s, where the pair is about to
+/// collide on the negative real axis); at H = 1 it can exceed the bound, and the eigenvalues
+/// decide.
+pub const PREDICTION_TOLERANCE: f64 = 0.05;
+
 /// Hill's method in the full basis 0..=H of the same H as the solution's basis.
+///
+/// Both methods use the harmonic-balance Jacobian J of the full basis (every harmonic, also for
+/// an odd-only response) and split it into its odd and even blocks when the response is
+/// odd-only. [`HillMethod::Determinant`] (the default) falls back on
+/// [`HillMethod::Eigenvalues`] when the averaged equation's Hill matrix is singular (undamped,
+/// with k W equal to its natural frequency exactly).
+///
+/// ```
+/// use tlp_surge::response::stability::{Hill, HillMethod};
+/// use tlp_surge::response::{frequency_response, Basis, FrcConfig, Harmonics, Oscillator};
+/// use tlp_surge::samples;
+/// let osc = Oscillator::from_duffing(&samples::nlvib_duffing());
+/// let mut config = FrcConfig::new(0.5, 1.6);
+/// config.backbone_points = 0;
+/// config.floquet_check = false;
+/// let frc = frequency_response(&osc, &config)?;
+/// let p = &frc.curve[frc.curve.len() / 2];
+/// let basis = Basis::odd(13)?;
+/// let det = Hill::new(&osc, 13, 1)?.multipliers(&basis, &p.coeffs, p.omega)?;
+/// let mut eig = Hill::new(&osc, 13, 1)?.with_method(HillMethod::Eigenvalues);
+/// let eig = eig.multipliers(&basis, &p.coeffs, p.omega)?;
+/// assert!((det.max_modulus() - eig.max_modulus()).abs() < 1e-10);
+/// # Ok::<(), tlp_surge::response::ResponseError>(())
+/// ```
 pub struct Hill<'a, R> {
     hb: HarmonicBalance<'a, R>,
+    method: HillMethod,
     r: Vec<f64>,
     jx: Mat,
+    /// The odd and the even block of the full basis.
+    split: Vec<Block>,
+    /// The single block of every index.
+    whole: Vec<Block>,
+    block: Mat,
     companion: Mat,
+    ev: Vec<Complex>,
+    lu: ComplexLu,
+    t: Vec<C64>,
+    p: Vec<C64>,
+    u: Vec<C64>,
+    fallbacks: usize,
 }
 
 impl<'a, R: RestoringForce> Hill<'a, R> {
     /// Prepares Hill's method for solutions with up to `h` harmonics (N and oversampling as
-    /// in [`HarmonicBalance::new`]).
+    /// in [`HarmonicBalance::new`]), with [`HillMethod::Newton`].
     ///
     /// # Errors
     /// As [`Basis::all`].
@@ -98,18 +239,50 @@ impl<'a, R: RestoringForce> Hill<'a, R> {
     ) -> Result<Self, ResponseError> {
         let basis = Basis::all(h)?;
         let m = basis.len();
+        let split = vec![
+            Block::new(&basis, |k| k % 2 == 1),
+            Block::new(&basis, |k| k % 2 == 0),
+        ];
+        let whole = vec![Block::new(&basis, |_| true)];
         Ok(Self {
             hb: HarmonicBalance::new(osc, basis, oversampling),
+            method: HillMethod::default(),
             r: vec![0.0; m],
             jx: Mat::zeros(m, m),
+            split,
+            whole,
+            block: Mat::zeros(m, m),
             companion: Mat::zeros(2 * m, 2 * m),
+            ev: Vec::with_capacity(2 * m),
+            lu: ComplexLu::new(m),
+            t: Vec::with_capacity(m * m),
+            p: vec![C64::new(0.0, 0.0); m],
+            u: vec![C64::new(0.0, 0.0); m],
+            fallbacks: 0,
         })
+    }
+
+    /// The same with `method`.
+    pub fn with_method(mut self, method: HillMethod) -> Self {
+        self.method = method;
+        self
+    }
+
+    /// The method.
+    pub fn method(&self) -> HillMethod {
+        self.method
+    }
+
+    /// How many calls of [`HillMethod::Newton`] fell back on the eigenvalues so far.
+    pub fn fallbacks(&self) -> usize {
+        self.fallbacks
     }
 
     /// The multipliers of the response `coeffs` (in `basis`) at W = `omega` [rad/s].
     ///
     /// # Errors
-    /// [`ResponseError::NoConvergence`] when the QR iteration fails.
+    /// [`ResponseError::NoConvergence`] when the QR iteration fails (eigenvalue method, or a
+    /// fallback on it).
     pub fn multipliers(
         &mut self,
         basis: &Basis,
@@ -119,66 +292,302 @@ impl<'a, R: RestoringForce> Hill<'a, R> {
         let full = self.hb.basis().embed(basis, coeffs);
         self.hb
             .evaluate(&full, omega, &mut self.r, Some(&mut self.jx), None);
-        let c = self.hb.oscillator().damping;
-        let fb = self.hb.basis().clone();
         // For an odd-only response g'(x(t)) has only even harmonics, so the Hill matrix couples
         // odd perturbation harmonics only with odd ones and even (with the mean) only with even
-        // ones: its eigenvalues are those of the two blocks (every harmonic is still included).
-        let groups: Vec<Vec<usize>> = if basis.parity() == super::Parity::Odd {
-            (0..2)
-                .map(|parity| {
-                    let mut idx = Vec::new();
-                    for (slot, &k) in fb.harmonics().iter().enumerate() {
-                        if k % 2 == parity {
-                            let o = fb.offset(slot);
-                            idx.push(o);
-                            if k != 0 {
-                                idx.push(o + 1);
-                            }
-                        }
-                    }
-                    idx
-                })
-                .collect()
+        // ones: its determinant and eigenvalues are those of the two blocks (every harmonic is
+        // still included).
+        let split = basis.parity() == super::Parity::Odd;
+        match self.method {
+            HillMethod::Eigenvalues => {}
+            HillMethod::Determinant => {
+                if let Some(m) = self.by_determinant(split, omega) {
+                    return Ok(Multipliers::from_multipliers(m, TAU / omega));
+                }
+            }
+            HillMethod::Newton => {
+                if let Some(m) = self
+                    .by_determinant(split, omega)
+                    .and_then(|m| self.by_newton(split, omega, m))
+                {
+                    return Ok(m);
+                }
+                self.fallbacks += 1;
+            }
+        }
+        self.by_eigenvalues(split, omega)
+    }
+
+    /// Hill's determinant (Hill 1886; Whittaker & Watson, A Course of Modern Analysis, 19.42):
+    /// see the module documentation. The two multipliers, the larger modulus first; None when
+    /// the averaged equation's matrix is singular or an entry is not finite.
+    fn by_determinant(&mut self, split: bool, omega: f64) -> Option<[Complex; 2]> {
+        let c = self.hb.oscillator().damping;
+        let q0 = self.hb.tangent_mean();
+        let period = TAU / omega;
+        // -ln det J0 (J0: the Jacobian with g' replaced by its mean q0; 2 x 2 blocks)
+        let (mut sign, mut ln) = (1.0, 0.0);
+        for &k in self.hb.basis().harmonics() {
+            let d = if k == 0 {
+                q0
+            } else {
+                let kw = k as f64 * omega;
+                (q0 - kw * kw).powi(2) + (c * kw).powi(2)
+            };
+            if d == 0.0 || !d.is_finite() {
+                return None;
+            }
+            sign *= d.signum();
+            ln -= d.abs().ln();
+        }
+        let phi0 = averaged_factor(q0, c, period);
+        if phi0 == 0.0 || !phi0.is_finite() {
+            return None;
+        }
+        sign *= phi0.signum();
+        ln += phi0.abs().ln();
+        let blocks = if split { &self.split } else { &self.whole };
+        for b in blocks {
+            let m = b.idx.len();
+            if self.block.rows() != m {
+                self.block = Mat::zeros(m, m);
+            }
+            for (i, &gi) in b.idx.iter().enumerate() {
+                for (j, &gj) in b.idx.iter().enumerate() {
+                    self.block.set(i, j, self.jx.get(gi, gj));
+                }
+            }
+            let (s, l) = log_det(&mut self.block);
+            if s.is_nan() {
+                return None;
+            }
+            sign *= s;
+            ln += l;
+        }
+        // (1 - mu1)(1 - mu2) = det J / det J0 * (1 - mu1°)(1 - mu2°), mu1 mu2 = exp(-c T)
+        let p = if sign == 0.0 { 0.0 } else { sign * ln.exp() };
+        let det = (-c * period).exp();
+        let tr = 1.0 + det - p;
+        tr.is_finite().then(|| quadratic_roots(tr, det))
+    }
+
+    /// T(lambda) = lambda² I + lambda (c I + 2 D) + J on block `b` into `self.t` (row-major).
+    fn assemble(&mut self, b: usize, split: bool, lambda: C64, omega: f64) {
+        let blk = if split {
+            &self.split[b]
         } else {
-            vec![(0..full.len()).collect()]
+            &self.whole[b]
         };
-        let mut ev = Vec::with_capacity(2 * full.len());
-        for idx in &groups {
-            let m = idx.len();
+        let m = blk.idx.len();
+        let c = self.hb.oscillator().damping;
+        self.t.clear();
+        for &gi in &blk.idx {
+            for &gj in &blk.idx {
+                self.t.push(C64::new(self.jx.get(gi, gj), 0.0));
+            }
+        }
+        let diag = lambda * lambda + lambda * c;
+        for i in 0..m {
+            self.t[i * m + i] += diag;
+        }
+        // 2 lambda D: D maps (a_k, b_k) to (k W b_k, -k W a_k)
+        for &(i, k) in &blk.pairs {
+            let d = lambda * (2.0 * k as f64 * omega);
+            self.t[i * m + i + 1] += d;
+            self.t[(i + 1) * m + i] -= d;
+        }
+    }
+
+    /// u = T'(lambda) p = (2 lambda + c) p + 2 D p on block `b`.
+    fn derivative_times(&mut self, b: usize, split: bool, lambda: C64, omega: f64) {
+        let blk = if split {
+            &self.split[b]
+        } else {
+            &self.whole[b]
+        };
+        let m = blk.idx.len();
+        let c = self.hb.oscillator().damping;
+        let s = lambda * 2.0 + c;
+        for i in 0..m {
+            self.u[i] = self.p[i] * s;
+        }
+        for &(i, k) in &blk.pairs {
+            let kw2 = 2.0 * k as f64 * omega;
+            self.u[i] += self.p[i + 1] * kw2;
+            self.u[i + 1] -= self.p[i] * kw2;
+        }
+    }
+
+    /// One step of Newton's method on T(lambda) p = 0, w · p = 1 (w = the conjugate of the
+    /// first p over |p|²; Ruhe 1973, SIAM J. Numer. Anal. 10, nonlinear inverse iteration):
+    /// u = T⁻¹ T' p, lambda -= 1 / (w · u), p = u / (w · u). With `start`, p is first
+    /// T(lambda)⁻¹ (1, .., 1) and w is set from it. Returns the update of lambda, or None when
+    /// T(lambda) is singular or the numbers are not finite.
+    fn newton_step(
+        &mut self,
+        b: usize,
+        split: bool,
+        lambda: C64,
+        omega: f64,
+        w: &mut Vec<C64>,
+        start: bool,
+    ) -> Option<C64> {
+        self.assemble(b, split, lambda, omega);
+        if !self.lu.factor(&self.t) {
+            return None;
+        }
+        let m = self.lu.order();
+        if start {
+            self.p.truncate(m);
+            self.p.resize(m, C64::new(1.0, 0.0));
+            self.p.iter_mut().for_each(|v| *v = C64::new(1.0, 0.0));
+            self.lu.solve(&mut self.p);
+            let n2: f64 = self.p.iter().map(|v| v.norm_sqr()).sum();
+            if !(n2 > 0.0 && n2.is_finite()) {
+                return None;
+            }
+            w.clear();
+            w.extend(self.p.iter().map(|v| v.conj() / n2));
+        }
+        self.u.resize(m, C64::new(0.0, 0.0));
+        self.derivative_times(b, split, lambda, omega);
+        self.lu.solve(&mut self.u);
+        let s: C64 = w.iter().zip(&self.u).map(|(a, b)| a * b).sum();
+        let step = -s.inv();
+        if !(step.re.is_finite() && step.im.is_finite()) {
+            return None;
+        }
+        for (p, u) in self.p.iter_mut().zip(&self.u) {
+            *p = u / s;
+        }
+        Some(step)
+    }
+
+    /// Newton's correction of the dominant exponent predicted by `pred` (see
+    /// [`HillMethod::Newton`]); None when it fails or strays from the prediction.
+    fn by_newton(&mut self, split: bool, omega: f64, pred: [Complex; 2]) -> Option<Multipliers> {
+        let period = TAU / omega;
+        let complex_pair = pred[0].1 != 0.0;
+        // the target: the larger multiplier, or the one with Im >= 0 of a complex pair
+        let target = if complex_pair {
+            (pred[0].0, pred[0].1.abs())
+        } else {
+            pred[0]
+        };
+        let mu_t = C64::new(target.0, target.1);
+        let lambda0 = mu_t.ln() / period;
+        // the block with an eigenvalue next to the prediction: the smaller first step
+        let nblocks = if split { 2 } else { 1 };
+        let mut w = Vec::new();
+        let mut best: Option<(usize, C64)> = None;
+        for b in 0..nblocks {
+            if let Some(step) = self.newton_step(b, split, lambda0, omega, &mut w, true) {
+                if best.map_or(true, |(_, s)| step.norm() < s.norm()) {
+                    best = Some((b, step));
+                }
+            }
+        }
+        let (b, step) = best?;
+        // p and w are those of the last block tried: redo the first step in the chosen one
+        let step = if b + 1 == nblocks {
+            step
+        } else {
+            self.newton_step(b, split, lambda0, omega, &mut w, true)?
+        };
+        let mut lambda = lambda0 + step;
+        let reach = PREDICTION_TOLERANCE * omega;
+        let mut converged = false;
+        for _ in 0..10 {
+            if (lambda - lambda0).norm() > reach {
+                return None;
+            }
+            let d = self.newton_step(b, split, lambda, omega, &mut w, false)?;
+            lambda += d;
+            if d.norm() <= 1e-13 * (lambda.norm() + omega) {
+                converged = true;
+                break;
+            }
+        }
+        if !converged || (lambda - lambda0).norm() > reach {
+            return None;
+        }
+        let mu1 = (lambda * period).exp();
+        // Liouville's formula, exact for the true system and satisfied to about 1e-12 by the
+        // truncated Hill matrix: the conjugate of mu1 for a complex pair, the other real one
+        // for a real pair, whichever structure the prediction had.
+        let mu2 = C64::new((-self.hb.oscillator().damping * period).exp(), 0.0) / mu1;
+        Some(Multipliers::from_multipliers(
+            [(mu1.re, mu1.im), (mu2.re, mu2.im)],
+            period,
+        ))
+    }
+
+    /// The quadratic eigenproblem by its companion form (see the module documentation).
+    fn by_eigenvalues(&mut self, split: bool, omega: f64) -> Result<Multipliers, ResponseError> {
+        let c = self.hb.oscillator().damping;
+        let blocks = if split { &self.split } else { &self.whole };
+        self.ev.clear();
+        for blk in blocks {
+            let m = blk.idx.len();
             let a = &mut self.companion;
             if a.rows() != 2 * m {
                 *a = Mat::zeros(2 * m, 2 * m);
             } else {
                 a.fill_zero();
             }
-            for (i, &gi) in idx.iter().enumerate() {
+            for (i, &gi) in blk.idx.iter().enumerate() {
                 a.set(i, m + i, 1.0);
-                for (j, &gj) in idx.iter().enumerate() {
+                for (j, &gj) in blk.idx.iter().enumerate() {
                     a.set(m + i, j, -self.jx.get(gi, gj));
                 }
                 a.set(m + i, m + i, -c);
             }
-            // -2 D in the lower right block: D maps (a_k, b_k) to (k W b_k, -k W a_k); the pair
-            // (a_k, b_k) sits at consecutive positions of `idx`.
-            for (slot, &k) in fb.harmonics().iter().enumerate() {
-                if k == 0 {
-                    continue;
-                }
-                let o = fb.offset(slot);
-                if let Some(i) = idx.iter().position(|&g| g == o) {
-                    let kw = k as f64 * omega;
-                    a.add(m + i, m + i + 1, -2.0 * kw);
-                    a.add(m + i + 1, m + i, 2.0 * kw);
-                }
+            // -2 D in the lower right block: D maps (a_k, b_k) to (k W b_k, -k W a_k)
+            for &(i, k) in &blk.pairs {
+                let kw = k as f64 * omega;
+                a.add(m + i, m + i + 1, -2.0 * kw);
+                a.add(m + i + 1, m + i, 2.0 * kw);
             }
-            ev.extend(eigenvalues(a).ok_or(ResponseError::NoConvergence {
-                omega,
-                what: "Hill eigenvalues",
-            })?);
+            self.ev
+                .extend(eigenvalues(a).ok_or(ResponseError::NoConvergence {
+                    omega,
+                    what: "Hill eigenvalues",
+                })?);
         }
+        let ev = &mut self.ev;
         ev.sort_by(|x, y| x.1.abs().total_cmp(&y.1.abs()).then(y.0.total_cmp(&x.0)));
         Ok(Multipliers::from_exponents([ev[0], ev[1]], TAU / omega))
+    }
+}
+
+/// (1 - mu1°)(1 - mu2°) for the averaged equation y'' + c y' + q0 y = 0 over a period T
+/// [s], whose multipliers are mu° = exp(s T), s² + c s + q0 = 0; written without cancellation:
+/// (1 - e^-a)² + 4 e^-a sin²(wd T / 2) with a = c T / 2, wd = sqrt(q0 - c²/4) for an
+/// oscillatory s, and expm1((k - c/2) T) expm1((-k - c/2) T), k = sqrt(c²/4 - q0), otherwise.
+fn averaged_factor(q0: f64, c: f64, period: f64) -> f64 {
+    let disc = q0 - 0.25 * c * c;
+    let a = 0.5 * c * period;
+    if disc > 0.0 {
+        let s = (0.5 * disc.sqrt() * period).sin();
+        (-a).exp_m1().powi(2) + 4.0 * (-a).exp() * s * s
+    } else {
+        let k = (-disc).sqrt() * period;
+        (k - a).exp_m1() * (-k - a).exp_m1()
+    }
+}
+
+/// The roots of mu² - `tr` mu + `det` = 0, the larger-magnitude real root first (the other
+/// from the product, without cancellation) or the complex pair (re, ±im).
+pub fn quadratic_roots(tr: f64, det: f64) -> [Complex; 2] {
+    let half = 0.5 * tr;
+    let disc = half * half - det;
+    if disc >= 0.0 {
+        let r = disc.sqrt();
+        let l1 = if half >= 0.0 { half + r } else { half - r };
+        let l2 = if l1 != 0.0 { det / l1 } else { half - r };
+        [(l1, 0.0), (l2, 0.0)]
+    } else {
+        let r = (-disc).sqrt();
+        [(half, r), (half, -r)]
     }
 }
 
@@ -245,18 +654,7 @@ pub fn monodromy<R: RestoringForce>(
 pub fn eigen2(m: [[f64; 2]; 2]) -> [Complex; 2] {
     let tr = m[0][0] + m[1][1];
     let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
-    let half = 0.5 * tr;
-    let disc = half * half - det;
-    if disc >= 0.0 {
-        let r = disc.sqrt();
-        // the larger-magnitude root first, the other from the product (no cancellation)
-        let l1 = if half >= 0.0 { half + r } else { half - r };
-        let l2 = if l1 != 0.0 { det / l1 } else { half - r };
-        [(l1, 0.0), (l2, 0.0)]
-    } else {
-        let r = (-disc).sqrt();
-        [(half, r), (half, -r)]
-    }
+    quadratic_roots(tr, det)
 }
 
 /// Floquet multipliers of the orbit `coeffs` at W [rad/s] from the variational equation
@@ -271,16 +669,5 @@ pub fn floquet<R: RestoringForce>(
     omega: f64,
 ) -> Result<Multipliers, ResponseError> {
     let m = monodromy(osc, basis, coeffs, omega, 1e-12)?;
-    let mu = eigen2(m);
-    let period = TAU / omega;
-    let ln = |z: Complex| ((z.0.hypot(z.1)).ln() / period, z.1.atan2(z.0) / period);
-    let mut out = Multipliers {
-        multipliers: mu,
-        exponents: [ln(mu[0]), ln(mu[1])],
-    };
-    if mu[1].0.hypot(mu[1].1) > mu[0].0.hypot(mu[0].1) {
-        out.multipliers.swap(0, 1);
-        out.exponents.swap(0, 1);
-    }
-    Ok(out)
+    Ok(Multipliers::from_multipliers(eigen2(m), TAU / omega))
 }
