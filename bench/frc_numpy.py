@@ -7,15 +7,20 @@ the tangent stiffness (product-to-sum, vectorised with index arrays), pseudo-arc
 continuation in scaled variables with the same step control (initial 0.02, max 0.05, halving on
 failure or a tangent turn above 0.2 rad, growth 1.5 after <= 3 Newton iterations, exact end at
 W1), Moore-Spence folds, the peak of amp1 and of max|x| by Illinois root finding of the slope
-along the arclength, Hill's method at every point (all harmonics, split into the odd and the
-even block, numpy.linalg.eigvals), and the jump targets. Then the sweep kernel with scipy's
-solve_ivp (DOP853, rtol 1e-10, atol 1e-13), one call per period until steady to 1e-9 m.
-Prints the same keys as the Rust example.
+along the arclength, Hill's method at every point as stability::HillMethod::Newton (all
+harmonics, split into the odd and the even block; Hill's determinant by numpy.linalg.slogdet
+predicts the multipliers, Newton's method on the quadratic eigenproblem with
+scipy.linalg.lu_factor / lu_solve corrects the dominant exponent, numpy.linalg.eigvals as the
+fallback), the reported numbers of every point (amp1, max|x|, x(0), v(0)), of the folds and the
+peaks, and the jump targets. Then the sweep kernel with scipy's solve_ivp (DOP853, rtol 1e-10,
+atol 1e-13), one call per period until steady to 1e-9 m. Prints the same keys as the Rust
+example.
 """
 import time
 
 import numpy as np
 from scipy.integrate import solve_ivp
+from scipy.linalg import lu_factor, lu_solve
 
 WN, EPS, C, F = 1.0, 0.1, 0.05, 0.18
 W0, W1 = 0.5, 1.6
@@ -285,7 +290,7 @@ def peak(pts, which):
     y0, y1 = np.append(x0 / XS, w0 / WS), np.append(x1 / XS, w1 / WS)
     length = t0 @ (y1 - y0)
     a, ga, b, gb = 0.0, vals[j][1], length, vals[j + 1][1]
-    side, best = 0, w0
+    side, best = 0, (w0, x0)
     for _ in range(200):
         s = (a * gb - b * ga) / (gb - ga) if gb != ga else 0.5 * (a + b)
         if not (min(a, b) < s < max(a, b)):
@@ -294,7 +299,7 @@ def peak(pts, which):
         x, w = y[:N] * XS, y[N] * WS
         tn = tangent(x, w, t0)
         _, gs = value_slope(x, tn, which)
-        best = w
+        best = (w, x)
         if gs == 0 or abs(b - a) < 1e-14 * abs(length):
             break
         if (gs > 0) == (ga > 0):
@@ -310,32 +315,146 @@ def peak(pts, which):
     return best
 
 
-def hill(x, w):
-    full = np.zeros(HB_ALL.n)
-    full[1:][np.repeat(KS - 1, 2) * 2 + np.tile([0, 1], len(KS))] = x
-    _, jx, _, _ = HB_ALL.eval(full, w)
+# The blocks of the Hill matrix in the full basis [a0, a1, b1, a2, b2, ..] (harmonic k > 0 at
+# 2k - 1, 2k): odd harmonics, and the mean with the even harmonics. POS: positions of a_k in the
+# block, KP: their k (for the derivative D).
+def _block(ks):
+    idx = [0] if ks[0] == 0 else []
+    idx += [i for k in ks if k > 0 for i in (2 * k - 1, 2 * k)]
+    off = 1 if ks[0] == 0 else 0
+    kp = np.array([k for k in ks if k > 0])
+    return np.array(idx), off + 2 * np.arange(len(kp)), kp
+
+
+BLOCKS = [_block(list(range(1, H + 1, 2))), _block(list(range(0, H + 1, 2)))]
+KALL = np.arange(1, H + 1)
+REACH = 0.05  # Newton may move the predicted exponent by at most REACH * W
+
+
+def averaged_factor(q0, c, period):
+    """(1 - mu1)(1 - mu2) of y'' + c y' + q0 y = 0 over one period, without cancellation."""
+    disc = q0 - 0.25 * c * c
+    a = 0.5 * c * period
+    if disc > 0:
+        s = np.sin(0.5 * np.sqrt(disc) * period)
+        return np.expm1(-a) ** 2 + 4 * np.exp(-a) * s * s
+    k = np.sqrt(-disc) * period
+    return np.expm1(k - a) * np.expm1(-k - a)
+
+
+def quadratic_roots(tr, det):
+    half = 0.5 * tr
+    disc = half * half - det
+    if disc >= 0:
+        r = np.sqrt(disc)
+        l1 = half + r if half >= 0 else half - r
+        return [complex(l1), complex(det / l1 if l1 != 0 else half - r)]
+    r = np.sqrt(-disc)
+    return [complex(half, r), complex(half, -r)]
+
+
+def hill_eigenvalues(jx, w):
+    """All eigenvalues of the companion form of each block; the two with the smallest |Im|."""
     ev = []
-    for par in (1, 0):
-        idx = [0] if par == 0 else []
-        for k in range(1, H + 1):
-            if k % 2 == par:
-                idx += [2 * k - 1, 2 * k]
-        idx = np.array(idx)
+    for idx, pos, kp in BLOCKS:
         m = len(idx)
         a = np.zeros((2 * m, 2 * m))
         a[:m, m:] = np.eye(m)
         a[m:, :m] = -jx[np.ix_(idx, idx)]
         a[m:, m:] = -C * np.eye(m)
-        for i, g_ in enumerate(idx):
-            if g_ > 0 and g_ % 2 == 1:  # a_k at 2k - 1, b_k next
-                kw = (g_ + 1) // 2 * w
-                a[m + i, m + i + 1] -= 2 * kw
-                a[m + i + 1, m + i] += 2 * kw
+        a[m + pos, m + pos + 1] -= 2 * kp * w
+        a[m + pos + 1, m + pos] += 2 * kp * w
         ev.extend(np.linalg.eigvals(a))
     ev = np.array(ev)
     ev = ev[np.lexsort((-ev.real, np.abs(ev.imag)))][:2]
-    mu = np.exp(ev * 2 * np.pi / w)
+    return np.exp(ev * 2 * np.pi / w)
+
+
+def newton_start(jb, pos, kp, lam, w):
+    """First Newton step on T(lam) p = 0, w.p = 1 from p = T(lam)^-1 (1, .., 1)."""
+    m = len(jb)
+    t = jb + (lam * lam + C * lam) * np.eye(m)
+    t[pos, pos + 1] += 2 * lam * kp * w
+    t[pos + 1, pos] -= 2 * lam * kp * w
+    lu = lu_factor(t, check_finite=False)
+    p = lu_solve(lu, np.ones(m, dtype=complex), check_finite=False)
+    wv = p.conj() / np.vdot(p, p).real
+    return newton_finish(lu, p, wv, pos, kp, lam, w)
+
+
+def newton_finish(lu, p, wv, pos, kp, lam, w):
+    u = (2 * lam + C) * p
+    u[pos] += 2 * kp * w * p[pos + 1]
+    u[pos + 1] -= 2 * kp * w * p[pos]
+    u = lu_solve(lu, u, check_finite=False)
+    s = wv @ u
+    return -1 / s, u / s, wv
+
+
+def newton_step(jb, pos, kp, lam, w, p, wv):
+    m = len(jb)
+    t = jb + (lam * lam + C * lam) * np.eye(m)
+    t[pos, pos + 1] += 2 * lam * kp * w
+    t[pos + 1, pos] -= 2 * lam * kp * w
+    return newton_finish(lu_factor(t, check_finite=False), p, wv, pos, kp, lam, w)
+
+
+def hill(x, w):
+    """As stability::Hill with HillMethod::Newton: Hill's determinant predicts the multipliers,
+    Newton's method on the quadratic eigenproblem corrects the dominant exponent, Liouville
+    gives the other; the eigenvalues when the correction fails."""
+    full = np.zeros(HB_ALL.n)
+    full[1:][np.repeat(KS - 1, 2) * 2 + np.tile([0, 1], len(KS))] = x
+    _, jx, _, t = HB_ALL.eval(full, w)
+    q0 = np.mean(gp(t))
+    period = 2 * np.pi / w
+    kw = KALL * w
+    d0 = np.concatenate(([q0], (q0 - kw * kw) ** 2 + (C * kw) ** 2))
+    phi0 = averaged_factor(q0, C, period)
+    sign = np.prod(np.sign(d0)) * np.sign(phi0)
+    ln = np.log(abs(phi0)) - np.sum(np.log(np.abs(d0)))
+    jbs = [jx[np.ix_(idx, idx)] for idx, _, _ in BLOCKS]
+    for jb in jbs:
+        s_, l_ = np.linalg.slogdet(jb)
+        sign *= s_
+        ln += l_
+    det = np.exp(-C * period)
+    pred = quadratic_roots(1 + det - (0.0 if sign == 0 else sign * np.exp(ln)), det)
+    mu = None
+    target = pred[0] if abs(pred[0]) >= abs(pred[1]) else pred[1]
+    target = complex(target.real, abs(target.imag))
+    lam0 = np.log(target) / period
+    starts = [newton_start(jb, pos, kp, lam0, w) for jb, (_, pos, kp) in zip(jbs, BLOCKS)]
+    b = int(np.argmin([abs(st[0]) for st in starts]))
+    step, p, wv = starts[b]
+    lam = lam0 + step
+    _, pos, kp = BLOCKS[b]
+    for _ in range(10):
+        if not abs(lam - lam0) <= REACH * w:
+            break
+        d, p, wv = newton_step(jbs[b], pos, kp, lam, w, p, wv)
+        lam += d
+        if abs(d) <= 1e-13 * (abs(lam) + w):
+            if abs(lam - lam0) <= REACH * w:
+                mu1 = np.exp(lam * period)
+                mu = np.array([mu1, det / mu1])
+            break
+    if mu is None:
+        mu = hill_eigenvalues(jx, w)
     return mu, np.max(np.abs(mu)) <= 1 + 1e-9
+
+
+def point_row(x, w, mu=None, stable=None):
+    """The numbers the Rust driver reports for a point: amp1, max|x|, x(0), v(0), stability."""
+    return {
+        "omega": w,
+        "amp1": np.hypot(x[0], x[1]),
+        "max_abs_x": max_abs(x)[0],
+        "x0": np.sum(x[0::2]),
+        "v0": w * np.sum(KS * x[1::2]),
+        "multipliers": mu,
+        "stable": stable,
+    }
 
 
 def frc():
@@ -347,9 +466,11 @@ def frc():
             folds.append((i, moore_spence(*p)))
     pk = peak(pts, 1)
     pk1 = peak(pts, 0)
-    stab = [hill(x, w) for x, w, _ in pts]
+    curve = [point_row(x, w, *hill(x, w)) for x, w, _ in pts]
+    fold_rows = []
     for i, (xf, wf) in folds:
-        hill(xf, wf)
+        row = point_row(xf, wf, *hill(xf, wf))
+        jumps = []
         for j in range(len(pts) - 1):
             if i - 1 <= j <= i + 1:
                 continue
@@ -358,8 +479,13 @@ def frc():
                 continue
             s = (wf - wa) / (wb - wa)
             xj = solve_fixed(pts[j][0] + s * (pts[j + 1][0] - pts[j][0]), wf)
-            hill(xj, wf)
-    return pts, folds, pk, pk1, stab
+            _, st = hill(xj, wf)
+            if st:
+                jumps.append((np.hypot(xj[0], xj[1]), max_abs(xj)[0]))
+        row["jumps"] = jumps
+        fold_rows.append(row)
+    peaks = [point_row(x, w) for w, x in (pk, pk1)]
+    return pts, folds, peaks, curve, fold_rows
 
 
 def sweep():
@@ -387,14 +513,16 @@ def main():
     reps = 3
     t0 = time.perf_counter()
     for _ in range(reps):
-        pts, folds, pk, pk1, stab = frc()
+        pts, folds, peaks, curve, fold_rows = frc()
     per = (time.perf_counter() - t0) / reps
     print(f"frc_seconds {per:e}")
     print(f"frc_points {len(pts)}")
     for k, (_, (_, w)) in enumerate(folds):
         print(f"fold{k}_omega {w:.15f}")
-    print(f"peak_omega {pk:.15f}")
-    print(f"unstable_points {sum(1 for _, st in stab if not st)}")
+    print(f"peak_omega {peaks[0]['omega']:.15f}")
+    print(f"peak_max_abs_x {peaks[0]['max_abs_x']:.15f}")
+    print(f"unstable_points {sum(1 for r in curve if not r['stable'])}")
+    print(f"multiplier_sum {sum(np.max(np.abs(r['multipliers'])) for r in curve):.12f}")
     t0 = time.perf_counter()
     periods, last = sweep()
     print(f"sweep_seconds {time.perf_counter() - t0:e}")

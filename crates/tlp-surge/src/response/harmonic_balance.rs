@@ -342,18 +342,40 @@ pub fn series_at(basis: &Basis, coeffs: &[f64], theta: f64) -> (f64, f64, f64) {
 
 /// max over t of |x(t)| [m] and the phase theta* [rad] where it is reached: the best of
 /// 16 (H + 1) equally spaced phases, refined by Newton's method on dx/dtheta = 0 to rounding.
+///
+/// The coarse scan runs the rotation e^{i k theta_j} -> e^{i k theta_(j+1)} of every harmonic
+/// along the phases (one complex product per harmonic and phase, no trigonometric call; the
+/// rounding grows like j ulp, harmless for choosing the start), and the value at the chosen
+/// phase is re-evaluated by [`series_at`].
 pub fn max_abs(basis: &Basis, coeffs: &[f64]) -> (f64, f64) {
     let m = 16 * (basis.max_harmonic() + 1);
-    let mut best = (0.0, 0.0);
-    for j in 0..m {
-        let th = std::f64::consts::TAU * j as f64 / m as f64;
-        let (x, _, _) = series_at(basis, coeffs, th);
-        if x.abs() > best.0 {
-            best = (x.abs(), th);
+    let h = std::f64::consts::TAU / m as f64;
+    let mut xs = vec![0.0; m];
+    for (slot, &k) in basis.harmonics().iter().enumerate() {
+        let off = basis.offset(slot);
+        if k == 0 {
+            xs.iter_mut().for_each(|x| *x += coeffs[off]);
+            continue;
+        }
+        let (a, b) = (coeffs[off], coeffs[off + 1]);
+        let (sk, ck) = (k as f64 * h).sin_cos();
+        let (mut c, mut s) = (1.0, 0.0);
+        for x in xs.iter_mut() {
+            *x += a * c + b * s;
+            let cn = c * ck - s * sk;
+            s = s * ck + c * sk;
+            c = cn;
         }
     }
+    let mut j = 0;
+    for (i, x) in xs.iter().enumerate() {
+        if x.abs() > xs[j].abs() {
+            j = i;
+        }
+    }
+    let th0 = std::f64::consts::TAU * j as f64 / m as f64;
+    let best = (series_at(basis, coeffs, th0).0.abs(), th0);
     let mut th = best.1;
-    let h = std::f64::consts::TAU / m as f64;
     for _ in 0..20 {
         let (_, d1, d2) = series_at(basis, coeffs, th);
         if d2 == 0.0 {

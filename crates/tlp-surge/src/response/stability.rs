@@ -223,6 +223,8 @@ pub struct Hill<'a, R> {
     t: Vec<C64>,
     p: Vec<C64>,
     u: Vec<C64>,
+    /// (p, w) of each block after the first Newton step.
+    saved: [(Vec<C64>, Vec<C64>); 2],
     fallbacks: usize,
 }
 
@@ -258,6 +260,10 @@ impl<'a, R: RestoringForce> Hill<'a, R> {
             t: Vec::with_capacity(m * m),
             p: vec![C64::new(0.0, 0.0); m],
             u: vec![C64::new(0.0, 0.0); m],
+            saved: [
+                (Vec::with_capacity(m), Vec::with_capacity(m)),
+                (Vec::with_capacity(m), Vec::with_capacity(m)),
+            ],
             fallbacks: 0,
         })
     }
@@ -475,24 +481,23 @@ impl<'a, R: RestoringForce> Hill<'a, R> {
         };
         let mu_t = C64::new(target.0, target.1);
         let lambda0 = mu_t.ln() / period;
-        // the block with an eigenvalue next to the prediction: the smaller first step
+        // the block with an eigenvalue next to the prediction: the smaller first step (each
+        // block's p and w kept for the iteration)
         let nblocks = if split { 2 } else { 1 };
         let mut w = Vec::new();
         let mut best: Option<(usize, C64)> = None;
         for b in 0..nblocks {
             if let Some(step) = self.newton_step(b, split, lambda0, omega, &mut w, true) {
+                self.saved[b].0.clone_from(&self.p);
+                self.saved[b].1.clone_from(&w);
                 if best.map_or(true, |(_, s)| step.norm() < s.norm()) {
                     best = Some((b, step));
                 }
             }
         }
         let (b, step) = best?;
-        // p and w are those of the last block tried: redo the first step in the chosen one
-        let step = if b + 1 == nblocks {
-            step
-        } else {
-            self.newton_step(b, split, lambda0, omega, &mut w, true)?
-        };
+        self.p.clone_from(&self.saved[b].0);
+        w.clone_from(&self.saved[b].1);
         let mut lambda = lambda0 + step;
         let reach = PREDICTION_TOLERANCE * omega;
         let mut converged = false;
