@@ -256,8 +256,9 @@ def series(x, th):
 
 
 def max_abs(x):
+    # odd harmonics: x(theta + pi) = -x(theta), the first half of the 16 (H + 1) phases suffices
     m = 16 * (H + 1)
-    th = 2 * np.pi * np.arange(m) / m
+    th = 2 * np.pi * np.arange(m // 2) / m
     v, _, _ = series(x, th)
     j = np.argmax(np.abs(v))
     best, tb = abs(v[j]), th[j]

@@ -341,7 +341,8 @@ pub fn series_at(basis: &Basis, coeffs: &[f64], theta: f64) -> (f64, f64, f64) {
 }
 
 /// max over t of |x(t)| [m] and the phase theta* [rad] where it is reached: the best of
-/// 16 (H + 1) equally spaced phases, refined by Newton's method on dx/dtheta = 0 to rounding.
+/// 16 (H + 1) equally spaced phases (the first half of them for odd harmonics only, as
+/// x(theta + pi) = -x(theta)), refined by Newton's method on dx/dtheta = 0 to rounding.
 ///
 /// The coarse scan runs the rotation e^{i k theta_j} -> e^{i k theta_(j+1)} of every harmonic
 /// along the phases (one complex product per harmonic and phase, no trigonometric call; the
@@ -350,7 +351,13 @@ pub fn series_at(basis: &Basis, coeffs: &[f64], theta: f64) -> (f64, f64, f64) {
 pub fn max_abs(basis: &Basis, coeffs: &[f64]) -> (f64, f64) {
     let m = 16 * (basis.max_harmonic() + 1);
     let h = std::f64::consts::TAU / m as f64;
-    let mut xs = vec![0.0; m];
+    // odd harmonics only: x(theta + pi) = -x(theta), so half a period holds the maximum of |x|
+    let scan = if basis.parity() == super::Parity::Odd {
+        m / 2
+    } else {
+        m
+    };
+    let mut xs = vec![0.0; scan];
     for (slot, &k) in basis.harmonics().iter().enumerate() {
         let off = basis.offset(slot);
         if k == 0 {

@@ -88,22 +88,23 @@ pub fn solve_in_place(a: &mut Mat, b: &mut [f64]) -> bool {
             b.swap(k, p);
         }
         let pivot = a.get(k, k);
-        for i in k + 1..n {
-            let m = a.get(i, k) / pivot;
+        let bk = b[k];
+        // rows below k -= m row k, as slices
+        let (top, rest) = a.data.split_at_mut((k + 1) * n);
+        let rk = &top[k * n + k + 1..k * n + n];
+        for (row, bi) in rest.chunks_exact_mut(n).zip(&mut b[k + 1..]) {
+            let m = row[k] / pivot;
             if m != 0.0 {
-                for j in k + 1..n {
-                    let v = a.get(k, j);
-                    a.add(i, j, -m * v);
+                for (u, v) in row[k + 1..].iter_mut().zip(rk) {
+                    *u -= m * v;
                 }
-                b[i] -= m * b[k];
+                *bi -= m * bk;
             }
         }
     }
     for k in (0..n).rev() {
-        let mut s = b[k];
-        for j in k + 1..n {
-            s -= a.get(k, j) * b[j];
-        }
+        let row = &a.data[k * n + k + 1..k * n + n];
+        let s = b[k] - row.iter().zip(&b[k + 1..]).map(|(u, v)| u * v).sum::<f64>();
         b[k] = s / a.get(k, k);
     }
     b.iter().all(|v| v.is_finite())
