@@ -3,7 +3,7 @@
 #![allow(missing_docs)]
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use tlp_surge::response::stability::Hill;
+use tlp_surge::response::stability::{Hill, HillMethod};
 use tlp_surge::response::{frequency_response, Basis, FrcConfig, Harmonics, Oscillator};
 use tlp_surge::samples;
 
@@ -18,11 +18,21 @@ fn frc(c: &mut Criterion) {
     });
     let r = frequency_response(&osc, &config).unwrap();
     let basis = Basis::odd(13).unwrap();
-    let mut hill = Hill::new(&osc, 13, 1).unwrap();
-    let p = &r.curve[r.curve.len() / 2];
-    c.bench_function("response/hill_one_point_h13", |b| {
-        b.iter(|| hill.multipliers(&basis, &p.coeffs, p.omega).unwrap())
-    });
+    // one point on the upper branch and one on the middle (unstable) branch, by each method
+    let upper = &r.curve[r.curve.len() / 3];
+    let middle = r.curve.iter().find(|p| !p.stable).unwrap();
+    for (name, method) in [
+        ("newton", HillMethod::Newton),
+        ("determinant", HillMethod::Determinant),
+        ("eigenvalues", HillMethod::Eigenvalues),
+    ] {
+        let mut hill = Hill::new(&osc, 13, 1).unwrap().with_method(method);
+        for (branch, p) in [("upper", upper), ("middle", middle)] {
+            c.bench_function(&format!("response/hill_{name}_{branch}_point_h13"), |b| {
+                b.iter(|| hill.multipliers(&basis, &p.coeffs, p.omega).unwrap())
+            });
+        }
+    }
 }
 
 criterion_group!(benches, frc);

@@ -15,11 +15,11 @@
 //! harmonic-balance Jacobian in the full basis. For an odd-only response g'(x(t)) has only even
 //! harmonics, so J splits into an odd and an even block (perturbations of the odd harmonics, and
 //! of the mean with the even harmonics), and every determinant and eigenvalue below is that of
-//! the two blocks. Two ways to the multipliers:
+//! the two blocks. Three ways to the multipliers ([`HillMethod`]):
 //!
-//! - [`HillMethod::Determinant`] (the default; Hill's own method, 1886; Whittaker & Watson, A
-//!   Course of Modern Analysis, 19.42). Normalise L(lambda) by L0(lambda), the same matrix for
-//!   the averaged equation y'' + c y' + q0 y = 0 (q0 the mean of g'(x(t)), so L0 is
+//! - **Hill's determinant** ([`HillMethod::Determinant`]; Hill's own method, 1886; Whittaker &
+//!   Watson, A Course of Modern Analysis, 19.42). Normalise L(lambda) by L0(lambda), the same
+//!   matrix for the averaged equation y'' + c y' + q0 y = 0 (q0 the mean of g'(x(t)), so L0 is
 //!   block-diagonal in 2 x 2 blocks). f(lambda) = det L(lambda) / det L0(lambda) converges as
 //!   H grows (the off-diagonal entries fall like 1 / k²), is periodic in lambda with period i W,
 //!   vanishes where exp(lambda T) is a multiplier mu, has poles where exp(lambda T) is a
@@ -33,20 +33,38 @@
 //!   ```
 //!
 //!   so mu1 + mu2 = 1 + exp(-c T) - (1 - mu1)(1 - mu2), and the multipliers are the roots of
-//!   mu² - (mu1 + mu2) mu + exp(-c T) = 0. This is two LU factorisations of the blocks (sizes
-//!   about H each) instead of the eigenvalues of a 2 (2H + 1) matrix, and at a fold, where J is
-//!   singular, one multiplier is exactly 1. The determinants are accumulated as logarithms (no
-//!   overflow at large H W). (1 - mu1°)(1 - mu2°) has a closed form written without cancellation;
-//!   when det J0 = 0 (undamped, k W equal to sqrt(q0) exactly) the method falls back on the
-//!   eigenvalues.
-//! - [`HillMethod::Eigenvalues`]: the 2 (2H + 1) eigenvalues of the companion form of the
-//!   quadratic eigenproblem approximate the Floquet exponents lambda + i k W of every family;
-//!   the two with the smallest |Im lambda| are kept and mu = exp(lambda T) (Peletan et al. 2013,
-//!   Nonlinear Dynamics 75; Detroux et al. 2015, CMAME 296; NLvib's `HB_residual` stability
-//!   option).
+//!   mu² - (mu1 + mu2) mu + exp(-c T) = 0: two LU factorisations of the blocks (sizes about H
+//!   each) instead of the eigenvalues of 2 (2H + 1) matrices. The determinants are accumulated
+//!   as logarithms (no overflow at large H W); (1 - mu1°)(1 - mu2°) has a closed form written
+//!   without cancellation. But the truncated determinant converges only algebraically in H
+//!   (the dropped rows couple to the kept ones through entries that fall like 1 / H², not
+//!   exponentially): about H^-3, 1e-5 in the multipliers at H = 13 on NLvib's example, 1e-3 on
+//!   the paper's case at W = 0.5 rad/s. It is the predictor of the default.
+//! - **The eigenvalues** ([`HillMethod::Eigenvalues`]): the 2 (2H + 1) eigenvalues of the
+//!   companion form of the quadratic eigenproblem approximate the Floquet exponents
+//!   lambda + i k W of every family; the two with the smallest |Im lambda| are kept and
+//!   mu = exp(lambda T) (Peletan et al. 2013, Nonlinear Dynamics 75; Detroux et al. 2015, CMAME
+//!   296; NLvib's `HB_residual` stability option). The exponents near the centre converge
+//!   exponentially in H, but the Hessenberg QR of two 28 x 28 matrices costs about 130 us per
+//!   point at H = 13, most of the whole curve's time.
+//! - **Predict and correct** ([`HillMethod::Newton`], the default): from the determinant's
+//!   dominant multiplier mu1 (the one with Im >= 0 of a complex pair), lambda0 = ln(mu1) / T is
+//!   within the determinant's truncation error of an eigenvalue of the Hill matrix. Newton's
+//!   method on T(lambda) p = 0, w · p = 1 (nonlinear inverse iteration, Ruhe 1973; complex LU
+//!   of one block, typically four factorisations of about H x H) converges quadratically to that eigenvalue,
+//!   in the block whose first step is the smaller; the other multiplier is exp(-c T) / mu1
+//!   (Liouville, which the truncated Hill matrix satisfies to about 1e-12), which is the
+//!   conjugate of a complex pair and the other root of a real pair alike. The correction may
+//!   move lambda by at most [`PREDICTION_TOLERANCE`] W (the family spacing is W); otherwise,
+//!   or when Newton does not converge in 10 steps, or the averaged matrix J0 is singular
+//!   (undamped, k W = sqrt(q0) exactly), the eigenvalues decide. About 10 us per point at
+//!   H = 13.
 //!
-//! The two agree to 1e-10 in every multiplier at H = 13 on the NLvib, paper and tendon-model
-//! curves (tested in `tests/hill.rs`).
+//! The default equals the eigenvalue solve to 1e-11 in every multiplier (measured: 1e-13 on
+//! NLvib's curve, 4e-12 on the paper's) at every point and fold of the NLvib, paper and MIT/NREL
+//! tendon-model curves at H = 13 and 15, with no fallback; at small H (1, 5) some points fall
+//! back, and where the truncated Hill matrix holds two eigenvalues for one exponent the default
+//! is as close to Floquet as the eigenvalue solve (tested in `tests/hill.rs`).
 //!
 //! **Floquet** integrates the variational equation along the harmonic-balance orbit with the
 //! library's DOP853 (relative tolerance 1e-12) from (1, 0) and (0, 1) over one period, giving M.
