@@ -242,8 +242,8 @@ impl<'h, 'a, R: RestoringForce> Corrector<'h, 'a, R> {
         self.fill_bordered(prev);
         let mut rhs = vec![0.0; n + 1];
         rhs[n] = 1.0;
-        let mut big = self.big.clone();
-        if !solve_in_place(&mut big, &mut rhs) {
+        // `big` is rebuilt by every fill_bordered: factor it in place
+        if !solve_in_place(&mut self.big, &mut rhs) {
             return Err(ResponseError::NoConvergence {
                 omega,
                 what: "tangent",
@@ -295,11 +295,11 @@ impl<'h, 'a, R: RestoringForce> Corrector<'h, 'a, R> {
                 self.rhs[i] = -self.r[i] * rs;
             }
             self.rhs[n] = s - (0..=n).map(|i| t[i] * (y[i] - y0[i])).sum::<f64>();
-            let mut big = self.big.clone();
-            let mut d = self.rhs.clone();
-            if !solve_in_place(&mut big, &mut d) {
+            // `big` and `rhs` are rebuilt every iteration: solve in place
+            if !solve_in_place(&mut self.big, &mut self.rhs) {
                 return None;
             }
+            let d = &self.rhs;
             let step = d.iter().fold(0.0f64, |m, v| m.max(v.abs()));
             if !step.is_finite() || step > 1e3 {
                 return None;

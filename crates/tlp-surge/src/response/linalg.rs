@@ -608,6 +608,93 @@ mod tests {
         assert!(!solve_in_place(&mut s, &mut [1.0, 1.0]));
     }
 
+    /// A = P L U with L unit lower triangular, U upper triangular and P a row permutation of
+    /// known sign: det A = sign(P) prod diag(U) (the oracle), also for large entries whose
+    /// product would overflow without logarithms; negating a row flips the sign.
+    #[test]
+    #[allow(clippy::float_cmp)] // the signs are exactly -1, 0 or 1
+    fn log_det_of_a_known_factorisation() {
+        let n = 9;
+        for scale in [1.0, 1e40] {
+            let diag: Vec<f64> = (0..n).map(|i| scale * (i as f64 - 3.5)).collect();
+            let mut l = Mat::zeros(n, n);
+            let mut u = Mat::zeros(n, n);
+            for i in 0..n {
+                l.set(i, i, 1.0);
+                u.set(i, i, diag[i]);
+                for j in 0..n {
+                    let v = ((i * 5 + j * 7) % 13) as f64 / 13.0 - 0.5;
+                    if j < i {
+                        l.set(i, j, v);
+                    } else if j > i {
+                        u.set(i, j, scale * v);
+                    }
+                }
+            }
+            // P: a cycle of three rows (even) and one swap (odd): sign -1
+            let perm = [1, 2, 0, 3, 5, 4, 6, 7, 8];
+            let mut a = Mat::zeros(n, n);
+            for i in 0..n {
+                for j in 0..n {
+                    let v: f64 = (0..n).map(|k| l.get(perm[i], k) * u.get(k, j)).sum();
+                    a.set(i, j, v);
+                }
+            }
+            let ln_exact: f64 = diag.iter().map(|d| d.abs().ln()).sum();
+            let sign_exact = -diag.iter().map(|d| d.signum()).product::<f64>();
+            for flip in [1.0, -1.0] {
+                let mut b = a.clone();
+                for j in 0..n {
+                    b.set(2, j, flip * a.get(2, j));
+                }
+                let (sign, ln) = log_det(&mut b);
+                assert_eq!(sign, flip * sign_exact);
+                assert!(
+                    (ln - ln_exact).abs() < 1e-12 * ln_exact.abs().max(1.0),
+                    "{ln} {ln_exact}"
+                );
+            }
+        }
+        let mut z = from_rows(&[&[1.0, 2.0], &[2.0, 4.0]]);
+        assert_eq!(log_det(&mut z).0, 0.0);
+        let mut nan = from_rows(&[&[f64::NAN, 2.0], &[2.0, 4.0]]);
+        assert!(log_det(&mut nan).0.is_nan());
+    }
+
+    /// A complex system with a known solution: b = A x computed directly, solved back to
+    /// rounding; a singular matrix is refused; the factors serve several right-hand sides.
+    #[test]
+    fn complex_lu_solves_a_known_system() {
+        let n = 7;
+        let a: Vec<Complex64> = (0..n * n)
+            .map(|e| {
+                let (i, j) = (e / n, e % n);
+                let d = if i == j { 3.0 } else { 0.0 };
+                Complex64::new(
+                    d + ((i * 3 + j) % 5) as f64 / 5.0 - 0.4,
+                    ((i + 2 * j) % 7) as f64 / 7.0 - 0.5,
+                )
+            })
+            .collect();
+        let mut lu = ComplexLu::new(3);
+        assert!(lu.factor(&a));
+        assert_eq!(lu.order(), n);
+        for shift in [0.0, 1.5] {
+            let x: Vec<Complex64> = (0..n)
+                .map(|i| Complex64::new(i as f64 - 2.0 + shift, 0.5 * i as f64))
+                .collect();
+            let mut b: Vec<Complex64> = (0..n)
+                .map(|i| (0..n).map(|j| a[i * n + j] * x[j]).sum())
+                .collect();
+            lu.solve(&mut b);
+            for (u, v) in b.iter().zip(&x) {
+                assert!((u - v).norm() < 1e-13, "{b:?}");
+            }
+        }
+        let singular = vec![Complex64::new(1.0, 1.0); 4];
+        assert!(!lu.factor(&singular));
+    }
+
     /// Companion matrix of prod (z - r_k) with roots 1..=6 and the pair -1 ± 2i: the QR
     /// iteration returns the roots (the oracle) to rounding.
     #[test]
