@@ -282,3 +282,36 @@ fn singular_averaged_matrix_falls_back_on_the_eigenvalues() {
         assert!((mu.0 - 1.0).abs() < 1e-7 && mu.1.abs() < 1e-7, "{m:?}");
     }
 }
+
+/// The whole analysis (`FrcConfig::hill`) with the default and with the eigenvalues on NLvib's
+/// curve: the same stability at every point, the multipliers of every point and fold within
+/// [`tol::NEWTON_EIGEN`], the same jump targets.
+#[test]
+fn frequency_response_is_the_same_with_either_method() {
+    let osc = Oscillator::from_duffing(&samples::nlvib_duffing());
+    let (w0, w1) = samples::NLVIB_OMEGA_RANGE;
+    let mut c = FrcConfig::new(w0, w1);
+    c.backbone_points = 0;
+    c.floquet_check = false;
+    assert_eq!(c.hill, HillMethod::Newton);
+    let a = frequency_response(&osc, &c).unwrap();
+    c.hill = HillMethod::Eigenvalues;
+    let b = frequency_response(&osc, &c).unwrap();
+    let dist = |x: &[[f64; 2]; 2], y: &[[f64; 2]; 2]| {
+        let d = |u: [f64; 2], v: [f64; 2]| (u[0] - v[0]).hypot(u[1] - v[1]);
+        d(x[0], y[0])
+            .max(d(x[1], y[1]))
+            .min(d(x[0], y[1]).max(d(x[1], y[0])))
+    };
+    assert_eq!(a.curve.len(), b.curve.len());
+    for (p, q) in a.curve.iter().zip(&b.curve) {
+        assert_eq!(p.stable, q.stable, "W = {}", p.omega);
+        assert!(dist(&p.multipliers, &q.multipliers) < tol::NEWTON_EIGEN);
+    }
+    assert_eq!(a.folds.len(), 2);
+    for (f, g) in a.folds.iter().zip(&b.folds) {
+        assert!(dist(&f.multipliers, &g.multipliers) < tol::NEWTON_EIGEN);
+        let (j, k) = (f.jump_to.unwrap(), g.jump_to.unwrap());
+        assert!((j.amp1 - k.amp1).abs() < 1e-12 && (j.max_abs_x - k.max_abs_x).abs() < 1e-12);
+    }
+}

@@ -5,7 +5,7 @@ use super::backbone::{free_frequency, hb_backbone, BackbonePoint};
 use super::continuation::{continue_curve, ContinuationConfig, Corrector, Curve};
 use super::folds::{fold_brackets, moore_spence, peak, PeakOf};
 use super::harmonic_balance::{max_abs, series_at, HarmonicBalance};
-use super::stability::{floquet, Hill, Multipliers};
+use super::stability::{floquet, Hill, HillMethod, Multipliers};
 use super::{Basis, Oscillator, Parity, ResponseError};
 use crate::eom::RestoringForce;
 use crate::error::{finite, positive, InvalidParameter};
@@ -31,7 +31,7 @@ pub enum Harmonics {
 
 /// Configuration of [`frequency_response`]. [`FrcConfig::new`] sets the defaults: odd
 /// harmonics, H = 13, oversampling 1 (exact AFT for the cubic), the default continuation, 60
-/// backbone points, Floquet check on.
+/// backbone points, Floquet check on, Hill's method [`HillMethod::Newton`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct FrcConfig {
     /// Start frequency W0 [rad/s].
@@ -50,6 +50,8 @@ pub struct FrcConfig {
     pub backbone_points: usize,
     /// Check every point's Hill multipliers against the Floquet integration.
     pub floquet_check: bool,
+    /// How Hill's method computes the multipliers (see [`HillMethod`]).
+    pub hill: HillMethod,
 }
 
 impl FrcConfig {
@@ -64,6 +66,7 @@ impl FrcConfig {
             continuation: ContinuationConfig::default(),
             backbone_points: 60,
             floquet_check: true,
+            hill: HillMethod::Newton,
         }
     }
 
@@ -391,7 +394,7 @@ pub fn frequency_response<R: RestoringForce + Clone>(
     };
     let basis = c.basis.clone();
     let h = basis.max_harmonic();
-    let mut hill = Hill::new(osc, h, config.oversampling)?;
+    let mut hill = Hill::new(osc, h, config.oversampling)?.with_method(config.hill);
     let mut curve = Vec::with_capacity(c.curve.points.len());
     let mut max_diff: Option<f64> = None;
     let mut stabilities = Vec::with_capacity(c.curve.points.len());
