@@ -194,10 +194,10 @@ impl Block {
 /// [`HillMethod::Newton`] falls back on the eigenvalues, as a fraction of W (the spacing of the
 /// exponents lambda + i k W of one family): |lambda - lambda_predicted| <= 0.05 W. Within it
 /// lie only the predicted exponent and, near a collision of the pair, its partner (which gives
-/// the same pair by Liouville's formula). The prediction's error is 1e-7 W to 1e-2 W at H = 13
-/// on the test cases (largest on the paper's case at W = 0.5 rad/s, where the pair is about to
-/// collide on the negative real axis); at H = 1 it can exceed the bound, and the eigenvalues
-/// decide.
+/// the same pair by Liouville's formula). The prediction's error is below 1e-5 W on NLvib's
+/// curve at H = 13 and up to about 1e-2 W on the paper's (at W = 0.5 rad/s, where the pair is
+/// about to collide on the negative real axis); at H = 1 it can exceed the bound, and the
+/// eigenvalues decide.
 pub const PREDICTION_TOLERANCE: f64 = 0.05;
 
 /// Hill's method in the full basis 0..=H of the same H as the solution's basis.
