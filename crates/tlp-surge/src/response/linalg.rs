@@ -7,6 +7,8 @@
 //! The matrices here are at most a few hundred rows (the Hill matrix of H = 40 harmonics has
 //! 2 (2H + 1) = 162), so plain O(n³) loops are the right tool.
 
+use realfft::num_complex::Complex64;
+
 /// A dense row-major matrix of `rows` x `cols` entries.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Mat {
@@ -86,25 +88,187 @@ pub fn solve_in_place(a: &mut Mat, b: &mut [f64]) -> bool {
             b.swap(k, p);
         }
         let pivot = a.get(k, k);
-        for i in k + 1..n {
-            let m = a.get(i, k) / pivot;
+        let bk = b[k];
+        // rows below k -= m row k, as slices
+        let (top, rest) = a.data.split_at_mut((k + 1) * n);
+        let rk = &top[k * n + k + 1..k * n + n];
+        for (row, bi) in rest.chunks_exact_mut(n).zip(&mut b[k + 1..]) {
+            let m = row[k] / pivot;
             if m != 0.0 {
-                for j in k + 1..n {
-                    let v = a.get(k, j);
-                    a.add(i, j, -m * v);
+                for (u, v) in row[k + 1..].iter_mut().zip(rk) {
+                    *u -= m * v;
                 }
-                b[i] -= m * b[k];
+                *bi -= m * bk;
             }
         }
     }
     for k in (0..n).rev() {
-        let mut s = b[k];
-        for j in k + 1..n {
-            s -= a.get(k, j) * b[j];
-        }
+        let row = &a.data[k * n + k + 1..k * n + n];
+        let s = b[k] - row.iter().zip(&b[k + 1..]).map(|(u, v)| u * v).sum::<f64>();
         b[k] = s / a.get(k, k);
     }
     b.iter().all(|v| v.is_finite())
+}
+
+/// The determinant of a square matrix as (sign, ln|det|) by LU with partial pivoting; A is
+/// overwritten by its factors. The sign is 0 (and the logarithm -inf) when a pivot is exactly
+/// zero, and NaN when A has a non-finite entry. The logarithm keeps the determinants of large
+/// Hill matrices (entries up to (H W)², H up to 99) from overflowing.
+///
+/// ```
+/// use tlp_surge::response::linalg::{log_det, Mat};
+/// let mut a = Mat::zeros(2, 2);
+/// a.set(0, 1, 2.0); // [[0, 2], [3, 1]]: det = -6
+/// a.set(1, 0, 3.0);
+/// a.set(1, 1, 1.0);
+/// let (sign, ln) = log_det(&mut a);
+/// assert_eq!(sign, -1.0);
+/// assert!((ln - 6f64.ln()).abs() < 1e-15);
+/// ```
+pub fn log_det(a: &mut Mat) -> (f64, f64) {
+    let n = a.rows;
+    debug_assert_eq!(a.cols, n);
+    let mut sign = 1.0;
+    let mut ln = 0.0;
+    for k in 0..n {
+        let mut p = k;
+        let mut best = a.data[k * n + k].abs();
+        for i in k + 1..n {
+            let v = a.data[i * n + k].abs();
+            if v > best {
+                best = v;
+                p = i;
+            }
+        }
+        if !best.is_finite() {
+            return (f64::NAN, f64::NAN);
+        }
+        if best == 0.0 {
+            return (0.0, f64::NEG_INFINITY);
+        }
+        if p != k {
+            for j in k..n {
+                a.data.swap(k * n + j, p * n + j);
+            }
+            sign = -sign;
+        }
+        let pivot = a.data[k * n + k];
+        if pivot < 0.0 {
+            sign = -sign;
+        }
+        ln += best.ln();
+        let (top, rest) = a.data.split_at_mut((k + 1) * n);
+        let rk = &top[k * n + k + 1..k * n + n];
+        for row in rest.chunks_exact_mut(n) {
+            let m = row[k] / pivot;
+            if m != 0.0 {
+                for (u, v) in row[k + 1..].iter_mut().zip(rk) {
+                    *u -= m * v;
+                }
+            }
+        }
+    }
+    (sign, ln)
+}
+
+/// LU factors with partial pivoting of a complex square matrix (row-major), for repeated
+/// solves: [`ComplexLu::factor`] then [`ComplexLu::solve`].
+///
+/// ```
+/// use realfft::num_complex::Complex64 as C;
+/// use tlp_surge::response::linalg::ComplexLu;
+/// // [[i, 1], [2, 0]] x = [1 + i, 2]: x = (1, 1)
+/// let mut lu = ComplexLu::new(2);
+/// let a = [C::new(0.0, 1.0), C::new(1.0, 0.0), C::new(2.0, 0.0), C::new(0.0, 0.0)];
+/// assert!(lu.factor(&a));
+/// let mut b = [C::new(1.0, 1.0), C::new(2.0, 0.0)];
+/// lu.solve(&mut b);
+/// assert!((b[0] - C::new(1.0, 0.0)).norm() < 1e-15 && (b[1] - C::new(1.0, 0.0)).norm() < 1e-15);
+/// ```
+#[derive(Debug, Clone)]
+pub struct ComplexLu {
+    n: usize,
+    lu: Vec<Complex64>,
+    piv: Vec<usize>,
+}
+
+impl ComplexLu {
+    /// Work space for n x n matrices.
+    pub fn new(n: usize) -> Self {
+        Self {
+            n,
+            lu: vec![Complex64::new(0.0, 0.0); n * n],
+            piv: vec![0; n],
+        }
+    }
+
+    /// Order n.
+    pub fn order(&self) -> usize {
+        self.n
+    }
+
+    /// Factors the row-major n x n matrix `a` (resizing the work space to its order); false
+    /// when a pivot is exactly zero or not finite.
+    ///
+    /// # Panics
+    /// When `a.len()` is not a square (a programmer error).
+    pub fn factor(&mut self, a: &[Complex64]) -> bool {
+        let n = (a.len() as f64).sqrt().round() as usize;
+        assert_eq!(n * n, a.len(), "a square matrix");
+        if n != self.n {
+            *self = Self::new(n);
+        }
+        self.lu.copy_from_slice(a);
+        let lu = &mut self.lu;
+        for k in 0..n {
+            let mut p = k;
+            let mut best = lu[k * n + k].norm_sqr();
+            for i in k + 1..n {
+                let v = lu[i * n + k].norm_sqr();
+                if v > best {
+                    best = v;
+                    p = i;
+                }
+            }
+            if best == 0.0 || !best.is_finite() {
+                return false;
+            }
+            self.piv[k] = p;
+            if p != k {
+                for j in 0..n {
+                    lu.swap(k * n + j, p * n + j);
+                }
+            }
+            let inv = lu[k * n + k].inv();
+            let (top, rest) = lu.split_at_mut((k + 1) * n);
+            let rk = &top[k * n + k + 1..k * n + n];
+            for row in rest.chunks_exact_mut(n) {
+                let m = row[k] * inv;
+                row[k] = m;
+                for (u, v) in row[k + 1..].iter_mut().zip(rk) {
+                    *u -= m * v;
+                }
+            }
+        }
+        true
+    }
+
+    /// Solves A x = b in place with the factors of the last [`ComplexLu::factor`].
+    pub fn solve(&self, b: &mut [Complex64]) {
+        let n = self.n;
+        let lu = &self.lu;
+        for k in 0..n {
+            b.swap(k, self.piv[k]);
+        }
+        for i in 1..n {
+            let s: Complex64 = (0..i).map(|j| lu[i * n + j] * b[j]).sum();
+            b[i] -= s;
+        }
+        for i in (0..n).rev() {
+            let s: Complex64 = (i + 1..n).map(|j| lu[i * n + j] * b[j]).sum();
+            b[i] = (b[i] - s) / lu[i * n + i];
+        }
+    }
 }
 
 /// The eigenvalues (re, im) of a general real square matrix, in no particular order; None when
@@ -442,6 +606,93 @@ mod tests {
         }
         let mut s = from_rows(&[&[1.0, 2.0], &[2.0, 4.0]]);
         assert!(!solve_in_place(&mut s, &mut [1.0, 1.0]));
+    }
+
+    /// A = P L U with L unit lower triangular, U upper triangular and P a row permutation of
+    /// known sign: det A = sign(P) prod diag(U) (the oracle), also for large entries whose
+    /// product would overflow without logarithms; negating a row flips the sign.
+    #[test]
+    #[allow(clippy::float_cmp)] // the signs are exactly -1, 0 or 1
+    fn log_det_of_a_known_factorisation() {
+        let n = 9;
+        for scale in [1.0, 1e40] {
+            let diag: Vec<f64> = (0..n).map(|i| scale * (i as f64 - 3.5)).collect();
+            let mut l = Mat::zeros(n, n);
+            let mut u = Mat::zeros(n, n);
+            for i in 0..n {
+                l.set(i, i, 1.0);
+                u.set(i, i, diag[i]);
+                for j in 0..n {
+                    let v = ((i * 5 + j * 7) % 13) as f64 / 13.0 - 0.5;
+                    if j < i {
+                        l.set(i, j, v);
+                    } else if j > i {
+                        u.set(i, j, scale * v);
+                    }
+                }
+            }
+            // P: a cycle of three rows (even) and one swap (odd): sign -1
+            let perm = [1, 2, 0, 3, 5, 4, 6, 7, 8];
+            let mut a = Mat::zeros(n, n);
+            for i in 0..n {
+                for j in 0..n {
+                    let v: f64 = (0..n).map(|k| l.get(perm[i], k) * u.get(k, j)).sum();
+                    a.set(i, j, v);
+                }
+            }
+            let ln_exact: f64 = diag.iter().map(|d| d.abs().ln()).sum();
+            let sign_exact = -diag.iter().map(|d| d.signum()).product::<f64>();
+            for flip in [1.0, -1.0] {
+                let mut b = a.clone();
+                for j in 0..n {
+                    b.set(2, j, flip * a.get(2, j));
+                }
+                let (sign, ln) = log_det(&mut b);
+                assert_eq!(sign, flip * sign_exact);
+                assert!(
+                    (ln - ln_exact).abs() < 1e-12 * ln_exact.abs().max(1.0),
+                    "{ln} {ln_exact}"
+                );
+            }
+        }
+        let mut z = from_rows(&[&[1.0, 2.0], &[2.0, 4.0]]);
+        assert_eq!(log_det(&mut z).0, 0.0);
+        let mut nan = from_rows(&[&[f64::NAN, 2.0], &[2.0, 4.0]]);
+        assert!(log_det(&mut nan).0.is_nan());
+    }
+
+    /// A complex system with a known solution: b = A x computed directly, solved back to
+    /// rounding; a singular matrix is refused; the factors serve several right-hand sides.
+    #[test]
+    fn complex_lu_solves_a_known_system() {
+        let n = 7;
+        let a: Vec<Complex64> = (0..n * n)
+            .map(|e| {
+                let (i, j) = (e / n, e % n);
+                let d = if i == j { 3.0 } else { 0.0 };
+                Complex64::new(
+                    d + ((i * 3 + j) % 5) as f64 / 5.0 - 0.4,
+                    ((i + 2 * j) % 7) as f64 / 7.0 - 0.5,
+                )
+            })
+            .collect();
+        let mut lu = ComplexLu::new(3);
+        assert!(lu.factor(&a));
+        assert_eq!(lu.order(), n);
+        for shift in [0.0, 1.5] {
+            let x: Vec<Complex64> = (0..n)
+                .map(|i| Complex64::new(i as f64 - 2.0 + shift, 0.5 * i as f64))
+                .collect();
+            let mut b: Vec<Complex64> = (0..n)
+                .map(|i| (0..n).map(|j| a[i * n + j] * x[j]).sum())
+                .collect();
+            lu.solve(&mut b);
+            for (u, v) in b.iter().zip(&x) {
+                assert!((u - v).norm() < 1e-13, "{b:?}");
+            }
+        }
+        let singular = vec![Complex64::new(1.0, 1.0); 4];
+        assert!(!lu.factor(&singular));
     }
 
     /// Companion matrix of prod (z - r_k) with roots 1..=6 and the pair -1 ± 2i: the QR
