@@ -381,7 +381,7 @@ pub struct ResponseArgs {
     pub to: Option<f64>,
     /// Number of harmonics H (odd unless --all-harmonics), or `auto`: raise H until the
     /// amplitudes change by less than --tol from H - 2.
-    #[arg(long, default_value = "auto")]
+    #[arg(long, default_value = "auto", allow_hyphen_values = true)]
     pub harmonics: String,
     /// Tolerance of --harmonics auto [m], absolute up to a peak of 1 m, relative to the peak above.
     #[arg(long, default_value = "1e-10", allow_hyphen_values = true)]

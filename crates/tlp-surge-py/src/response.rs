@@ -1,7 +1,7 @@
 //! `response(...)`: the steady-state frequency-response curve by harmonic balance (the
 //! library's `response` module): curve, Hill stability, folds, peaks, backbone.
 
-use crate::errors::{failure, invalid};
+use crate::errors::invalid;
 use crate::platform::Platform;
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::prelude::*;
@@ -12,11 +12,10 @@ use tlp_surge::response::{
     frequency_response, FrcConfig, FrequencyResponse, Harmonics, Oscillator, Parity, ResponseError,
 };
 
+/// The library's rule ([`tlp_surge::Error::is_usage`]): `InvalidParameterError` for invalid
+/// input, `TlpSurgeError` for a computation that failed.
 fn response_error(e: ResponseError) -> PyErr {
-    match e {
-        ResponseError::Invalid(_) => invalid(e.to_string()),
-        other => failure(other.to_string()),
-    }
+    crate::errors::to_py(e)
 }
 
 /// The steady-state frequency-response curve of x'' + 2 zeta wn x' + g(x) = f cos(W t) over

@@ -169,6 +169,10 @@ pub enum Error {
     /// Sea-state synthesis, loads or response failed.
     #[error(transparent)]
     Sea(#[from] crate::sea::SeaError),
+    /// Frequency-response analysis (harmonic balance, continuation, sweeps) failed or was given
+    /// invalid input.
+    #[error(transparent)]
+    Response(#[from] crate::response::ResponseError),
     /// One method of a multi-method analysis failed; names the method.
     #[error("{method}: {inner}")]
     InMethod {
@@ -217,6 +221,7 @@ impl Error {
             Error::Model(m) => !matches!(m.kind(), ModelError::SetDownNoConvergence { .. }),
             Error::Fatigue(f) => f.is_usage(),
             Error::Sea(s) => s.is_usage(),
+            Error::Response(r) => r.is_usage(),
             _ => false,
         }
     }

@@ -79,6 +79,9 @@ pub fn classify(cause: &(dyn std::error::Error + 'static)) -> Option<bool> {
     if let Some(e) = cause.downcast_ref::<tlp_surge::sea::SeaError>() {
         return Some(e.is_usage());
     }
+    if let Some(e) = cause.downcast_ref::<tlp_surge::response::ResponseError>() {
+        return Some(e.is_usage());
+    }
     if let Some(e) = cause.downcast_ref::<ModelError>() {
         return Some(model(e));
     }

@@ -230,11 +230,15 @@ fn validate(a: &ResponseArgs) -> Result<Request> {
     })
 }
 
-/// Library errors: invalid values are usage errors (exit 2), the rest failures (exit 1).
+/// Library errors by the library's rule ([`tlp_surge::Error::is_usage`]): invalid values are
+/// usage errors (exit 2, the message names the field, its value and the range), the rest
+/// failures of the computation (exit 1).
 fn lib_error(e: ResponseError) -> anyhow::Error {
-    match e {
-        ResponseError::Invalid(i) => UsageError(i.to_string()).into(),
-        other => anyhow::Error::new(other).context("frequency response"),
+    let e = tlp_surge::Error::from(e);
+    if e.is_usage() {
+        UsageError(e.to_string()).into()
+    } else {
+        anyhow::Error::new(e).context("frequency response")
     }
 }
 
@@ -273,6 +277,14 @@ fn execute<R: RestoringForce + Clone>(req: &Request, osc: &Oscillator<R>) -> Res
     } else {
         None
     };
+    if let Some(s) = &sw {
+        if s.unsteady > 0 {
+            eprintln!(
+                "warning: {} sweep frequencies did not settle within {} periods (\"steady\": false in the sweeps)",
+                s.unsteady, s.max_periods
+            );
+        }
+    }
     let doc = document(req, &frc, sw.as_ref());
     if let Some(out) = &req.out {
         let dir = OutputDir::create(
@@ -307,6 +319,12 @@ fn backbone_only<R: RestoringForce + Clone>(
         _ => BACKBONE_HARMONICS,
     };
     let bb = backbone_points(osc, h, &req.config, amax).map_err(lib_error)?;
+    if bb.len() < req.config.backbone_points {
+        eprintln!(
+            "warning: the backbone ends at amplitude {} m: no free oscillation converged above it (a softening force escapes)",
+            bb.last().map_or("0".to_string(), |b| fmt(b.amplitude, 6))
+        );
+    }
     let doc = json!({
         "system": req.describe, "harmonics": h,
         "backbone": bb.iter().map(|b| json!({
@@ -377,7 +395,15 @@ fn document(req: &Request, frc: &FrequencyResponse, sw: Option<&Sweeps>) -> Valu
         });
     }
     if let Some(s) = sw {
-        doc["sweeps"] = json!({"up": s.up, "down": s.down, "jumps": s.jumps});
+        let cfg = SweepConfig::default();
+        doc["sweeps"] = json!({
+            "up": s.up, "down": s.down, "jumps": s.jumps,
+            "steady_tolerance": s.steady_tolerance,
+            "steady_tol": cfg.steady_tol,
+            "max_periods": s.max_periods,
+            "unsteady": s.unsteady,
+            "steady_definition": "steady_change = |dx| + |dv| / W over one period [m], steady when <= steady_tolerance = steady_tol * the amplitude scale",
+        });
     }
     doc
 }
@@ -432,7 +458,15 @@ fn write_outputs(
     dir.write("folds.csv", c.into_string())?;
     dir.write("backbone.csv", backbone_csv(&frc.backbone))?;
     if let Some(s) = sw {
-        let mut c = Csv::new(&["direction", "omega_rad_s", "amp1_m", "max_abs_x_m"]);
+        let mut c = Csv::new(&[
+            "direction",
+            "omega_rad_s",
+            "amp1_m",
+            "max_abs_x_m",
+            "periods",
+            "steady_change_m",
+            "steady",
+        ]);
         for (name, pts) in [("up", &s.up), ("down", &s.down)] {
             for p in pts.iter() {
                 c.row_text(&[
@@ -440,6 +474,9 @@ fn write_outputs(
                     crate::output::format_number(p.omega),
                     crate::output::format_number(p.amp1),
                     crate::output::format_number(p.max_abs_x),
+                    p.periods.to_string(),
+                    crate::output::format_number(p.steady_change),
+                    p.steady.to_string(),
                 ]);
             }
         }
@@ -464,9 +501,17 @@ fn print_text(req: &Request, frc: &FrequencyResponse, sw: Option<&Sweeps>) {
         req.config.omega1
     );
     if !frc.convergence.is_empty() {
-        let mut t = TextTable::new(&["H", "change from H - 2 [m]"]);
+        let mut t = TextTable::new(&["H", "change from H - 2 [m]", ""]);
         for r in &frc.convergence {
-            t.row(vec![r.harmonics.to_string(), format!("{:.3e}", r.change)]);
+            t.row(vec![
+                r.harmonics.to_string(),
+                format!("{:.3e}", r.change),
+                if r.comparable {
+                    String::new()
+                } else {
+                    "peaks only: curves not comparable".to_string()
+                },
+            ]);
         }
         println!("\nConvergence in H\n{}", t.render());
     }
@@ -526,11 +571,17 @@ fn print_text(req: &Request, frc: &FrequencyResponse, sw: Option<&Sweeps>) {
                 fmt(j.to_omega, 6)
             );
         }
-        if s.unsteady > 0 {
-            println!(
-                "  {} frequencies did not settle within the period limit",
-                s.unsteady
-            );
-        }
+        let most =
+            s.up.iter()
+                .chain(&s.down)
+                .map(|p| p.periods)
+                .max()
+                .unwrap_or(0);
+        println!(
+            "  steady to {} m per period (at most {most} periods at one frequency); {} frequencies did not settle within {} periods",
+            fmt(s.steady_tolerance, 3),
+            s.unsteady,
+            s.max_periods
+        );
     }
 }

@@ -42,6 +42,29 @@ pub fn hb_backbone<R: RestoringForce + Clone>(
     oversampling: usize,
     amplitudes: &[f64],
 ) -> Result<Vec<(f64, Vec<f64>)>, ResponseError> {
+    let (out, failure) = hb_backbone_prefix(osc, h, oversampling, amplitudes)?;
+    match failure {
+        Some(e) => Err(e),
+        None => Ok(out),
+    }
+}
+
+/// One HB backbone solution: the free frequency W [rad/s] and the Fourier coefficients [m].
+pub type BackboneSolution = (f64, Vec<f64>);
+
+/// As [`hb_backbone`], but keeps the amplitudes that converged: the points up to the first
+/// amplitude where Newton fails, and that failure. A softening force has free oscillations
+/// only below its escape amplitude (the frequency falls to 0 there), so its backbone ends
+/// before it.
+///
+/// # Errors
+/// As [`Basis::odd`] for `h`.
+pub fn hb_backbone_prefix<R: RestoringForce + Clone>(
+    osc: &Oscillator<R>,
+    h: usize,
+    oversampling: usize,
+    amplitudes: &[f64],
+) -> Result<(Vec<BackboneSolution>, Option<ResponseError>), ResponseError> {
     let free = osc.with_force(0.0).undamped();
     let basis = Basis::odd(h)?;
     let mut hb = HarmonicBalance::new(&free, basis.clone(), oversampling);
@@ -93,16 +116,17 @@ pub fn hb_backbone<R: RestoringForce + Clone>(
                 break;
             }
         }
-        if !done || w.is_nan() || w <= 0.0 {
-            return Err(ResponseError::NoConvergence {
-                omega: w,
+        if !done || !w.is_finite() || w <= 0.0 {
+            let failure = ResponseError::NoConvergence {
+                omega: out.last().map_or(osc.wn, |p: &(f64, Vec<f64>)| p.0),
                 what: "backbone",
-            });
+            };
+            return Ok((out, Some(failure)));
         }
         out.push((w, coeffs.clone()));
         prev_a = amp;
     }
-    Ok(out)
+    Ok((out, None))
 }
 
 const GL16: [(f64, f64); 8] = [

@@ -1,7 +1,7 @@
 //! The driver: one frequency-response analysis with its curve, stability, folds, peak, backbone
 //! and the convergence in H.
 
-use super::backbone::{free_frequency, hb_backbone, BackbonePoint};
+use super::backbone::{free_frequency, hb_backbone_prefix, BackbonePoint};
 use super::continuation::{continue_curve, ContinuationConfig, Corrector, Curve};
 use super::folds::{fold_brackets, moore_spence, peak, PeakOf};
 use super::harmonic_balance::{max_abs, series_at, HarmonicBalance};
@@ -71,7 +71,9 @@ impl FrcConfig {
     ///
     /// # Errors
     /// [`ResponseError::Invalid`] naming `from` (W0 finite > 0), `to` (W1 finite > W0),
-    /// `harmonics` or `tol`.
+    /// `harmonics`, `tol`, `oversampling` (1 to 64), `backbone_points` (at most 10^5) or a
+    /// continuation parameter (`min_step` > 0, `min_step` <= `initial_step` <= `max_step`,
+    /// `max_angle` in (0, pi], `max_steps` >= 1, `newton_tol` > 0, `max_newton` >= 1).
     pub fn validate(&self) -> Result<(), ResponseError> {
         positive("from", self.omega0, "a finite number > 0 rad/s")?;
         finite("to", self.omega1)?;
@@ -92,8 +94,53 @@ impl FrcConfig {
                 Basis::new(self.parity, max)?;
             }
         }
-        if self.oversampling == 0 {
-            return Err(InvalidParameter::new("oversampling", 0.0, "an integer >= 1").into());
+        if !(1..=64).contains(&self.oversampling) {
+            return Err(InvalidParameter::new(
+                "oversampling",
+                self.oversampling as f64,
+                "an integer in [1, 64]",
+            )
+            .into());
+        }
+        if self.backbone_points > 100_000 {
+            return Err(InvalidParameter::new(
+                "backbone_points",
+                self.backbone_points as f64,
+                "an integer in [0, 100000]",
+            )
+            .into());
+        }
+        let c = &self.continuation;
+        positive(
+            "min_step",
+            c.min_step,
+            "a finite number > 0 (scaled arclength)",
+        )?;
+        if !(c.max_step.is_finite() && c.max_step >= c.min_step) {
+            return Err(InvalidParameter::new(
+                "max_step",
+                c.max_step,
+                "a finite number >= min_step (scaled arclength)",
+            )
+            .into());
+        }
+        if !(c.initial_step >= c.min_step && c.initial_step <= c.max_step) {
+            return Err(InvalidParameter::new(
+                "initial_step",
+                c.initial_step,
+                "in [min_step, max_step] (scaled arclength)",
+            )
+            .into());
+        }
+        if !(c.max_angle > 0.0 && c.max_angle <= std::f64::consts::PI) {
+            return Err(InvalidParameter::new("max_angle", c.max_angle, "in (0, pi] rad").into());
+        }
+        if c.max_steps == 0 {
+            return Err(InvalidParameter::new("max_steps", 0.0, "an integer >= 1").into());
+        }
+        positive("newton_tol", c.newton_tol, "a finite number > 0 (scaled)")?;
+        if c.max_newton == 0 {
+            return Err(InvalidParameter::new("max_newton", 0.0, "an integer >= 1").into());
         }
         Ok(())
     }
@@ -171,8 +218,13 @@ pub struct Peak {
 pub struct ConvergenceRow {
     /// H.
     pub harmonics: usize,
-    /// Largest change from the previous H [m].
+    /// Largest change from the previous H [m]: at the folds, the peaks and along the curve
+    /// when the two curves are comparable, else at the peaks only.
     pub change: f64,
+    /// False when the curves at H and the previous H cannot be compared point by point (they
+    /// have different numbers of folds, or a point of one does not correct onto the other): H
+    /// is then not converged, whatever `change` is.
+    pub comparable: bool,
 }
 
 /// The result of [`frequency_response`].
@@ -323,6 +375,21 @@ fn change<R: RestoringForce + Clone>(
     worst
 }
 
+/// Largest change in amp1 and max|x| at the two peaks from `coarse` to `fine` [m] (what is
+/// left to compare when the curves are not comparable point by point).
+fn peak_change(coarse: &Core, fine: &Core) -> f64 {
+    let amps = |b: &Basis, c: &[f64]| (b.amp1(c), max_abs(b, c).0);
+    let (bc, bf) = (&coarse.basis, &fine.basis);
+    let mut worst = 0.0f64;
+    for (a, b) in [
+        (amps(bc, &coarse.peak.1), amps(bf, &fine.peak.1)),
+        (amps(bc, &coarse.peak_amp1.1), amps(bf, &fine.peak_amp1.1)),
+    ] {
+        worst = worst.max((a.0 - b.0).abs()).max((a.1 - b.1).abs());
+    }
+    worst
+}
+
 /// The frequency-response curve of `osc` over [W0, W1] with stability, folds, peaks and the
 /// backbone.
 ///
@@ -376,13 +443,19 @@ pub fn frequency_response<R: RestoringForce + Clone>(
                 }
                 let next = core(osc, &Basis::new(config.parity, h)?, config)?;
                 let ch = change(osc, &prev, &next, config);
+                let comparable = ch.is_finite();
                 convergence.push(ConvergenceRow {
                     harmonics: h,
-                    change: ch,
+                    change: if comparable {
+                        ch
+                    } else {
+                        peak_change(&prev, &next)
+                    },
+                    comparable,
                 });
                 let peak = max_abs(&next.basis, &next.peak.1).0;
                 prev = next;
-                if ch <= tol * peak.max(1.0) {
+                if comparable && ch <= tol * peak.max(1.0) {
                     break;
                 }
             }
@@ -468,10 +541,12 @@ pub fn frequency_response<R: RestoringForce + Clone>(
     })
 }
 
-/// The backbone at `config.backbone_points` amplitudes from amax / points to `amax` [m].
+/// The backbone at `config.backbone_points` amplitudes from amax / points to `amax` [m], up
+/// to the largest amplitude with a free oscillation (a softening force's backbone stops below
+/// its escape amplitude).
 ///
 /// # Errors
-/// As [`hb_backbone`].
+/// As [`hb_backbone_prefix`].
 pub fn backbone<R: RestoringForce + Clone>(
     osc: &Oscillator<R>,
     h: usize,
@@ -479,15 +554,22 @@ pub fn backbone<R: RestoringForce + Clone>(
     amax: f64,
 ) -> Result<Vec<BackbonePoint>, ResponseError> {
     let np = config.backbone_points;
-    let amps: Vec<f64> = (1..=np).map(|k| amax * k as f64 / np as f64).collect();
-    let hbb = hb_backbone(osc, h, config.oversampling, &amps)?;
-    Ok(amps
+    // A softening force has free oscillations only below its escape amplitude: the backbone
+    // stops at the first amplitude without an exact free period (or where HB fails).
+    let exact: Vec<(f64, f64)> = (1..=np)
+        .map(|k| amax * k as f64 / np as f64)
+        .map(|a| (a, free_frequency(&osc.restoring, a, 200)))
+        .take_while(|(_, w)| w.is_finite() && *w > 0.0)
+        .collect();
+    let amps: Vec<f64> = exact.iter().map(|p| p.0).collect();
+    let (hbb, _) = hb_backbone_prefix(osc, h, config.oversampling, &amps)?;
+    Ok(exact
         .iter()
         .zip(hbb)
-        .map(|(&a, (w, _))| BackbonePoint {
+        .map(|(&(a, omega_exact), (w, _))| BackbonePoint {
             omega: w,
             amplitude: a,
-            omega_exact: free_frequency(&osc.restoring, a, 200),
+            omega_exact,
         })
         .collect())
 }

@@ -132,9 +132,43 @@ pub enum ResponseError {
         /// Requested tolerance.
         tol: f64,
     },
-    /// The time integration of a check (shooting, Floquet, sweep) failed.
+    /// The time integration of a check (shooting, Floquet, sweep) failed (the integrator's
+    /// error is in the message, so it is not also exposed as `source()`: an error chain shows
+    /// it once).
     #[error("time integration failed: {0}")]
-    Integrate(#[from] crate::solve::integrate::IntegrateError),
+    Integrate(crate::solve::integrate::IntegrateError),
+}
+
+impl From<crate::solve::integrate::IntegrateError> for ResponseError {
+    fn from(e: crate::solve::integrate::IntegrateError) -> Self {
+        ResponseError::Integrate(e)
+    }
+}
+
+impl ResponseError {
+    /// Whether the error is caused by the input (an invalid value: exit status 2 in the CLI,
+    /// `InvalidParameterError` in Python) rather than by a computation that failed on valid
+    /// input (Newton or the continuation did not converge, `--harmonics auto` did not meet its
+    /// tolerance, an integration failed: exit status 1). The rule of [`crate::Error::is_usage`].
+    ///
+    /// ```
+    /// use tlp_surge::response::{frequency_response, FrcConfig, Oscillator};
+    /// let osc = Oscillator::from_duffing(&tlp_surge::samples::nlvib_duffing());
+    /// let e = frequency_response(&osc, &FrcConfig::new(2.0, 1.0)).unwrap_err();
+    /// assert!(e.is_usage());
+    /// assert!(tlp_surge::Error::from(e).is_usage());
+    /// ```
+    pub fn is_usage(&self) -> bool {
+        use crate::solve::integrate::IntegrateError;
+        match self {
+            ResponseError::Invalid(_) => true,
+            ResponseError::Integrate(i) => matches!(
+                i,
+                IntegrateError::Invalid(_) | IntegrateError::SymplecticNeedsUndamped
+            ),
+            _ => false,
+        }
+    }
 }
 
 /// x'' + c x' + g(x) = f cos(W t): the oscillator whose periodic responses are sought, with any
@@ -163,7 +197,7 @@ impl<R: RestoringForce> Oscillator<R> {
     ///
     /// # Errors
     /// [`ResponseError::Invalid`] naming `damping` (finite, >= 0 1/s), `force` (finite) or
-    /// `wn` (g'(0) must be finite and > 0).
+    /// `wn^2` (g'(0) = wn² must be finite and > 0).
     pub fn new(restoring: R, damping: f64, force: f64) -> Result<Self, ResponseError> {
         if !(damping.is_finite() && damping >= 0.0) {
             return Err(
@@ -174,9 +208,9 @@ impl<R: RestoringForce> Oscillator<R> {
         let k0 = restoring.tangent(0.0);
         if !(k0.is_finite() && k0 > 0.0) {
             return Err(InvalidParameter::new(
-                "wn",
-                k0.sqrt(),
-                "a finite number > 0 rad/s (g'(0) = wn² > 0)",
+                "wn^2",
+                k0,
+                "a finite number > 0 rad²/s² (the tangent stiffness per unit mass g'(0))",
             )
             .into());
         }

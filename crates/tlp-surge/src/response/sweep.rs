@@ -13,16 +13,21 @@
 //! (relative tolerance 1e-10), each frequency starting from the previous steady state; a
 //! frequency is steady when the state at the start of a period changes by less than
 //! `steady_tol` (1e-9 by default, relative to the amplitude scale and with the velocity divided
-//! by W) over one period. Near each fold the step is refined to `refine_step` (5e-4 wn)
+//! by W) over one period. Every point reports the periods integrated and the change over the
+//! last one ([`SweepPoint::periods`], [`SweepPoint::steady_change`]); a frequency that did not
+//! settle within `max_periods` is kept but flagged ([`SweepPoint::steady`] false, counted in
+//! [`Sweeps::unsteady`]), and the next frequency starts from where it stopped. Near each fold the step is refined to `refine_step` (5e-4 wn)
 //! within `refine_width` (0.02 wn), so a jump is caught within 1e-3 wn of the fold. The
 //! steady orbit's last period is sampled 512 times and its Fourier series (31 harmonics) gives
-//! amp1 and max|x|. A jump is a change of amp1 between neighbouring frequencies larger than both
-//! a tenth of the sweep's amp1 range and twenty times the median change.
+//! amp1 and max|x|. A jump is a change of amp1 between neighbouring frequencies larger than a
+//! twentieth of the sweep's amp1 range and ten times what the slope of the neighbouring steps
+//! predicts (so a steep branch on a coarse grid is not taken for a jump).
 
 use super::harmonic_balance::max_abs;
 use super::stability::{eigen2, Complex};
 use super::{Basis, Oscillator, ResponseError};
 use crate::eom::{RestoringForce, State, SurgeEquation};
+use crate::error::{positive, InvalidParameter};
 use crate::solve::integrate::{integrate, IntegratorConfig, Method};
 use crate::solve::OutputGrid;
 use serde::Serialize;
@@ -212,6 +217,58 @@ pub struct SweepConfig {
     pub rtol: f64,
 }
 
+impl SweepConfig {
+    /// Checks every field.
+    ///
+    /// ```
+    /// use tlp_surge::response::sweep::SweepConfig;
+    /// assert!(SweepConfig::default().validate().is_ok());
+    /// let e = SweepConfig { points: 0, ..Default::default() }.validate().unwrap_err();
+    /// assert_eq!(e.to_string(), "invalid points = 0: must be an integer in [1, 1000000]");
+    /// ```
+    ///
+    /// # Errors
+    /// [`ResponseError::Invalid`] naming `points` (1 to 10^6), `refine_step` (finite > 0),
+    /// `refine_width` (finite >= 0), `steady_tol` (finite > 0), `max_periods` (1 to 10^9) or
+    /// `rtol` (in [1e-14, 1)).
+    pub fn validate(&self) -> Result<(), ResponseError> {
+        if !(1..=1_000_000).contains(&self.points) {
+            return Err(InvalidParameter::new(
+                "points",
+                self.points as f64,
+                "an integer in [1, 1000000]",
+            )
+            .into());
+        }
+        positive(
+            "refine_step",
+            self.refine_step,
+            "a finite number > 0 (units of wn)",
+        )?;
+        if !(self.refine_width.is_finite() && self.refine_width >= 0.0) {
+            return Err(InvalidParameter::new(
+                "refine_width",
+                self.refine_width,
+                "a finite number >= 0 (units of wn)",
+            )
+            .into());
+        }
+        positive("steady_tol", self.steady_tol, "a finite number > 0")?;
+        if !(1..=1_000_000_000).contains(&self.max_periods) {
+            return Err(InvalidParameter::new(
+                "max_periods",
+                self.max_periods as f64,
+                "an integer in [1, 1000000000]",
+            )
+            .into());
+        }
+        if !(self.rtol.is_finite() && (1e-14..1.0).contains(&self.rtol)) {
+            return Err(InvalidParameter::new("rtol", self.rtol, "in [1e-14, 1)").into());
+        }
+        Ok(())
+    }
+}
+
 impl Default for SweepConfig {
     fn default() -> Self {
         Self {
@@ -234,11 +291,13 @@ pub struct SweepPoint {
     pub amp1: f64,
     /// max|x| [m].
     pub max_abs_x: f64,
-    /// Periods integrated at this frequency.
-    #[serde(skip)]
+    /// Periods integrated at this frequency before it was steady (or `max_periods`).
     pub periods: usize,
-    /// True when the steady tolerance was met within `max_periods`.
-    #[serde(skip)]
+    /// The change of the state at the start of a period over the last period integrated,
+    /// |dx| + |dv| / W [m]: at most [`Sweeps::steady_tolerance`] when steady.
+    pub steady_change: f64,
+    /// True when the steady tolerance was met within `max_periods`; false flags a point whose
+    /// amplitudes are those of a motion still drifting.
     pub steady: bool,
 }
 
@@ -262,8 +321,12 @@ pub struct Sweeps {
     pub down: Vec<SweepPoint>,
     /// The jumps of both.
     pub jumps: Vec<Jump>,
-    /// Frequencies whose steady tolerance was not met within `max_periods`.
-    #[serde(skip)]
+    /// The steady tolerance used: `steady_tol` times the amplitude scale
+    /// ([`super::amplitude_scale`]) [m].
+    pub steady_tolerance: f64,
+    /// Most periods integrated per frequency.
+    pub max_periods: usize,
+    /// Frequencies (up and down) whose steady tolerance was not met within `max_periods`.
     pub unsteady: usize,
 }
 
@@ -313,13 +376,14 @@ fn steady_state<R: RestoringForce + Clone>(
     let mut s = start;
     let mut periods = 0;
     let mut steady = false;
+    let mut steady_change = f64::INFINITY;
     while periods < config.max_periods {
         let sol = integrate(&eq, s, &one, &ic)?;
         let e = sol.trajectory.get(sol.trajectory.len() - 1);
         periods += 1;
-        let d = (e.x - s.x).abs() + (e.v - s.v).abs() / omega;
+        steady_change = (e.x - s.x).abs() + (e.v - s.v).abs() / omega;
         s = State { x: e.x, v: e.v };
-        if d <= config.steady_tol * xs {
+        if steady_change <= config.steady_tol * xs {
             steady = true;
             break;
         }
@@ -352,32 +416,56 @@ fn steady_state<R: RestoringForce + Clone>(
             amp1: basis.amp1(&coeffs),
             max_abs_x: max_abs(basis, &coeffs).0,
             periods,
+            steady_change,
             steady,
         },
     ))
 }
 
+/// The jumps of one sweep: a step whose change of amp1 is more than a twentieth of the sweep's
+/// amp1 range and more than ten times the change that the slope |d amp1 / dW| of the
+/// neighbouring step predicts over it (the smaller of the two neighbours; a sweep that stays
+/// on a branch, however steep, changes like its neighbours, while a jump lands on a branch of
+/// moderate slope).
 fn jumps_of(points: &[SweepPoint], direction: &'static str) -> Vec<Jump> {
-    if points.len() < 3 {
+    let n = points.len();
+    if n < 3 {
         return Vec::new();
     }
-    let d: Vec<f64> = points
+    let da: Vec<f64> = points
         .windows(2)
         .map(|w| (w[1].amp1 - w[0].amp1).abs())
         .collect();
-    let mut sorted = d.clone();
-    sorted.sort_by(|a, b| a.total_cmp(b));
-    let median = sorted[sorted.len() / 2];
+    let dw: Vec<f64> = points
+        .windows(2)
+        .map(|w| (w[1].omega - w[0].omega).abs())
+        .collect();
     let (lo, hi) = points
         .iter()
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), p| {
             (l.min(p.amp1), h.max(p.amp1))
         });
-    let threshold = (0.1 * (hi - lo)).max(20.0 * median);
-    d.iter()
-        .enumerate()
-        .filter(|(_, &v)| v > threshold)
-        .map(|(i, _)| Jump {
+    let big = 0.05 * (hi - lo);
+    let predicted = |j: usize, i: usize| {
+        if dw[j] > 0.0 {
+            da[j] / dw[j] * dw[i]
+        } else {
+            0.0
+        }
+    };
+    (0..n - 1)
+        .filter(|&i| {
+            let neighbours = [
+                (i > 0).then(|| predicted(i - 1, i)),
+                (i + 1 < n - 1).then(|| predicted(i + 1, i)),
+            ];
+            let p = neighbours
+                .iter()
+                .flatten()
+                .fold(f64::INFINITY, |m, &v| m.min(v));
+            da[i] > big && da[i] > 10.0 * p
+        })
+        .map(|i| Jump {
             direction,
             from_omega: points[i].omega,
             to_omega: points[i + 1].omega,
@@ -388,6 +476,8 @@ fn jumps_of(points: &[SweepPoint], direction: &'static str) -> Vec<Jump> {
 /// Quasi-static up and down sweeps over [W0, W1] [rad/s], refined near `folds` [rad/s].
 ///
 /// # Errors
+/// [`ResponseError::Invalid`] naming `from` (W0 finite > 0), `to` (W1 finite > W0), `folds`
+/// (finite) or a field of the configuration ([`SweepConfig::validate`]);
 /// [`ResponseError::Integrate`] when an integration fails.
 pub fn sweeps<R: RestoringForce + Clone>(
     osc: &Oscillator<R>,
@@ -396,6 +486,16 @@ pub fn sweeps<R: RestoringForce + Clone>(
     folds: &[f64],
     config: &SweepConfig,
 ) -> Result<Sweeps, ResponseError> {
+    config.validate()?;
+    positive("from", omega0, "a finite number > 0 rad/s")?;
+    if !(omega1.is_finite() && omega1 > omega0) {
+        return Err(
+            InvalidParameter::new("to", omega1, "a finite number > from (W1 > W0), rad/s").into(),
+        );
+    }
+    if let Some(&f) = folds.iter().find(|f| !f.is_finite()) {
+        return Err(InvalidParameter::new("folds", f, "finite frequencies [rad/s]").into());
+    }
     let grid = sweep_grid(omega0, omega1, osc.wn, folds, config);
     let xs = super::frc::amplitude_scale(osc);
     let basis = Basis::all(31)?;
@@ -421,6 +521,8 @@ pub fn sweeps<R: RestoringForce + Clone>(
         up,
         down,
         jumps,
+        steady_tolerance: config.steady_tol * xs,
+        max_periods: config.max_periods,
         unsteady,
     })
 }
