@@ -642,3 +642,67 @@ fn shooting_from_hb_states_converges_on_the_paper_case_and_the_setdown_platform(
     let r = frequency_response(&osc, &c).unwrap();
     check(&osc, &r, 1e-10);
 }
+
+/// A softening force has free oscillations only below its escape amplitude wn / sqrt(-eps):
+/// the backbone drawn with the curve stops there (every point has a finite exact frequency and
+/// the HB frequency equals it), instead of failing or printing a frequency that does not exist.
+#[test]
+fn a_softening_backbone_stops_below_the_escape_amplitude() {
+    let d = Duffing::new(DuffingParams {
+        wn: 1.0,
+        eps: -0.3,
+        zeta: 0.05,
+        force: 0.1,
+        omega: 1.0,
+    })
+    .unwrap();
+    let osc = Oscillator::from_duffing(&d);
+    let escape = 1.0 / 0.3f64.sqrt();
+    let mut c = FrcConfig::new(0.5, 1.5);
+    c.harmonics = Harmonics::Fixed(9);
+    c.backbone_points = 60;
+    let bb = tlp_surge::response::backbone_points(&osc, 25, &c, 1.5 * escape).unwrap();
+    // amplitudes k / 40 of the escape amplitude: the last is 39 / 40 (40 / 40 is the separatrix)
+    assert_eq!(bb.len(), 39);
+    let last = bb.last().unwrap();
+    assert!(
+        last.amplitude < 0.995 * escape && last.amplitude > 0.95 * escape,
+        "{last:?} escape {escape} ({} points)",
+        bb.len()
+    );
+    for b in &bb {
+        assert!(b.omega_exact.is_finite() && b.omega_exact > 0.0);
+        // HB (H = 25) against the period quadrature: to rounding, 7e-11 at 0.975 escape
+        let tol = if b.amplitude <= 0.95 * escape {
+            1e-12
+        } else {
+            1e-9
+        };
+        assert!(rel(b.omega, b.omega_exact) < tol, "{b:?}");
+    }
+    // the frequency falls towards 0 at the escape amplitude
+    assert!(last.omega_exact < 0.45, "{last:?}");
+    assert!(last.omega_exact < 0.5);
+}
+
+/// `--harmonics auto` compares curves point by point only when they have the same folds: the
+/// rows where the fold count changes are flagged (`comparable` false) with the change of the
+/// peaks (finite, never inf), and never stop the iteration.
+#[test]
+fn automatic_harmonics_flag_rows_whose_curves_are_not_comparable() {
+    let d = Duffing::new(DuffingParams::forced(1.0, 0.5, 1.0, 2.0).with_zeta(0.01)).unwrap();
+    let osc = Oscillator::from_duffing(&d);
+    let mut c = FrcConfig::new(0.1, 1.0);
+    c.harmonics = Harmonics::Auto { tol: 1e-2, max: 21 };
+    c.backbone_points = 0;
+    c.floquet_check = false;
+    let r = frequency_response(&osc, &c).unwrap();
+    let rows = &r.convergence;
+    assert!(rows.iter().all(|r| r.change.is_finite()), "{rows:?}");
+    // superharmonic resonances add folds as H grows: H = 3, 5, 7 differ from the H below
+    assert!(rows[..3].iter().all(|r| !r.comparable), "{rows:?}");
+    assert!(rows[3..].iter().all(|r| r.comparable), "{rows:?}");
+    let last = rows.last().unwrap();
+    assert!(last.change <= 1e-2 * r.peak.max_abs_x.max(1.0));
+    assert_eq!(r.harmonics, last.harmonics);
+}

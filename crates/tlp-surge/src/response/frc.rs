@@ -543,7 +543,7 @@ pub fn frequency_response<R: RestoringForce + Clone>(
 
 /// The backbone at `config.backbone_points` amplitudes from amax / points to `amax` [m], up
 /// to the largest amplitude with a free oscillation (a softening force's backbone stops below
-/// its escape amplitude).
+/// its escape amplitude, where the secant stiffness g(A) / A falls to 1 % of g'(0)).
 ///
 /// # Errors
 /// As [`hb_backbone_prefix`].
@@ -554,11 +554,23 @@ pub fn backbone<R: RestoringForce + Clone>(
     amax: f64,
 ) -> Result<Vec<BackbonePoint>, ResponseError> {
     let np = config.backbone_points;
-    // A softening force has free oscillations only below its escape amplitude: the backbone
-    // stops at the first amplitude without an exact free period (or where HB fails).
+    // A softening force has free oscillations only below its escape amplitude (where the
+    // potential stops rising): the backbone stops at the first amplitude A whose secant
+    // stiffness g(x) / x falls below 1 % of g'(0) somewhere on (0, A] (0.995 times the escape
+    // amplitude of a softening cubic: the period grows without bound at the separatrix), or
+    // without an exact free period, or where HB fails.
+    let g = &osc.restoring;
+    let k0 = g.tangent(0.0);
+    let oscillates = |a: f64| {
+        (1..=64).all(|j| {
+            let x = a * j as f64 / 64.0;
+            g.restoring(x) / x > 0.01 * k0
+        })
+    };
     let exact: Vec<(f64, f64)> = (1..=np)
         .map(|k| amax * k as f64 / np as f64)
-        .map(|a| (a, free_frequency(&osc.restoring, a, 200)))
+        .take_while(|&a| oscillates(a))
+        .map(|a| (a, free_frequency(g, a, 200)))
         .take_while(|(_, w)| w.is_finite() && *w > 0.0)
         .collect();
     let amps: Vec<f64> = exact.iter().map(|p| p.0).collect();
