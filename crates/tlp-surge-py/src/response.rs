@@ -1,5 +1,7 @@
 //! `response(...)`: the steady-state frequency-response curve by harmonic balance (the
-//! library's `response` module): curve, Hill stability, folds, peaks, backbone.
+//! library's `response` module): curve, Hill stability, folds, peaks, backbone, with a fixed H
+//! or `harmonics="auto"` (the convergence table), and optionally the time-domain sweeps, with
+//! the keys of the CLI's `--json` document.
 
 use crate::errors::invalid;
 use crate::platform::Platform;
@@ -8,9 +10,72 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use tlp_surge::eom::RestoringForce;
 use tlp_surge::model::TendonModel;
+use tlp_surge::response::sweep::{sweeps, SweepConfig, SweepPoint, Sweeps};
 use tlp_surge::response::{
     frequency_response, FrcConfig, FrequencyResponse, Harmonics, Oscillator, Parity, ResponseError,
 };
+
+/// Largest H tried by `harmonics="auto"` (as the CLI's `--harmonics auto`).
+const AUTO_MAX_HARMONICS: usize = 41;
+
+/// `harmonics`: an integer H or "auto".
+fn parse_harmonics(harmonics: &Bound<'_, PyAny>, tol: f64, parity: Parity) -> PyResult<Harmonics> {
+    if let Ok(s) = harmonics.extract::<String>() {
+        if s == "auto" {
+            return Ok(Harmonics::Auto {
+                tol,
+                max: if parity == Parity::Odd {
+                    AUTO_MAX_HARMONICS
+                } else {
+                    AUTO_MAX_HARMONICS - 1
+                },
+            });
+        }
+        return Err(invalid(format!(
+            "invalid harmonics = {s:?}: must be \"auto\" or an integer H >= 1"
+        )));
+    }
+    if harmonics.is_instance_of::<pyo3::types::PyBool>() {
+        return Err(invalid(
+            "invalid harmonics: must be \"auto\" or an integer H >= 1, not a bool".to_string(),
+        ));
+    }
+    match harmonics.extract::<i64>() {
+        Ok(h) if h >= 0 => Ok(Harmonics::Fixed(h as usize)),
+        Ok(h) => Err(invalid(format!(
+            "invalid harmonics = {h}: must be \"auto\" or an integer H >= 1"
+        ))),
+        Err(_) => Err(invalid(format!(
+            "invalid harmonics = {}: must be \"auto\" or an integer H >= 1",
+            harmonics
+                .repr()
+                .map(|r| r.to_string())
+                .unwrap_or_else(|_| "?".to_string())
+        ))),
+    }
+}
+
+/// The curve and, with `sweep`, the up and down sweeps (the GIL released by the caller).
+fn analyse<R: RestoringForce + Clone>(
+    osc: &Oscillator<R>,
+    config: &FrcConfig,
+    sweep: bool,
+) -> Result<(FrequencyResponse, Option<Sweeps>), ResponseError> {
+    let frc = frequency_response(osc, config)?;
+    let sw = if sweep {
+        let folds: Vec<f64> = frc.folds.iter().map(|f| f.omega).collect();
+        Some(sweeps(
+            osc,
+            config.omega0,
+            config.omega1,
+            &folds,
+            &SweepConfig::default(),
+        )?)
+    } else {
+        None
+    };
+    Ok((frc, sw))
+}
 
 /// The library's rule ([`tlp_surge::Error::is_usage`]): `InvalidParameterError` for invalid
 /// input, `TlpSurgeError` for a computation that failed.
@@ -22,9 +87,9 @@ fn response_error(e: ResponseError) -> PyErr {
 /// W in [omega_from, omega_to] rad/s, as a dict of arrays and lists.
 #[pyfunction]
 #[pyo3(signature = (
-    *, wn=None, eps=None, zeta=None, force=None, omega_from=0.5, omega_to=3.5, harmonics=13,
-    parity="odd", oversampling=None, backbone_points=60, floquet_check=true, platform=None,
-    tendon="paper"
+    *, wn=None, eps=None, zeta=None, force=None, omega_from=0.5, omega_to=3.5, harmonics=None,
+    tol=1e-10, parity="odd", oversampling=None, backbone_points=60, floquet_check=true,
+    sweep=false, platform=None, tendon="paper"
 ))]
 #[allow(clippy::too_many_arguments)]
 pub fn response<'py>(
@@ -35,11 +100,13 @@ pub fn response<'py>(
     force: Option<f64>,
     omega_from: f64,
     omega_to: f64,
-    harmonics: usize,
+    harmonics: Option<Bound<'py, PyAny>>,
+    tol: f64,
     parity: &str,
     oversampling: Option<usize>,
     backbone_points: usize,
     floquet_check: bool,
+    sweep: bool,
     platform: Option<PyRef<'py, Platform>>,
     tendon: &str,
 ) -> PyResult<Bound<'py, PyDict>> {
@@ -53,7 +120,10 @@ pub fn response<'py>(
         }
     };
     let mut config = FrcConfig::new(omega_from, omega_to);
-    config.harmonics = Harmonics::Fixed(harmonics);
+    config.harmonics = match &harmonics {
+        Some(h) => parse_harmonics(h, tol, parity)?,
+        None => Harmonics::Fixed(13),
+    };
     config.parity = parity;
     config.backbone_points = backbone_points;
     config.floquet_check = floquet_check;
@@ -96,10 +166,10 @@ pub fn response<'py>(
         // Non-polynomial restoring forces alias in the AFT: oversample (as the CLI will).
         config.oversampling = oversampling.unwrap_or(4);
         let osc = Oscillator::new(restoring, c, f).map_err(response_error)?;
-        let frc = py
-            .detach(|| frequency_response(&osc, &config))
+        let (frc, sw) = py
+            .detach(|| analyse(&osc, &config, sweep))
             .map_err(response_error)?;
-        return to_dict(py, frc);
+        return to_dict(py, frc, &config, sw);
     }
     let d = tlp_surge::eom::Duffing::new(tlp_surge::eom::DuffingParams {
         wn: wn.unwrap_or(1.0),
@@ -111,14 +181,66 @@ pub fn response<'py>(
     .map_err(crate::errors::to_py)?;
     config.oversampling = oversampling.unwrap_or(1);
     let osc = Oscillator::from_duffing(&d);
-    let frc = py
-        .detach(|| frequency_response(&osc, &config))
+    let (frc, sw) = py
+        .detach(|| analyse(&osc, &config, sweep))
         .map_err(response_error)?;
-    to_dict(py, frc)
+    to_dict(py, frc, &config, sw)
 }
 
-fn to_dict<'py>(py: Python<'py>, r: FrequencyResponse) -> PyResult<Bound<'py, PyDict>> {
+/// One sweep direction as arrays (the keys of the CLI's `sweeps.up` / `sweeps.down` entries).
+fn sweep_dict<'py>(py: Python<'py>, pts: &[SweepPoint]) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
+    let col = |f: &dyn Fn(&SweepPoint) -> f64| -> Vec<f64> { pts.iter().map(f).collect() };
+    d.set_item("omega", crate::array(py, col(&|p| p.omega)))?;
+    d.set_item("amp1", crate::array(py, col(&|p| p.amp1)))?;
+    d.set_item("max_abs_x", crate::array(py, col(&|p| p.max_abs_x)))?;
+    d.set_item("steady_change", crate::array(py, col(&|p| p.steady_change)))?;
+    let periods: Vec<i64> = pts.iter().map(|p| p.periods as i64).collect();
+    d.set_item("periods", PyArray1::from_vec(py, periods))?;
+    let steady: Vec<bool> = pts.iter().map(|p| p.steady).collect();
+    d.set_item("steady", PyArray1::from_vec(py, steady))?;
+    Ok(d)
+}
+
+fn to_dict<'py>(
+    py: Python<'py>,
+    r: FrequencyResponse,
+    config: &FrcConfig,
+    sw: Option<Sweeps>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    match config.harmonics {
+        Harmonics::Auto { tol, .. } => {
+            let rows = PyList::empty(py);
+            for row in &r.convergence {
+                rows.append((row.harmonics, row.change, row.comparable))?;
+            }
+            d.set_item("convergence", rows)?;
+            d.set_item("tol", tol)?;
+        }
+        _ => {
+            d.set_item("convergence", PyList::empty(py))?;
+            d.set_item("tol", py.None())?;
+        }
+    }
+    match sw {
+        Some(s) => {
+            let sd = PyDict::new(py);
+            sd.set_item("up", sweep_dict(py, &s.up)?)?;
+            sd.set_item("down", sweep_dict(py, &s.down)?)?;
+            let jumps = PyList::empty(py);
+            for j in &s.jumps {
+                jumps.append((j.direction, j.from_omega, j.to_omega))?;
+            }
+            sd.set_item("jumps", jumps)?;
+            sd.set_item("steady_tolerance", s.steady_tolerance)?;
+            sd.set_item("steady_tol", SweepConfig::default().steady_tol)?;
+            sd.set_item("max_periods", s.max_periods)?;
+            sd.set_item("unsteady", s.unsteady)?;
+            d.set_item("sweeps", sd)?;
+        }
+        None => d.set_item("sweeps", py.None())?,
+    }
     d.set_item("harmonics", r.harmonics)?;
     d.set_item(
         "parity",

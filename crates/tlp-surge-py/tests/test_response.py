@@ -84,3 +84,96 @@ def test_platform_paper_model_is_its_duffing_form(case_path) -> None:
 def test_response_errors(kwargs: dict, pattern: str) -> None:
     with pytest.raises(tlp_surge.InvalidParameterError, match=pattern):
         tlp_surge.response(**kwargs)
+
+
+NLVIB_CLI = [
+    "response", "--wn", "1", "--eps", "0.1", "--zeta", "0.025", "--force", "0.18",
+    "--from", "0.5", "--to", "1.6",
+]  # fmt: skip
+
+
+def test_auto_harmonics_mirror_the_cli(cli) -> None:
+    # The CLI's --harmonics auto --tol 1e-8 document is the oracle: same H, same table.
+    r = tlp_surge.response(**NLVIB, harmonics="auto", tol=1e-8)  # type: ignore[arg-type]
+    doc = cli.json(*NLVIB_CLI, "--tol", "1e-8")
+    assert r.harmonics == doc["harmonics"] == 11
+    assert r.tol == doc["tol"] == 1e-8
+    assert [c.harmonics for c in r.convergence] == [3, 5, 7, 9, 11]
+    for mine, theirs in zip(r.convergence, doc["convergence"]):
+        assert mine.harmonics == theirs["harmonics"]
+        assert mine.change == theirs["change"] and mine.comparable == theirs["comparable"]
+    assert r.convergence[-1].change <= 1e-8 * max(1.0, r.peak.max_abs_x)
+    assert all(c.change > 1e-8 for c in r.convergence[:-1])
+    assert r.peak.omega == doc["peak"]["omega"]
+    # a fixed H has no table
+    fixed = tlp_surge.response(**NLVIB, harmonics=11, backbone_points=0)  # type: ignore[arg-type]
+    assert fixed.convergence == () and fixed.tol is None and fixed.sweeps is None
+    assert fixed.peak.omega == pytest.approx(r.peak.omega, abs=1e-12)
+
+
+def test_sweeps_mirror_the_cli(cli) -> None:
+    r = tlp_surge.response(**NLVIB, harmonics=9, sweep=True, backbone_points=0)  # type: ignore[arg-type]
+    doc = cli.json(*NLVIB_CLI, "--harmonics", "9", "--sweep")["sweeps"]
+    s = r.sweeps
+    assert s is not None
+    for direction in ("up", "down"):
+        mine, theirs = getattr(s, direction), doc[direction]
+        assert mine.omega.shape == (len(theirs),)
+        for key in ("omega", "amp1", "max_abs_x", "steady_change"):
+            np.testing.assert_array_equal(getattr(mine, key), [p[key] for p in theirs])
+        np.testing.assert_array_equal(mine.periods, [p["periods"] for p in theirs])
+        np.testing.assert_array_equal(mine.steady, [p["steady"] for p in theirs])
+        assert mine.steady.all() and np.all(mine.steady_change <= s.steady_tolerance)
+    assert [(j.direction, j.from_omega, j.to_omega) for j in s.jumps] == [
+        (j["direction"], j["from_omega"], j["to_omega"]) for j in doc["jumps"]
+    ]
+    assert (s.steady_tolerance, s.steady_tol, s.max_periods, s.unsteady) == (
+        doc["steady_tolerance"],
+        doc["steady_tol"],
+        doc["max_periods"],
+        doc["unsteady"],
+    )
+    # up jumps at the up-sweep fold, down at the down-sweep fold, within 1e-3 wn
+    for j in s.jumps:
+        fold = next(f for f in r.folds if f.sweep == j.direction)
+        assert abs(j.from_omega - fold.omega) < 1e-3 and abs(j.to_omega - fold.omega) < 1e-3
+
+
+@pytest.mark.parametrize(
+    "kwargs,pattern",
+    [
+        (dict(harmonics="x"), r'invalid harmonics = "x": must be "auto" or an integer H >= 1'),
+        (dict(harmonics=-3), r"invalid harmonics = -3"),
+        (dict(harmonics=2.5), r"invalid harmonics = 2.5"),
+        (dict(harmonics=True), r"not a bool"),
+        (dict(harmonics=0), r"invalid harmonics = 0"),
+        (dict(harmonics="auto", tol=0.0), r"invalid tol = 0: must be a finite number > 0"),
+        (dict(harmonics="auto", tol=float("nan")), r"invalid tol = NaN"),
+        (dict(omega_to=float("inf")), r"invalid to = inf"),
+        (dict(force=float("nan")), r"invalid force = NaN"),
+        (dict(zeta=1.0), r"invalid zeta = 1"),
+    ],
+)
+def test_response_usage_errors_are_value_errors(kwargs: dict, pattern: str) -> None:
+    with pytest.raises(tlp_surge.InvalidParameterError, match=pattern) as e:
+        tlp_surge.response(**kwargs)
+    assert isinstance(e.value, ValueError)
+
+
+def test_response_failures_are_not_value_errors(cli) -> None:
+    # A tolerance below rounding: the computation fails on valid input (CLI exit status 1).
+    with pytest.raises(tlp_surge.TlpSurgeError) as e:
+        tlp_surge.response(**NLVIB, harmonics="auto", tol=1e-300, backbone_points=0)  # type: ignore[arg-type]
+    assert not isinstance(e.value, ValueError)
+    code, message = cli.error(*NLVIB_CLI, "--tol", "1e-300")
+    assert code == 1
+    assert message == "frequency response: " + str(e.value)
+
+
+def test_auto_and_sweeps_pickle() -> None:
+    r = tlp_surge.response(**NLVIB, harmonics="auto", tol=1e-6, sweep=True, backbone_points=0)  # type: ignore[arg-type]
+    back = pickle.loads(pickle.dumps(r))
+    assert back.convergence == r.convergence
+    assert back.sweeps is not None and r.sweeps is not None
+    np.testing.assert_array_equal(back.sweeps.up.amp1, r.sweeps.up.amp1)
+    assert back.sweeps.jumps == r.sweeps.jumps

@@ -76,6 +76,10 @@ __all__ = [
     "FrequencyResponse",
     "Fold",
     "ResponsePeak",
+    "ConvergenceRow",
+    "Sweep",
+    "SweepJump",
+    "Sweeps",
     "frequency",
     "table1",
     "free",
@@ -706,6 +710,69 @@ class ResponsePeak:
     """First-harmonic amplitude there [m]."""
 
 
+@dataclass(frozen=True)
+class ConvergenceRow:
+    """One row of the ``harmonics="auto"`` convergence table."""
+
+    harmonics: int
+    """H."""
+    change: float
+    """Largest change of amp1 and max|x| from H - 2 [m] (at the folds, the peaks and along the
+    curve; at the peaks only when ``comparable`` is false)."""
+    comparable: bool
+    """False when the curves at H and H - 2 differ in their folds (H is then not converged)."""
+
+
+@dataclass(frozen=True, eq=False)
+class Sweep:
+    """One quasi-static time-domain sweep (DOP853), in sweep order."""
+
+    omega: FloatArray
+    """Forcing frequency [rad/s]."""
+    amp1: FloatArray
+    """First-harmonic amplitude of the steady state [m]."""
+    max_abs_x: FloatArray
+    """max|x| of the steady state [m]."""
+    periods: NDArray[np.int64]
+    """Periods integrated at each frequency."""
+    steady_change: FloatArray
+    """Change |dx| + |dv| / W of the state over the last period integrated [m]."""
+    steady: NDArray[np.bool_]
+    """Whether the change met :attr:`Sweeps.steady_tolerance` within ``max_periods``."""
+
+
+@dataclass(frozen=True)
+class SweepJump:
+    """Where a sweep jumps."""
+
+    direction: str
+    """"up" or "down"."""
+    from_omega: float
+    """Last frequency before the jump [rad/s]."""
+    to_omega: float
+    """First frequency after it [rad/s]."""
+
+
+@dataclass(frozen=True, eq=False)
+class Sweeps:
+    """The up and down sweeps, their jumps and how steady they were (the CLI's ``sweeps``)."""
+
+    up: Sweep
+    """W0 to W1."""
+    down: Sweep
+    """W1 to W0."""
+    jumps: Tuple[SweepJump, ...]
+    """The jumps of both sweeps."""
+    steady_tolerance: float
+    """Steady when the change over one period is at most this [m]."""
+    steady_tol: float
+    """The same relative to the amplitude scale f / (c wn) [-]."""
+    max_periods: int
+    """Most periods integrated per frequency."""
+    unsteady: int
+    """Frequencies that did not settle within ``max_periods`` (flagged in ``steady``)."""
+
+
 @dataclass(frozen=True, eq=False)
 class FrequencyResponse:
     """A steady-state frequency-response curve by harmonic balance, in continuation order."""
@@ -746,6 +813,12 @@ class FrequencyResponse:
     """Largest |mu_Hill - mu_Floquet| over the curve, when checked."""
     stats: Tuple[int, int, int]
     """Continuation (accepted steps, rejected steps, Newton iterations)."""
+    convergence: Tuple[ConvergenceRow, ...]
+    """The convergence table of ``harmonics="auto"`` (empty for a fixed H)."""
+    tol: Optional[float]
+    """The tolerance of ``harmonics="auto"`` [m] (None for a fixed H)."""
+    sweeps: Optional[Sweeps]
+    """The time-domain sweeps (``sweep=True``), else None."""
 
 
 def response(
@@ -756,11 +829,13 @@ def response(
     force: Optional[float] = None,
     omega_from: float = 0.5,
     omega_to: float = 3.5,
-    harmonics: int = 13,
+    harmonics: Union[int, str] = 13,
+    tol: float = 1e-10,
     parity: str = "odd",
     oversampling: Optional[int] = None,
     backbone_points: int = 60,
     floquet_check: bool = True,
+    sweep: bool = False,
     platform: Optional[PlatformLike] = None,
     tendon: str = "paper",
 ) -> FrequencyResponse:
@@ -775,19 +850,26 @@ def response(
         force: forcing amplitude per unit mass f [m/s^2], non-zero (default 1).
         omega_from: start frequency W0 [rad/s], > 0.
         omega_to: end frequency W1 [rad/s], > W0.
-        harmonics: H, an odd integer in [1, 99] for parity "odd", any in [1, 99] for "all".
+        harmonics: H, an odd integer in [1, 99] for parity "odd", any in [1, 99] for "all";
+            or "auto": raise H (by 2 for "odd") until the amplitudes at the folds, the peaks
+            and along the curve change by at most ``tol`` max(1, peak max|x|) from H - 2 (at
+            most H = 41), and report the table in ``convergence``.
+        tol: the tolerance of ``harmonics="auto"`` [m], > 0.
         parity: "odd" (odd harmonics only) or "all".
         oversampling: AFT oversampling factor (default 1 for the cubic, exact; 4 for a
             platform's non-polynomial tendon force).
         backbone_points: backbone points (0: none).
         floquet_check: check every point's Hill multipliers against a Floquet integration.
+        sweep: also run quasi-static up and down sweeps in the time domain (DOP853), refined
+            near the folds, and report the jumps (``sweeps``).
         platform: a :class:`Platform` or case-file path (its exact tendon force, its wave force
             F / M and damping) instead of wn/eps/force.
         tendon: tendon model of ``platform``.
 
     Raises:
         InvalidParameterError: an invalid value.
-        TlpSurgeError: the continuation or Newton's method failed.
+        TlpSurgeError: the continuation or Newton's method failed, or ``harmonics="auto"``
+            did not meet ``tol`` by H = 41.
     """
     d = _native.response(
         wn=wn,
@@ -797,10 +879,12 @@ def response(
         omega_from=float(omega_from),
         omega_to=float(omega_to),
         harmonics=harmonics,
+        tol=float(tol),
         parity=parity,
         oversampling=oversampling,
         backbone_points=backbone_points,
         floquet_check=floquet_check,
+        sweep=sweep,
         platform=_platform(platform),
         tendon=tendon,
     )
@@ -820,12 +904,36 @@ def response(
     }
     stable = np.asarray(d.pop("stable"), dtype=np.bool_)
     stable.flags.writeable = False
+    sw = d.pop("sweeps")
     return FrequencyResponse(
         stable=stable,
+        convergence=tuple(ConvergenceRow(*r) for r in d.pop("convergence")),
+        sweeps=None if sw is None else _sweeps(sw),
         folds=tuple(Fold(**f) for f in d.pop("folds")),
         peak=ResponsePeak(*d.pop("peak")),
         peak_amp1=ResponsePeak(*d.pop("peak_amp1")),
         stats=tuple(d.pop("stats")),
         **arrays,
         **d,
+    )
+
+
+def _sweep(d: Dict[str, Any]) -> Sweep:
+    fields: Dict[str, Any] = {}
+    for k in ("omega", "amp1", "max_abs_x", "steady_change", "periods", "steady"):
+        a = np.asarray(d[k])
+        a.flags.writeable = False
+        fields[k] = a
+    return Sweep(**fields)
+
+
+def _sweeps(d: Dict[str, Any]) -> Sweeps:
+    return Sweeps(
+        up=_sweep(d["up"]),
+        down=_sweep(d["down"]),
+        jumps=tuple(SweepJump(*j) for j in d["jumps"]),
+        steady_tolerance=d["steady_tolerance"],
+        steady_tol=d["steady_tol"],
+        max_periods=d["max_periods"],
+        unsteady=d["unsteady"],
     )
