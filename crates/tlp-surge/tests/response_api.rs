@@ -706,3 +706,70 @@ fn automatic_harmonics_flag_rows_whose_curves_are_not_comparable() {
     assert!(last.change <= 1e-2 * r.peak.max_abs_x.max(1.0));
     assert_eq!(r.harmonics, last.harmonics);
 }
+
+/// Why the Hill matrix carries every harmonic even for an odd-only solution: the strongly
+/// forced hardening Duffing oscillator (wn = 1 rad/s, eps = 1, zeta = 0.05, f = 3 m/s²) has a
+/// band near W = 1 rad/s where its half-wave-symmetric orbit loses stability to an asymmetric
+/// one (a symmetry-breaking pitchfork: one real multiplier through +1 with no fold of the
+/// odd-only curve, so the odd-only Jacobian cannot see it). Hill's method flags the band, the
+/// Floquet integration agrees to 1e-10, and in the time domain a motion started 1e-6 m off the
+/// unstable orbit leaves the half-wave symmetry x(t + T/2) = -x(t).
+#[test]
+fn hill_with_all_harmonics_catches_the_symmetry_breaking_of_an_odd_orbit() {
+    let d = Duffing::new(DuffingParams::forced(1.0, 1.0, 3.0, 1.0).with_zeta(0.05)).unwrap();
+    let osc = Oscillator::from_duffing(&d);
+    let mut c = FrcConfig::new(0.7, 1.4);
+    c.harmonics = Harmonics::Fixed(25);
+    c.backbone_points = 0;
+    let r = frequency_response(&osc, &c).unwrap();
+    assert!(r.folds.is_empty(), "{:?}", r.folds);
+    let unstable: Vec<_> = r.curve.iter().filter(|p| !p.stable).collect();
+    assert!(unstable.len() >= 3, "{}", unstable.len());
+    for p in &unstable {
+        assert!(p.omega > 0.85 && p.omega < 1.06, "W = {}", p.omega);
+        let m = p.multipliers[0];
+        assert!(m[0] > 1.2 && m[1].abs() < 1e-12, "{m:?}");
+        assert!(p.floquet_difference.unwrap() < 1e-10);
+    }
+    let p = unstable
+        .iter()
+        .max_by(|a, b| a.multipliers[0][0].total_cmp(&b.multipliers[0][0]))
+        .unwrap();
+    let eq = SurgeEquation::new(*osc.restoring(), osc.damping(), osc.force(), p.omega).unwrap();
+    let period = TAU / p.omega;
+    let cfg = IntegratorConfig {
+        method: Method::Dop853,
+        rtol: 1e-11,
+        atol: 1e-13,
+        ..Default::default()
+    };
+    let symmetry_error = |s: State| {
+        let m = 128;
+        let grid = OutputGrid::new(period, period / m as f64).unwrap();
+        let sol = integrate(&eq, s, &grid, &cfg).unwrap();
+        let x = &sol.trajectory.x;
+        let amp = x.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        (0..m / 2)
+            .map(|j| (x[j] + x[j + m / 2]).abs())
+            .fold(0.0f64, f64::max)
+            / amp
+    };
+    // the HB orbit itself is half-wave symmetric
+    let on = State { x: p.x0, v: p.v0 };
+    assert!(symmetry_error(on) < 1e-8, "{}", symmetry_error(on));
+    // 200 periods later, the perturbed motion is not
+    let grid = OutputGrid::new(200.0 * period, period).unwrap();
+    let sol = integrate(
+        &eq,
+        State {
+            x: p.x0 + 1e-6,
+            v: p.v0,
+        },
+        &grid,
+        &cfg,
+    )
+    .unwrap();
+    let end = sol.trajectory.get(sol.trajectory.len() - 1);
+    let e = symmetry_error(State { x: end.x, v: end.v });
+    assert!(e > 0.05, "{e}");
+}
