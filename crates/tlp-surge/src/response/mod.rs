@@ -60,6 +60,32 @@
 //! - The backbone at H = 25 equals the exact elliptic frequency to 1e-14 (relative).
 //! - AFT: for the cubic N >= 4H + 1 samples make the projection exact (no aliasing); the
 //!   geometric and set-down forces are not polynomial, so use oversampling (the CLI takes 4).
+//!
+//! Further checks in `tests/response_api.rs`: the jump target of every fold equals, at H = 1,
+//! the third root of the amplitude equation (1e-11) and, at H = 13, the orbit found by shooting
+//! at the fold frequency (1e-9); the AFT of the cubic with 4H + 1 samples equals 8x
+//! oversampling to rounding; a system with wn = 0.25 rad/s has wn times the folds of the
+//! wn = 1 system (1e-12) and its sweeps jump within 1e-3 wn of them; a strongly forced Duffing
+//! oscillator (eps = 1, f = 3 m/s², zeta = 0.05) has a symmetry-breaking instability near W = 1
+//! rad/s with no fold, which the all-harmonic Hill matrix catches (Floquet agrees to 1e-10);
+//! the backbone of a softening force stops below its escape amplitude.
+//!
+//! # Errors
+//!
+//! [`ResponseError`] converts into [`crate::Error`]; [`ResponseError::is_usage`] tells invalid
+//! input (exit status 2 in the CLI, `InvalidParameterError` in Python; the message names the
+//! field, its value and the valid range) from a computation that failed on valid input (exit
+//! status 1, `TlpSurgeError`): Newton or the continuation did not converge, `--harmonics auto`
+//! did not reach its tolerance, an integration failed.
+//!
+//! # Limits
+//!
+//! - The sweeps are quasi-static only on a fine grid: with 12 uniform points over
+//!   [0.5, 1.6] wn the up-sweep of NLvib's example drops off the upper branch before the fold
+//!   (the CLI uses 150 points plus the refined bands).
+//! - A softening force's curve may pass its escape amplitude, where harmonic balance still
+//!   finds solutions that the time domain does not have; the Hill-Floquet difference in the
+//!   result (`max_floquet_difference`) then becomes large and says so.
 
 // Dense numerical kernels index several arrays with one loop variable.
 #![allow(clippy::needless_range_loop)]
