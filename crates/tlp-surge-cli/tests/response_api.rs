@@ -403,3 +403,41 @@ fn random_response_command_lines_never_panic_or_print_nan_inf_or_null() {
         "{n:?}"
     );
 }
+
+/// With --case, --force is F [N] (f = F / M in the equation) and amplitudes are in metres;
+/// without it the case's wave force is used. At small amplitudes (F = 10 and 20 kN give about
+/// 5 and 10 cm at W = 0.05 rad/s, where the tendons are nearly linear) doubling F doubles the
+/// amplitude.
+#[test]
+fn case_force_is_in_newtons() {
+    let base = [
+        "--case",
+        CASE,
+        "--zeta",
+        "0.05",
+        "--from",
+        "0.05",
+        "--to",
+        "0.1",
+        "--harmonics",
+        "5",
+    ];
+    let v0 = json(&base);
+    assert_eq!(v0["system"]["force_n"], 1.0e6); // the case's wave force
+    let run_with = |f: &'static str| {
+        let mut args = base.to_vec();
+        args.extend(["--force", f]);
+        json(&args)
+    };
+    let (v1, v2) = (run_with("1e4"), run_with("2e4"));
+    let s2 = &v2["system"];
+    assert_eq!(v1["system"]["force_n"], 1.0e4);
+    assert_eq!(s2["force_n"], 2.0e4);
+    let m = s2["mass_kg"].as_f64().unwrap();
+    assert!((s2["force"].as_f64().unwrap() - 2.0e4 / m).abs() <= 1e-15 * 2.0e4 / m);
+    assert_eq!(s2["units"]["amplitude"], "m");
+    let a1 = v1["curve"][0]["amp1"].as_f64().unwrap();
+    let a2 = v2["curve"][0]["amp1"].as_f64().unwrap();
+    assert!(a1 > 0.01 && a1 < 0.2, "{a1}");
+    assert!((a2 / a1 - 2.0).abs() < 2e-3, "{a1} {a2}");
+}
