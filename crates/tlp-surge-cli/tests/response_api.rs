@@ -330,8 +330,10 @@ fn no_null(v: &Value) -> bool {
 }
 
 /// Random `response` command lines (fixed seed; `RESPONSE_FUZZ_CASES` sets how many, default
-/// 150): no panic, an exit status in {0, 1, 2}, a message on every refusal, no NaN or inf in the
-/// output, and with `--json` one document without null.
+/// 40, a few seconds): no panic, an exit status in {0, 1, 2}, a message on every refusal, no NaN
+/// or inf in the output, and with `--json` one document without null. A bigger run:
+/// `RESPONSE_FUZZ_CASES=250 cargo test -p tlp-surge-cli --release --test response_api random`
+/// (about 6 minutes on 2 cores; 104 runs computed, 17 failed with exit 1, 129 refused).
 #[test]
 fn random_response_command_lines_never_panic_or_print_nan_inf_or_null() {
     let cases = std::env::var("RESPONSE_FUZZ_CASES")
