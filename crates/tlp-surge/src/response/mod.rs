@@ -60,6 +60,32 @@
 //! - The backbone at H = 25 equals the exact elliptic frequency to 1e-14 (relative).
 //! - AFT: for the cubic N >= 4H + 1 samples make the projection exact (no aliasing); the
 //!   geometric and set-down forces are not polynomial, so use oversampling (the CLI takes 4).
+//!
+//! Further checks in `tests/response_api.rs`: the jump target of every fold equals, at H = 1,
+//! the third root of the amplitude equation (1e-11) and, at H = 13, the orbit found by shooting
+//! at the fold frequency (1e-9); the AFT of the cubic with 4H + 1 samples equals 8x
+//! oversampling to rounding; a system with wn = 0.25 rad/s has wn times the folds of the
+//! wn = 1 system (1e-12) and its sweeps jump within 1e-3 wn of them; a strongly forced Duffing
+//! oscillator (eps = 1, f = 3 m/s², zeta = 0.05) has a symmetry-breaking instability near W = 1
+//! rad/s with no fold, which the all-harmonic Hill matrix catches (Floquet agrees to 1e-10);
+//! the backbone of a softening force stops below its escape amplitude.
+//!
+//! # Errors
+//!
+//! [`ResponseError`] converts into [`crate::Error`]; [`ResponseError::is_usage`] tells invalid
+//! input (exit status 2 in the CLI, `InvalidParameterError` in Python; the message names the
+//! field, its value and the valid range) from a computation that failed on valid input (exit
+//! status 1, `TlpSurgeError`): Newton or the continuation did not converge, `--harmonics auto`
+//! did not reach its tolerance, an integration failed.
+//!
+//! # Limits
+//!
+//! - The sweeps are quasi-static only on a fine grid: with 12 uniform points over
+//!   [0.5, 1.6] wn the up-sweep of NLvib's example drops off the upper branch before the fold
+//!   (the CLI uses 150 points plus the refined bands).
+//! - A softening force's curve may pass its escape amplitude, where harmonic balance still
+//!   finds solutions that the time domain does not have; the Hill-Floquet difference in the
+//!   result (`max_floquet_difference`) then becomes large and says so.
 
 // Dense numerical kernels index several arrays with one loop variable.
 #![allow(clippy::needless_range_loop)]
@@ -132,9 +158,43 @@ pub enum ResponseError {
         /// Requested tolerance.
         tol: f64,
     },
-    /// The time integration of a check (shooting, Floquet, sweep) failed.
+    /// The time integration of a check (shooting, Floquet, sweep) failed (the integrator's
+    /// error is in the message, so it is not also exposed as `source()`: an error chain shows
+    /// it once).
     #[error("time integration failed: {0}")]
-    Integrate(#[from] crate::solve::integrate::IntegrateError),
+    Integrate(crate::solve::integrate::IntegrateError),
+}
+
+impl From<crate::solve::integrate::IntegrateError> for ResponseError {
+    fn from(e: crate::solve::integrate::IntegrateError) -> Self {
+        ResponseError::Integrate(e)
+    }
+}
+
+impl ResponseError {
+    /// Whether the error is caused by the input (an invalid value: exit status 2 in the CLI,
+    /// `InvalidParameterError` in Python) rather than by a computation that failed on valid
+    /// input (Newton or the continuation did not converge, `--harmonics auto` did not meet its
+    /// tolerance, an integration failed: exit status 1). The rule of [`crate::Error::is_usage`].
+    ///
+    /// ```
+    /// use tlp_surge::response::{frequency_response, FrcConfig, Oscillator};
+    /// let osc = Oscillator::from_duffing(&tlp_surge::samples::nlvib_duffing());
+    /// let e = frequency_response(&osc, &FrcConfig::new(2.0, 1.0)).unwrap_err();
+    /// assert!(e.is_usage());
+    /// assert!(tlp_surge::Error::from(e).is_usage());
+    /// ```
+    pub fn is_usage(&self) -> bool {
+        use crate::solve::integrate::IntegrateError;
+        match self {
+            ResponseError::Invalid(_) => true,
+            ResponseError::Integrate(i) => matches!(
+                i,
+                IntegrateError::Invalid(_) | IntegrateError::SymplecticNeedsUndamped
+            ),
+            _ => false,
+        }
+    }
 }
 
 /// x'' + c x' + g(x) = f cos(W t): the oscillator whose periodic responses are sought, with any
@@ -163,7 +223,7 @@ impl<R: RestoringForce> Oscillator<R> {
     ///
     /// # Errors
     /// [`ResponseError::Invalid`] naming `damping` (finite, >= 0 1/s), `force` (finite) or
-    /// `wn` (g'(0) must be finite and > 0).
+    /// `wn^2` (g'(0) = wn² must be finite and > 0).
     pub fn new(restoring: R, damping: f64, force: f64) -> Result<Self, ResponseError> {
         if !(damping.is_finite() && damping >= 0.0) {
             return Err(
@@ -174,9 +234,9 @@ impl<R: RestoringForce> Oscillator<R> {
         let k0 = restoring.tangent(0.0);
         if !(k0.is_finite() && k0 > 0.0) {
             return Err(InvalidParameter::new(
-                "wn",
-                k0.sqrt(),
-                "a finite number > 0 rad/s (g'(0) = wn² > 0)",
+                "wn^2",
+                k0,
+                "a finite number > 0 rad²/s² (the tangent stiffness per unit mass g'(0))",
             )
             .into());
         }
