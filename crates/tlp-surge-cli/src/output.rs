@@ -193,6 +193,26 @@ impl OutputDir {
         fs::write(&path, bytes).with_context(|| format!("writing {}", path.display()))
     }
 
+    /// Writes one file (relative name) into the staging folder through a buffered writer, so
+    /// that a large table is streamed to disk instead of being built in memory first: `fill`
+    /// writes the contents (e.g. with a [`CsvWriter`]).
+    pub fn write_with(
+        &self,
+        name: &str,
+        fill: impl FnOnce(&mut dyn io::Write) -> io::Result<()>,
+    ) -> Result<()> {
+        let path = self.staging.join(name);
+        if let Some(dir) = path.parent() {
+            fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+        }
+        let file =
+            fs::File::create(&path).with_context(|| format!("creating {}", path.display()))?;
+        let mut writer = io::BufWriter::with_capacity(1 << 16, file);
+        fill(&mut writer)
+            .and_then(|()| io::Write::flush(&mut writer))
+            .with_context(|| format!("writing {}", path.display()))
+    }
+
     /// Moves the finished folder into place in one atomic step (see the module documentation),
     /// re-checking the target first.
     ///
@@ -590,6 +610,33 @@ impl Csv {
     /// The CSV text.
     pub fn into_string(self) -> String {
         self.text
+    }
+}
+
+/// A CSV table streamed to a writer, row by row, formatted as [`Csv`] formats it (a header
+/// line, then numbers by [`format_number`]).
+pub struct CsvWriter<'a> {
+    out: &'a mut dyn io::Write,
+}
+
+impl<'a> CsvWriter<'a> {
+    /// Writes the header line (column names with their units).
+    pub fn new(out: &'a mut dyn io::Write, header: &[&str]) -> io::Result<Self> {
+        writeln!(out, "{}", header.join(","))?;
+        Ok(Self { out })
+    }
+
+    /// Writes a row of numbers (an empty cell for a non-finite one, as [`format_number`]).
+    pub fn row(&mut self, values: &[f64]) -> io::Result<()> {
+        for (i, v) in values.iter().enumerate() {
+            if i > 0 {
+                self.out.write_all(b",")?;
+            }
+            if v.is_finite() {
+                write!(self.out, "{v}")?;
+            }
+        }
+        self.out.write_all(b"\n")
     }
 }
 

@@ -10,7 +10,7 @@ fn cmd() -> Command {
 
 #[test]
 fn a_record_beyond_half_the_physical_memory_is_refused_up_front() {
-    // 5e8 samples x (8 methods x 32 B + 224 B) = 240 GB, on any machine below 480 GB.
+    // 5e8 samples x (8 methods x 32 B + 24 B) + 8 MB = 140 GB, on any machine below 280 GB.
     let out = cmd()
         .args(["free", "--duration", "5e6", "--json"])
         .timeout(std::time::Duration::from_secs(10))
@@ -20,7 +20,7 @@ fn a_record_beyond_half_the_physical_memory_is_refused_up_front() {
     assert!(out.stdout.is_empty());
     let err = String::from_utf8_lossy(&out.stderr);
     for part in [
-        "8 methods x 500000001 samples: about 240 GB",
+        "8 methods x 500000001 samples: about 140 GB",
         "more than half the physical memory",
         "--duration",
         "--output-dt",
@@ -49,7 +49,7 @@ fn max_samples_sets_the_limit() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(
         err.contains("10001 samples per method, more than --max-samples = 10000")
-            && err.contains("1 method x 10001 samples: about 2.56 MB"),
+            && err.contains("1 method x 10001 samples: about 8.56 MB"),
         "{err}"
     );
     let ok = cmd()

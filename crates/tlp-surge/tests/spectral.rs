@@ -8,7 +8,8 @@ use proptest::test_runner::{FileFailurePersistence, RngSeed};
 use std::f64::consts::{PI, TAU};
 use tlp_surge::solve::{CosineSeries, OutputGrid, Response, Term, Trajectory};
 use tlp_surge::spectral::{
-    find_peaks, Peak, Peaks, Procedure, SpectralError, Spectrum, SpectrumAnalyzer, Window,
+    fft_length, find_peaks, Peak, Peaks, Procedure, SpectralError, Spectrum, SpectrumAnalyzer,
+    Window,
 };
 
 /// Tolerances, in one place.
@@ -108,15 +109,22 @@ fn rel(a: f64, b: f64) -> f64 {
 fn fft_matches_naive_dft_even_and_odd_lengths_both_windows() {
     let mut rng = Rng(20140912);
     let dt = 0.07;
-    for n in [4, 5, 6, 7, 16, 17, 100, 101, 243, 256, 257, 1000, 1001] {
+    // Odd lengths: the spectrum is that of the first n - 1 samples (module doc, "Which samples
+    // the FFT uses"). 2018 = 2 x 1009 (prime half: one DFT of 1009), 4002 = 2 x 3 x 23 x 29
+    // (split 29 x 69), 1000 (split 20 x 25).
+    for n in [
+        4, 5, 6, 7, 16, 17, 100, 101, 243, 256, 257, 1000, 1001, 2018, 4002,
+    ] {
         let x = rng.series(n);
+        let used = if n % 2 == 0 { n } else { n - 1 };
+        assert_eq!(fft_length(n), used);
         for window in [Window::Rectangular, Window::Hann] {
             let mut analyzer = SpectrumAnalyzer::new();
             let s = analyzer.amplitude_spectrum(&x, dt, window).unwrap();
-            let reference = naive_amplitude(&x, window);
-            assert_eq!(s.len(), n / 2 + 1);
+            let reference = naive_amplitude(&x[..used], window);
+            assert_eq!(s.len(), used / 2 + 1);
             assert_eq!(s.window, window);
-            assert_relative_eq!(s.resolution, TAU / (n as f64 * dt), max_relative = 1e-15);
+            assert_relative_eq!(s.resolution, TAU / (used as f64 * dt), max_relative = 1e-15);
             let scale = reference.iter().fold(0.0_f64, |m, a| m.max(*a));
             for (k, (&got, &want)) in s.amplitude.iter().zip(&reference).enumerate() {
                 assert!(
@@ -134,7 +142,9 @@ fn on_bin_tone_reads_its_amplitude_exactly_and_dc_nyquist_are_not_doubled() {
     let mut analyzer = SpectrumAnalyzer::new();
     for (n, k) in [(1000, 37), (999, 37), (64, 1), (65, 31)] {
         let dt = 0.1;
-        let w = k as f64 * TAU / (n as f64 * dt);
+        // On a bin of the samples the FFT uses (all of them, or all but the last for odd n).
+        let used = if n % 2 == 0 { n } else { n - 1 };
+        let w = k as f64 * TAU / (used as f64 * dt);
         let x = tone(n, dt, &[(w, 1.7, 0.4)]);
         for window in [Window::Rectangular, Window::Hann] {
             let s = analyzer.amplitude_spectrum(&x, dt, window).unwrap();
@@ -178,12 +188,15 @@ fn parseval_rectangular() {
         let s = analyzer
             .amplitude_spectrum(&x, 0.01, Window::Rectangular)
             .unwrap();
-        let mean_square = x.iter().map(|v| v * v).sum::<f64>() / n as f64;
+        // Over the samples the FFT uses (an odd record drops its last), always an even count.
+        let used = fft_length(n);
+        assert_eq!(used, n - n % 2);
+        let mean_square = x[..used].iter().map(|v| v * v).sum::<f64>() / used as f64;
         let last = s.len() - 1;
         let mut sum = s.amplitude[0].powi(2);
         for k in 1..=last {
             let a2 = s.amplitude[k].powi(2);
-            sum += if n % 2 == 0 && k == last {
+            sum += if used % 2 == 0 && k == last {
                 a2
             } else {
                 0.5 * a2
@@ -861,7 +874,8 @@ fn plans_are_reused_across_lengths() {
     let other = analyzer.amplitude_spectrum(&y, 0.1, Window::Hann).unwrap();
     let again = analyzer.amplitude_spectrum(&x, 0.1, Window::Hann).unwrap();
     assert_eq!(first, again);
-    assert_eq!(analyzer.cached_lengths(), vec![777, 1000]);
+    // Plans are kept per FFT length: 777 samples use their first 776 (776 / 2 = 4 x 97).
+    assert_eq!(analyzer.cached_lengths(), vec![776, 1000]);
     let fresh = SpectrumAnalyzer::new()
         .amplitude_spectrum(&y, 0.1, Window::Hann)
         .unwrap();
@@ -908,9 +922,12 @@ proptest! {
     ) {
         // Bins 1..=top: below Nyquist and, for the Hann window, clear of the
         // negative-frequency image (bin n - k is next to bin k when k = (n - 1) / 2).
-        let top = n / 2 - 1;
+        // On a bin of the samples the FFT uses (all but the last one for odd n).
+        let used = n - n % 2;
+        prop_assert_eq!(fft_length(n), used);
+        let top = used / 2 - 1;
         let k = 1 + ((top - 1) as f64 * kfrac).round() as usize;
-        let w = k as f64 * TAU / (n as f64 * dt);
+        let w = k as f64 * TAU / (used as f64 * dt);
         let x = tone(n, dt, &[(w, amp, phase)]);
         let window = if hann_window { Window::Hann } else { Window::Rectangular };
         let mut analyzer = SpectrumAnalyzer::new();

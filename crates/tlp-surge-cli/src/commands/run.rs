@@ -3,7 +3,7 @@
 use super::{fmt, print_json};
 use crate::args::{ForcedArgs, FreeArgs, RunArgs};
 use crate::numeric::show;
-use crate::output::{Csv, OutputDir, TextTable};
+use crate::output::{CsvWriter, OutputDir, TextTable};
 use crate::UsageError;
 use anyhow::{Context, Result};
 use serde_json::{json, Map, Value};
@@ -19,6 +19,22 @@ use tlp_surge::spectral::{Procedure, SpectrumAnalyzer, Window};
 
 use super::checks::{self, Named};
 use super::platform::PhysicalCase;
+
+/// `println!` into a String (the text report is rendered before the output folder is written,
+/// which may free the trajectories).
+macro_rules! outln {
+    ($o:expr, $($t:tt)*) => {{
+        $o.push_str(&format!($($t)*));
+        $o.push('\n');
+    }};
+}
+
+/// `print!` into a String.
+macro_rules! out {
+    ($o:expr, $($t:tt)*) => {
+        $o.push_str(&format!($($t)*))
+    };
+}
 
 /// Which kind of run.
 #[derive(Clone, Copy, PartialEq, Eq)]
@@ -323,18 +339,21 @@ fn execute(
     // The last guard: no number that floating point could not hold is printed or written.
     crate::numeric::no_null(&summary, &inputs)?;
 
+    // The text report first: writing the folder frees the trajectories as it goes.
+    let text = (!run.json).then(|| render_text(&analysis, &config, kind, reference, &at, case));
     if let Some(out) = out {
-        write_outputs(&out, &analysis, &summary, procedure, case)?;
+        write_outputs(&out, analysis, &summary, procedure, case)?;
         let path = out.commit()?;
         if !run.json {
             eprintln!("wrote {}", path.display());
         }
     }
-    if run.json {
-        print_json(&summary)
-    } else {
-        print_text(&analysis, &config, kind, reference, &at, case);
-        Ok(())
+    match text {
+        Some(text) => {
+            print!("{text}");
+            Ok(())
+        }
+        None => print_json(&summary),
     }
 }
 
@@ -537,31 +556,34 @@ fn model_comparison(
     out
 }
 
-fn print_text(
+fn render_text(
     analysis: &Analysis,
     config: &AnalysisConfig,
     kind: Kind,
     reference: Solver,
     at: &[f64],
     case: Option<&PhysicalCase>,
-) {
+) -> String {
+    let mut o = String::new();
     let d = &analysis.duffing;
     match kind {
-        Kind::Free => println!(
+        Kind::Free => outln!(
+            o,
             "Free vibration: wn = {} rad/s, eps = {}, zeta = {}, x(0) = {} m, x'(0) = {} m/s",
             show(d.wn()), show(d.eps()), show(d.zeta()), show(analysis.initial.x), show(analysis.initial.v)
         ),
-        Kind::Forced => println!(
+        Kind::Forced => outln!(
+            o,
             "Forced vibration: wn = {} rad/s, eps = {}, zeta = {}, f = {} m/s^2, W = {} rad/s, x(0) = {} m, x'(0) = {} m/s",
             show(d.wn()), show(d.eps()), show(d.zeta()), show(d.force()), show(d.omega()),
             show(analysis.initial.x), show(analysis.initial.v)
         ),
     }
     if let Some(case) = case {
-        println!("{}", case.describe());
+        outln!(o, "{}", case.describe());
         let rows = model_comparison(case, analysis, config);
         if !rows.is_empty() {
-            println!("\nTendon model comparison (DOP853 on each model's exact force, same initial state):");
+            outln!(o, "\nTendon model comparison (DOP853 on each model's exact force, same initial state):");
             let mut t = TextTable::new(&[
                 "model",
                 "k3 [N/m^3]",
@@ -581,20 +603,25 @@ fn print_text(
                     format!("{:.6e}", g("max_rise")),
                 ]);
             }
-            print!("{}", t.render());
+            out!(o, "{}", t.render());
         }
     }
     if let Some(h) = &analysis.hpm {
-        println!("HPM perturbed frequency alpha = {} rad/s", fmt(h.alpha, 10));
+        outln!(
+            o,
+            "HPM perturbed frequency alpha = {} rad/s",
+            fmt(h.alpha, 10)
+        );
         if kind == Kind::Forced && h.roots.len() > 1 {
             let roots: Vec<String> = h.roots.iter().map(|r| fmt(*r, 6)).collect();
-            println!(
+            outln!(
+                o,
                 "  all roots of the frequency condition: {}",
                 roots.join(", ")
             );
         }
     }
-    println!();
+    o.push('\n');
     let mut header = vec![
         "method",
         "x peak [rad/s]",
@@ -632,13 +659,13 @@ fn print_text(
         }
         t.row(row);
     }
-    print!("{}", t.render());
+    out!(o, "{}", t.render());
     for m in &analysis.methods {
         for n in &m.notes {
-            println!("note: {n}");
+            outln!(o, "note: {n}");
         }
     }
-    println!("\nSamples:");
+    outln!(o, "\nSamples:");
     let mut s = TextTable::new(&["method", "t [s]", "x [m]", "v [m/s]", "a [m/s^2]"]);
     for m in &analysis.methods {
         for &time in at {
@@ -653,10 +680,10 @@ fn print_text(
             }
         }
     }
-    print!("{}", s.render());
+    out!(o, "{}", s.render());
     let rows = compare_peaks(analysis, reference, 2, 0.1 * d.wn());
     if !rows.is_empty() {
-        println!("\nPeaks against {reference} (percent difference = 100 (method - reference) / reference):");
+        outln!(o, "\nPeaks against {reference} (percent difference = 100 (method - reference) / reference):");
         let mut c = TextTable::new(&[
             "quantity",
             "ref peak [rad/s]",
@@ -679,18 +706,23 @@ fn print_text(
                     .map_or("-".into(), |v| format!("{v:+.3}%")),
             ]);
         }
-        print!("{}", c.render());
+        out!(o, "{}", c.render());
     }
+    o
 }
 
+/// Writes series.csv, spectra.csv and summary.json into the staging folder. Both tables are
+/// streamed to their files (no text of the whole table in memory), and each trajectory column
+/// is freed as soon as it has been written and its spectrum taken, so that the peak memory of
+/// this step stays below that of the analysis (see `report::memory`): the spectra keep only
+/// their amplitude columns (4 bytes per sample each) until spectra.csv is written.
 fn write_outputs(
     out: &OutputDir,
-    analysis: &Analysis,
+    mut analysis: Analysis,
     summary: &Value,
     procedure: Procedure,
     case: Option<&PhysicalCase>,
 ) -> Result<()> {
-    let first = &analysis.methods[0].trajectory;
     let mut header = vec!["t [s]".to_string()];
     for m in &analysis.methods {
         let n = m.solver.name();
@@ -702,53 +734,66 @@ fn write_outputs(
         }
     }
     let refs: Vec<&str> = header.iter().map(String::as_str).collect();
-    let mut series = Csv::new(&refs);
     let mut row = Vec::with_capacity(header.len());
-    for k in 0..first.len() {
-        row.clear();
-        row.push(first.t[k]);
-        for m in &analysis.methods {
-            row.extend([m.trajectory.x[k], m.trajectory.v[k], m.trajectory.a[k]]);
-            if let Some(c) = case {
-                row.push(c.tension(m.trajectory.x[k]));
+    out.write_with("series.csv", |w| {
+        let mut series = CsvWriter::new(w, &refs)?;
+        let first = &analysis.methods[0].trajectory;
+        for k in 0..first.len() {
+            row.clear();
+            row.push(first.t[k]);
+            for m in &analysis.methods {
+                row.extend([m.trajectory.x[k], m.trajectory.v[k], m.trajectory.a[k]]);
+                if let Some(c) = case {
+                    row.push(c.tension(m.trajectory.x[k]));
+                }
             }
+            series.row(&row)?;
         }
-        series.row(&row);
-    }
-    out.write("series.csv", series.into_string())?;
+        Ok(())
+    })?;
 
     let window = match procedure {
         Procedure::Paper => Window::Rectangular,
         _ => Window::Hann,
     };
     let mut analyzer = SpectrumAnalyzer::new();
-    let mut spectra = Vec::new();
+    let mut columns: Vec<Vec<f64>> = Vec::new();
+    let mut resolution = 0.0;
     let mut header = vec!["omega [rad/s]".to_string()];
-    for m in &analysis.methods {
+    for m in &mut analysis.methods {
         let n = m.solver.name();
-        let tr = &m.trajectory;
+        let tr = &mut m.trajectory;
+        tr.t = Vec::new();
+        let dt = tr.output_dt;
         for (q, unit, data) in [
-            ("x", "m", &tr.x),
-            ("v", "m/s", &tr.v),
-            ("a", "m/s^2", &tr.a),
+            ("x", "m", &mut tr.x),
+            ("v", "m/s", &mut tr.v),
+            ("a", "m/s^2", &mut tr.a),
         ] {
-            spectra.push(
-                analyzer
-                    .amplitude_spectrum(data, tr.output_dt, window)
-                    .context("spectrum for spectra.csv")?,
-            );
+            let data = std::mem::take(data);
+            let spectrum = analyzer
+                .amplitude_spectrum(&data, dt, window)
+                .context("spectrum for spectra.csv")?;
+            drop(data);
+            resolution = spectrum.resolution;
+            columns.push(spectrum.amplitude);
             header.push(format!("{n} {q} amplitude [{unit}]"));
         }
     }
+    drop(analyzer);
+    drop(analysis);
     let refs: Vec<&str> = header.iter().map(String::as_str).collect();
-    let mut csv = Csv::new(&refs);
-    for k in 0..spectra[0].omega.len() {
-        row.clear();
-        row.push(spectra[0].omega[k]);
-        row.extend(spectra.iter().map(|s| s.amplitude[k]));
-        csv.row(&row);
-    }
-    out.write("spectra.csv", csv.into_string())?;
+    out.write_with("spectra.csv", |w| {
+        let mut csv = CsvWriter::new(w, &refs)?;
+        for k in 0..columns[0].len() {
+            row.clear();
+            // The bin frequencies as Spectrum::omega holds them.
+            row.push(k as f64 * resolution);
+            row.extend(columns.iter().map(|c| c[k]));
+            csv.row(&row)?;
+        }
+        Ok(())
+    })?;
     out.write(
         "summary.json",
         serde_json::to_string_pretty(summary)? + "\n",

@@ -2,12 +2,20 @@
 //! machine can be refused up front instead of failing an allocation after minutes.
 //!
 //! An [`Analysis`](super::Analysis) keeps one [`Trajectory`](crate::solve::Trajectory) per
-//! method: t, x, v and a, 32 bytes per output sample. The spectra of a record work on
-//! full-length buffers (window, FFT input and output, amplitudes), reused from one spectrum to
-//! the next; their size depends on the FFT length: measured peak 39 bytes per sample for
-//! 1,000,000 samples (a smooth length, mixed radix) and 214 bytes per sample for 1,000,001
-//! (a large prime factor: Bluestein's algorithm, with an inner FFT of the next power of two
-//! of twice the length). The estimate takes the larger.
+//! method: t, x, v and a, 32 bytes per output sample. The spectra of a record reuse two FFT
+//! buffers of 8 bytes per sample each (whatever the prime factors of the length: see
+//! [`crate::spectral`], "Which samples the FFT uses") and one spectrum at a time (4 bytes per
+//! sample for the accurate procedure's amplitudes, 8 for a [`Spectrum`](crate::spectral::Spectrum)
+//! with its frequencies): [`SPECTRUM_BYTES_PER_SAMPLE`] = 24 in all, once, not per method.
+//! The CLI streams its CSV files and frees each trajectory column once written and
+//! transformed, so writing an output folder needs no more than the analysis. On top comes the
+//! process itself, [`PROCESS_BYTES`].
+//!
+//! Measured peak resident memory of whole `tlp-surge free` processes
+//! (`bench/memory-per-sample.sh`, with and without `--out`): 58 MB for one method and 283 MB
+//! for eight at 1,000,000 samples, the same at 1,000,001 (58 and 35 bytes per sample per
+//! method kept); the estimate says 64 and 288 MB. `tests/memory.rs` asserts the heap peak of
+//! the library path with a counting allocator.
 //!
 //! ```
 //! use tlp_surge::report::memory::AnalysisMemory;
@@ -15,8 +23,8 @@
 //! let grid = OutputGrid::new(1e4, 0.01).unwrap(); // 1,000,001 samples
 //! let m = AnalysisMemory::new(&grid, 8);
 //! assert_eq!(m.samples, 1_000_001);
-//! assert_eq!(m.bytes(), 1_000_001 * (8 * 32 + 224));
-//! assert!(m.to_string().starts_with("8 methods x 1000001 samples: about 480 MB"));
+//! assert_eq!(m.bytes(), 1_000_001 * (8 * 32 + 24) + 8_000_000);
+//! assert!(m.to_string().starts_with("8 methods x 1000001 samples: about 288 MB"));
 //! ```
 
 use crate::solve::OutputGrid;
@@ -26,9 +34,13 @@ use std::fmt;
 /// Bytes kept per output sample and method: t, x, v, a as f64.
 pub const TRAJECTORY_BYTES_PER_SAMPLE: u64 = 32;
 
-/// Working memory of the spectra per output sample, an upper bound over FFT lengths (measured
-/// 214 bytes for a Bluestein length, 39 for a smooth one; see the module doc).
-pub const SPECTRUM_BYTES_PER_SAMPLE: u64 = 224;
+/// Working memory of the spectra per output sample, once per analysis: two FFT buffers (16
+/// bytes) and one spectrum (8 bytes; see the module doc).
+pub const SPECTRUM_BYTES_PER_SAMPLE: u64 = 24;
+
+/// The process without its records (code, stack, allocator, plans): measured 6.1 to 6.5 MB of
+/// resident memory for short `tlp-surge free` runs, rounded up.
+pub const PROCESS_BYTES: u64 = 8_000_000;
 
 /// The memory an analysis of `methods` methods on a grid will need.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -48,10 +60,11 @@ impl AnalysisMemory {
         }
     }
 
-    /// Estimated peak bytes: `samples * (32 * methods + 224)`.
+    /// Estimated peak bytes: `samples * (32 * methods + 24) + 8 MB`.
     pub fn bytes(&self) -> u64 {
         self.samples
             .saturating_mul(TRAJECTORY_BYTES_PER_SAMPLE * self.methods + SPECTRUM_BYTES_PER_SAMPLE)
+            .saturating_add(PROCESS_BYTES)
     }
 }
 
@@ -60,13 +73,14 @@ impl fmt::Display for AnalysisMemory {
         write!(
             f,
             "{} method{} x {} samples: about {} ({} B per sample per method kept + {} B per \
-             sample for the spectra)",
+             sample for the spectra + {} for the process)",
             self.methods,
             if self.methods == 1 { "" } else { "s" },
             self.samples,
             human_bytes(self.bytes()),
             TRAJECTORY_BYTES_PER_SAMPLE,
-            SPECTRUM_BYTES_PER_SAMPLE
+            SPECTRUM_BYTES_PER_SAMPLE,
+            human_bytes(PROCESS_BYTES)
         )
     }
 }

@@ -34,7 +34,8 @@ pub struct SpectralSettings {
 
 impl SpectralSettings {
     fn new(procedure: Procedure, record: f64, output_dt: f64, heun_dt: f64) -> Self {
-        let n = (record / output_dt).round() + 1.0;
+        let samples = (record / output_dt).round() as usize + 1;
+        let n = crate::spectral::fft_length(samples) as f64;
         Self {
             procedure,
             record,
@@ -621,7 +622,7 @@ pub fn paper_results(mut progress: impl FnMut(&str)) -> Result<PaperResults, Err
         let hpm_head = head(hpm_tr, record);
         let hpm_pap =
             analyzer.series_peaks(&hpm_head.x, hpm_head.output_dt, Procedure::Paper, 1)?;
-        let n = first.len() as f64;
+        let n = crate::spectral::fft_length(first.len()) as f64;
         bins.push(BinReading {
             record,
             resolution: 2.0 * std::f64::consts::PI / (n * first.output_dt),

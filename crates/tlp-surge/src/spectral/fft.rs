@@ -1,20 +1,22 @@
 //! The FFT wrapper: one-sided amplitude spectra with cached plans and buffers.
 
+use super::real_dft::{fft_length, RealDft};
 use super::{SpectralError, Window};
 use crate::error::positive;
 use realfft::num_complex::Complex;
-use realfft::{RealFftPlanner, RealToComplex};
+use rustfft::FftPlanner;
 use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
 use std::fmt;
-use std::sync::Arc;
 
 /// Fewest samples accepted by [`SpectrumAnalyzer::amplitude_spectrum`].
 pub const MIN_SAMPLES: usize = 4;
 
 /// A one-sided amplitude spectrum (not a PSD), frequency in rad/s.
 ///
-/// For a record of N samples spaced dt, bin k (k = 0..=N/2, integer division) is at
+/// It is the spectrum of the first N = [`fft_length`]`(len)` samples of a record of `len`
+/// samples (all of them for most even lengths, all but the last for odd ones: see the module
+/// doc of [`crate::spectral`]). For those N samples spaced dt, bin k (k = 0..=N/2) is at
 /// `omega[k] = k * resolution`, `resolution = 2 pi / (N dt)` rad/s, and
 /// `amplitude[k] = c_k |X_k| / (N G)`, where `X_k = sum_n w_n x_n exp(-i 2 pi k n / N)`, w the
 /// window, G its coherent gain ([`Window::coherent_gain`]) and `c_k = 2` except `c_0 = 1` and, for
@@ -26,8 +28,8 @@ pub struct Spectrum {
     pub omega: Vec<f64>,
     /// One-sided amplitude per bin [unit of the series], window-corrected by the coherent gain.
     pub amplitude: Vec<f64>,
-    /// Bin spacing [rad/s]: `2 pi / (N dt)`, with N dt the DFT period (one dt more than the span
-    /// from the first to the last sample).
+    /// Bin spacing [rad/s]: `2 pi / (N dt)`, with N = [`fft_length`] of the record and N dt the
+    /// DFT period (one dt more than the span from the first to the N-th sample).
     pub resolution: f64,
     /// The window that was applied.
     pub window: Window,
@@ -45,20 +47,11 @@ impl Spectrum {
     }
 }
 
-/// Plan and buffers for one record length.
-struct Plan {
-    fft: Arc<dyn RealToComplex<f64>>,
-    input: Vec<f64>,
-    output: Vec<Complex<f64>>,
-    scratch: Vec<Complex<f64>>,
-    hann: Option<Vec<f64>>,
-    /// The weights of the accurate procedure's least-squares fit (`fit::hann_weights`).
-    fit_weights: Option<Vec<f64>>,
-}
-
-/// Computes amplitude spectra, caching one realfft plan, one Hann window and the FFT buffers per
-/// record length ("plan once, reuse", as RustFFT's `FftPlanner`). The cache grows with each new
-/// length and is kept for the analyser's life.
+/// Computes amplitude spectra, caching the plans and the two FFT buffers per FFT length ("plan
+/// once, reuse", as RustFFT's `FftPlanner`): 16 bytes per sample of that length, reused by
+/// every spectrum of that length (the Hann window is computed on the fly, not stored). The
+/// cache grows with each new length and is kept for the analyser's life; drop the analyser to
+/// free it.
 ///
 /// ```
 /// use tlp_surge::spectral::{SpectrumAnalyzer, Window};
@@ -72,8 +65,8 @@ struct Plan {
 /// assert!((s.amplitude[5] - 2.0).abs() < 1e-12);
 /// ```
 pub struct SpectrumAnalyzer {
-    planner: RealFftPlanner<f64>,
-    plans: HashMap<usize, Plan>,
+    planner: FftPlanner<f64>,
+    plans: HashMap<usize, RealDft>,
 }
 
 impl Default for SpectrumAnalyzer {
@@ -111,12 +104,12 @@ impl SpectrumAnalyzer {
     /// An analyser with an empty plan cache.
     pub fn new() -> Self {
         Self {
-            planner: RealFftPlanner::new(),
+            planner: FftPlanner::new(),
             plans: HashMap::new(),
         }
     }
 
-    /// Record lengths for which a plan is cached, ascending.
+    /// FFT lengths ([`fft_length`] of the record lengths) for which a plan is cached, ascending.
     pub fn cached_lengths(&self) -> Vec<usize> {
         let mut lengths: Vec<_> = self.plans.keys().copied().collect();
         lengths.sort_unstable();
@@ -142,16 +135,7 @@ impl SpectrumAnalyzer {
     ) -> Result<Spectrum, SpectralError> {
         check_series("series", series)?;
         positive("dt", dt, "a finite number > 0 s")?;
-        let n = series.len();
-        let mut amplitude = vec![0.0; n / 2 + 1];
-        self.transform(series, window, |k, z| amplitude[k] = z.norm())?;
-        let gain = window.coherent_gain();
-        let last = amplitude.len() - 1;
-        for (k, a) in amplitude.iter_mut().enumerate() {
-            let doubled = k != 0 && !(n % 2 == 0 && k == last);
-            *a *= if doubled { 2.0 } else { 1.0 } / (n as f64 * gain);
-        }
-        let resolution = std::f64::consts::TAU / (n as f64 * dt);
+        let (amplitude, resolution) = self.amplitudes(series, dt, 0.0, window);
         let omega = (0..amplitude.len())
             .map(|k| k as f64 * resolution)
             .collect();
@@ -163,63 +147,88 @@ impl SpectrumAnalyzer {
         })
     }
 
-    /// The least-squares weights for records of `n` samples, built on first use and cached
-    /// with the plan for that length (the plan exists: a spectrum of that length was computed).
-    /// Hand them back with [`SpectrumAnalyzer::return_fit_weights`].
-    pub(crate) fn take_fit_weights(&mut self, n: usize) -> Vec<f64> {
-        self.plans
-            .get_mut(&n)
-            .and_then(|plan| plan.fit_weights.take())
-            .unwrap_or_else(|| super::fit::hann_weights(n))
+    /// The amplitude column of [`SpectrumAnalyzer::amplitude_spectrum`] of `series - offset`
+    /// (validated) and its bin spacing [rad/s]: the only full-length allocation of a spectrum
+    /// beyond the plan's buffers.
+    pub(crate) fn amplitudes(
+        &mut self,
+        series: &[f64],
+        dt: f64,
+        offset: f64,
+        window: Window,
+    ) -> (Vec<f64>, f64) {
+        let n = fft_length(series.len());
+        let mut amplitude = vec![0.0; n / 2 + 1];
+        self.transform(&series[..n], offset, window, |k, z| amplitude[k] = z.norm());
+        scale_amplitudes(&mut amplitude, n, window);
+        (amplitude, std::f64::consts::TAU / (n as f64 * dt))
     }
 
-    /// Puts back weights taken by [`SpectrumAnalyzer::take_fit_weights`].
-    pub(crate) fn return_fit_weights(&mut self, weights: Vec<f64>) {
-        if let Some(plan) = self.plans.get_mut(&weights.len()) {
-            plan.fit_weights = Some(weights);
+    /// The median of `values` (at most N/2 + 1 of them for an FFT length N that has a plan),
+    /// `sorted[len / 2]`, selected in the plan's workspace (no allocation): the workspace holds
+    /// N/2 values, and the last one is placed by `median = clamp(last, S[r-1], S[r])`, S the
+    /// others sorted and r = len / 2 (the r-th order statistic of the union).
+    pub(crate) fn median(&mut self, n: usize, values: &[f64]) -> f64 {
+        let plan = self.plan(n);
+        let work = plan.workspace();
+        let (last, rest) = values.split_last().expect("values to take the median of");
+        let r = values.len() / 2;
+        if rest.is_empty() {
+            return *last;
         }
+        let work = &mut work[..rest.len()];
+        for (w, &v) in work.iter_mut().zip(rest) {
+            *w = Complex::new(v, 0.0);
+        }
+        if r == rest.len() {
+            let largest = work.iter().fold(f64::NEG_INFINITY, |m, c| m.max(c.re));
+            return last.max(largest);
+        }
+        let (left, nth, _) = work.select_nth_unstable_by(r, |a, b| a.re.total_cmp(&b.re));
+        let upper = nth.re;
+        // r >= 1 here (two values or more), so the left part is not empty.
+        let lower = left.iter().fold(f64::NEG_INFINITY, |m, c| m.max(c.re));
+        last.clamp(lower, upper)
     }
 
-    /// Windowed forward real DFT of `series` (already validated); calls `sink(k, X_k)` for
-    /// k = 0..=N/2.
+    /// The plan for FFT length `n`, created on first use.
+    fn plan(&mut self, n: usize) -> &mut RealDft {
+        let planner = &mut self.planner;
+        self.plans
+            .entry(n)
+            .or_insert_with(|| RealDft::new(planner, n))
+    }
+
+    /// Windowed forward real DFT of `(series - offset) * window` (already validated, its length
+    /// an FFT length); calls `sink(k, X_k)` for k = 0..=N/2.
     fn transform(
         &mut self,
         series: &[f64],
+        offset: f64,
         window: Window,
-        mut sink: impl FnMut(usize, Complex<f64>),
-    ) -> Result<(), SpectralError> {
+        sink: impl FnMut(usize, Complex<f64>),
+    ) {
         let n = series.len();
-        let planner = &mut self.planner;
-        let plan = self.plans.entry(n).or_insert_with(|| {
-            let fft = planner.plan_fft_forward(n);
-            Plan {
-                input: fft.make_input_vec(),
-                output: fft.make_output_vec(),
-                scratch: fft.make_scratch_vec(),
-                fft,
-                hann: None,
-                fit_weights: None,
-            }
-        });
+        let plan = self.plan(n);
         match window {
-            Window::Rectangular => plan.input.copy_from_slice(series),
+            Window::Rectangular => plan.process(|j| series[j] - offset, sink),
             Window::Hann => {
-                let w = plan
-                    .hann
-                    .get_or_insert_with(|| Window::Hann.coefficients(n));
-                for ((dst, &x), &wk) in plan.input.iter_mut().zip(series).zip(w.iter()) {
-                    *dst = x * wk;
-                }
+                let step = std::f64::consts::TAU / n as f64;
+                plan.process(
+                    |j| (series[j] - offset) * (0.5 - 0.5 * (step * j as f64).cos()),
+                    sink,
+                )
             }
         }
-        plan.fft
-            .process_with_scratch(&mut plan.input, &mut plan.output, &mut plan.scratch)
-            .map_err(|e| SpectralError::Fft {
-                message: e.to_string(),
-            })?;
-        for (k, &z) in plan.output.iter().enumerate() {
-            sink(k, z);
-        }
-        Ok(())
+    }
+}
+
+/// `|X_k|` to one-sided amplitudes: `c_k / (N G)`, `c_k = 2` except at DC and (N even) Nyquist.
+fn scale_amplitudes(amplitude: &mut [f64], n: usize, window: Window) {
+    let gain = window.coherent_gain();
+    let last = amplitude.len() - 1;
+    for (k, a) in amplitude.iter_mut().enumerate() {
+        let doubled = k != 0 && !(n % 2 == 0 && k == last);
+        *a *= if doubled { 2.0 } else { 1.0 } / (n as f64 * gain);
     }
 }

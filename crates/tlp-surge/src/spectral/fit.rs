@@ -101,23 +101,34 @@ pub(crate) struct Component {
     pub amplitude: f64,
 }
 
-/// The problem: samples, their weights and their centred times.
+/// The problem: samples and their centred times.
 struct Problem<'a> {
     y: &'a [f64],
-    /// The Hann weights [`hann_weights`] of the samples.
-    weight: &'a [f64],
     dt: f64,
     mid: f64,
 }
 
 /// The weights `w_n = sin^2(pi (n + 1/2) / N) = cos^2(pi tau_n / (N dt))`, n = 0..N, of the
-/// Hann-weighted fit: symmetric about the middle of the record, zero (to O(1/N^2)) with zero
-/// slope at both ends, and summing to N/2 exactly.
-pub(crate) fn hann_weights(n: usize) -> Vec<f64> {
-    let step = std::f64::consts::PI / n as f64;
-    (0..n)
-        .map(|k| (step * (k as f64 + 0.5)).sin().powi(2))
-        .collect()
+/// Hann-weighted fit (symmetric about the middle of the record, zero to O(1/N^2) with zero
+/// slope at both ends, summing to N/2 exactly), computed a block at a time and never stored
+/// for the whole record: `out[m] = w_{start + m}` from `sin(phi_0 + m delta) = sin(phi_0)
+/// T_c[m] + cos(phi_0) T_s[m]`, `phi_0 = pi (start + 1/2) / N`, `delta = pi / N`, with the
+/// tables `T_c[m] = cos(m delta)`, `T_s[m] = sin(m delta)` of [`weight_tables`] (a few ulps, as
+/// the model's sines in [`Problem::pass`]).
+fn hann_weight_block(n: usize, start: usize, tables: &(Vec<f64>, Vec<f64>), out: &mut [f64]) {
+    let (s0, c0) = (std::f64::consts::PI * (start as f64 + 0.5) / n as f64).sin_cos();
+    for ((w, &tc), &ts) in out.iter_mut().zip(&tables.0).zip(&tables.1) {
+        let s = s0 * tc + c0 * ts;
+        *w = s * s;
+    }
+}
+
+/// `(cos(m pi / N), sin(m pi / N))` for m < `block`: the tables of [`hann_weight_block`].
+fn weight_tables(n: usize, block: usize) -> (Vec<f64>, Vec<f64>) {
+    (0..block)
+        .map(|m| (std::f64::consts::PI * m as f64 / n as f64).sin_cos())
+        .map(|(s, c)| (c, s))
+        .unzip()
 }
 
 /// Sums over the centred grid: `[sum cos(alpha tau), sum tau sin(alpha tau),
@@ -289,10 +300,13 @@ impl Problem<'_> {
         let mut acc = vec![[0.0_f64; 4]; k];
         let mut seeds = vec![(0.0, 0.0); k];
         let (mut model, mut r, mut rt) = (vec![0.0; block], vec![0.0; block], vec![0.0; block]);
+        let tables = weight_tables(n, block);
+        let mut weight = vec![0.0; block];
         let (mut sum_r, mut ssr) = (0.0, 0.0);
         for start in (0..n).step_by(block) {
             let len = block.min(n - start);
             let tau0 = self.tau(start);
+            hann_weight_block(n, start, &tables, &mut weight[..len]);
             model[..len].fill(coef[0]);
             for (i, wi) in w.iter().enumerate() {
                 let (s0, c0) = (wi * tau0).sin_cos();
@@ -310,7 +324,7 @@ impl Problem<'_> {
             }
             for j in 0..len {
                 let residual = self.y[start + j] - model[j];
-                let weighted = self.weight[start + j] * residual;
+                let weighted = weight[j] * residual;
                 r[j] = weighted;
                 rt[j] = weighted * self.tau(start + j);
                 sum_r += weighted;
@@ -425,7 +439,7 @@ impl Bounds<'_> {
 }
 
 /// Fits sinusoids starting from frequencies `start` [rad/s] to `y` sampled every `dt` seconds,
-/// weighting the squared residuals by `weight` (the [`hann_weights`] of `y.len()`). The
+/// weighting the squared residuals by the Hann weights of [`hann_weight_block`]. The
 /// frequencies of the first `free` components are fitted; the others are held at their
 /// starting values (only their amplitudes and phases are fitted, so that weak tones, whose
 /// frequencies the data determine poorly, still take their own content out of the residual
@@ -435,23 +449,20 @@ impl Bounds<'_> {
 /// free component leaves its `bounds`.
 ///
 /// # Panics
-/// When `weight` and `y` or `bounds.centre` and `start` differ in length, or `free` exceeds
-/// the number of components (programmer errors).
+/// When `bounds.centre` and `start` differ in length, or `free` exceeds the number of
+/// components (programmer errors).
 pub(crate) fn fit_sinusoids(
     y: &[f64],
-    weight: &[f64],
     dt: f64,
     start: &[f64],
     free: usize,
     bounds: &Bounds<'_>,
 ) -> Option<Vec<Component>> {
     let n = y.len();
-    assert_eq!(weight.len(), n, "one weight per sample");
     assert_eq!(bounds.centre.len(), start.len(), "one centre per component");
     assert!(free <= start.len(), "free components among the fitted ones");
     let problem = Problem {
         y,
-        weight,
         dt,
         mid: (n as f64 - 1.0) / 2.0,
     };
@@ -600,16 +611,36 @@ mod tests {
         }
     }
 
+    /// All the weights of a record, block by block as [`Problem::pass`] computes them.
+    fn weights_by_blocks(n: usize) -> Vec<f64> {
+        let block = BLOCK.min(n);
+        let tables = weight_tables(n, block);
+        let mut all = vec![0.0; n];
+        for start in (0..n).step_by(block) {
+            let len = block.min(n - start);
+            hann_weight_block(n, start, &tables, &mut all[start..start + len]);
+        }
+        all
+    }
+
     #[test]
-    fn hann_weights_are_symmetric_and_sum_to_half_the_length() {
-        for n in [4_usize, 5, 1000, 1001] {
-            let w = hann_weights(n);
+    fn hann_weights_match_the_direct_formula_are_symmetric_and_sum_to_half_the_length() {
+        for n in [4_usize, 5, 63, 64, 65, 1000, 1001, 100_001] {
+            let w = weights_by_blocks(n);
             let sum: f64 = w.iter().sum();
             assert!(
                 (sum - n as f64 / 2.0).abs() < 1e-12 * n as f64,
                 "n = {n}: {sum}"
             );
             for k in 0..n {
+                // The direct formula, written as the cosine form cos^2(pi tau / (N dt)).
+                let tau = k as f64 - (n as f64 - 1.0) / 2.0;
+                let direct = (std::f64::consts::PI * tau / n as f64).cos().powi(2);
+                assert!(
+                    (w[k] - direct).abs() < 1e-15,
+                    "n = {n}, k = {k}: {}",
+                    w[k] - direct
+                );
                 assert!((w[k] - w[n - 1 - k]).abs() < 1e-15, "n = {n}, k = {k}");
             }
         }
@@ -621,10 +652,8 @@ mod tests {
         let y: Vec<f64> = (0..n)
             .map(|m| (0.37 * m as f64).sin() + 0.1 * (m as f64 * 0.011).cos())
             .collect();
-        let weight = hann_weights(n);
         let problem = Problem {
             y: &y,
-            weight: &weight,
             dt,
             mid: (n as f64 - 1.0) / 2.0,
         };

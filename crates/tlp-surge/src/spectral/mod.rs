@@ -21,6 +21,34 @@
 //!   rectangular window an offset only affects bin 0; with the Hann window it also shows at bin 1.
 //!   [`Procedure::Accurate`] removes the mean before looking for peaks (and fits a constant).
 //!
+//! # Which samples the FFT uses, and the memory it takes
+//!
+//! A spectrum of a record of `len` samples is the DFT of its first N = [`fft_length`]`(len)`
+//! samples: the largest **even** N <= len whose half factors as `N/2 = P Q` with
+//! `P <= Q <= 16 P` (or `Q <= `[`MAX_SPLIT_FACTOR`]` = 1024`). Every even length up to 2048
+//! qualifies and nearly every longer one; an **odd record loses its last sample**, so the
+//! usual record of T seconds sampled every dt (T/dt + 1 samples) has the DFT period N dt = T
+//! exactly (100001 samples 0.01 s apart: 100000 samples, bins exactly 2 pi / 1000 rad/s apart).
+//! Over every len <= 2,000,000 at most 35 samples are dropped (len = 1,176,749 uses
+//! 1,176,714): a fraction below 1e-3 of the record from 10^4 samples on, 2e-4 from 10^5 and
+//! 3e-5 from 10^6. Everything in the conventions above holds with this N: bins k = 0..=N/2 at
+//! `k 2 pi / (N dt)`, normalisation by N G, Parseval over the N samples.
+//! [`Procedure::Accurate`] takes its starting values from this spectrum but **fits the whole
+//! record**, so its results do not depend on the rule.
+//!
+//! Why: the DFT of N/2 complex points (even and odd samples packed) is computed by the
+//! four-step split into DFTs of lengths P and Q with the twiddles computed on the fly (the
+//! derivation is in `real_dft.rs`), so a [`SpectrumAnalyzer`] holds two buffers of N/2 complex
+//! numbers, **16 bytes per sample**, plus plans of about sqrt(N) numbers, whatever the prime
+//! factors of N. A plan of the whole length holds 8 to 12 bytes per sample more, and for a
+//! length with a large prime factor (1,000,001 = 101 x 9901) Bluestein's algorithm needed about
+//! 210 bytes per sample. The Hann window (and the fit's weights) are computed on the fly, the
+//! mean is removed while windowing, and the spectra of x, v and a reuse the same buffers, so
+//! [`SpectrumAnalyzer::peaks`] of a trajectory needs, beyond the trajectory, those buffers and
+//! one amplitude column (4 bytes per sample) at a time: about 20 bytes per sample
+//! ([`crate::report::memory`], measured in `tests/memory.rs` and by
+//! `bench/memory-per-sample.sh`).
+//!
 //! # How the bin spacing limits the paper's procedure
 //!
 //! The paper does not state its record length, sampling or window. Read from a plotted FFT, a
@@ -119,6 +147,7 @@ mod fft;
 mod fit;
 mod peaks;
 mod procedure;
+mod real_dft;
 mod window;
 
 pub use fft::{Spectrum, SpectrumAnalyzer, MIN_SAMPLES};
@@ -128,6 +157,7 @@ pub use procedure::{
     MAX_FIT_COMPONENTS, MIN_FREQUENCY_BINS, MIN_SEPARATION_BINS, NOISE_FLOOR_FACTOR,
     RELATIVE_THRESHOLD,
 };
+pub use real_dft::{fft_length, MAX_SPLIT_FACTOR};
 pub use window::Window;
 
 use thiserror::Error;

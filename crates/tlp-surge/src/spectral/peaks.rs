@@ -57,27 +57,38 @@ pub fn find_peaks(spectrum: &Spectrum, max_peaks: usize) -> Vec<Peak> {
 }
 
 /// Local maxima screened for the accurate procedure: at least `min_relative` times the
-/// largest and `above_median` times the median bin (a noise-floor estimate), and at least
-/// `min_separation` bins from every larger accepted peak (so the skirts and side lobes of a
-/// strong peak are not taken for tones), at most `max_count`, largest first.
+/// largest and `above_median` times `median` (the median bin, a noise-floor estimate), and at
+/// least `min_separation` bins from every larger accepted peak (so the skirts and side lobes of
+/// a strong peak are not taken for tones), at most `max_count`, largest first. Only the maxima
+/// above the floor are collected (the largest is found in a first pass), so a noisy spectrum
+/// costs no list of all its maxima.
 pub(crate) fn screened_maxima(
     amplitude: &[f64],
+    median: f64,
     min_relative: f64,
     above_median: f64,
     min_separation: usize,
     max_count: usize,
 ) -> Vec<usize> {
-    let maxima = local_maxima(amplitude);
-    let Some(&first) = maxima.first() else {
+    let n = amplitude.len();
+    let is_max = |k: usize| {
+        amplitude[k] > amplitude[k - 1] && (k + 1 == n || amplitude[k] >= amplitude[k + 1])
+    };
+    let Some(largest) = (1..n)
+        .filter(|&k| is_max(k))
+        .map(|k| amplitude[k])
+        .max_by(f64::total_cmp)
+    else {
         return Vec::new();
     };
-    let mut sorted = amplitude.to_vec();
-    sorted.sort_by(f64::total_cmp);
-    let median = sorted[sorted.len() / 2];
-    let floor = (min_relative * amplitude[first]).max(above_median * median);
+    let floor = (min_relative * largest).max(above_median * median);
+    let mut maxima: Vec<usize> = (1..n)
+        .filter(|&k| amplitude[k] >= floor && is_max(k))
+        .collect();
+    maxima.sort_by(|&i, &j| amplitude[j].total_cmp(&amplitude[i]).then(i.cmp(&j)));
     let mut accepted: Vec<usize> = Vec::new();
     for k in maxima {
-        if accepted.len() == max_count || amplitude[k] < floor {
+        if accepted.len() == max_count {
             break;
         }
         if accepted.iter().all(|&j| j.abs_diff(k) >= min_separation) {
@@ -97,15 +108,15 @@ fn hann_response(d: f64) -> f64 {
     x.sin() / x / (1.0 - d * d)
 }
 
-/// Interpolated peak near bin `k` of a Hann-windowed amplitude spectrum.
+/// Interpolated peak near bin `k` of a Hann-windowed amplitude spectrum `a` with bins
+/// `resolution` rad/s apart.
 ///
 /// With the larger neighbour at k+1 (or k-1) and `r = a[k±1] / a[k]`, the Hann response
 /// `sinc(d)/(1-d^2)` gives `r = (1 + d) / (2 - d)`, hence the offset `d = ±(2r - 1)/(r + 1)` bins
 /// (clamped to ±1/2) and amplitude `a[k] / (sinc(d)/(1-d^2))`. Exact for one tone in the
 /// large-N limit; leakage from other tones and the negative-frequency image makes it a starting
 /// value, which the least-squares fit then refines.
-pub(crate) fn hann_interpolate(spectrum: &Spectrum, k: usize) -> Peak {
-    let a = &spectrum.amplitude;
+pub(crate) fn hann_interpolate(a: &[f64], resolution: f64, k: usize) -> Peak {
     let centre = a[k];
     let left = if k > 0 { a[k - 1] } else { 0.0 };
     let right = a.get(k + 1).copied().unwrap_or(0.0);
@@ -120,7 +131,7 @@ pub(crate) fn hann_interpolate(spectrum: &Spectrum, k: usize) -> Peak {
         0.0
     };
     Peak {
-        frequency: (k as f64 + d) * spectrum.resolution,
+        frequency: (k as f64 + d) * resolution,
         amplitude: centre / hann_response(d),
     }
 }

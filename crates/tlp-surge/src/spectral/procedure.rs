@@ -3,8 +3,8 @@
 
 use super::fft::check_series;
 use super::fit::{fit_sinusoids, Bounds};
-use super::peaks::{find_peaks, hann_interpolate, screened_maxima};
-use super::{Peak, SpectralError, SpectrumAnalyzer, Window};
+use super::peaks::{hann_interpolate, local_maxima, screened_maxima};
+use super::{fft_length, Peak, SpectralError, SpectrumAnalyzer, Window};
 use crate::error::{positive, InvalidParameter};
 use crate::solve::Trajectory;
 use serde::{Deserialize, Serialize};
@@ -258,8 +258,16 @@ impl SpectrumAnalyzer {
         check_max_peaks(max_peaks)?;
         match procedure {
             Procedure::Paper => {
-                let spectrum = self.amplitude_spectrum(series, dt, Window::Rectangular)?;
-                Ok(find_peaks(&spectrum, max_peaks))
+                // As find_peaks on amplitude_spectrum, without its frequency column.
+                let (amplitude, resolution) = self.amplitudes(series, dt, 0.0, Window::Rectangular);
+                Ok(local_maxima(&amplitude)
+                    .into_iter()
+                    .take(max_peaks)
+                    .map(|k| Peak {
+                        frequency: k as f64 * resolution,
+                        amplitude: amplitude[k],
+                    })
+                    .collect())
             }
             Procedure::Accurate => self.accurate_peaks(series, dt, max_peaks),
         }
@@ -271,13 +279,16 @@ impl SpectrumAnalyzer {
         dt: f64,
         max_peaks: usize,
     ) -> Result<Vec<Peak>, SpectralError> {
+        // The Hann spectrum of the series less its mean (removed while windowing, no copy) over
+        // the first fft_length samples; the fit below uses the whole record.
         let mean = series.iter().sum::<f64>() / series.len() as f64;
-        let centred: Vec<f64> = series.iter().map(|x| x - mean).collect();
-        let spectrum = self.amplitude_spectrum(&centred, dt, Window::Hann)?;
+        let (amplitude, resolution) = self.amplitudes(series, dt, mean, Window::Hann);
+        let median = self.median(fft_length(series.len()), &amplitude);
         let count = MAX_FIT_COMPONENTS.max(max_peaks);
-        let lowest = MIN_FREQUENCY_BINS * spectrum.resolution;
+        let lowest = MIN_FREQUENCY_BINS * resolution;
         let bins = screened_maxima(
-            &spectrum.amplitude,
+            &amplitude,
+            median,
             FIT_RELATIVE_THRESHOLD,
             NOISE_FLOOR_FACTOR,
             MIN_SEPARATION_BINS,
@@ -285,13 +296,12 @@ impl SpectrumAnalyzer {
         );
         let starts: Vec<Peak> = bins
             .iter()
-            .map(|&k| hann_interpolate(&spectrum, k))
+            .map(|&k| hann_interpolate(&amplitude, resolution, k))
             .filter(|p| p.frequency >= lowest)
             .take(count)
             .collect();
-        let weights = self.take_fit_weights(series.len());
-        let refined = refine(series, &weights, dt, spectrum.resolution, &starts);
-        self.return_fit_weights(weights);
+        drop(amplitude);
+        let refined = refine(series, dt, resolution, &starts);
         let mut peaks = refined.unwrap_or(starts);
         let largest = peaks.iter().fold(0.0_f64, |m, p| m.max(p.amplitude));
         peaks.retain(|p| p.amplitude >= RELATIVE_THRESHOLD * largest);
@@ -301,20 +311,14 @@ impl SpectrumAnalyzer {
     }
 }
 
-/// Least-squares refinement, weighted by `weight` (`fit::hann_weights`), of the interpolated
+/// Least-squares refinement, Hann-weighted over the whole record (`fit.rs`), of the interpolated
 /// `starts` (largest first): the frequencies of those above [`FREQUENCY_FIT_THRESHOLD`] of the
 /// largest are fitted, the others held. Drops components that the fit shows to be spurious (singular problem, frequency below
 /// [`MIN_FREQUENCY_BINS`] or above Nyquist, drift over [`MAX_DRIFT_BINS`] from the start,
 /// amplitude under [`FIT_RELATIVE_THRESHOLD`] of the largest, or within half a bin of a larger
 /// one) and refits the rest from where the fit left them. Returns the components with fitted
 /// frequencies, `None` when none survives.
-fn refine(
-    series: &[f64],
-    weight: &[f64],
-    dt: f64,
-    resolution: f64,
-    starts: &[Peak],
-) -> Option<Vec<Peak>> {
+fn refine(series: &[f64], dt: f64, resolution: f64, starts: &[Peak]) -> Option<Vec<Peak>> {
     let nyquist = std::f64::consts::PI / dt;
     let strongest = starts.iter().fold(0.0_f64, |m, p| m.max(p.amplitude));
     // (interpolated start, current starting frequency, frequency fitted) of each component,
@@ -336,7 +340,7 @@ fn refine(
             max_drift: MAX_DRIFT_BINS * resolution,
             min_relative: FIT_RELATIVE_THRESHOLD,
         };
-        let Some(fit) = fit_sinusoids(series, weight, dt, &start, free, &bounds) else {
+        let Some(fit) = fit_sinusoids(series, dt, &start, free, &bounds) else {
             // Singular: drop the weakest start and try again.
             kept.pop();
             continue;
