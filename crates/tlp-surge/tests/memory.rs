@@ -64,6 +64,11 @@ fn analysis_peak_heap_per_sample_is_within_the_documented_bound() {
                 "{samples}, {procedure}: {one} > {}",
                 bound(1)
             );
+            if procedure == Procedure::Accurate {
+                // The accurate procedure keeps no frequency column: the FFT buffers and one
+                // amplitude column, 20 bytes per sample (the plans and small vectors: < 1 B).
+                assert!(one <= 32.0 + 16.0 + 4.0 + 1.0, "{samples}: {one}");
+            }
         }
     }
     let all = Solver::ALL.to_vec();

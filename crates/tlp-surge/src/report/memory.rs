@@ -6,7 +6,8 @@
 //! buffers of 8 bytes per sample each (whatever the prime factors of the length: see
 //! [`crate::spectral`], "Which samples the FFT uses") and one spectrum at a time (4 bytes per
 //! sample for the accurate procedure's amplitudes, 8 for a [`Spectrum`](crate::spectral::Spectrum)
-//! with its frequencies): [`SPECTRUM_BYTES_PER_SAMPLE`] = 24 in all, once, not per method.
+//! with its frequencies): [`SPECTRUM_BYTES_PER_SAMPLE`] = 24 in all (20 for the accurate
+//! procedure), once, not per method.
 //! The CLI streams its CSV files and frees each trajectory column once written and
 //! transformed, so writing an output folder needs no more than the analysis. On top comes the
 //! process itself, [`PROCESS_BYTES`].

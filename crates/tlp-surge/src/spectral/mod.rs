@@ -114,7 +114,7 @@
 //!   frequency (measured 4.5e-13 at worst; the Hann interpolation alone is off by 1.2e-9 at
 //!   3W in x); ten combination tones n alpha + m W (alpha = 1.062753 rad/s, the perturbed free
 //!   frequency, 0.7 % below the HPM alpha 1.0707) at their exact combination frequencies to
-//!   1e-9 relative (measured 5.2e-8 bin, 2e-10 relative, at worst), the same in x, v and a,
+//!   1e-9 relative (measured 5.3e-8 bin, 2e-10 relative, at worst), the same in x, v and a,
 //!   with the v and a amplitudes omega and omega^2 times those of x to 1e-6.
 //! * One and two tones in Gaussian white noise (sigma = 1e-6, 0.01 and 0.1 for unit
 //!   amplitude), 40 realisations each: every error within 5 predicted standard deviations
