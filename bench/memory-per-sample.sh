@@ -22,7 +22,7 @@ if [ -z "$BIN" ]; then
 fi
 OUT="$(mktemp -d)"
 trap 'rm -rf "$OUT"' EXIT
-printf '%-10s %-8s %-6s %12s %14s %18s\n' samples methods mode "peak RSS" "B/sample" "B/sample/method"
+printf '%-10s %-8s %-6s %12s %14s %18s %9s\n' samples methods mode "peak RSS" "B/sample" "B/sample/method" "wall [s]"
 for spec in "1000000 9999.99" "1000001 10000"; do
   set -- $spec
   samples=$1
@@ -47,11 +47,13 @@ PY
         [ "$rows" = "$samples" ] || { echo "series.csv has $rows rows, expected $samples" >&2; exit 1; }
       fi
       kb=$(awk -F: '/Maximum resident set size/ { gsub(/ /, "", $2); print $2 }' "$OUT/time")
-      python3 - "$samples" "$methods" "$mode" "$kb" <<'PY'
+      wall=$(awk '/Elapsed \(wall clock\)/ { print $NF }' "$OUT/time")
+      python3 - "$samples" "$methods" "$mode" "$kb" "$wall" <<'PY'
 import sys
 n, m, mode, kb = int(sys.argv[1]), int(sys.argv[2]), sys.argv[3], int(sys.argv[4])
+wall = sum(float(x) * 60**i for i, x in enumerate(reversed(sys.argv[5].split(":"))))
 b = kb * 1024
-print(f"{n:<10} {m:<8} {mode:<6} {b / 1e6:9.1f} MB {b / n:14.1f} {b / n / m:18.1f}")
+print(f"{n:<10} {m:<8} {mode:<6} {b / 1e6:9.1f} MB {b / n:14.1f} {b / n / m:18.1f} {wall:9.2f}")
 PY
     done
   done

@@ -449,7 +449,7 @@ fn figures(r: &PaperResults) -> Vec<Fig> {
         };
         figs.push(fig(
             file,
-            format!("{title}: HPM, the numerical method (modified Euler) and the linear solution; 1000 s record sampled at 0.01 s (N = 100001), Hann window, amplitude spectrum (a sinusoid of amplitude A reads A).{extra}"),
+            format!("{title}: HPM, the numerical method (modified Euler) and the linear solution; 1000 s record sampled at 0.01 s (100001 samples, the FFT over the first N = 100000), Hann window, amplitude spectrum (a sinusoid of amplitude A reads A).{extra}"),
             spectrum_figure(title, yl, &markers_free, &r.free.spectra, pick, 1e-7),
         ));
         figs.push(fig(
@@ -470,13 +470,13 @@ fn figures(r: &PaperResults) -> Vec<Fig> {
     figs.push(fig(
         "fig-bins-100s",
         format!(
-            "The rectangular-window bin spectrum the FFT-bin finding rests on: the displacement of the exact, HPM and Heun responses over the 100 s record sampled every 0.01 s (N = 10001 samples, bins {:.4} rad/s apart). Every method's largest bin is the same bin at {:.4} rad/s, and its amplitude is {:.0}% below the tone's (scalloping).",
+            "The rectangular-window bin spectrum the FFT-bin finding rests on: the displacement of the exact, HPM and Heun responses over the 100 s record sampled every 0.01 s (10001 samples, the FFT over the first N = 10000, bins {:.4} rad/s apart). Every method's largest bin is the same bin at {:.4} rad/s, and its amplitude is {:.0}% below the tone's (scalloping).",
             r.paper_settings.resolution,
             r.free.bins.iter().find(|b| (b.record - 100.0).abs() < 1e-9).map_or(f64::NAN, |b| b.frequency),
             r.free.bins.iter().find(|b| (b.record - 100.0).abs() < 1e-9).map_or(f64::NAN, |b| 100.0 * (1.0 - b.amplitude / r.free.exact_harmonics[0].1)),
         ),
         zoom_figure(
-            "Displacement bins of the 100 s record (rectangular window, N = 10001)",
+            "Displacement bins of the 100 s record (rectangular window, FFT over N = 10000 samples)",
             "bin amplitude [m]",
             &markers_zoom,
             &r.free.bin_spectra,
@@ -562,7 +562,7 @@ fn figures(r: &PaperResults) -> Vec<Fig> {
     ] {
         figs.push(fig(
             file,
-            format!("{title}: HPM, the numerical method (modified Euler) and the linear solution, excitation frequency marked; 1000 s record (N = 100001), Hann window. The perturbed peak near 1.07 rad/s is zoomed below."),
+            format!("{title}: HPM, the numerical method (modified Euler) and the linear solution, excitation frequency marked; 1000 s record (100001 samples, the FFT over the first N = 100000), Hann window. The perturbed peak near 1.07 rad/s is zoomed below."),
             spectrum_figure(title, yl, &markers_forced, &r.forced.spectra, pick, 1e-6),
         ));
         figs.push(fig(
@@ -889,8 +889,8 @@ fn findings(r: &PaperResults) -> Vec<Finding> {
             "The exact response has its fundamental at {f1:.6} rad/s with amplitude {a1:.6} m. A rectangular-window FFT reports bins k·2π/(N dt) and loses up to 36% of an off-bin tone's amplitude (scalloping); the printed 0.97 m is what a bin {:.3} bin-widths from the tone reads. {}Two methods 0.3% apart in frequency fall into the same or neighbouring bins, so 1.17 against 1.19 (1.7%) is a bin reading, not a frequency difference. Figure: fig-bins-100s.",
             sinc_offset(0.97 / a1),
             b100.map_or(String::new(), |b| format!(
-                "The 100 s record (N = 10001 samples at 0.01 s, bins {:.4} rad/s apart) reads {:.4} rad/s and {:.4} m for the exact response and {:.4} rad/s for HPM. ",
-                b.resolution, b.frequency, b.amplitude, b.hpm_frequency
+                "The 100 s record (10001 samples at 0.01 s; the FFT takes the first N = {}, bins {:.4} rad/s apart) reads {:.4} rad/s and {:.4} m for the exact response and {:.4} rad/s for HPM. ",
+                tlp_surge::spectral::fft_length(10_001), b.resolution, b.frequency, b.amplitude, b.hpm_frequency
             )),
         ),
         numbers: json!({"bins": r.free.bins, "exact_fundamental": [f1, a1]}),
@@ -1580,7 +1580,7 @@ fn blocks(r: &PaperResults, findings: &[Finding], figs: &[Fig]) -> Vec<Block> {
             "energy change at 100 s",
             "at 1000 s",
             "frequency, accurate procedure, first 100 s (N = 10001) [rad/s]",
-            "largest bin, 100 s record (N = 10001) [rad/s]",
+            "largest bin, 100 s record (FFT over N = 10000) [rad/s]",
             "its amplitude [m]",
             "largest bin, 200 s record (N = 20001) [rad/s]",
         ]
@@ -1635,7 +1635,7 @@ fn peaks_table(peaks: &[tlp_surge::report::paper::PeakTable]) -> Block {
     let mut rows = Vec::new();
     for p in peaks {
         for (name, set) in [
-            ("100 s rectangular, N = 10001", &p.paper),
+            ("100 s rectangular, FFT N = 10000", &p.paper),
             ("1000 s accurate, N = 100001", &p.accurate),
         ] {
             let cell = |k: usize| {
