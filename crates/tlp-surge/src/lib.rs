@@ -47,7 +47,10 @@
 //!   The normalised equation is per unit mass: eps in 1/(m² s²), f in m/s².
 //! - **Spectra** are one-sided *amplitude* spectra, not power spectral densities: a sinusoid
 //!   A cos(ω t) on a bin reads A. Windowed spectra are divided by the window's coherent gain
-//!   (its mean), so the on-bin amplitude is preserved under the Hann window too.
+//!   (its mean), so the on-bin amplitude is preserved under the Hann window too. A spectrum
+//!   is that of the first [`spectral::fft_length`] samples of the record (an odd record drops
+//!   its last sample, so T/dt + 1 samples give bins exactly 2π/T apart), computed in 16 bytes
+//!   per sample whatever the length's prime factors.
 //! - **Percent differences** are 100 (method − reference) / reference: negative means less.
 //! - **Errors** name the field, its value and the valid range.
 #![deny(clippy::float_cmp)]

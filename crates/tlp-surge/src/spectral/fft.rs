@@ -117,7 +117,10 @@ impl SpectrumAnalyzer {
     }
 
     /// One-sided amplitude spectrum of `series` sampled every `dt` seconds, with `window`
-    /// (normalisation in [`Spectrum`] and the module doc).
+    /// (normalisation in [`Spectrum`] and the module doc), taken over the first
+    /// [`fft_length`]`(series.len())` samples: all of an even record of up to 2048 samples and
+    /// of nearly every longer one, all but the last of an odd one. Working memory: the plan's
+    /// two buffers (16 bytes per sample, kept for reuse) and the spectrum returned (8).
     ///
     /// The mean is NOT removed: a constant offset c reads |c| at bin 0 and, with the Hann window,
     /// also |c| at bin 1 (the window's own spectrum). Subtract the mean first if that matters;
