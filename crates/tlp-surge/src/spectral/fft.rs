@@ -216,15 +216,31 @@ impl SpectrumAnalyzer {
         match window {
             Window::Rectangular => plan.process(|j| series[j] - offset, sink),
             Window::Hann => {
+                // w_j = 0.5 - 0.5 cos(2 pi j / N), the cosines a block at a time (the samples
+                // are asked for in order): cos(a + b) from one sin_cos per block and a table.
                 let step = std::f64::consts::TAU / n as f64;
+                let table: Vec<(f64, f64)> = (0..WINDOW_BLOCK.min(n))
+                    .map(|r| (step * r as f64).sin_cos())
+                    .collect();
+                let mut base = (0.0, 1.0);
                 plan.process(
-                    |j| (series[j] - offset) * (0.5 - 0.5 * (step * j as f64).cos()),
+                    |j| {
+                        let r = j % WINDOW_BLOCK;
+                        if r == 0 {
+                            base = (step * j as f64).sin_cos();
+                        }
+                        let cos = base.1 * table[r].1 - base.0 * table[r].0;
+                        (series[j] - offset) * (0.5 - 0.5 * cos)
+                    },
                     sink,
                 )
             }
         }
     }
 }
+
+/// Samples per block of the Hann window's cosines in [`SpectrumAnalyzer::transform`].
+const WINDOW_BLOCK: usize = 64;
 
 /// `|X_k|` to one-sided amplitudes: `c_k / (N G)`, `c_k = 2` except at DC and (N even) Nyquist.
 fn scale_amplitudes(amplitude: &mut [f64], n: usize, window: Window) {

@@ -82,6 +82,29 @@ pub fn fft_length(n: usize) -> usize {
     2 * m
 }
 
+/// Samples per block of [`rotations`].
+const ROTATION_BLOCK: usize = 64;
+
+/// Calls `f(i, exp(i theta i))` for i = 0..count, in order, with `exp(i theta (B b + r)) =
+/// exp(i theta B b) exp(i theta r)` (B = [`ROTATION_BLOCK`]): one `sin_cos` per block and a
+/// table of B, instead of one per value, at one rounding more (a few ulps; no error growth
+/// along the sequence, each block starting from a directly computed value).
+fn rotations(theta: f64, count: usize, mut f: impl FnMut(usize, Complex<f64>)) {
+    let block = ROTATION_BLOCK.min(count);
+    let mut table = [Complex::new(0.0, 0.0); ROTATION_BLOCK];
+    for (r, t) in table.iter_mut().enumerate().take(block) {
+        let (s, c) = (theta * r as f64).sin_cos();
+        *t = Complex::new(c, s);
+    }
+    for start in (0..count).step_by(ROTATION_BLOCK) {
+        let (s, c) = (theta * start as f64).sin_cos();
+        let base = Complex::new(c, s);
+        for (r, t) in table.iter().enumerate().take(block.min(count - start)) {
+            f(start + r, base * t);
+        }
+    }
+}
+
 /// Plans and buffers for one even length N' = 2 P Q (see the module doc).
 pub(crate) struct RealDft {
     n: usize,
@@ -145,25 +168,23 @@ impl RealDft {
         let step = TAU / m as f64;
         for k1 in 0..p {
             let row = &mut self.b[k1 * q..(k1 + 1) * q];
-            for (n2, out) in row.iter_mut().enumerate() {
-                let (s, c) = (-step * (n2 * k1) as f64).sin_cos();
-                *out = self.a[n2 * p + k1] * Complex::new(c, s);
-            }
+            let a = &self.a;
+            // W_M^(n2 k1) = exp(-i (2 pi k1 / M) n2).
+            rotations(-step * k1 as f64, q, |n2, w| row[n2] = a[n2 * p + k1] * w);
         }
         self.fft_q
             .process_with_scratch(&mut self.b, &mut self.scratch);
         let z = |k: usize| self.b[(k % p) * q + k / p];
         let half_step = PI / m as f64;
-        for k in 0..=m {
+        rotations(-half_step, m + 1, |k, w| {
             let zk = z(k % m);
             let zc = z((m - k) % m).conj();
             let even = (zk + zc) * 0.5;
             // (zk - zc) / (2 i) = -i (zk - zc) / 2.
             let d = zk - zc;
             let odd = Complex::new(0.5 * d.im, -0.5 * d.re);
-            let (s, c) = (-half_step * k as f64).sin_cos();
-            sink(k, even + Complex::new(c, s) * odd);
-        }
+            sink(k, even + w * odd);
+        });
         debug_assert_eq!(2 * m, self.n);
     }
 
@@ -176,6 +197,26 @@ impl RealDft {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn rotations_match_direct_sin_cos() {
+        for (theta, count) in [(0.3, 5_usize), (-0.0123, 1000), (-PI / 7.0, 64), (-PI, 200)] {
+            let mut seen = 0;
+            rotations(theta, count, |i, w| {
+                assert_eq!(i, seen);
+                seen += 1;
+                let (s, c) = (theta * i as f64).sin_cos();
+                // A few ulps, plus the rounding of the arguments (theta i against theta B b
+                // and theta r), which grows with the angle as the direct value's own does.
+                let tol = f64::EPSILON * (4.0 + 2.0 * (theta * i as f64).abs());
+                assert!(
+                    (w.re - c).abs() < tol && (w.im - s).abs() < tol,
+                    "{theta} {i}"
+                );
+            });
+            assert_eq!(seen, count);
+        }
+    }
 
     #[test]
     fn split_is_balanced_and_exact() {
