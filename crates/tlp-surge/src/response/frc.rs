@@ -651,3 +651,101 @@ fn jump_target<R: RestoringForce>(
     }
     Ok(best.map(|(_, t)| t))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::response::continuation::{ContPoint, ContStats};
+    use crate::samples;
+
+    /// A response jumps only to a *stable* orbit. On the curves of a single fold pair the only
+    /// other orbit at a fold's W is stable, so this builds a curve with three orbits at one W
+    /// (NLvib's upper, middle and lower branches at the midpoint between its folds) and a
+    /// "fold" whose amplitude is the middle (unstable) orbit's: the nearest orbit in amplitude
+    /// is then the unstable one, and the landing must be the nearer of the two stable ones.
+    #[test]
+    fn a_jump_lands_on_the_nearest_stable_orbit_not_the_nearest_orbit() {
+        let osc = Oscillator::from_duffing(&samples::nlvib_duffing());
+        let (w0, w1) = samples::NLVIB_OMEGA_RANGE;
+        let mut config = FrcConfig::new(w0, w1);
+        config.harmonics = Harmonics::Fixed(5);
+        let r = frequency_response(&osc, &config).expect("NLvib curve");
+        assert_eq!(r.folds.len(), 2);
+        let w = 0.5 * (r.folds[0].omega + r.folds[1].omega);
+        // the three crossings of W = w in continuation order: upper, middle, lower branch
+        let crossings: Vec<(&CurvePoint, &CurvePoint)> = r
+            .curve
+            .windows(2)
+            .filter(|p| (p[0].omega - w) * (p[1].omega - w) <= 0.0)
+            .map(|p| (&p[0], &p[1]))
+            .collect();
+        assert_eq!(crossings.len(), 3);
+        let stable: Vec<bool> = crossings
+            .iter()
+            .map(|(a, b)| a.stable && b.stable)
+            .collect();
+        assert_eq!(stable, [true, false, true]);
+        let (u, m, l) = (crossings[0], crossings[1], crossings[2]);
+        // upper and lower run up in W, the middle branch down: no other segment crosses w
+        let point = |p: &CurvePoint, omega: f64| ContPoint {
+            omega,
+            coeffs: p.coeffs.clone(),
+            tangent: Vec::new(),
+            newton_iterations: 0,
+        };
+        let far = w + 1.0;
+        let curve = Curve {
+            points: vec![
+                point(u.0, u.0.omega),
+                point(u.1, u.1.omega),
+                point(m.0, far),
+                point(m.0, far),
+                point(m.0, far),
+                point(m.0, m.0.omega),
+                point(m.1, m.1.omega),
+                point(l.0, l.0.omega),
+                point(l.1, l.1.omega),
+            ],
+            x_scale: amplitude_scale(&osc),
+            w_scale: osc.wn(),
+            stats: ContStats::default(),
+        };
+        let basis = Basis::new(Parity::Odd, 5).unwrap();
+        let mut hb = HarmonicBalance::new(&osc, basis.clone(), config.oversampling);
+        let mut hill = Hill::new(&osc, 5, config.oversampling).unwrap();
+        let t = jump_target(&mut hb, &mut hill, &curve, 3, w, curve.x_scale)
+            .unwrap()
+            .expect("a stable orbit at w");
+        // the three orbits at w, independently: each crossing corrected by Newton at w
+        let orbit = |(a, b): (&CurvePoint, &CurvePoint)| {
+            let s = (w - a.omega) / (b.omega - a.omega);
+            let mut x: Vec<f64> = a
+                .coeffs
+                .iter()
+                .zip(&b.coeffs)
+                .map(|(p, q)| p + s * (q - p))
+                .collect();
+            let mut hb = HarmonicBalance::new(&osc, basis.clone(), config.oversampling);
+            Corrector::new(&mut hb, curve.x_scale, curve.w_scale)
+                .solve_fixed(&mut x, w, 1e-12, 40)
+                .unwrap();
+            basis.amp1(&x)
+        };
+        let (au, am, al) = (orbit(u), orbit(m), orbit(l));
+        let nearest_stable = if (au - am).abs() < (al - am).abs() {
+            au
+        } else {
+            al
+        };
+        assert!(
+            (t.amp1 - am).abs() > 1e-3 * am,
+            "landed on the unstable orbit"
+        );
+        assert!(
+            (t.amp1 - nearest_stable).abs() < 1e-12 * nearest_stable,
+            "{} {}",
+            t.amp1,
+            nearest_stable
+        );
+    }
+}
