@@ -576,10 +576,39 @@ impl<'a, R: RestoringForce> Hill<'a, R> {
                     what: "Hill eigenvalues",
                 })?);
         }
-        let ev = &mut self.ev;
-        ev.sort_by(|x, y| x.1.abs().total_cmp(&y.1.abs()).then(y.0.total_cmp(&x.0)));
-        Ok(Multipliers::from_exponents([ev[0], ev[1]], TAU / omega))
+        Ok(Multipliers::from_exponents(
+            central_exponents(&mut self.ev, omega),
+            TAU / omega,
+        ))
     }
+}
+
+/// The two Floquet exponents of a family of Hill eigenvalues `ev` (lambda + i k W for every
+/// exponent lambda and integer k): the two with the smallest |Im| (the larger real part
+/// first on ties), except that the second must not be the first shifted by i k W (the same
+/// multiplier). That happens for a negative real pair of multipliers, mu = -r1, -r2: the
+/// exponents a1 ± i W/2 and a2 ± i W/2 all have |Im| = W/2, and a1 - i W/2 is a1 + i W/2 one
+/// family step down, so the plain rule would return mu = -r1 twice and lose -r2. Sorts `ev`.
+fn central_exponents(ev: &mut [Complex], omega: f64) -> [Complex; 2] {
+    ev.sort_by(|x, y| x.1.abs().total_cmp(&y.1.abs()).then(y.0.total_cmp(&x.0)));
+    let first = ev[0];
+    // the same multiplier: equal real parts and imaginary parts a multiple of W apart (k = 0
+    // included), to a tolerance far above the eigenvalues' rounding and far below the family
+    // spacing W
+    let tol = 1e-7 * omega.max(first.0.abs());
+    let same = |l: &Complex| {
+        let k = ((l.1 - first.1) / omega).round();
+        (l.0 - first.0).abs() <= tol && (l.1 - first.1 - k * omega).abs() <= tol
+    };
+    // only the members of the central strip |Im| <= W/2 (with the tolerance) are candidates;
+    // a degenerate double multiplier, whose copies are all "the same", keeps ev[1]
+    let second = ev[1..]
+        .iter()
+        .take_while(|l| l.1.abs() <= 0.5 * omega + tol)
+        .find(|l| !same(l))
+        .copied()
+        .unwrap_or(ev[1]);
+    [first, second]
 }
 
 /// (1 - mu1°)(1 - mu2°) for the averaged equation y'' + c y' + q0 y = 0 over a period T
@@ -693,4 +722,78 @@ pub fn floquet<R: RestoringForce>(
 ) -> Result<Multipliers, ResponseError> {
     let m = monodromy(osc, basis, coeffs, omega, 1e-12)?;
     Ok(Multipliers::from_multipliers(eigen2(m), TAU / omega))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Families lambda + i k W of two exponents, k = -3..=3, shuffled.
+    fn families(exps: &[Complex], omega: f64) -> Vec<Complex> {
+        let mut ev = Vec::new();
+        for k in -3i32..=3 {
+            for l in exps {
+                ev.push((l.0, l.1 + f64::from(k) * omega));
+            }
+        }
+        ev.reverse();
+        ev.rotate_left(5);
+        ev
+    }
+
+    fn multiplier(l: Complex, omega: f64) -> Complex {
+        let t = TAU / omega;
+        let m = (l.0 * t).exp();
+        (m * (l.1 * t).cos(), m * (l.1 * t).sin())
+    }
+
+    fn sorted_multipliers(exps: [Complex; 2], omega: f64) -> Vec<Complex> {
+        let mut m: Vec<Complex> = exps.iter().map(|&l| multiplier(l, omega)).collect();
+        m.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+        m
+    }
+
+    #[test]
+    fn a_negative_real_pair_of_multipliers_keeps_both() {
+        let omega = 1.3;
+        // mu = -exp(a T) for a = -0.01 and -0.05: the families a + i (k + 1/2) W, each its own
+        // conjugate (a - i W/2 is the member k = -1)
+        let (a1, a2) = (-0.01, -0.05);
+        let exps = [(a1, 0.5 * omega), (a2, 0.5 * omega)];
+        let mut ev = families(&exps, omega);
+        let got = central_exponents(&mut ev, omega);
+        let t = TAU / omega;
+        let m = sorted_multipliers(got, omega);
+        let want = [(-(a1 * t).exp(), 0.0), (-(a2 * t).exp(), 0.0)];
+        let mut want = want.to_vec();
+        want.sort_by(|a, b| a.0.total_cmp(&b.0));
+        for (g, w) in m.iter().zip(&want) {
+            assert!(
+                (g.0 - w.0).abs() < 1e-14 && g.1.abs() < 1e-14,
+                "{m:?} {want:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn complex_and_positive_real_pairs_are_unchanged() {
+        let omega = 2.0;
+        // a complex pair of multipliers: exponents a ± i nu, nu < W/2
+        let pair = [(-0.02, 0.3), (-0.02, -0.3)];
+        let got = central_exponents(&mut families(&pair, omega), omega);
+        assert_eq!(
+            sorted_multipliers(got, omega),
+            sorted_multipliers(pair, omega)
+        );
+        // a positive real pair: real exponents
+        let real = [(0.1, 0.0), (-0.3, 0.0)];
+        let got = central_exponents(&mut families(&real, omega), omega);
+        assert_eq!(got, [(0.1, 0.0), (-0.3, 0.0)]);
+        // a double negative multiplier: the copies are all the same, both kept as mu
+        let double = [(-0.04, 1.0), (-0.04, 1.0)];
+        let got = central_exponents(&mut families(&double, omega), omega);
+        let m = sorted_multipliers(got, omega);
+        let want = -(-0.04 * TAU / omega).exp();
+        assert!(m.iter().all(|g| (g.0 - want).abs() < 1e-14), "{m:?}");
+    }
 }
