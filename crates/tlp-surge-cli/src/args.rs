@@ -389,6 +389,12 @@ pub struct ResponseArgs {
     /// Use every harmonic 0..H (with the mean) instead of the odd ones only.
     #[arg(long)]
     pub all_harmonics: bool,
+    /// How Hill's method finds the two multipliers of each point: `newton` (Hill's determinant
+    /// predicts, Newton on the quadratic eigenproblem corrects to the Hill eigenvalue; falls back
+    /// on the eigenvalues when in doubt) or `eigenvalues` (every eigenvalue of the Hill matrix,
+    /// the two with the smallest |Im| kept: the reference, about 10 times slower per point).
+    #[arg(long, default_value = "newton", value_parser = ["newton", "eigenvalues"])]
+    pub hill: String,
     /// Also run quasi-static up and down sweeps in the time domain (DOP853) and report the jumps.
     #[arg(long)]
     pub sweep: bool,

@@ -341,3 +341,56 @@ fn out_folder_holds_tables_and_figures_and_is_not_overwritten() {
         .status
         .success());
 }
+
+/// `--hill eigenvalues` (every eigenvalue of the Hill matrix) is the reference for the default
+/// `--hill newton`: the same stability of every point and the same multipliers.
+#[test]
+fn hill_methods_agree_on_every_point() {
+    let args = |m: &'static str| {
+        [
+            "--wn",
+            "1",
+            "--eps",
+            "0.1",
+            "--zeta",
+            "0.025",
+            "--force",
+            "0.18",
+            "--from",
+            "0.5",
+            "--to",
+            "1.6",
+            "--harmonics",
+            "13",
+            "--hill",
+            m,
+        ]
+    };
+    let newton = json(&args("newton"));
+    let eig = json(&args("eigenvalues"));
+    assert_eq!(newton["hill_method"], "newton");
+    assert_eq!(eig["hill_method"], "eigenvalues");
+    let (a, b) = (
+        newton["curve"].as_array().unwrap(),
+        eig["curve"].as_array().unwrap(),
+    );
+    assert_eq!(a.len(), b.len());
+    for (p, q) in a.iter().zip(b) {
+        assert_eq!(p["stable"], q["stable"], "W = {}", p["omega"]);
+        for (m, n) in p["multipliers"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .zip(q["multipliers"].as_array().unwrap())
+        {
+            for k in 0..2 {
+                let (x, y) = (m[k].as_f64().unwrap(), n[k].as_f64().unwrap());
+                assert!((x - y).abs() < 1e-10, "W = {}: {x} {y}", p["omega"]);
+            }
+        }
+    }
+    cmd()
+        .args(["response", "--from", "0.5", "--to", "1.6", "--hill", "qr"])
+        .assert()
+        .code(2);
+}

@@ -10,6 +10,7 @@ use serde_json::{json, Value};
 use std::path::PathBuf;
 use tlp_surge::eom::{Duffing, DuffingParams, RestoringForce};
 use tlp_surge::model::{Case, TendonModel};
+use tlp_surge::response::stability::HillMethod;
 use tlp_surge::response::sweep::{sweeps, SweepConfig, Sweeps};
 use tlp_surge::response::{
     backbone_points, frequency_response, FrcConfig, FrequencyResponse, Harmonics, Oscillator,
@@ -210,6 +211,11 @@ fn validate(a: &ResponseArgs) -> Result<Request> {
     let mut config = FrcConfig::new(omega0, omega1);
     config.harmonics = harmonics;
     config.parity = parity;
+    config.hill = if a.hill == "eigenvalues" {
+        HillMethod::Eigenvalues
+    } else {
+        HillMethod::Newton
+    };
     // The exact tendon forces are not polynomial: oversample the AFT (see harmonic_balance).
     config.oversampling = match &source {
         Source::Case { restoring, .. } if restoring.tendons().model() != TendonModel::Paper => 4,
@@ -383,6 +389,7 @@ fn document(req: &Request, frc: &FrequencyResponse, sw: Option<&Sweeps>) -> Valu
         "peak_amp1": frc.peak_amp1,
         "backbone": frc.backbone,
         "continuation": frc.stats,
+        "hill_method": req.config.hill,
     });
     if let Harmonics::Auto { tol, .. } = req.config.harmonics {
         doc["convergence"] = json!(frc.convergence);

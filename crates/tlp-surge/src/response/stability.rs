@@ -88,12 +88,26 @@ pub type Complex = (f64, f64);
 /// Floquet multipliers and exponents of one periodic response.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Multipliers {
-    /// The two multipliers mu = exp(lambda T), sorted by decreasing modulus.
+    /// The two multipliers mu = exp(lambda T), sorted by decreasing modulus; a complex-conjugate
+    /// pair (equal moduli) with Im >= 0 first.
     pub multipliers: [Complex; 2],
     /// The two exponents lambda [1/s]: lambda = ln(mu) / T with the principal logarithm
     /// (Hill's determinant and the Floquet integration), or the Hill eigenvalues with the
     /// smallest |Im lambda| ([`HillMethod::Eigenvalues`]).
     pub exponents: [Complex; 2],
+}
+
+/// Whether the second of two multipliers goes first: the larger modulus first, but a
+/// complex-conjugate pair (to rounding) with Im >= 0 first, whichever method found it.
+fn second_first(m: &[Complex; 2]) -> bool {
+    let (r0, r1) = (m[0].0.hypot(m[0].1), m[1].0.hypot(m[1].1));
+    let tol = 1e-12 * r0.max(r1);
+    let conjugate = (m[0].0 - m[1].0).abs() <= tol && (m[0].1 + m[1].1).abs() <= tol;
+    if conjugate && m[0].1 != 0.0 {
+        m[1].1 > m[0].1
+    } else {
+        r1 > r0
+    }
 }
 
 /// Largest |mu| of a stable response: 1 + 1e-9, so the elliptic orbits of an undamped system
@@ -103,7 +117,8 @@ pub const STABLE_MODULUS: f64 = 1.0 + 1e-9;
 impl Multipliers {
     /// Largest modulus |mu|.
     pub fn max_modulus(&self) -> f64 {
-        self.multipliers[0].0.hypot(self.multipliers[0].1)
+        let [a, b] = self.multipliers;
+        a.0.hypot(a.1).max(b.0.hypot(b.1))
     }
     /// True when both |mu| <= [`STABLE_MODULUS`].
     pub fn is_stable(&self) -> bool {
@@ -112,7 +127,7 @@ impl Multipliers {
 
     /// From the two multipliers: lambda = ln(mu) / T with the principal logarithm.
     fn from_multipliers(mut m: [Complex; 2], period: f64) -> Self {
-        if m[1].0.hypot(m[1].1) > m[0].0.hypot(m[0].1) {
+        if second_first(&m) {
             m.swap(0, 1);
         }
         let ln = |z: Complex| ((z.0.hypot(z.1)).ln() / period, z.1.atan2(z.0) / period);
@@ -129,7 +144,7 @@ impl Multipliers {
             (m * a.cos(), m * a.sin())
         };
         let mut m = [mu(exps[0]), mu(exps[1])];
-        if m[1].0.hypot(m[1].1) > m[0].0.hypot(m[0].1) {
+        if second_first(&m) {
             m.swap(0, 1);
             exps.swap(0, 1);
         }
