@@ -28,7 +28,7 @@
 use super::paper::ForcedResults;
 use crate::eom::{Duffing, DuffingParams, RestoringForce};
 use crate::model::{ModelError, TendonModel};
-use crate::response::continuation::Corrector;
+use crate::response::continuation::{crossings, Corrector};
 use crate::response::harmonic_balance::{max_abs, HarmonicBalance};
 use crate::response::stability::Hill;
 use crate::response::{
@@ -340,18 +340,7 @@ pub fn responses_at<R: RestoringForce + Clone>(
     let mut found: Vec<Vec<f64>> = Vec::new();
     {
         let mut corr = Corrector::new(&mut hb, xs, osc.wn());
-        for w in frc.curve.windows(2) {
-            let (a, b) = (&w[0], &w[1]);
-            if (a.omega - omega) * (b.omega - omega) > 0.0 || (b.omega - a.omega).abs() == 0.0 {
-                continue;
-            }
-            let s = (omega - a.omega) / (b.omega - a.omega);
-            let mut x: Vec<f64> = a
-                .coeffs
-                .iter()
-                .zip(&b.coeffs)
-                .map(|(p, q)| p + s * (q - p))
-                .collect();
+        for (_, mut x) in crossings(&frc.curve, omega, |p| (p.omega, &p.coeffs)) {
             corr.solve_fixed(&mut x, omega, 1e-13, 40)?;
             let amp = basis.amp1(&x);
             // a crossing at a curve point is found from both of its segments

@@ -94,6 +94,34 @@ pub struct Curve {
     pub stats: ContStats,
 }
 
+/// Where a polyline of curve points crosses W = `omega`: for each segment `j` (points j, j + 1)
+/// with `omega` between its ends, the index j and the coefficients linearly interpolated at
+/// `omega` (the starting value of a Newton solve at fixed W, e.g. [`Corrector::solve_fixed`]). A
+/// segment of zero width at `omega` gives its first point. `point` reads a point's W [rad/s]
+/// and Fourier coefficients [m], so both [`ContPoint`]s and the analysis's curve points serve.
+pub fn crossings<P>(
+    points: &[P],
+    omega: f64,
+    point: impl Fn(&P) -> (f64, &[f64]),
+) -> Vec<(usize, Vec<f64>)> {
+    points
+        .windows(2)
+        .enumerate()
+        .filter_map(|(j, w)| {
+            let ((wa, a), (wb, b)) = (point(&w[0]), point(&w[1]));
+            if (wa - omega) * (wb - omega) > 0.0 {
+                return None;
+            }
+            let s = if (wb - wa).abs() == 0.0 {
+                0.0
+            } else {
+                (omega - wa) / (wb - wa)
+            };
+            Some((j, a.iter().zip(b).map(|(p, q)| p + s * (q - p)).collect()))
+        })
+        .collect()
+}
+
 /// Newton solver and work buffers for one harmonic-balance problem with a scaling.
 pub struct Corrector<'h, 'a, R> {
     hb: &'h mut HarmonicBalance<'a, R>,

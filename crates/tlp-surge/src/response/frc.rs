@@ -2,7 +2,7 @@
 //! and the convergence in H.
 
 use super::backbone::{free_frequency, hb_backbone_prefix, BackbonePoint};
-use super::continuation::{continue_curve, ContinuationConfig, Corrector, Curve};
+use super::continuation::{continue_curve, crossings, ContinuationConfig, Corrector, Curve};
 use super::folds::{fold_brackets, moore_spence, peak, PeakOf};
 use super::harmonic_balance::{max_abs, series_at, HarmonicBalance};
 use super::stability::{floquet, Hill, HillMethod, Multipliers};
@@ -614,25 +614,11 @@ fn jump_target<R: RestoringForce>(
     };
     let mut best: Option<(f64, JumpTarget)> = None;
     let mut corr = Corrector::new(hb, xs, curve.w_scale);
-    for (j, w) in curve.points.windows(2).enumerate() {
+    let starts = crossings(&curve.points, omega, |p| (p.omega, &p.coeffs));
+    for (j, mut x) in starts {
         if j + 1 >= i && j <= i + 1 {
             continue;
         }
-        let (a, b) = (&w[0], &w[1]);
-        if (a.omega - omega) * (b.omega - omega) > 0.0 {
-            continue;
-        }
-        let s = if (b.omega - a.omega).abs() == 0.0 {
-            0.0
-        } else {
-            (omega - a.omega) / (b.omega - a.omega)
-        };
-        let mut x: Vec<f64> = a
-            .coeffs
-            .iter()
-            .zip(&b.coeffs)
-            .map(|(p, q)| p + s * (q - p))
-            .collect();
         if corr.solve_fixed(&mut x, omega, 1e-12, 40).is_err() {
             continue;
         }
