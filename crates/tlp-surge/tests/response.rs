@@ -7,9 +7,11 @@
 //! root of d amp / dW); the exact elliptic frequency; Liouville's formula det M = exp(-c T);
 //! Floquet multipliers by the library's DOP853; finite differences of the residual.
 
+mod common;
+use common::amps_by_time;
 use std::f64::consts::TAU;
 use std::path::PathBuf;
-use tlp_surge::eom::{Cubic, Duffing, RestoringForce, State, SurgeEquation};
+use tlp_surge::eom::{Cubic, Duffing, RestoringForce, State};
 use tlp_surge::model::{Case, TendonModel};
 use tlp_surge::response::backbone::{free_frequency, hb_backbone};
 use tlp_surge::response::classical::SingleHarmonic;
@@ -22,8 +24,6 @@ use tlp_surge::response::{
 };
 use tlp_surge::samples;
 use tlp_surge::solve::exact::exact_frequency;
-use tlp_surge::solve::integrate::{integrate, IntegratorConfig, Method};
-use tlp_surge::solve::OutputGrid;
 
 /// Tolerances in one place.
 mod tol {
@@ -132,43 +132,6 @@ fn nlvib_damping_convention() {
         let e = (pt.omega - hi).abs().min((pt.omega - lo).abs());
         assert!(e < 1e-11, "W = {}: {e:e}", pt.omega);
     }
-}
-
-/// The amplitude of the first harmonic of the orbit through `s` at W, by DOP853 over one period
-/// sampled 1024 times (a DFT of a periodic record: spectrally accurate).
-fn amps_by_time(osc: &Oscillator<Cubic>, omega: f64, s: State) -> (f64, f64) {
-    let eq = SurgeEquation::new(*osc.restoring(), osc.damping(), osc.force(), omega).unwrap();
-    let period = TAU / omega;
-    let m = 1024;
-    let grid = OutputGrid::new(period, period / m as f64).unwrap();
-    let cfg = IntegratorConfig {
-        method: Method::Dop853,
-        rtol: 1e-13,
-        atol: 1e-15,
-        ..Default::default()
-    };
-    let sol = integrate(&eq, s, &grid, &cfg).unwrap();
-    let basis = Basis::all(63).unwrap();
-    let mut coeffs = vec![0.0; basis.len()];
-    for (slot, &k) in basis.harmonics().iter().enumerate() {
-        let o = basis.offset(slot);
-        let (mut a, mut b) = (0.0, 0.0);
-        for j in 0..m {
-            let th = TAU * ((k * j) % m) as f64 / m as f64;
-            a += sol.trajectory.x[j] * th.cos();
-            b += sol.trajectory.x[j] * th.sin();
-        }
-        if k == 0 {
-            coeffs[o] = a / m as f64;
-        } else {
-            coeffs[o] = 2.0 * a / m as f64;
-            coeffs[o + 1] = 2.0 * b / m as f64;
-        }
-    }
-    (
-        basis.amp1(&coeffs),
-        tlp_surge::response::harmonic_balance::max_abs(&basis, &coeffs).0,
-    )
 }
 
 /// The peak frequency of amp1 (which = 0) or max|x| (1) on the orbits found by shooting: a root

@@ -10,12 +10,14 @@
 //! with 8x the samples.
 #![allow(missing_docs)]
 
+mod common;
+use common::amps_by_time;
 use std::f64::consts::TAU;
 use std::path::PathBuf;
 use tlp_surge::eom::{Cubic, Duffing, DuffingParams, RestoringForce, State, SurgeEquation};
 use tlp_surge::model::{Case, TendonModel};
 use tlp_surge::response::continuation::ContinuationConfig;
-use tlp_surge::response::harmonic_balance::{max_abs, HarmonicBalance};
+use tlp_surge::response::harmonic_balance::HarmonicBalance;
 use tlp_surge::response::sweep::{shoot, sweeps, SweepConfig};
 use tlp_surge::response::{
     amplitude_scale, frequency_response, Basis, FrcConfig, FrequencyResponse, Harmonics,
@@ -366,46 +368,6 @@ fn jump_targets_at_h1_are_the_third_root_of_the_amplitude_equation() {
             }
         }
     }
-}
-
-/// First-harmonic amplitude and max|x| of the orbit through `s` at W: DOP853 (rtol 1e-13) over
-/// one period sampled 1024 times, and a DFT of the periodic record.
-fn amps_by_time<R: RestoringForce + Clone>(
-    osc: &Oscillator<R>,
-    omega: f64,
-    s: State,
-) -> (f64, f64) {
-    let eq =
-        SurgeEquation::new(osc.restoring().clone(), osc.damping(), osc.force(), omega).unwrap();
-    let period = TAU / omega;
-    let m = 1024;
-    let grid = OutputGrid::new(period, period / m as f64).unwrap();
-    let scale = amplitude_scale(osc);
-    let cfg = IntegratorConfig {
-        method: Method::Dop853,
-        rtol: 1e-13,
-        atol: 1e-15 * scale,
-        ..Default::default()
-    };
-    let sol = integrate(&eq, s, &grid, &cfg).unwrap();
-    let basis = Basis::all(63).unwrap();
-    let mut coeffs = vec![0.0; basis.len()];
-    for (slot, &k) in basis.harmonics().iter().enumerate() {
-        let o = basis.offset(slot);
-        let (mut a, mut b) = (0.0, 0.0);
-        for j in 0..m {
-            let th = TAU * ((k * j) % m) as f64 / m as f64;
-            a += sol.trajectory.x[j] * th.cos();
-            b += sol.trajectory.x[j] * th.sin();
-        }
-        if k == 0 {
-            coeffs[o] = a / m as f64;
-        } else {
-            coeffs[o] = 2.0 * a / m as f64;
-            coeffs[o + 1] = 2.0 * b / m as f64;
-        }
-    }
-    (basis.amp1(&coeffs), max_abs(&basis, &coeffs).0)
 }
 
 /// At H = 13 the jump targets equal the periodic orbits at the fold frequency found by shooting
