@@ -40,6 +40,19 @@ browser() {
     --disable-background-networking --disable-component-update --disable-sync \
     --user-data-dir="$profile" --hide-scrollbars "$@" 2>/dev/null
 }
+# Headless Chromium occasionally dies of a signal (a segfault seen once in 26 launches on a
+# clean CI run): a screenshot (whose output is a fresh file each time) is retried up to twice
+# after such a crash; any other failure, or a third crash, fails.
+screenshot() {
+  local attempt rc
+  for attempt in 1 2 3; do
+    rc=0
+    browser "$@" || rc=$?
+    if [ "$rc" -lt 128 ]; then return "$rc"; fi
+    echo "chromium died of signal $((rc - 128)) (attempt $attempt of 3)" >&2
+  done
+  return "$rc"
+}
 
 # 1. Static: every referenced file exists and is not empty.
 python3 - "$dir" <<'PY'
@@ -113,10 +126,10 @@ print(f"{r['images']} images shown, no browser errors, {len(findings)} findings 
 PY
 
 # 3. Screenshots: the page top, and every SVG figure as Chromium draws it.
-browser --window-size=1200,3000 --screenshot="$shots/report-top.png" "file://$dir/index.html"
+screenshot --window-size=1200,3000 --screenshot="$shots/report-top.png" "file://$dir/index.html"
 for svg in "$dir"/figures/*.svg; do
   name=$(basename "$svg" .svg)
-  browser --window-size=900,560 --screenshot="$shots/$name.png" "file://$svg"
+  screenshot --window-size=900,560 --screenshot="$shots/$name.png" "file://$svg"
 done
 python3 - "$shots" <<'PY'
 import os, struct, sys, zlib
