@@ -542,6 +542,75 @@ fn mit_mean_thrust_splits_the_up_and_down_wave_tendons_by_about_one_meganewton()
     );
 }
 
+#[test]
+fn far_field_mean_drift_is_the_default_without_a_table_and_offsets_by_the_stiffness() {
+    use tlp_surge::planar::DriftSource;
+    use tlp_surge::sea::{Gamma, Renormalise, Spectrum, SpectrumKind, SpectrumSpec};
+    let case = mit();
+    let p = case.planar().unwrap();
+    assert_eq!(p.drift_source(), DriftSource::FarField);
+    assert!(p.slow_drift().is_none());
+    assert!(p
+        .warnings()
+        .iter()
+        .any(|w| w.contains("MacCamy-Fuchs far-field")));
+    let s = Spectrum::new(SpectrumSpec {
+        kind: SpectrumKind::Jonswap,
+        hs_m: 6.0,
+        tp_s: 10.0,
+        gamma: Gamma::Dnv,
+        renormalise: Renormalise::No,
+    })
+    .unwrap();
+    let f = p.mean_drift_n(&s);
+    // 2 ∫ S T dω ∝ Hs²: a positive force of order 1e5 N on the 18 m column at Hs 6 m
+    assert!(f > 5e4 && f < 3e5, "{f}");
+    // the mean offset it causes is K⁻¹ (F, 0, 0) for a force this small (1e-3 of the pretension)
+    let q0 = p.equilibrium(0.0).unwrap().q();
+    let q1 = p.equilibrium(f).unwrap().q();
+    let k = p.linearise(p.equilibrium(0.0).unwrap()).stiffness;
+    let want = linalg::solve_real(&k, [f, 0.0, 0.0]).unwrap();
+    for d in [0, 2] {
+        assert!(
+            rel(q1[d] - q0[d], want[d]) < 2e-3,
+            "dof {d}: {} vs {}",
+            q1[d] - q0[d],
+            want[d]
+        );
+    }
+    // "none" turns it off; a [drift] table and mean_drift together are refused
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../cases/mit-nrel-5mw-tlp-planar.toml"
+    ))
+    .unwrap();
+    let none = text.replace("[hydro]\n", "[hydro]\nmean_drift = \"none\"\n");
+    let p = Case::from_toml_str(&none)
+        .unwrap()
+        .planar()
+        .unwrap()
+        .clone();
+    assert_eq!(p.drift_source(), DriftSource::None);
+    assert_eq!(p.mean_drift_n(&s), 0.0);
+    let both = format!(
+        "{}\n[drift]\nomega_rad_s = [0.1, 2.0]\ncoefficient_n_m2 = [0.0, 1e4]\n",
+        text.replace("[hydro]\n", "[hydro]\nmean_drift = \"maccamy-fuchs\"\n")
+    );
+    let e = err(&both);
+    assert!(e.contains("mean_drift") && e.contains("[drift]"), "{e}");
+    let table =
+        format!("{text}\n[drift]\nomega_rad_s = [0.1, 2.0]\ncoefficient_n_m2 = [0.0, 1e4]\n");
+    let p = Case::from_toml_str(&table)
+        .unwrap()
+        .planar()
+        .unwrap()
+        .clone();
+    assert_eq!(p.drift_source(), DriftSource::Table);
+    assert!(p.slow_drift().is_some());
+    let e = err(&text.replace("[hydro]\n", "[hydro]\nmean_drift = \"newman\"\n"));
+    assert!(e.contains("mean_drift") && e.contains("newman"), "{e}");
+}
+
 fn err(text: &str) -> String {
     Case::from_toml_str(text).unwrap_err().to_string()
 }
@@ -718,7 +787,6 @@ mod time_domain {
     #[test]
     fn irregular_sea_std_matches_the_spectral_std_without_drag() {
         let p = damped();
-        let lin = p.linearise(p.equilibrium(0.0).unwrap());
         let grid = Grid::new(1200.0, 0.1).unwrap();
         let sea = SeaState {
             spectrum: small_spectrum(),
@@ -737,6 +805,9 @@ mod time_domain {
             )
             .unwrap();
             let wave = WaveSet::of(&c);
+            // linearised at the record's mean position, under its mean (far-field) drift
+            let drift = p.drift().map_or(0.0, |t| t.mean_force(&c));
+            let lin = p.linearise(p.equilibrium(drift).unwrap());
             let fd = sim.frequency_domain(&lin, &wave).unwrap();
             let s = sim.stream(&wave, Some(&c), &mut |_| {}).unwrap();
             // the issue asks for 1 %; at Hs 1 m the heave's second-order set-down leaves 1.3e-3

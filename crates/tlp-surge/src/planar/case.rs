@@ -1,5 +1,6 @@
 //! Reading the planar keys of a case file: `[body]` (or `[[body.parts]]`), `[[tendon]]`,
-//! `[[hydro.members]]`, `[hydro] additional_linear_damping` and `radiation_damping`,
+//! `[[hydro.members]]`, `[hydro] additional_linear_damping`, `radiation_damping` and
+//! `mean_drift` (`"maccamy-fuchs"`, the default without a `[drift]` table, or `"none"`),
 //! `[wind] hub_height_m` / `aero_damping_n_s_m`.
 //!
 //! [`split`] takes the parsed TOML table, removes the planar keys, validates them into a
@@ -130,6 +131,17 @@ pub fn split(table: &mut Table) -> Result<Planar, PlanarError> {
             )))
         }
     };
+    let far_field_drift = match hydro.remove("mean_drift") {
+        None => None,
+        Some(Value::String(s)) if s == "none" => Some(false),
+        Some(Value::String(s)) if s == "maccamy-fuchs" => Some(true),
+        Some(v) => {
+            return Err(PlanarError::Table(format!(
+                "invalid [hydro] mean_drift = {v}: expected \"maccamy-fuchs\" (the far-field \
+                 estimate for the columns, the default without a [drift] table) or \"none\""
+            )))
+        }
+    };
     let rho =
         number(table, "water_density_kg_m3")?.unwrap_or(crate::model::DEFAULT_WATER_DENSITY_KG_M3);
     let g = number(table, "gravity_m_s2")?.unwrap_or(crate::model::DEFAULT_GRAVITY_M_S2);
@@ -193,7 +205,17 @@ pub fn split(table: &mut Table) -> Result<Planar, PlanarError> {
         }
         None => None,
     };
+    if drift.is_some() && far_field_drift.is_some() {
+        return Err(PlanarError::Conflict(
+            "both `[drift]` and `[hydro] mean_drift` given: the [drift] table decides the drift; \
+             remove mean_drift"
+                .into(),
+        ));
+    }
     let mut planar = Planar::new(body, tendons, members, rho, g, airy, current, wind, drift)?;
+    if far_field_drift != Some(false) {
+        planar = planar.with_far_field_drift()?;
+    }
     if let Some(b) = additional_damping {
         planar = planar.with_linear_damping(b);
     }

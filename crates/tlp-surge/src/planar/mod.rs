@@ -45,7 +45,11 @@
 //! - every submerged member end is a free end cap (joined members are not detected);
 //! - mean current: drag on the resting members (uniform current along x, not included in the
 //!   stochastic drag linearisation);
-//! - wind: constant thrust (no turbulence; `thrust per m/s` would need a wind record).
+//! - wind: constant thrust (no turbulence; `thrust per m/s` would need a wind record);
+//! - drift: a `[drift]` table gives the mean and Newman's slow drift in surge; without one,
+//!   the mean drift of the vertical surface-piercing columns from the MacCamy-Fuchs far-field
+//!   formula ([`drift`]: fixed body, columns not interacting, finite draft by the energy-flux
+//!   share), unless `[hydro] mean_drift = "none"`.
 //!
 //! Case-file keys: `[body]` (or `[[body.parts]]`), `[[hydro.members]]`, `[[tendon]]`,
 //! `[wind] hub_height_m` (see [`case`] and `cases/README.md`).
@@ -55,6 +59,7 @@
 
 pub mod body;
 pub mod case;
+pub mod drift;
 pub mod hydrostatics;
 pub mod linalg;
 pub mod members;
@@ -79,7 +84,7 @@ pub use statics::Equilibrium;
 pub const WARNINGS: [&str; 7] = [
     "planar model: unidirectional long-crested waves along +x (no spreading, no sway/roll/yaw)",
     "linear Airy kinematics at the undisplaced strip positions, to the still-water level (no \
-     Wheeler stretching, no second-order wave forces)",
+     Wheeler stretching, no second-order wave forces but the mean drift)",
     "rigid body; tendons are massless straight springs T = EA/L0 (l - L0), slack in compression \
      (no tendon dynamics or wet weight)",
     "added mass from Ca on the strips, constant and at the rest geometry; no end-cap added \
@@ -89,6 +94,28 @@ pub const WARNINGS: [&str; 7] = [
     "current: mean drag on the resting members only (not in the stochastic drag linearisation)",
     "wind: constant thrust at hub height (no turbulence), optional linear aerodynamic damping",
 ];
+
+/// Where a planar model's surge drift force comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DriftSource {
+    /// No drift force.
+    None,
+    /// The case's `[drift]` table: the mean and Newman's slow drift.
+    Table,
+    /// The mean only, from the MacCamy-Fuchs far-field formula ([`drift`]).
+    FarField,
+}
+
+impl DriftSource {
+    /// The name written in the JSON documents (`"none"`, `"table"`, `"maccamy-fuchs-far-field"`).
+    pub fn name(self) -> &'static str {
+        match self {
+            DriftSource::None => "none",
+            DriftSource::Table => "table",
+            DriftSource::FarField => "maccamy-fuchs-far-field",
+        }
+    }
+}
 
 /// Errors of the planar model; every message names the case-file key.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -143,6 +170,7 @@ pub struct Planar {
     current_m_s: f64,
     wind: Wind,
     drift: Option<DriftTable>,
+    drift_source: DriftSource,
     damping: Mat3,
     radiation: Vec<radiation::ModalRadiation>,
 }
@@ -201,6 +229,11 @@ impl Planar {
             airy,
             current_m_s,
             wind,
+            drift_source: if drift.is_some() {
+                DriftSource::Table
+            } else {
+                DriftSource::None
+            },
             drift,
             damping: [[0.0; 3]; 3],
             radiation: Vec::new(),
@@ -276,9 +309,59 @@ impl Planar {
     pub fn wind(&self) -> &Wind {
         &self.wind
     }
-    /// The drift table, if any.
+    /// The drift coefficients T(ω) [N/m²] the mean drift is computed from, if any: the case's
+    /// `[drift]` table or the far-field estimate of [`Planar::with_far_field_drift`].
     pub fn drift(&self) -> Option<&DriftTable> {
         self.drift.as_ref()
+    }
+    /// The `[drift]` table that also gives the slow drift (Newman), if the case has one.
+    pub fn slow_drift(&self) -> Option<&DriftTable> {
+        match self.drift_source {
+            DriftSource::Table => self.drift.as_ref(),
+            _ => None,
+        }
+    }
+    /// Where the drift coefficients come from.
+    pub fn drift_source(&self) -> DriftSource {
+        self.drift_source
+    }
+    /// The model with the mean drift of its columns from the MacCamy-Fuchs far-field formula
+    /// ([`drift::far_field_table`]) when it has no drift table and at least one column.
+    ///
+    /// # Errors
+    /// As [`drift::far_field_table`].
+    pub fn with_far_field_drift(mut self) -> Result<Self, PlanarError> {
+        if self.drift.is_none() {
+            if let Some(t) = drift::far_field_table(&self.members, &self.airy, self.rho, self.g)? {
+                self.drift = Some(t);
+                self.drift_source = DriftSource::FarField;
+            }
+        }
+        Ok(self)
+    }
+    /// The modelling simplifications ([`WARNINGS`]) and the drift's source.
+    pub fn warnings(&self) -> Vec<String> {
+        let mut w: Vec<String> = WARNINGS.iter().map(|s| s.to_string()).collect();
+        w.push(match self.drift_source {
+            DriftSource::Table => "drift: the case's [drift] table, mean and slow drift \
+                                   (Newman's approximation)"
+                .to_string(),
+            DriftSource::FarField => format!(
+                "mean drift only, estimated for the column(s) {} from the MacCamy-Fuchs \
+                 far-field formula (fixed body, no column interaction, a column of finite draft \
+                 given the share of the wave energy flux above its keel; no slow drift: give a \
+                 [drift] table from a potential-flow code for that)",
+                drift::drift_columns(&self.members)
+                    .iter()
+                    .map(|m| m.name.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+            DriftSource::None => "mean drift: none (no [drift] table, and [hydro] mean_drift = \
+                                  \"none\" or no vertical surface-piercing column)"
+                .to_string(),
+        });
+        w
     }
     /// Waterplane and displacement at rest.
     pub fn waterplane(&self) -> hydrostatics::Waterplane {

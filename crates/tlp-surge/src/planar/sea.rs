@@ -398,8 +398,13 @@ impl PlanarSimulator {
         let mut drift = vec![0.0; n2];
         let mut mean_drift = 0.0;
         if let (Some(table), Some(c)) = (p.drift(), components) {
-            DriftSynthesizer::new(self.fine).force(table, c, &mut drift);
             mean_drift = table.mean_force(c);
+            if p.slow_drift().is_some() {
+                DriftSynthesizer::new(self.fine).force(table, c, &mut drift);
+            } else {
+                // the far-field estimate: the mean only
+                drift.fill(mean_drift);
+            }
         }
         let uc = p.current_m_s();
         let rho = p.rho();

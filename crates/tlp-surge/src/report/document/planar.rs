@@ -5,7 +5,7 @@ use super::DocError;
 use crate::model::Case;
 use crate::planar::rao::{diagonal_damping, Damping, Linear};
 use crate::planar::sea::{PlanarSimulator, WaveSet};
-use crate::planar::{linalg, modes::modes, Equilibrium, Planar, PlanarError, WARNINGS};
+use crate::planar::{linalg, modes::modes, Equilibrium, Planar, PlanarError};
 use crate::sea::{
     Complex64, Components, Gamma, Renormalise, SeaCase, SeaState, Spectrum, SpectrumKind,
     SpectrumSpec, Stats, Transient,
@@ -69,22 +69,13 @@ impl<'a> PlanarRun<'a> {
         Some((s.hs_m?, s.tp_s?))
     }
 
-    /// Mean drift [N] from the case's [drift] table in the sea state `sea`:
-    /// 2 ∫ S(ω) D(ω) dω (0 without either).
+    /// Mean drift [N] in the sea state `sea` ([`Planar::mean_drift_n`]; 0 without a sea state
+    /// or drift coefficients).
     pub fn mean_drift(&self, sea: Option<(f64, f64)>) -> Result<f64, DocError> {
-        let (Some(table), Some((hs, tp))) = (self.model().drift(), sea) else {
+        let (Some(_), Some((hs, tp))) = (self.model().drift(), sea) else {
             return Ok(0.0);
         };
-        let s = self.spectrum(hs, tp)?;
-        let n = 20000;
-        let hi = 10.0 * s.omega_peak();
-        let dw = hi / n as f64;
-        Ok((1..=n)
-            .map(|i| {
-                let w = i as f64 * dw;
-                2.0 * s.density(w) * table.at(w) * dw
-            })
-            .sum())
+        Ok(self.model().mean_drift_n(&self.spectrum(hs, tp)?))
     }
 
     /// Equilibrium and linearisation under the case's mean loads.
@@ -99,9 +90,9 @@ fn matrix(m: &[[f64; 3]; 3]) -> Value {
     json!(m.iter().map(|r| r.to_vec()).collect::<Vec<_>>())
 }
 
-/// The model's simplifications ([`WARNINGS`]) followed by `extra`.
-pub fn warnings(extra: &[String]) -> Value {
-    let mut w: Vec<String> = WARNINGS.iter().map(|s| s.to_string()).collect();
+/// The model's simplifications ([`Planar::warnings`]) followed by `extra`.
+pub fn warnings(p: &Planar, extra: &[String]) -> Value {
+    let mut w = p.warnings();
     w.extend(extra.iter().cloned());
     json!(w)
 }
@@ -134,10 +125,7 @@ pub fn modes_document(run: &PlanarRun<'_>) -> Result<Value, DocError> {
         })
         .collect();
     let w = p.waterplane();
-    let mut extra = Vec::new();
-    if drift == 0.0 && p.drift().is_none() {
-        extra.push("mean drift: none (the case has no [drift] table)".to_string());
-    }
+    let extra = Vec::new();
     let mut doc = json!({
         "case": run.origin(),
         "dofs": ["surge", "heave", "pitch"],
@@ -155,6 +143,7 @@ pub fn modes_document(run: &PlanarRun<'_>) -> Result<Value, DocError> {
         "mean_loads": {
             "wind_thrust_n": p.wind().thrust_n, "hub_height_m": p.wind().hub_height_m,
             "current_m_s": p.current_m_s(), "mean_drift_n": drift,
+            "mean_drift_source": p.drift_source().name(),
         },
         "hydrostatics": {
             "waterplane_area_m2": w.area_m2, "waterplane_second_moment_m4": w.second_moment_m4,
@@ -163,7 +152,7 @@ pub fn modes_document(run: &PlanarRun<'_>) -> Result<Value, DocError> {
         "body": {"mass_kg": p.body().mass_kg, "cg_x_m": p.body().cg_x_m,
                  "cg_z_m": p.body().cg_z_m, "iyy_cg_kg_m2": p.body().iyy_cg_kg_m2},
         "linear_damping": matrix(p.linear_damping()),
-        "warnings": warnings(&extra),
+        "warnings": warnings(p, &extra),
     });
     if !p.radiation().is_empty() {
         doc["radiation_damping"] = json!({
@@ -404,7 +393,7 @@ pub fn rao_document(run: &PlanarRun<'_>, a: &RaoRequest) -> Result<Value, DocErr
             "heave_m": lin.equilibrium.heave_m,
             "pitch_rad": lin.equilibrium.pitch_rad,
         },
-        "warnings": warnings(&[]),
+        "warnings": warnings(p, &[]),
     });
     if doc["damping"]["linear_damping_ratio"].is_null() {
         doc["damping"]
@@ -507,6 +496,7 @@ pub fn sea_planar_keys(
             "static_position": {"surge_m": x, "heave_m": z, "pitch_rad": th},
             "mean_drag": s.mean_drag.to_vec(),
             "mean_drift_n": s.mean_drift_n,
+            "mean_drift_source": p.drift_source().name(),
             "transient_s": s.transient_s,
             "zeta_effective": s.zeta_effective,
             "steps": s.steps,
@@ -514,7 +504,7 @@ pub fn sea_planar_keys(
                            dt/2 grid",
         }),
     );
-    let mut w: Vec<String> = WARNINGS.iter().map(|s| s.to_string()).collect();
+    let mut w = p.warnings();
     w.push(SEA_PLANAR_WARNING.to_string());
     Ok((r, w))
 }
