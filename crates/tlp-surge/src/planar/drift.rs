@@ -322,7 +322,7 @@ mod tests {
     #[test]
     fn energy_flux_fraction_limits() {
         // full depth, shallow water (uniform profile: d/h), deep water (1 − e^{−2kd})
-        assert_eq!(energy_flux_fraction(0.3, 100.0, 100.0), 1.0);
+        assert!((energy_flux_fraction(0.3, 100.0, 100.0) - 1.0).abs() < f64::EPSILON);
         let shallow = energy_flux_fraction(1e-6, 100.0, 25.0);
         assert!((shallow - 0.25).abs() < 1e-6, "{shallow}");
         let deep = energy_flux_fraction(0.5, 1e4, 3.0);
