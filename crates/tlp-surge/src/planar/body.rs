@@ -171,8 +171,29 @@ impl Body {
 
 /// A body-frame offset (px, pz) [m] rotated by pitch θ [rad] (positive about +y: a point at +x
 /// moves down, a point above the origin towards +x).
+///
+/// sin θ and cos θ of the last θ are kept per thread: one evaluation of the equations of motion
+/// rotates the CG, every fairlead and every member end by the same θ (about ten calls), and
+/// `sin_cos` was a tenth of a planar record's time. The values are the same bits either way.
 #[inline]
 pub fn rotate(px: f64, pz: f64, theta: f64) -> (f64, f64) {
-    let (s, c) = theta.sin_cos();
+    let (s, c) = sin_cos_cached(theta);
     (px * c + pz * s, -px * s + pz * c)
+}
+
+fn sin_cos_cached(theta: f64) -> (f64, f64) {
+    use std::cell::Cell;
+    thread_local! {
+        static LAST: Cell<(u64, f64, f64)> = const { Cell::new((0, 0.0, 1.0)) };
+    }
+    LAST.with(|last| {
+        let (bits, s, c) = last.get();
+        if bits == theta.to_bits() {
+            (s, c)
+        } else {
+            let (s, c) = theta.sin_cos();
+            last.set((theta.to_bits(), s, c));
+            (s, c)
+        }
+    })
 }

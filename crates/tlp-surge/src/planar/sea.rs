@@ -20,7 +20,7 @@
 //! decay time ln(100) / (ζ ω), ζ from the linear damping plus the drag linearised on the
 //! record's mean |u + U_c|, clamped to 5..40 surge periods. Statistics are over the record only.
 
-use super::linalg::{add, solve_real, Mat3};
+use super::linalg::{add, solve_adjugate, Mat3};
 use super::members::{kinematics, strip_drag};
 use super::rao::{Damping, Linear};
 use super::{Planar, PlanarError};
@@ -28,7 +28,56 @@ use crate::sea::{Components, DriftSynthesizer, Grid, SeaState, Stats, Transient}
 use realfft::num_complex::Complex64;
 use realfft::{ComplexToReal, RealFftPlanner};
 use serde::Serialize;
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
+
+/// The part of the (x, z) plane a strip's drag sees: its normal plane N = I − e eᵀ.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum NormalPlane {
+    /// A vertical strip (e = (0, 0, ±1)): only x velocities.
+    Horizontal,
+    /// A strip along x (e = (±1, 0, 0)): only z velocities.
+    Vertical,
+    /// Any other axis: both.
+    Both,
+}
+
+impl NormalPlane {
+    #[allow(clippy::float_cmp)] // exact axes: the members' given end points
+    fn of(s: &super::members::Strip) -> NormalPlane {
+        let [ex, ey, ez] = s.axis;
+        if ex == 0.0 && ey == 0.0 {
+            NormalPlane::Horizontal
+        } else if ey == 0.0 && ez == 0.0 {
+            NormalPlane::Vertical
+        } else {
+            NormalPlane::Both
+        }
+    }
+    /// Whether velocity component `comp` (0 = x, 1 = z) reaches the strip's drag.
+    fn uses(self, comp: usize) -> bool {
+        match self {
+            NormalPlane::Horizontal => comp == 0,
+            NormalPlane::Vertical => comp == 1,
+            NormalPlane::Both => true,
+        }
+    }
+    /// [`strip_drag`] for the relative velocity `v` (x, z), with the projection written out
+    /// for the two axis-aligned planes (the same formula: N v and |N v| of one component).
+    #[inline]
+    fn drag(self, s: &super::members::Strip, rho: f64, v: [f64; 2]) -> [f64; 3] {
+        match self {
+            NormalPlane::Horizontal => {
+                let fx = s.drag_coefficient(rho) * v[0].abs() * v[0];
+                [fx, 0.0, fx * s.z_m]
+            }
+            NormalPlane::Vertical => {
+                let fz = s.drag_coefficient(rho) * v[1].abs() * v[1];
+                [0.0, fz, -fz * s.x_m]
+            }
+            NormalPlane::Both => strip_drag(s, rho, v),
+        }
+    }
+}
 
 /// Wave components on a record's grid: ω_k = k dω (k = 1..K), amplitudes [m], phases [rad].
 #[derive(Debug, Clone, PartialEq)]
@@ -173,6 +222,98 @@ pub struct PlanarSimulator {
     transient: Transient,
     fine: Grid,
     plan: Arc<dyn ComplexToReal<f64>>,
+    /// The transfer functions of the first record's component set, reused by every record
+    /// with the same set (the seeds of a sea state).
+    transfer: OnceLock<Transfer>,
+}
+
+/// The seed-independent transfer functions of a record's components (ω_k = k dω, k = 1..K):
+/// the inertia and end-pressure excitation per unit amplitude, and (u, w) per unit amplitude
+/// at every drag strip.
+#[derive(Debug)]
+struct Transfer {
+    d_omega: f64,
+    len: usize,
+    excitation: Vec<[Complex64; 3]>,
+    /// Strip indices with Cd > 0.
+    drag_strips: Vec<usize>,
+    planes: Vec<NormalPlane>,
+    /// Per drag strip, (u, w) at each component.
+    kinematics: Vec<Vec<(Complex64, Complex64)>>,
+    /// Per drag strip, the column of u and of w in the interleaved velocity array (None for a
+    /// component outside the strip's normal plane).
+    channels: Vec<[Option<usize>; 2]>,
+    channel_count: usize,
+}
+
+impl Transfer {
+    fn new(p: &Planar, wave: &WaveSet) -> Transfer {
+        let airy = *p.airy();
+        let len = wave.amplitudes.len();
+        let ks: Vec<f64> = (0..len)
+            .map(|i| airy.wavenumber(wave.omega(i)).unwrap_or(f64::NAN))
+            .collect();
+        let excitation = (0..len)
+            .map(|i| {
+                super::members::inertia_excitation(
+                    p.strips(),
+                    p.caps(),
+                    &airy,
+                    p.rho(),
+                    wave.omega(i),
+                    ks[i],
+                )
+            })
+            .collect();
+        let drag_strips: Vec<usize> = (0..p.strips().len())
+            .filter(|&s| p.strips()[s].cd > 0.0)
+            .collect();
+        let planes: Vec<NormalPlane> = drag_strips
+            .iter()
+            .map(|&si| NormalPlane::of(&p.strips()[si]))
+            .collect();
+        let kinematics = drag_strips
+            .iter()
+            .map(|&si| {
+                let s = p.strips()[si];
+                (0..len)
+                    .map(|i| {
+                        let k = kinematics(&airy, wave.omega(i), ks[i], s.x_m, s.z_m);
+                        (k.u, k.w)
+                    })
+                    .collect()
+            })
+            .collect();
+        let mut channel_count = 0;
+        let channels = planes
+            .iter()
+            .map(|pl| {
+                let mut c = [None; 2];
+                for (comp, slot) in c.iter_mut().enumerate() {
+                    if pl.uses(comp) {
+                        *slot = Some(channel_count);
+                        channel_count += 1;
+                    }
+                }
+                c
+            })
+            .collect();
+        Transfer {
+            d_omega: wave.d_omega,
+            len,
+            excitation,
+            drag_strips,
+            planes,
+            kinematics,
+            channels,
+            channel_count,
+        }
+    }
+
+    #[allow(clippy::float_cmp)] // the same grid gives the same dω bit for bit
+    fn fits(&self, wave: &WaveSet) -> bool {
+        self.d_omega == wave.d_omega && self.len == wave.amplitudes.len()
+    }
 }
 
 impl std::fmt::Debug for PlanarSimulator {
@@ -194,6 +335,7 @@ impl PlanarSimulator {
             transient,
             fine,
             plan,
+            transfer: OnceLock::new(),
         }
     }
     /// The model.
@@ -298,7 +440,7 @@ impl PlanarSimulator {
             }
             f[0] += cent * rx;
             f[1] += cent * rz;
-            solve_real(&add(&body.mass_matrix(q[2]), &a_mat), f)
+            solve_adjugate(&add(&body.mass_matrix(q[2]), &a_mat), f)
         };
         let (mut q, mut v) = (q0, v0);
         let lin =
@@ -342,59 +484,61 @@ impl PlanarSimulator {
         let n2 = self.fine.len();
         let n = n2 / 2;
         let dt = self.sea.grid.dt();
-        let airy = *p.airy();
-        let ks: Vec<f64> = (0..wave.amplitudes.len())
-            .map(|i| airy.wavenumber(wave.omega(i)).unwrap_or(f64::NAN))
-            .collect();
         let mut eta = Vec::new();
         self.synth(wave, &|_| Complex64::new(1.0, 0.0), &mut eta);
-        let exc: Vec<[Complex64; 3]> = (0..wave.amplitudes.len())
-            .map(|i| {
-                if wave.amplitudes[i] == 0.0 {
-                    [Complex64::new(0.0, 0.0); 3]
+        // seed-independent transfer functions: computed once for the simulator's component set
+        let fresh;
+        let tf: &Transfer = match self.transfer.get() {
+            Some(t) if t.fits(wave) => t,
+            Some(_) => {
+                fresh = Transfer::new(p, wave);
+                &fresh
+            }
+            None => {
+                let t = self.transfer.get_or_init(|| Transfer::new(p, wave));
+                if t.fits(wave) {
+                    t
                 } else {
-                    super::members::inertia_excitation(
-                        p.strips(),
-                        p.caps(),
-                        &airy,
-                        p.rho(),
-                        wave.omega(i),
-                        ks[i],
-                    )
+                    fresh = Transfer::new(p, wave);
+                    &fresh
                 }
-            })
-            .collect();
+            }
+        };
         let mut x_records = [Vec::new(), Vec::new(), Vec::new()];
         for (d, rec) in x_records.iter_mut().enumerate() {
-            self.synth(wave, &|i| exc[i][d], rec);
+            self.synth(wave, &|i| tf.excitation[i][d], rec);
         }
-        // drag strips
-        let drag_strips: Vec<usize> = (0..p.strips().len())
-            .filter(|&s| p.strips()[s].cd > 0.0)
-            .collect();
-        let q_n = drag_strips.len();
-        let mut uw = vec![0.0; n2 * 2 * q_n];
+        // drag strips: the wave velocity channels of each, interleaved by sample (a channel
+        // outside the strip's normal plane, w of a vertical strip or u of a strip along x, is
+        // never read and not synthesised)
+        let drag_strips = &tf.drag_strips;
+        let planes = &tf.planes;
+        let channels = &tf.channels;
+        let n_ch = tf.channel_count;
+        let mut uw = vec![0.0; n2 * n_ch];
         let mut tmp = Vec::new();
-        for (qi, &si) in drag_strips.iter().enumerate() {
-            let s = p.strips()[si];
+        for (qi, kin) in tf.kinematics.iter().enumerate() {
             for comp in 0..2 {
+                let Some(ch) = channels[qi][comp] else {
+                    continue;
+                };
                 self.synth(
                     wave,
-                    &|i| {
-                        let k = kinematics(&airy, wave.omega(i), ks[i], s.x_m, s.z_m);
-                        if comp == 0 {
-                            k.u
-                        } else {
-                            k.w
-                        }
-                    },
+                    &|i| if comp == 0 { kin[i].0 } else { kin[i].1 },
                     &mut tmp,
                 );
                 for j in 0..n2 {
-                    uw[(j * q_n + qi) * 2 + comp] = tmp[j];
+                    uw[j * n_ch + ch] = tmp[j];
                 }
             }
         }
+        let wave_velocity = |j: usize, qi: usize| -> [f64; 2] {
+            let c = channels[qi];
+            [
+                c[0].map_or(0.0, |ch| uw[j * n_ch + ch]),
+                c[1].map_or(0.0, |ch| uw[j * n_ch + ch]),
+            ]
+        };
         let mut drift = vec![0.0; n2];
         let mut mean_drift = 0.0;
         if let (Some(table), Some(c)) = (p.drift(), components) {
@@ -412,12 +556,12 @@ impl PlanarSimulator {
             let mut out = [0.0; 3];
             for (qi, &si) in drag_strips.iter().enumerate() {
                 let s = &p.strips()[si];
-                let base = (j * q_n + qi) * 2;
+                let wv = wave_velocity(j, qi);
                 let rel = [
-                    uw[base] + uc - (v[0] + v[2] * s.z_m),
-                    uw[base + 1] - (v[1] - v[2] * s.x_m),
+                    wv[0] + uc - (v[0] + v[2] * s.z_m),
+                    wv[1] - (v[1] - v[2] * s.x_m),
                 ];
-                let f = strip_drag(s, rho, rel);
+                let f = planes[qi].drag(s, rho, rel);
                 for d in 0..3 {
                     out[d] += f[d];
                 }
@@ -434,7 +578,7 @@ impl PlanarSimulator {
             }
             for (qi, &si) in drag_strips.iter().enumerate() {
                 let s = &p.strips()[si];
-                let u = uw[(j * q_n + qi) * 2] + uc;
+                let u = wave_velocity(j, qi)[0] + uc;
                 lin_c += 2.0 * s.drag_coefficient(rho) * s.normal()[0][0] * u.abs() / n2 as f64;
             }
         }
@@ -468,7 +612,7 @@ impl PlanarSimulator {
             f[0] += drift[j] + cent * rx;
             f[1] += cent * rz;
             let m = add(&body.mass_matrix(q[2]), &a_mat);
-            solve_real(&m, f)
+            solve_adjugate(&m, f)
         };
         let step = |j: usize, q: &mut [f64; 3], v: &mut [f64; 3]| -> Option<()> {
             let j1 = (j + 1) % n2;
