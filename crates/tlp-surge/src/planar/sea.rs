@@ -15,10 +15,16 @@
 //! Wave loads act at the strips' rest positions (moment arms at rest; the strip velocity J_s q̇
 //! linear), as the frequency domain; the restoring (tendons, buoyancy, gravity, wind arm) is
 //! exact. The platform starts at rest at the static equilibrium under the wind, the time-mean
-//! current-plus-wave drag on the resting hull over the record and the mean drift, after a
-//! start-up window like the surge simulator's ([`Transient`]): by default the surge mode's 1 %
-//! decay time ln(100) / (ζ ω), ζ from the linear damping plus the drag linearised on the
-//! record's mean |u + U_c|, clamped to 5..40 surge periods. Statistics are over the record only.
+//! current-plus-wave drag on the resting hull over the record's output samples and the mean
+//! drift, after a start-up window like the surge simulator's ([`Transient`]): by default the
+//! surge mode's 1 % decay time ln(100) / (ζ ω), ζ from the linear damping plus the drag
+//! linearised on the record's mean |u + U_c|, clamped to 5..40 surge periods. Statistics are
+//! over the record only.
+//!
+//! Speed (`bench/planar/records-per-minute.sh`): a 3-hour record at 0.1 s on the MIT/NREL case
+//! takes about 0.1 s of CPU. The wave transfer functions depend on the component set only and
+//! are computed once per simulator; a velocity channel outside a strip's normal plane (w of a
+//! vertical strip, u of a strip along x) is not synthesised.
 
 use super::linalg::{add, solve_adjugate, Mat3};
 use super::members::{kinematics, strip_drag};
@@ -568,18 +574,26 @@ impl PlanarSimulator {
             }
             out
         };
-        // mean drag on the resting hull and the drag's linear surge damping
+        // mean drag on the resting hull and the drag's linear surge damping, averaged over the
+        // record's output samples (every other point of the Δt/2 grid: the record is periodic,
+        // so both sets sample the same mean; half the work of the whole grid)
         let mut mean_drag = [0.0; 3];
         let mut lin_c = 0.0;
-        for j in 0..n2 {
+        let lin_factor: Vec<f64> = drag_strips
+            .iter()
+            .map(|&si| {
+                let s = &p.strips()[si];
+                2.0 * s.drag_coefficient(rho) * s.normal()[0][0]
+            })
+            .collect();
+        for j in (0..n2).step_by(2) {
             let f = drag(j, [0.0; 3]);
             for d in 0..3 {
-                mean_drag[d] += f[d] / n2 as f64;
+                mean_drag[d] += f[d] / n as f64;
             }
-            for (qi, &si) in drag_strips.iter().enumerate() {
-                let s = &p.strips()[si];
+            for (qi, c) in lin_factor.iter().enumerate() {
                 let u = wave_velocity(j, qi)[0] + uc;
-                lin_c += 2.0 * s.drag_coefficient(rho) * s.normal()[0][0] * u.abs() / n2 as f64;
+                lin_c += c * u.abs() / n as f64;
             }
         }
         let q_drift = [mean_drag[0] + mean_drift, mean_drag[1], mean_drag[2]];
