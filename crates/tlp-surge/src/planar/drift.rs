@@ -18,9 +18,9 @@
 //!
 //! F̄ = (1/C) ∫ P(θ) (1 − cos θ) dθ = ρ g A² (C_g / C) (1 / (π k)) ∫₀^{2π} |S(θ)|² (1 − cos θ) dθ,
 //!
-//! C_g / C = ½ (1 + 2kh / sinh 2kh). The θ integral is evaluated by the trapezoid rule on 4 N +
-//! 8 points, exact for the trigonometric polynomial of degree 2 N + 1 that the series truncated
-//! after N terms gives. The coefficient reported is T(ω) = F̄ / A² [N/m²].
+//! C_g / C = ½ (1 + 2kh / sinh 2kh). The θ integral follows from the orthogonality of cos nθ
+//! (see `scattered_momentum_integral`; the tests check it against the trapezoid rule). The
+//! coefficient reported is T(ω) = F̄ / A² [N/m²].
 //!
 //! Checks (tests below): the near-field pressure integration on the same potential (the
 //! waterline term −¼ ρ g ∮ |η|² n dl and the velocity-squared term ¼ ρ ∬ |∇φ|² n dS) gives the
@@ -83,23 +83,30 @@ fn scattering_coefficients(x: f64) -> Vec<(f64, f64)> {
     out
 }
 
-/// ∫₀^{2π} |S(θ)|² (1 − cos θ) dθ for the scattering coefficients `b` (module doc).
+/// ∫₀^{2π} |S(θ)|² (1 − cos θ) dθ for the scattering coefficients `b` (module doc), by the
+/// orthogonality of cos nθ: with c_n = ε_n B_n,
+/// ∫ |S|² dθ = 2π |c_0|² + π Σ_{n≥1} |c_n|² and
+/// ∫ |S|² cos θ dθ = 2π Re(c_0 c̄_1) + π Σ_{n≥1} Re(c_n c̄_{n+1}).
 fn scattered_momentum_integral(b: &[(f64, f64)]) -> f64 {
-    let m = 4 * b.len() + 8;
-    let dth = 2.0 * PI / m as f64;
-    (0..m)
-        .map(|i| {
-            let th = i as f64 * dth;
-            let (mut re, mut im) = (0.0, 0.0);
-            for (n, &(br, bi)) in b.iter().enumerate() {
+    let c = |n: usize| -> (f64, f64) {
+        match b.get(n) {
+            Some(&(re, im)) => {
                 let e = if n == 0 { 1.0 } else { 2.0 };
-                let c = (n as f64 * th).cos();
-                re += e * br * c;
-                im += e * bi * c;
+                (e * re, e * im)
             }
-            (re * re + im * im) * (1.0 - th.cos()) * dth
-        })
-        .sum()
+            None => (0.0, 0.0),
+        }
+    };
+    let mut total = 0.0;
+    let mut forward = 0.0;
+    for n in 0..b.len() {
+        let (cr, ci) = c(n);
+        let (dr, di) = c(n + 1);
+        let w = if n == 0 { 2.0 * PI } else { PI };
+        total += w * (cr * cr + ci * ci);
+        forward += w * (cr * dr + ci * di);
+    }
+    total - forward
 }
 
 /// C_g / C = ½ (1 + 2kh / sinh 2kh), written with e^{−2kh} so that it holds for any kh > 0.
@@ -276,6 +283,34 @@ mod tests {
             assert!(
                 (far - near).abs() <= 1e-12 * near.abs(),
                 "k = {k}, a = {a}, h = {h}: far {far}, near {near}"
+            );
+        }
+    }
+
+    #[test]
+    fn closed_form_theta_integral_equals_the_trapezoid_rule() {
+        // the trapezoid rule on 4 N + 8 points is exact for the trigonometric polynomial of
+        // degree 2 N + 1 that |S|² (1 − cos θ) is
+        for x in [0.05, 0.9, 3.0, 17.0] {
+            let b = scattering_coefficients(x);
+            let m = 4 * b.len() + 8;
+            let dth = 2.0 * PI / m as f64;
+            let trap: f64 = (0..m)
+                .map(|i| {
+                    let th = i as f64 * dth;
+                    let (mut re, mut im) = (0.0, 0.0);
+                    for (n, &(br, bi)) in b.iter().enumerate() {
+                        let e = if n == 0 { 1.0 } else { 2.0 };
+                        re += e * br * (n as f64 * th).cos();
+                        im += e * bi * (n as f64 * th).cos();
+                    }
+                    (re * re + im * im) * (1.0 - th.cos()) * dth
+                })
+                .sum();
+            let closed = scattered_momentum_integral(&b);
+            assert!(
+                (closed - trap).abs() < 1e-12 * trap,
+                "x = {x}: {closed} vs {trap}"
             );
         }
     }

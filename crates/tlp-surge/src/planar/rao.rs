@@ -162,12 +162,38 @@ impl Planar {
         c_lin: &[f64],
         f: &Frequency,
     ) -> Result<Response, PlanarError> {
-        let omega = f.omega;
-        let mut x = f.inertia;
+        self.response_prepared(lin, &self.damping_with_drag(lin, c_lin), c_lin, f)
+    }
+
+    /// The linear damping matrix plus the linearised drag of every strip with coefficient
+    /// `c_lin` (Σ c Jᵀ N J, added strip by strip in order).
+    pub fn damping_with_drag(&self, lin: &Linear, c_lin: &[f64]) -> Mat3 {
         let mut bd = lin.damping;
-        for ((s, &c), kin) in self.strips().iter().zip(c_lin).zip(&f.kinematics) {
+        for (s, &c) in self.strips().iter().zip(c_lin) {
             if c != 0.0 {
                 add_strip_matrix(&mut bd, s, c);
+            }
+        }
+        bd
+    }
+
+    /// [`Planar::response_at`] with the damping matrix `bd` of [`Planar::damping_with_drag`]
+    /// for the same `c_lin` computed once (it does not depend on the frequency).
+    ///
+    /// # Errors
+    /// As [`Planar::response`].
+    pub fn response_prepared(
+        &self,
+        lin: &Linear,
+        bd: &Mat3,
+        c_lin: &[f64],
+        f: &Frequency,
+    ) -> Result<Response, PlanarError> {
+        let omega = f.omega;
+        let mut x = f.inertia;
+        let bd = *bd;
+        for ((s, &c), kin) in self.strips().iter().zip(c_lin).zip(&f.kinematics) {
+            if c != 0.0 {
                 let n = s.normal();
                 let fx = (kin[0] * n[0][0] + kin[1] * n[0][1]) * c;
                 let fz = (kin[0] * n[1][0] + kin[1] * n[1][1]) * c;
@@ -217,19 +243,21 @@ impl Planar {
             .collect()
     }
 
-    /// The fine grid's prepared frequencies with their weights S(ω) dω (zero weights dropped).
-    fn prepared_grid(
-        &self,
-        lin: &Linear,
-        spectrum: &Spectrum,
-    ) -> Result<Vec<(Frequency, f64)>, PlanarError> {
-        self.fine_grid(lin, spectrum)
+    /// The fine grid's prepared frequencies with their weights S(ω) dω (zero weights dropped),
+    /// for [`Planar::linearise_drag_on`] and [`Planar::response_std_on`] to share.
+    ///
+    /// # Errors
+    /// As [`Planar::frequency`].
+    pub fn sea_grid(&self, lin: &Linear, spectrum: &Spectrum) -> Result<SeaGrid, PlanarError> {
+        let points = self
+            .fine_grid(lin, spectrum)
             .into_iter()
             .filter_map(|(w, dw)| {
                 let sw = spectrum.density(w) * dw;
                 (sw > 0.0).then(|| self.frequency(w).map(|f| (f, sw)))
             })
-            .collect()
+            .collect::<Result<_, _>>()?;
+        Ok(SeaGrid { points })
     }
 
     /// Drag linearisation for `damping`.
@@ -253,7 +281,20 @@ impl Planar {
             }
             Damping::Stochastic(s) => s,
         };
-        let grid = self.prepared_grid(lin, spectrum)?;
+        self.linearise_drag_on(lin, &self.sea_grid(lin, spectrum)?)
+    }
+
+    /// The stochastic drag linearisation on a prepared sea-state grid ([`Planar::sea_grid`]).
+    ///
+    /// # Errors
+    /// As [`Planar::response`].
+    pub fn linearise_drag_on(
+        &self,
+        lin: &Linear,
+        grid: &SeaGrid,
+    ) -> Result<DragLinearisation, PlanarError> {
+        let grid = &grid.points;
+        let ns = self.strips().len();
         let base: Vec<f64> = self
             .strips()
             .iter()
@@ -266,12 +307,13 @@ impl Planar {
         for it in 0..200 {
             iterations = it + 1;
             let mut var = vec![0.0; ns];
-            for (f, sw) in &grid {
+            let bd = self.damping_with_drag(lin, &c);
+            for (f, sw) in grid {
                 let (w, sw) = (f.omega, *sw);
                 let motion = if it == 0 {
                     [Complex64::new(0.0, 0.0); 3]
                 } else {
-                    self.response_at(lin, &c, f)?.motion
+                    self.response_prepared(lin, &bd, &c, f)?.motion
                 };
                 for (si, s) in self.strips().iter().enumerate() {
                     if base[si] == 0.0 {
@@ -343,10 +385,25 @@ impl Planar {
         c_lin: &[f64],
         spectrum: &Spectrum,
     ) -> Result<([f64; 3], Vec<f64>), PlanarError> {
+        self.response_std_on(lin, c_lin, &self.sea_grid(lin, spectrum)?)
+    }
+
+    /// [`Planar::response_std`] on a prepared sea-state grid ([`Planar::sea_grid`]).
+    ///
+    /// # Errors
+    /// As [`Planar::response`].
+    pub fn response_std_on(
+        &self,
+        lin: &Linear,
+        c_lin: &[f64],
+        grid: &SeaGrid,
+    ) -> Result<([f64; 3], Vec<f64>), PlanarError> {
         let mut var = [0.0; 3];
         let mut tv = vec![0.0; self.tendons().len()];
-        for (f, sw) in self.prepared_grid(lin, spectrum)? {
-            let r = self.response_at(lin, c_lin, &f)?;
+        let bd = self.damping_with_drag(lin, c_lin);
+        for (f, sw) in &grid.points {
+            let (f, sw) = (f, *sw);
+            let r = self.response_prepared(lin, &bd, c_lin, f)?;
             for i in 0..3 {
                 var[i] += sw * r.motion[i].norm_sqr();
             }
@@ -356,6 +413,13 @@ impl Planar {
         }
         Ok((var.map(f64::sqrt), tv.into_iter().map(f64::sqrt).collect()))
     }
+}
+
+/// A sea state's variance quadrature grid: the prepared frequencies of [`Planar::fine_grid`]
+/// with their weights S(ω) dω.
+#[derive(Debug, Clone)]
+pub struct SeaGrid {
+    points: Vec<(Frequency, f64)>,
 }
 
 /// A damping-ratio diagonal: B_ii = 2 ζ √(K_ii (M + A)_ii) for each DOF.

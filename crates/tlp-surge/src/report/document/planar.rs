@@ -330,7 +330,15 @@ pub fn rao_document(run: &PlanarRun<'_>, a: &RaoRequest) -> Result<Value, DocErr
         }
     };
     let fail = |e| run.failure(e);
-    let drag = p.linearise_drag(&lin, &damping).map_err(fail)?;
+    // the sea state's variance grid, prepared once for the linearisation and the std
+    let grid = match &spec {
+        Some(s) => Some(p.sea_grid(&lin, s).map_err(fail)?),
+        None => None,
+    };
+    let drag = match (&damping, &grid) {
+        (Damping::Stochastic(_), Some(g)) => p.linearise_drag_on(&lin, g).map_err(fail)?,
+        _ => p.linearise_drag(&lin, &damping).map_err(fail)?,
+    };
     let mut motion: [Vec<Complex64>; 3] = Default::default();
     let mut exc: [Vec<Complex64>; 3] = Default::default();
     let mut tension: Vec<Vec<Complex64>> = vec![Vec::new(); p.tendons().len()];
@@ -405,8 +413,10 @@ pub fn rao_document(run: &PlanarRun<'_>, a: &RaoRequest) -> Result<Value, DocErr
         m.remove("hs_m");
         m.remove("tp_s");
     }
-    if let Some(s) = &spec {
-        let (std, tstd) = p.response_std(&lin, &drag.strip_damping, s).map_err(fail)?;
+    if let (Some(s), Some(g)) = (&spec, &grid) {
+        let (std, tstd) = p
+            .response_std_on(&lin, &drag.strip_damping, g)
+            .map_err(fail)?;
         let spectra = |v: &[Complex64]| -> Vec<f64> {
             v.iter()
                 .zip(&omega)
