@@ -458,10 +458,23 @@ pub struct SeaSimulator {
     eta: Vec<f64>,
     inertia: Vec<f64>,
     drift: Vec<f64>,
-    vel: Vec<f64>,
-    tmp: Vec<f64>,
+    /// The wave velocity [m/s] at each drag point, one column per point.
+    vel: Vec<Vec<f64>>,
     weights: Vec<f64>,
     points: Vec<(usize, f64)>,
+    /// The seed-independent transfer functions of the last component set.
+    transfer: Option<SurgeTransfer>,
+}
+
+/// Transfer functions of a component set (ω_k = k dω, k = 1..K): the inertia force per unit
+/// amplitude [N/m] and the wave velocity per unit amplitude at each drag point [1/s].
+#[derive(Debug, Clone)]
+struct SurgeTransfer {
+    d_omega: f64,
+    len: usize,
+    ones: Vec<Complex64>,
+    inertia: Vec<Complex64>,
+    velocity: Vec<Vec<Complex64>>,
 }
 
 impl std::fmt::Debug for SeaSimulator {
@@ -543,10 +556,10 @@ impl SeaSimulator {
             eta: vec![0.0; n2],
             inertia: vec![0.0; n2],
             drift: vec![0.0; n2],
-            vel: vec![0.0; n2 * q],
-            tmp: vec![0.0; n2],
+            vel: vec![vec![0.0; n2]; q],
             weights,
             points,
+            transfer: None,
             env,
             sea,
         })
@@ -615,31 +628,52 @@ impl SeaSimulator {
             .sum())
     }
 
-    /// Synthesises every wave quantity of a record on the fine grid.
-    fn prepare(&mut self, comps: &Components) -> Result<(), SeaError> {
-        let hydro = self.env.hydro.clone();
+    /// The transfer functions of the component set `comps` (seed-independent).
+    fn surge_transfer(&self, comps: &Components) -> Result<SurgeTransfer, SeaError> {
+        let hydro = &self.env.hydro;
         let ks: Vec<f64> = (0..comps.len())
             .map(|i| hydro.airy().wavenumber(comps.omega(i)))
             .collect::<Result<_, _>>()?;
-        let transfer: Vec<Complex64> = (0..comps.len())
+        let inertia: Vec<Complex64> = (0..comps.len())
             .map(|i| self.inertia_transfer(comps.omega(i)))
             .collect::<Result<_, _>>()?;
-        self.fine.elevation(comps, &mut self.eta);
+        let airy = *hydro.airy();
+        let velocity = self
+            .points
+            .iter()
+            .map(|&(ci, z)| {
+                let c = hydro.columns()[ci];
+                (0..comps.len())
+                    .map(|i| {
+                        let w = comps.omega(i);
+                        Complex64::from_polar(w * airy.velocity_factor(ks[i], z), -ks[i] * c.x_m)
+                    })
+                    .collect()
+            })
+            .collect();
+        Ok(SurgeTransfer {
+            d_omega: comps.d_omega(),
+            len: comps.len(),
+            ones: vec![Complex64::new(1.0, 0.0); comps.len()],
+            inertia,
+            velocity,
+        })
+    }
+
+    /// Synthesises every wave quantity of a record on the fine grid.
+    fn prepare(&mut self, comps: &Components) -> Result<(), SeaError> {
+        #[allow(clippy::float_cmp)] // the same grid gives the same dω bit for bit
+        let fits = |t: &SurgeTransfer| t.d_omega == comps.d_omega() && t.len == comps.len();
+        if !self.transfer.as_ref().is_some_and(fits) {
+            self.transfer = Some(self.surge_transfer(comps)?);
+        }
+        let tf = self.transfer.as_ref().expect("set above");
+        let z = Synthesizer::phasors(comps);
+        self.fine.transfer_values(&z, &tf.ones, &mut self.eta);
         self.fine
-            .transfer(comps, &|i, _| transfer[i], &mut self.inertia);
-        let q = self.weights.len();
-        let n2 = self.eta.len();
-        for (qi, &(ci, z)) in self.points.iter().enumerate() {
-            let c = hydro.columns()[ci];
-            let airy = *hydro.airy();
-            self.fine.transfer(
-                comps,
-                &|i, w| Complex64::from_polar(w * airy.velocity_factor(ks[i], z), -ks[i] * c.x_m),
-                &mut self.tmp,
-            );
-            for j in 0..n2 {
-                self.vel[j * q + qi] = self.tmp[j];
-            }
+            .transfer_values(&z, &tf.inertia, &mut self.inertia);
+        for (col, h) in self.vel.iter_mut().zip(&tf.velocity) {
+            self.fine.transfer_values(&z, h, col);
         }
         match (&self.env.drift, &mut self.drift_syn) {
             (Some(table), Some(syn)) => syn.force(table, comps, &mut self.drift),
@@ -650,12 +684,10 @@ impl SeaSimulator {
 
     #[inline]
     fn drag(&self, j: usize, v: f64) -> f64 {
-        let q = self.weights.len();
         let uc = self.env.current_m_s - v;
-        let u = &self.vel[j * q..(j + 1) * q];
         let mut s = 0.0;
-        for (w, u) in self.weights.iter().zip(u) {
-            let r = u + uc;
+        for (w, col) in self.weights.iter().zip(&self.vel) {
+            let r = col[j] + uc;
             s += w * r * r.abs();
         }
         s
@@ -754,13 +786,11 @@ impl SeaSimulator {
             None => 0.0,
         };
         // mean drag and linearised drag damping on the resting hull over the record
-        let q = self.weights.len();
         let (mut mean_drag, mut lin) = (0.0, 0.0);
         for j in 0..n2 {
             mean_drag += self.drag(j, 0.0);
-            let u = &self.vel[j * q..(j + 1) * q];
-            for (w, u) in self.weights.iter().zip(u) {
-                lin += 2.0 * w * (u + self.env.current_m_s).abs();
+            for (w, col) in self.weights.iter().zip(&self.vel) {
+                lin += 2.0 * w * (col[j] + self.env.current_m_s).abs();
             }
         }
         mean_drag /= n2 as f64;

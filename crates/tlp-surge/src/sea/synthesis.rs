@@ -376,6 +376,38 @@ impl Synthesizer {
         self.transfer(c, &|_, _| Complex64::new(1.0, 0.0), out);
     }
 
+    /// The phasors A_k e^{iφ_k} of the components, as [`Synthesizer::transfer`] forms them.
+    pub fn phasors(c: &Components) -> Vec<Complex64> {
+        (0..c.len())
+            .map(|i| Complex64::from_polar(c.amplitudes[i], c.phases[i]))
+            .collect()
+    }
+
+    /// [`Synthesizer::transfer`] for transfer values `h[i]` and phasors `z` of
+    /// [`Synthesizer::phasors`] computed once (the same result, bit for bit).
+    ///
+    /// # Panics
+    /// As [`Synthesizer::elevation`], or if `h` and `z` have different lengths.
+    pub fn transfer_values(&mut self, z: &[Complex64], h: &[Complex64], out: &mut [f64]) {
+        let n = self.grid.len();
+        assert_eq!(out.len(), n, "output length must be the grid's N");
+        assert_eq!(z.len(), h.len(), "one transfer value per component");
+        assert!(z.len() <= n / 2, "more components than N/2");
+        self.spectrum.fill(Complex64::new(0.0, 0.0));
+        for i in 0..z.len() {
+            let k = i + 1;
+            let v = h[i] * z[i];
+            if 2 * k == n {
+                self.spectrum[k] = Complex64::new(v.re, 0.0);
+            } else {
+                self.spectrum[k] = 0.5 * v;
+            }
+        }
+        self.plan
+            .process_with_scratch(&mut self.spectrum, out, &mut self.scratch)
+            .expect("buffer lengths come from the plan");
+    }
+
     /// Re Σ_k A_k H_k e^{i(ω_k t_j + φ_k)} into `out` for a transfer function `h(i, ω_k)`.
     ///
     /// # Panics
