@@ -320,22 +320,12 @@ fn fatigue_model_planar_reports_every_tendon_and_the_worst_decides() {
 }
 
 #[test]
-fn fatigue_model_planar_refuses_shards_and_surge_cases() {
+fn fatigue_model_planar_refuses_surge_cases_and_unknown_models() {
+    // (sharded planar studies: tests/planar_shards.rs)
     let c = case();
     let surge_case =
         Path::new(env!("CARGO_MANIFEST_DIR")).join("../../cases/mit-nrel-5mw-tlp.toml");
     for (args, needle) in [
-        (
-            vec![
-                "--case",
-                c.to_str().unwrap(),
-                "--model",
-                "planar",
-                "--shard",
-                "0/2",
-            ],
-            "--shard",
-        ),
         (
             vec!["--case", surge_case.to_str().unwrap(), "--model", "planar"],
             "not a planar case",

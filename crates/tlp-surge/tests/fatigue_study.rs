@@ -91,6 +91,7 @@ fn config(states: Vec<SeaStateEntry>, seeds: usize, duration_s: f64) -> StudyCon
         area_m2: s.area_m2,
         dff: s.dff,
         design_life_years: s.design_life_years,
+        planar: None,
     }
 }
 

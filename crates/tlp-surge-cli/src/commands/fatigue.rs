@@ -33,7 +33,7 @@ pub struct FatigueArgs {
     pub tendon: String,
     /// Platform model: surge (the surge equation, one tension for every tendon) or planar
     /// (surge, heave and pitch with elastic tendons, the damage of every tendon group; needs a
-    /// planar case; no --shard) [default: surge].
+    /// planar case; sharded as the surge study) [default: surge].
     #[arg(long, value_name = "MODEL")]
     pub model: Option<String>,
     /// Significant wave height Hs [m] of a single sea state [default: the case's [sea] hs_m].
@@ -148,13 +148,6 @@ pub fn run(a: FatigueArgs) -> Result<()> {
             case_path.display()
         )));
     }
-    if planar && a.shard.is_some() {
-        return Err(usage(
-            "--shard is not available with --model planar (a shard file holds one tension \
-             channel); run the planar study unsharded"
-                .to_string(),
-        ));
-    }
     let study = Study::new(
         &case,
         StudySettings {
@@ -201,13 +194,19 @@ pub fn run(a: FatigueArgs) -> Result<()> {
     let start = Instant::now();
     let cpu0 = cpu_seconds();
     if planar {
+        use tlp_surge::fatigue::planar_study as ps;
         let model = case.planar().expect("checked above");
-        let result = pool.install(|| {
-            tlp_surge::fatigue::planar_study::run_planar(&study, model, &|| bar.inc(1))
-        })?;
+        let tasks =
+            pool.install(|| ps::run_planar_tasks(&study, model, shard, &|| bar.inc(1), &|| false))?;
         bar.finish_and_clear();
         let (core_seconds, wall_seconds) = (cpu_seconds() - cpu0, start.elapsed().as_secs_f64());
-        let mut doc = planar_json(&result, core_seconds, threads);
+        let config = ps::planar_config(&study.config, model);
+        if let Some(file) = shard_target {
+            let doc = ps::planar_shard_file(&config, shard, &tasks, core_seconds);
+            return report_shard(&file, &doc, shard, tasks.len(), core_seconds, &a);
+        }
+        let result = ps::aggregate_planar(&config, &tasks)?;
+        let mut doc = planar_json(&result, core_seconds, Some(threads));
         add_wall_rate(&mut doc, result.records, wall_seconds);
         if let Some(dir) = out_dir {
             dir.write("result.json", super::json_text(&doc)? + "\n")?;
@@ -230,27 +229,7 @@ pub fn run(a: FatigueArgs) -> Result<()> {
     let (core_seconds, wall_seconds) = (cpu_seconds() - cpu0, start.elapsed().as_secs_f64());
     if let Some(file) = shard_target {
         let doc = ShardFile::new(config, shard, &tasks, core_seconds);
-        let text = serde_json::to_string_pretty(&doc)? + "\n";
-        write_shard(&file, &text, a.overwrite)?;
-        let rate = per_core_minute(tasks.len(), core_seconds);
-        if a.json {
-            return print_json(&json!({
-                "shard": format!("{}/{}", shard.index, shard.count),
-                "file": file.display().to_string(),
-                "fingerprint": doc.fingerprint,
-                "records": tasks.len(),
-                "records_per_core_minute": rate,
-            }));
-        }
-        println!(
-            "shard {}/{}: {} records written to {} ({} records per core-minute)",
-            shard.index,
-            shard.count,
-            tasks.len(),
-            file.display(),
-            format_number(rate)
-        );
-        return Ok(());
+        return report_shard(&file, &doc, shard, tasks.len(), core_seconds, &a);
     }
     let result = aggregate(config, &tasks)?;
     let mut doc = result_json(&result, core_seconds, Some(threads));
@@ -274,6 +253,38 @@ pub fn run(a: FatigueArgs) -> Result<()> {
     if let Some(c) = comment {
         println!("note: {c}");
     }
+    Ok(())
+}
+
+/// Writes a shard file (no-replace unless `--overwrite`) and says so.
+fn report_shard(
+    file: &Path,
+    doc: &ShardFile,
+    shard: Shard,
+    records: usize,
+    core_seconds: f64,
+    a: &FatigueArgs,
+) -> Result<()> {
+    let text = serde_json::to_string_pretty(doc)? + "\n";
+    write_shard(file, &text, a.overwrite)?;
+    let rate = per_core_minute(records, core_seconds);
+    if a.json {
+        return print_json(&json!({
+            "shard": format!("{}/{}", shard.index, shard.count),
+            "file": file.display().to_string(),
+            "fingerprint": doc.fingerprint,
+            "records": records,
+            "records_per_core_minute": rate,
+        }));
+    }
+    println!(
+        "shard {}/{}: {} records written to {} ({} records per core-minute)",
+        shard.index,
+        shard.count,
+        records,
+        file.display(),
+        format_number(rate)
+    );
     Ok(())
 }
 
@@ -484,9 +495,9 @@ fn result_json(r: &StudyResult, core_seconds: f64, threads: Option<usize>) -> Va
 fn planar_json(
     r: &tlp_surge::fatigue::planar_study::PlanarStudyResult,
     core_seconds: f64,
-    threads: usize,
+    threads: Option<usize>,
 ) -> Value {
-    let mut doc = result_json(&r.worst().result, core_seconds, Some(threads));
+    let mut doc = result_json(&r.worst().result, core_seconds, threads);
     if let Value::Object(m) = &mut doc {
         m.extend(r.document_keys());
     }
@@ -655,6 +666,17 @@ fn run_merge(m: MergeArgs) -> Result<()> {
         let doc: ShardFile = serde_json::from_value(value)
             .map_err(|e| usage(format!("{} is not a shard file: {e}", p.display())))?;
         shards.push(doc);
+    }
+    if shards.first().is_some_and(|s| s.config.planar.is_some()) {
+        let (result, core_seconds) =
+            tlp_surge::fatigue::planar_study::merge_planar_shards(&shards)?;
+        let doc = planar_json(&result, core_seconds, None);
+        if m.json {
+            return print_json(&doc);
+        }
+        print_tables(&result.worst().result, core_seconds);
+        print_tendons(&result);
+        return Ok(());
     }
     let (result, core_seconds) = merge_shards(&shards)?;
     let doc = result_json(&result, core_seconds, None);

@@ -13,13 +13,20 @@
 //! result is the surge study's result for that group's tension records.
 //!
 //! The design check is the worst group's (largest annual damage): one tendon failing decides
-//! the platform. Simplifications: the `[fatigue] steel_area_m2` key is not used (each group's own
-//! section is); sharding is not offered for planar studies (a record holds every group, and the
-//! shard format holds one tension channel).
+//! the platform. Simplification: the `[fatigue] steel_area_m2` key is not used (each group's own
+//! section is).
+//!
+//! Sharding: the study's configuration carries the planar model ([`planar_config`]: its groups,
+//! and the whole validated model in the fingerprint); a shard file ([`planar_shard_file`]) holds
+//! every group's damage, largest and smallest tension and slack time per record as bits, under
+//! the surge shards' checksum; [`merge_planar_shards`] gives the unsharded result bit for bit.
 
 use super::miner::MinerSum;
 use super::rainflow::{RainflowCounter, Residue};
-use super::study::{aggregate, Study, StudyConfig, StudyResult, TaskResult};
+use super::study::{
+    aggregate, merged_tasks, PlanarGroupSpec, PlanarStudySpec, Shard, ShardFile, ShardGroup, Study,
+    StudyConfig, StudyResult, TaskResult,
+};
 use super::synth::task_seed;
 use super::FatigueError;
 use crate::planar::sea::{PlanarSimulator, WaveSet};
@@ -120,8 +127,58 @@ pub fn run_planar_cancellable(
     progress: &(dyn Fn() + Sync),
     cancelled: &(dyn Fn() -> bool + Sync),
 ) -> Result<PlanarStudyResult, FatigueError> {
+    let tasks = run_planar_tasks(study, planar, Shard::WHOLE, progress, cancelled)?;
+    aggregate_planar(&planar_config(&study.config, planar), &tasks)
+}
+
+/// The configuration of a planar study of `planar`: `config` with its
+/// [`StudyConfig::planar`] set (the fingerprint then covers the planar model).
+pub fn planar_config(config: &StudyConfig, planar: &Planar) -> StudyConfig {
+    let model = serde_json::json!({
+        "body": planar.body(),
+        "tendons": planar.tendons(),
+        "members": planar.members(),
+        "water_density_kg_m3": planar.rho(),
+        "gravity_m_s2": planar.gravity(),
+        "water_depth_m": planar.airy().depth(),
+        "current_m_s": planar.current_m_s(),
+        "wind": planar.wind(),
+        "drift": planar.drift(),
+        "drift_source": planar.drift_source().name(),
+        "linear_damping": planar.linear_damping(),
+    });
+    StudyConfig {
+        planar: Some(PlanarStudySpec {
+            groups: planar
+                .tendons()
+                .iter()
+                .map(|t| PlanarGroupSpec {
+                    name: t.name.clone(),
+                    count: t.count,
+                    steel_area_m2: t.steel_area_m2,
+                })
+                .collect(),
+            model,
+        }),
+        ..config.clone()
+    }
+}
+
+/// The records of `study` that `shard` owns, on the planar model (the work of
+/// [`run_planar_cancellable`] before aggregation), in task order.
+///
+/// # Errors
+/// As [`run_planar`].
+pub fn run_planar_tasks(
+    study: &Study,
+    planar: &Planar,
+    shard: Shard,
+    progress: &(dyn Fn() + Sync),
+    cancelled: &(dyn Fn() -> bool + Sync),
+) -> Result<Vec<PlanarTask>, FatigueError> {
     let config = &study.config;
     config.check()?;
+    shard.check()?;
     let sea_case = study.source.sea_case();
     let model = study.source.tendon_model();
     let groups = planar.tendons();
@@ -133,6 +190,9 @@ pub fn run_planar_cancellable(
         .into_par_iter()
         .map(|i| {
             let state = config.sea_states[i];
+            if !(0..config.seeds).any(|j| shard.owns(i * config.seeds + j)) {
+                return Ok(Vec::new());
+            }
             let sim = sea_case
                 .simulator(model, |s| {
                     s.hs_m = Some(state.hs);
@@ -152,6 +212,7 @@ pub fn run_planar_cancellable(
             );
             Ok((0..config.seeds)
                 .into_par_iter()
+                .filter(|&j| shard.owns(i * config.seeds + j))
                 .map(|j| {
                     let err = |message: String| FatigueError::Record {
                         sea_state: i,
@@ -221,7 +282,33 @@ pub fn run_planar_cancellable(
             Err(e) => results.push(Err(e)),
         }
     }
-    let tasks: Vec<PlanarTask> = results.into_iter().collect::<Result<_, _>>()?;
+    results.into_iter().collect()
+}
+
+/// The planar study's result from its records (all of them, any order of threads; in task
+/// order), with the groups of `config.planar`.
+///
+/// # Errors
+/// [`FatigueError::Shard`] when `config` is not a planar study's or a record does not hold one
+/// result per group; as [`aggregate`].
+pub fn aggregate_planar(
+    config: &StudyConfig,
+    tasks: &[PlanarTask],
+) -> Result<PlanarStudyResult, FatigueError> {
+    let shard_error = |reason: String| FatigueError::Shard { reason };
+    let groups = &config
+        .planar
+        .as_ref()
+        .ok_or_else(|| shard_error("not a planar study's configuration".to_string()))?
+        .groups;
+    if let Some(t) = tasks.iter().find(|t| t.groups.len() != groups.len()) {
+        return Err(shard_error(format!(
+            "task {} holds {} tendon groups where the study has {}",
+            t.task,
+            t.groups.len(),
+            groups.len()
+        )));
+    }
     let mut tendons = Vec::with_capacity(groups.len());
     for (g, group) in groups.iter().enumerate() {
         let per: Vec<TaskResult> = tasks
@@ -322,4 +409,90 @@ impl PlanarStudyResult {
         );
         m
     }
+}
+
+/// A planar shard file: the configuration of [`planar_config`], every owned record with each
+/// group's results as bits (`damage`/`tension_max` of a task are the largest over its groups,
+/// for reading) and the checksum over all of them.
+pub fn planar_shard_file(
+    config: &StudyConfig,
+    shard: Shard,
+    tasks: &[PlanarTask],
+    core_seconds: f64,
+) -> ShardFile {
+    let summary: Vec<TaskResult> = tasks
+        .iter()
+        .map(|t| TaskResult {
+            task: t.task,
+            sea_state: t.sea_state,
+            seed_index: t.seed_index,
+            seed: t.seed,
+            damage: t.groups.iter().map(|g| g.damage).fold(0.0, f64::max),
+            tension_max: t
+                .groups
+                .iter()
+                .map(|g| g.tension_max)
+                .fold(f64::NEG_INFINITY, f64::max),
+        })
+        .collect();
+    let mut file = ShardFile::new(config, shard, &summary, core_seconds);
+    for (st, t) in file.tasks.iter_mut().zip(tasks) {
+        st.groups = Some(
+            t.groups
+                .iter()
+                .map(|g| ShardGroup {
+                    damage_bits: g.damage.to_bits(),
+                    tension_max_bits: g.tension_max.to_bits(),
+                    tension_min_bits: g.tension_min.to_bits(),
+                    slack_s_bits: g.slack_s.to_bits(),
+                    damage: g.damage,
+                    tension_max: g.tension_max,
+                    tension_min: g.tension_min,
+                    slack_s: g.slack_s,
+                })
+                .collect(),
+        );
+    }
+    file.checksum = file.results_checksum();
+    file
+}
+
+/// Merges planar shard files (any order) into the result one unsharded planar run gives, bit for
+/// bit, plus the total core-seconds.
+///
+/// # Errors
+/// As [`super::study::merge_shards`]; [`FatigueError::Shard`] for shards of a surge study.
+pub fn merge_planar_shards(shards: &[ShardFile]) -> Result<(PlanarStudyResult, f64), FatigueError> {
+    let (config, tasks, core_seconds) = merged_tasks(shards)?;
+    if config.planar.is_none() {
+        return Err(FatigueError::Shard {
+            reason: "these are shards of a surge study: merge them with merge_shards".into(),
+        });
+    }
+    let seeds = config.seeds;
+    let mut planar: Vec<PlanarTask> = tasks
+        .iter()
+        .map(|t| PlanarTask {
+            task: t.task,
+            sea_state: t.task / seeds,
+            seed_index: t.task % seeds,
+            seed: t.seed,
+            groups: t
+                .groups
+                .iter()
+                .flatten()
+                .map(|g| {
+                    let [damage, tension_max, tension_min, slack_s] = g.values();
+                    GroupRecord {
+                        damage,
+                        tension_max,
+                        tension_min,
+                        slack_s,
+                    }
+                })
+                .collect(),
+        })
+        .collect();
+    planar.sort_by_key(|t| t.task);
+    Ok((aggregate_planar(config, &planar)?, core_seconds))
 }

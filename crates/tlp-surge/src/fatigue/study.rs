@@ -447,6 +447,33 @@ pub struct StudyConfig {
     pub dff: f64,
     /// Design life [years].
     pub design_life_years: f64,
+    /// The planar model of a planar study ([`super::planar_study`]); absent (and not in the
+    /// canonical JSON, so surge fingerprints do not change) for a surge study.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub planar: Option<PlanarStudySpec>,
+}
+
+/// The planar model a planar study runs on: its tendon groups (what a merge of planar shards
+/// aggregates, group by group) and the whole validated model as JSON (body, tendons, members,
+/// water, wind, drift, damping: in the fingerprint, so that shards of different platforms are
+/// never merged).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PlanarStudySpec {
+    /// The tendon groups in the case's order.
+    pub groups: Vec<PlanarGroupSpec>,
+    /// The validated model.
+    pub model: serde_json::Value,
+}
+
+/// One tendon group of a planar study.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PlanarGroupSpec {
+    /// The group's name.
+    pub name: String,
+    /// Lines in the group.
+    pub count: u32,
+    /// Steel area of one line [m²].
+    pub steel_area_m2: f64,
 }
 
 /// FNV-1a 64 of a byte string, as 16 hex digits.
@@ -748,6 +775,7 @@ impl Study {
             area_m2: stress.area_m2,
             dff: stress.dff,
             design_life_years: stress.design_life_years,
+            planar: None,
         };
         // Every sea state's settings once, before the workers start (a refusal, not a failure
         // of a record).
@@ -1085,6 +1113,53 @@ pub struct ShardTask {
     pub damage: f64,
     /// Largest tension [N] (for reading; must equal the bits' value).
     pub tension_max: f64,
+    /// A planar study's per-group results, in the groups' order (absent for a surge study;
+    /// then `damage` and `tension_max` are the record's, else the largest over the groups).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub groups: Option<Vec<ShardGroup>>,
+}
+
+/// One tendon group's result of one record in a planar shard file; floats as IEEE-754 bit
+/// patterns (authoritative) and decimals (for reading, must equal the bits).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ShardGroup {
+    /// Damage bits.
+    pub damage_bits: u64,
+    /// Largest tension per line, bits [N].
+    pub tension_max_bits: u64,
+    /// Smallest tension per line, bits [N].
+    pub tension_min_bits: u64,
+    /// Slack time, bits [s].
+    pub slack_s_bits: u64,
+    /// Damage.
+    pub damage: f64,
+    /// Largest tension per line [N].
+    pub tension_max: f64,
+    /// Smallest tension per line [N].
+    pub tension_min: f64,
+    /// Slack time [s].
+    pub slack_s: f64,
+}
+
+impl ShardGroup {
+    /// The four values from their bits.
+    pub fn values(&self) -> [f64; 4] {
+        [
+            self.damage_bits,
+            self.tension_max_bits,
+            self.tension_min_bits,
+            self.slack_s_bits,
+        ]
+        .map(f64::from_bits)
+    }
+    fn decimals(&self) -> [f64; 4] {
+        [
+            self.damage,
+            self.tension_max,
+            self.tension_min,
+            self.slack_s,
+        ]
+    }
 }
 
 /// The format tag of shard files (version 2: content fingerprint and results checksum).
@@ -1116,6 +1191,7 @@ impl ShardFile {
                     tension_max_bits: r.tension_max.to_bits(),
                     damage: r.damage,
                     tension_max: r.tension_max,
+                    groups: None,
                 })
                 .collect(),
             core_seconds,
@@ -1138,6 +1214,16 @@ impl ShardFile {
         for t in &self.tasks {
             for x in [t.task as u64, t.seed, t.damage_bits, t.tension_max_bits] {
                 bytes.extend_from_slice(&x.to_le_bytes());
+            }
+            for g in t.groups.iter().flatten() {
+                for x in [
+                    g.damage_bits,
+                    g.tension_max_bits,
+                    g.tension_min_bits,
+                    g.slack_s_bits,
+                ] {
+                    bytes.extend_from_slice(&x.to_le_bytes());
+                }
             }
         }
         fnv1a(&bytes)
@@ -1224,6 +1310,44 @@ impl ShardFile {
                     t.task, t.damage, t.tension_max
                 ));
             }
+            let groups = self.config.planar.as_ref().map(|p| p.groups.len());
+            match (groups, &t.groups) {
+                (None, None) => {}
+                (Some(ng), Some(g)) if g.len() == ng => {
+                    for (gi, g) in g.iter().enumerate() {
+                        let v = g.values();
+                        if !(v.iter().all(|x| x.is_finite()) && v[0] >= 0.0 && v[3] >= 0.0) {
+                            return bad(format!(
+                                "shard {k}/{n}, task {}, tendon group {gi}: results {v:?} must \
+                                 be finite (damage and slack time >= 0)",
+                                t.task
+                            ));
+                        }
+                        if v.map(f64::to_bits) != g.decimals().map(f64::to_bits) {
+                            return bad(format!(
+                                "shard {k}/{n}, task {}, tendon group {gi}: the decimals {:?} \
+                                 differ from the bits {v:?}",
+                                t.task,
+                                g.decimals()
+                            ));
+                        }
+                    }
+                }
+                (Some(ng), g) => {
+                    return bad(format!(
+                        "shard {k}/{n}, task {}: a planar study of {ng} tendon groups, the task \
+                         holds {}",
+                        t.task,
+                        g.as_ref().map_or(0, Vec::len)
+                    ))
+                }
+                (None, Some(_)) => {
+                    return bad(format!(
+                        "shard {k}/{n}, task {}: tendon groups in a surge study's shard",
+                        t.task
+                    ))
+                }
+            }
         }
         Ok(())
     }
@@ -1237,6 +1361,38 @@ impl ShardFile {
 /// studies (both fingerprints and what differs) or shard counts, a shard given twice, missing
 /// shards (the count and the first few).
 pub fn merge_shards(shards: &[ShardFile]) -> Result<(StudyResult, f64), FatigueError> {
+    let (config, tasks, core_seconds) = merged_tasks(shards)?;
+    if config.planar.is_some() {
+        return Err(FatigueError::Shard {
+            reason: "these are shards of a planar study: merge them with \
+                     planar_study::merge_planar_shards (the CLI's `fatigue merge` does)"
+                .to_string(),
+        });
+    }
+    let seeds = config.seeds;
+    let tasks: Vec<TaskResult> = tasks
+        .iter()
+        .map(|t| TaskResult {
+            task: t.task,
+            sea_state: t.task / seeds,
+            seed_index: t.task % seeds,
+            seed: t.seed,
+            damage: f64::from_bits(t.damage_bits),
+            tension_max: f64::from_bits(t.tension_max_bits),
+        })
+        .collect();
+    Ok((aggregate(config, &tasks)?, core_seconds))
+}
+
+/// The verified tasks of a complete set of shards of one study (any order), with the study's
+/// configuration and the total core-seconds: what [`merge_shards`] and the planar merge
+/// aggregate.
+///
+/// # Errors
+/// As [`merge_shards`].
+pub fn merged_tasks(
+    shards: &[ShardFile],
+) -> Result<(&StudyConfig, Vec<&ShardTask>, f64), FatigueError> {
     let bad = |reason: String| Err(FatigueError::Shard { reason });
     let Some(first) = shards.first() else {
         return bad("no shard files given".to_string());
@@ -1274,17 +1430,7 @@ pub fn merge_shards(shards: &[ShardFile]) -> Result<(StudyResult, f64), FatigueE
             return bad(format!("shard {}/{n} given twice", s.shard.index));
         }
         core_seconds += s.core_seconds;
-        let seeds = first.config.seeds;
-        for t in &s.tasks {
-            tasks.push(TaskResult {
-                task: t.task,
-                sea_state: t.task / seeds,
-                seed_index: t.task % seeds,
-                seed: t.seed,
-                damage: f64::from_bits(t.damage_bits),
-                tension_max: f64::from_bits(t.tension_max_bits),
-            });
-        }
+        tasks.extend(s.tasks.iter());
     }
     if seen.len() < n {
         // Counted, not listed: N may be large; the first few are named.
@@ -1304,7 +1450,7 @@ pub fn merge_shards(shards: &[ShardFile]) -> Result<(StudyResult, f64), FatigueE
             }
         ));
     }
-    Ok((aggregate(&first.config, &tasks)?, core_seconds))
+    Ok((&first.config, tasks, core_seconds))
 }
 
 /// Records of the irregular-sea model ([`crate::sea`]): the tension per tendon of the case's
