@@ -233,6 +233,15 @@ impl Case {
     /// - [`ModelError::Case`] wrapping the validation error of [`Platform::new`] or
     ///   [`Analysis::new`], located at the offending key when it can be found in the text.
     pub fn from_toml_with_origin(text: &str, origin: &str) -> Result<Case, ModelError> {
+        Self::from_toml_in(text, origin, None)
+    }
+
+    /// As [`Case::from_toml_with_origin`], with relative file names in the case (the
+    /// `[hydro] potential_flow` root) taken relative to `base` (the case file's folder).
+    ///
+    /// # Errors
+    /// As [`Case::from_toml_with_origin`].
+    pub fn from_toml_in(text: &str, origin: &str, base: Option<&Path>) -> Result<Case, ModelError> {
         // TOML allows no control character but tab, anywhere (comments included); the parser
         // reports those with an empty message, so they are found and named here.
         if let Some((at, c)) = text
@@ -266,14 +275,13 @@ impl Case {
         let mut planar = None;
         let raw: CaseFile = match toml::from_str::<toml::Table>(text) {
             Ok(mut table) if crate::planar::case::is_planar(&table) => {
-                planar =
-                    Some(
-                        crate::planar::case::split(&mut table).map_err(|e| ModelError::Case {
-                            origin: origin.to_string(),
-                            location: None,
-                            source: Box::new(e.into()),
-                        })?,
-                    );
+                planar = Some(crate::planar::case::split(&mut table, base).map_err(|e| {
+                    ModelError::Case {
+                        origin: origin.to_string(),
+                        location: None,
+                        source: Box::new(e.into()),
+                    }
+                })?);
                 toml::Value::Table(table).try_into().map_err(toml_error)?
             }
             _ => toml::from_str(text).map_err(toml_error)?,
@@ -336,7 +344,7 @@ impl Case {
             path: path.display().to_string(),
             message: e.to_string(),
         })?;
-        Self::from_toml_with_origin(&text, &path.display().to_string())
+        Self::from_toml_in(&text, &path.display().to_string(), path.parent())
     }
 
     /// The case's name, if given.

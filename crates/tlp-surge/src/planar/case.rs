@@ -1,6 +1,7 @@
 //! Reading the planar keys of a case file: `[body]` (or `[[body.parts]]`), `[[tendon]]`,
-//! `[[hydro.members]]`, `[hydro] additional_linear_damping` and `radiation_damping`,
-//! `[wind] hub_height_m` / `aero_damping_n_s_m`.
+//! `[[hydro.members]]`, `[hydro] additional_linear_damping`, `radiation_damping`,
+//! `potential_flow` and `ulen_m` ([`super::potential`]), `[wind] hub_height_m` /
+//! `aero_damping_n_s_m`.
 //!
 //! [`split`] takes the parsed TOML table, removes the planar keys, validates them into a
 //! [`Planar`] model and writes the surge model's equivalent keys in their place, so that the
@@ -25,6 +26,7 @@ use super::tendon::{Tendon, TendonSpec};
 use super::{Planar, PlanarError};
 use crate::sea::{Airy, DriftSpec, DriftTable};
 use serde::de::DeserializeOwned;
+use std::path::Path;
 use toml::{Table, Value};
 
 /// The planar model read from a case (what [`crate::model::Case::planar`] returns).
@@ -72,8 +74,10 @@ fn number(table: &Table, key: &str) -> Result<Option<f64>, PlanarError> {
 ///
 /// # Errors
 /// [`PlanarError`] naming the key: mixed forms, missing `[body]`/`[[tendon]]`/
-/// `[[hydro.members]]`/`[hydro] water_depth_m`, invalid values, no equilibrium at rest.
-pub fn split(table: &mut Table) -> Result<Planar, PlanarError> {
+/// `[[hydro.members]]`/`[hydro] water_depth_m`, invalid values, no equilibrium at rest,
+/// unreadable or malformed potential-flow files. A relative `[hydro] potential_flow` root is
+/// taken relative to `base` (the case file's folder; the current folder when None).
+pub fn split(table: &mut Table, base: Option<&Path>) -> Result<Planar, PlanarError> {
     for key in SURGE_KEYS {
         if table.contains_key(key) {
             return Err(PlanarError::Conflict(format!(
@@ -130,6 +134,32 @@ pub fn split(table: &mut Table) -> Result<Planar, PlanarError> {
             )))
         }
     };
+    let potential_root = match hydro.remove("potential_flow") {
+        None => None,
+        Some(Value::String(s)) if !s.is_empty() => Some(s),
+        Some(v) => {
+            return Err(PlanarError::Table(format!(
+                "invalid [hydro] potential_flow = {v}: expected the root of the WAMIT-format \
+                 files as a string (\"path/root\" for root.1, root.3, root.hst)"
+            )))
+        }
+    };
+    let ulen = number(hydro, "ulen_m")?;
+    hydro.remove("ulen_m");
+    if ulen.is_some() && potential_root.is_none() {
+        return Err(PlanarError::Conflict(
+            "[hydro] ulen_m given without [hydro] potential_flow (ULEN is the potential-flow \
+             files' length scale)"
+                .into(),
+        ));
+    }
+    if potential_root.is_some() && radiation {
+        return Err(PlanarError::Conflict(
+            "both [hydro] potential_flow and radiation_damping = \"haskind\" given: the \
+             potential-flow files carry the radiation damping; remove radiation_damping"
+                .into(),
+        ));
+    }
     let rho =
         number(table, "water_density_kg_m3")?.unwrap_or(crate::model::DEFAULT_WATER_DENSITY_KG_M3);
     let g = number(table, "gravity_m_s2")?.unwrap_or(crate::model::DEFAULT_GRAVITY_M_S2);
@@ -199,6 +229,27 @@ pub fn split(table: &mut Table) -> Result<Planar, PlanarError> {
     }
     if radiation {
         planar = planar.with_radiation_damping()?;
+    }
+    match potential_root {
+        Some(root) => {
+            let path = Path::new(&root);
+            let path = match base {
+                Some(b) if path.is_relative() => b.join(path),
+                _ => path.to_path_buf(),
+            };
+            let pf =
+                super::potential::PotentialFlow::from_wamit(&path, ulen.unwrap_or(1.0), rho, g)?;
+            planar = planar.with_potential_flow(pf)?;
+        }
+        None => {
+            if let Some(m) = planar.members().iter().find(|m| m.potential_flow) {
+                return Err(PlanarError::Conflict(format!(
+                    "[[hydro.members]] {} has potential_flow = true but [hydro] has no \
+                     potential_flow = \"path/root\" naming the files",
+                    m.name
+                )));
+            }
+        }
     }
     write_surge_keys(&planar, table)?;
     Ok(planar)
@@ -277,7 +328,16 @@ fn write_surge_keys(p: &Planar, table: &mut Table) -> Result<(), PlanarError> {
     table.insert("tendon_length_m".into(), Value::Float(l / n));
     table.insert("ea_n".into(), Value::Float(ea / n));
     table.insert("hull_mass_kg".into(), Value::Float(p.body().mass_kg));
-    table.insert("added_mass_kg".into(), Value::Float(p.added_mass()[0][0]));
+    // the surge model has no memory: with potential flow it gets the low-frequency surge
+    // added mass (the slow surge mode's), A11 at the files' lowest frequency or A(0)
+    let a11 = match p.potential() {
+        Some(pf) => {
+            let strips = super::members::added_mass(p.strips(), p.rho())[0][0];
+            strips + pf.added_mass(0.0)[0][0]
+        }
+        None => p.added_mass()[0][0],
+    };
+    table.insert("added_mass_kg".into(), Value::Float(a11));
     if w.area_m2 > 0.0 {
         table.insert("waterplane_area_m2".into(), Value::Float(w.area_m2));
     }

@@ -51,6 +51,10 @@ pub struct MemberSpec {
     /// MacCamy-Fuchs inertia (vertical surface-piercing members only); default false.
     #[serde(default)]
     pub maccamy_fuchs: bool,
+    /// The member's inertia (Froude-Krylov, added mass, end pressure) comes from the case's
+    /// `[hydro] potential_flow` files; its drag stays strip theory. Default false.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub potential_flow: bool,
 }
 
 /// A validated member.
@@ -70,6 +74,9 @@ pub struct Member {
     pub ca: f64,
     /// MacCamy-Fuchs inertia.
     pub maccamy_fuchs: bool,
+    /// Inertia from the potential-flow files (drag from the strips).
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub potential_flow: bool,
     /// Length [m].
     pub length_m: f64,
 }
@@ -144,6 +151,14 @@ impl Member {
                 ));
             }
         }
+        if spec.potential_flow && spec.maccamy_fuchs {
+            return Err(PlanarError::invalid(
+                &key("maccamy_fuchs"),
+                1.0,
+                "false on a member with potential_flow = true (its inertia comes from the \
+                 potential-flow files)",
+            ));
+        }
         Ok(Member {
             name,
             from_m: spec.from_m,
@@ -152,6 +167,7 @@ impl Member {
             cd: spec.cd,
             ca: spec.ca,
             maccamy_fuchs: spec.maccamy_fuchs,
+            potential_flow: spec.potential_flow,
             length_m: len,
         })
     }
@@ -192,6 +208,9 @@ pub struct Strip {
     pub ca: f64,
     /// MacCamy-Fuchs inertia.
     pub maccamy_fuchs: bool,
+    /// Inertia from the potential-flow files: the strip carries drag only.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub potential_flow: bool,
 }
 
 impl Strip {
@@ -221,6 +240,9 @@ pub struct EndCap {
     pub inward: [f64; 2],
     /// Area [m²].
     pub area_m2: f64,
+    /// On a potential-flow member (its pressure is in the files' excitation).
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub potential_flow: bool,
 }
 
 /// The strips and end caps of the members' submerged parts at rest.
@@ -259,6 +281,7 @@ pub fn discretise(members: &[Member]) -> (Vec<Strip>, Vec<EndCap>) {
                 cd: m.cd,
                 ca: m.ca,
                 maccamy_fuchs: m.maccamy_fuchs,
+                potential_flow: m.potential_flow,
             });
         }
         for (p, inward) in [(a, [e[0], e[2]]), (b, [-e[0], -e[2]])] {
@@ -268,6 +291,7 @@ pub fn discretise(members: &[Member]) -> (Vec<Strip>, Vec<EndCap>) {
                     z_m: p[2],
                     inward,
                     area_m2: m.area_m2(),
+                    potential_flow: m.potential_flow,
                 });
             }
         }
@@ -292,10 +316,11 @@ pub fn add_strip_matrix(out: &mut [[f64; 3]; 3], s: &Strip, c: f64) {
     }
 }
 
-/// The strip-theory added-mass matrix Σ Ca ρ A dl J_sᵀ N J_s [kg, kg m, kg m²].
+/// The strip-theory added-mass matrix Σ Ca ρ A dl J_sᵀ N J_s [kg, kg m, kg m²] (strips of
+/// potential-flow members left out: their added mass is in the files).
 pub fn added_mass(strips: &[Strip], rho: f64) -> [[f64; 3]; 3] {
     let mut a = [[0.0; 3]; 3];
-    for s in strips {
+    for s in strips.iter().filter(|s| !s.potential_flow) {
         add_strip_matrix(
             &mut a,
             s,
@@ -355,7 +380,8 @@ fn generalised(f: [Complex64; 2], x: f64, z: f64) -> [Complex64; 3] {
 }
 
 /// Wave-inertia and end-pressure excitation per unit wave amplitude at ω (no drag):
-/// (surge [N/m], heave [N/m], pitch [N m/m]).
+/// (surge [N/m], heave [N/m], pitch [N m/m]). Strips and ends of potential-flow members are
+/// left out (their excitation is in the files).
 pub fn inertia_excitation(
     strips: &[Strip],
     caps: &[EndCap],
@@ -370,7 +396,7 @@ pub fn inertia_excitation(
     // The MacCamy-Fuchs coefficient depends on kR only: computed once per diameter (the
     // strips of a member share it; the Bessel functions are the costly part).
     let mut mf_cache: Option<(f64, Complex64)> = None;
-    for s in strips {
+    for s in strips.iter().filter(|s| !s.potential_flow) {
         let kin = kinematics(airy, omega, k, s.x_m, s.z_m);
         let a = [iw * kin.u, iw * kin.w];
         let n = s.normal();
@@ -399,7 +425,7 @@ pub fn inertia_excitation(
             out[i] += q[i];
         }
     }
-    for c in caps {
+    for c in caps.iter().filter(|c| !c.potential_flow) {
         let p = kinematics(airy, omega, k, c.x_m, c.z_m).p_over_rho_g * (rho * g * c.area_m2);
         let q = generalised([p * c.inward[0], p * c.inward[1]], c.x_m, c.z_m);
         for i in 0..3 {

@@ -59,6 +59,7 @@ pub mod hydrostatics;
 pub mod linalg;
 pub mod members;
 pub mod modes;
+pub mod potential;
 pub mod radiation;
 pub mod rao;
 pub mod sea;
@@ -69,6 +70,8 @@ use crate::sea::{Airy, DriftTable};
 use body::Body;
 use linalg::Mat3;
 use members::{EndCap, Member, Strip, Wind};
+use potential::{PotentialError, PotentialFlow};
+use std::sync::Arc;
 use tendon::Tendon;
 use thiserror::Error;
 
@@ -116,6 +119,9 @@ pub enum PlanarError {
     /// No equilibrium or no valid linearisation.
     #[error("{0}")]
     NoEquilibrium(String),
+    /// The potential-flow files.
+    #[error("{0}")]
+    Potential(#[from] PotentialError),
 }
 
 impl PlanarError {
@@ -145,6 +151,8 @@ pub struct Planar {
     drift: Option<DriftTable>,
     damping: Mat3,
     radiation: Vec<radiation::ModalRadiation>,
+    radiation_matrix: Mat3,
+    potential: Option<Arc<PotentialFlow>>,
 }
 
 impl Planar {
@@ -204,6 +212,8 @@ impl Planar {
             drift,
             damping: [[0.0; 3]; 3],
             radiation: Vec::new(),
+            radiation_matrix: [[0.0; 3]; 3],
+            potential: None,
         };
         Ok(p)
     }
@@ -229,7 +239,30 @@ impl Planar {
         let (b, info) = radiation::modal_damping(&self)?;
         self.damping = linalg::add(&self.damping, &b);
         self.radiation = info;
+        self.radiation_matrix = b;
         Ok(self)
+    }
+
+    /// The model with potential-flow hydrodynamics for its members with `potential_flow =
+    /// true` ([`potential`]).
+    ///
+    /// # Errors
+    /// [`PlanarError::Conflict`] when no member has `potential_flow = true`.
+    pub fn with_potential_flow(mut self, pf: PotentialFlow) -> Result<Self, PlanarError> {
+        if !self.members.iter().any(|m| m.potential_flow) {
+            return Err(PlanarError::Conflict(
+                "[hydro] potential_flow names files but no [[hydro.members]] entry has \
+                 potential_flow = true (say which members the files describe)"
+                    .into(),
+            ));
+        }
+        self.potential = Some(Arc::new(pf));
+        Ok(self)
+    }
+
+    /// The potential-flow data, when the case names it.
+    pub fn potential(&self) -> Option<&PotentialFlow> {
+        self.potential.as_deref()
     }
 
     /// Each mode's radiation damping ratio (empty without `radiation_damping = "haskind"`).
@@ -284,9 +317,61 @@ impl Planar {
     pub fn waterplane(&self) -> hydrostatics::Waterplane {
         hydrostatics::waterplane(&self.members)
     }
-    /// The added-mass matrix.
+    /// The added-mass matrix of the time domain and of the linearisation: the strips' (of the
+    /// members without potential flow) plus, with potential flow, A(∞) (the Cummins mass; the
+    /// frequency domain adds A(ω) − A(∞)).
     pub fn added_mass(&self) -> Mat3 {
-        members::added_mass(&self.strips, self.rho)
+        let a = members::added_mass(&self.strips, self.rho);
+        match &self.potential {
+            Some(pf) => linalg::add(&a, pf.added_mass_infinite()),
+            None => a,
+        }
+    }
+
+    /// The full added mass at ω [rad/s]: the strips' plus, with potential flow, A(ω).
+    pub fn added_mass_at(&self, omega: f64) -> Mat3 {
+        let a = members::added_mass(&self.strips, self.rho);
+        match &self.potential {
+            Some(pf) => linalg::add(&a, &pf.added_mass(omega)),
+            None => a,
+        }
+    }
+
+    /// The radiation damping at ω [rad/s]: B(ω) from the potential-flow files, the modal
+    /// Haskind matrix (constant) with `radiation_damping = "haskind"`, zero otherwise.
+    pub fn radiation_damping_at(&self, omega: f64) -> Mat3 {
+        match &self.potential {
+            Some(pf) => pf.damping(omega),
+            None => self.radiation_matrix,
+        }
+    }
+
+    /// Whether the time domain can run this model.
+    ///
+    /// # Errors
+    /// [`PlanarError::Conflict`] with potential flow: the Cummins time domain (radiation
+    /// memory) is not built yet, and a record without it would not be the model the frequency
+    /// domain solves.
+    pub fn time_domain_check(&self) -> Result<(), PlanarError> {
+        match &self.potential {
+            Some(pf) => Err(PlanarError::Conflict(format!(
+                "[hydro] potential_flow = {:?}: the time domain (sea, fatigue and extremes with \
+                 --model planar) does not take potential-flow hydrodynamics yet (no radiation \
+                 memory); modes and rao do. Remove [hydro] potential_flow (and the members' \
+                 potential_flow = true) for strip theory",
+                pf.root().display().to_string()
+            ))),
+            None => Ok(()),
+        }
+    }
+
+    /// Whether the hydrodynamics is "strip" or "potential-flow".
+    pub fn hydro_kind(&self) -> &'static str {
+        if self.potential.is_some() {
+            "potential-flow"
+        } else {
+            "strip"
+        }
     }
     /// Total number of tendon lines.
     pub fn line_count(&self) -> u32 {

@@ -121,3 +121,61 @@ fn lower_inverse(l: &Mat3) -> Mat3 {
     }
     inv
 }
+
+/// A natural mode with frequency-dependent added mass, iterated to ω_n = ω(A(ω_n)).
+#[derive(Debug, Clone, PartialEq)]
+pub struct IteratedMode {
+    /// The mode, from (M + A(ω_n), K).
+    pub mode: Mode,
+    /// The added mass at ω_n [kg, kg m, kg m²].
+    pub added_mass: Mat3,
+    /// Fixed-point iterations.
+    pub iterations: u32,
+    /// Whether |Δω| fell below 1e-10 ω within 100 iterations.
+    pub converged: bool,
+}
+
+/// The natural modes of (M + A(ω), K), each iterated on its own frequency: starting from the
+/// modes of (M + `added_mass(∞)`), mode m's ω is updated to the m-th (longest period first)
+/// eigenfrequency of (M + A(ω), K) until it changes by less than 1e-10 ω (at most 100 times).
+/// `added_mass(ω)` returns the full added-mass matrix at ω [rad/s]; `start` the one to begin
+/// with.
+///
+/// # Errors
+/// As [`modes`].
+pub fn iterated_modes(
+    mass: &Mat3,
+    start: &Mat3,
+    stiffness: &Mat3,
+    lever_m: f64,
+    added_mass: &dyn Fn(f64) -> Mat3,
+) -> Result<Vec<IteratedMode>, PlanarError> {
+    let first = modes(&super::linalg::add(mass, start), stiffness, lever_m)?;
+    let mut out = Vec::new();
+    for (m, m0) in first.iter().enumerate() {
+        let mut w = m0.omega_rad_s;
+        let mut iterations = 0;
+        let mut converged = false;
+        let mut last = m0.clone();
+        let mut a = *start;
+        for it in 1..=100 {
+            iterations = it;
+            a = added_mass(w);
+            let md = modes(&super::linalg::add(mass, &a), stiffness, lever_m)?;
+            last = md[m].clone();
+            let dw = (last.omega_rad_s - w).abs();
+            w = last.omega_rad_s;
+            if dw < 1e-10 * w {
+                converged = true;
+                break;
+            }
+        }
+        out.push(IteratedMode {
+            mode: last,
+            added_mass: a,
+            iterations,
+            converged,
+        });
+    }
+    Ok(out)
+}

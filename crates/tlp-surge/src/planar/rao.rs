@@ -71,6 +71,9 @@ pub struct Frequency {
     pub inertia: [Complex64; 3],
     /// (u, w) at each strip per unit amplitude.
     pub kinematics: Vec<[Complex64; 2]>,
+    /// With potential flow: A(ω) − A(∞) and B(ω) (added to the linearisation's added mass,
+    /// which holds A(∞), and damping).
+    pub potential: Option<(Mat3, Mat3)>,
 }
 
 /// The linearised drag of every strip and how it was found.
@@ -129,7 +132,7 @@ impl Planar {
             .airy()
             .wavenumber(omega)
             .map_err(|_| PlanarError::invalid("omega", omega, "a finite number > 0 rad/s"))?;
-        let inertia = inertia_excitation(
+        let mut inertia = inertia_excitation(
             self.strips(),
             self.caps(),
             self.airy(),
@@ -137,6 +140,21 @@ impl Planar {
             omega,
             k,
         );
+        let potential = self.potential().map(|pf| {
+            let x = pf.wave_excitation(omega);
+            for i in 0..3 {
+                inertia[i] += x[i];
+            }
+            let a = pf.added_mass(omega);
+            let ainf = pf.added_mass_infinite();
+            let mut da = [[0.0; 3]; 3];
+            for i in 0..3 {
+                for j in 0..3 {
+                    da[i][j] = a[i][j] - ainf[i][j];
+                }
+            }
+            (da, pf.damping(omega))
+        });
         let kinematics = self
             .strips()
             .iter()
@@ -149,6 +167,7 @@ impl Planar {
             omega,
             inertia,
             kinematics,
+            potential,
         })
     }
 
@@ -183,6 +202,13 @@ impl Planar {
                     lin.stiffness[i][j] - omega * omega * (lin.mass[i][j] + lin.added_mass[i][j]),
                     omega * bd[i][j],
                 );
+            }
+        }
+        if let Some((da, b)) = &f.potential {
+            for i in 0..3 {
+                for j in 0..3 {
+                    z[i][j] += Complex64::new(-omega * omega * da[i][j], omega * b[i][j]);
+                }
             }
         }
         let motion = solve_complex(z, x).ok_or_else(|| {

@@ -283,6 +283,7 @@ impl PlanarSimulator {
         sink: &mut dyn FnMut([f64; 3], [f64; 3]),
     ) -> Result<(), PlanarError> {
         let p = &self.model;
+        p.time_domain_check()?;
         let body = *p.body();
         let a_mat = p.added_mass();
         let damping: Mat3 = add(p.linear_damping(), &p.wind().damping());
@@ -339,6 +340,7 @@ impl PlanarSimulator {
         sink: &mut dyn FnMut(&PlanarSample),
     ) -> Result<PlanarSummary, PlanarError> {
         let p = &self.model;
+        p.time_domain_check()?;
         let n2 = self.fine.len();
         let n = n2 / 2;
         let dt = self.sea.grid.dt();

@@ -3,9 +3,10 @@
 
 use super::DocError;
 use crate::model::Case;
+use crate::planar::modes::{iterated_modes, modes};
 use crate::planar::rao::{diagonal_damping, Damping, Linear};
 use crate::planar::sea::{PlanarSimulator, WaveSet};
-use crate::planar::{linalg, modes::modes, Equilibrium, Planar, PlanarError, WARNINGS};
+use crate::planar::{linalg, Equilibrium, Planar, PlanarError, WARNINGS};
 use crate::sea::{
     Complex64, Components, Gamma, Renormalise, SeaCase, SeaState, Spectrum, SpectrumKind,
     SpectrumSpec, Stats, Transient,
@@ -113,7 +114,23 @@ pub fn modes_document(run: &PlanarRun<'_>) -> Result<Value, DocError> {
     let drift = run.mean_drift(run.case_sea())?;
     let lin = run.linearise(drift)?;
     let total = linalg::add(&lin.mass, &lin.added_mass);
-    let md = modes(&total, &lin.stiffness, p.lever_m()).map_err(|e| run.failure(e))?;
+    let iterated = match p.potential() {
+        Some(_) => Some(
+            iterated_modes(
+                &lin.mass,
+                &lin.added_mass,
+                &lin.stiffness,
+                p.lever_m(),
+                &|w| p.added_mass_at(w),
+            )
+            .map_err(|e| run.failure(e))?,
+        ),
+        None => None,
+    };
+    let md = match &iterated {
+        Some(it) => it.iter().map(|m| m.mode.clone()).collect(),
+        None => modes(&total, &lin.stiffness, p.lever_m()).map_err(|e| run.failure(e))?,
+    };
     let eq = lin.equilibrium;
     let tendons: Vec<Value> = p
         .tendons()
@@ -137,6 +154,9 @@ pub fn modes_document(run: &PlanarRun<'_>) -> Result<Value, DocError> {
     let mut extra = Vec::new();
     if drift == 0.0 && p.drift().is_none() {
         extra.push("mean drift: none (the case has no [drift] table)".to_string());
+    }
+    if let Some(pf) = p.potential() {
+        extra.extend(pf.warnings());
     }
     let mut doc = json!({
         "case": run.origin(),
@@ -165,6 +185,21 @@ pub fn modes_document(run: &PlanarRun<'_>) -> Result<Value, DocError> {
         "linear_damping": matrix(p.linear_damping()),
         "warnings": warnings(&extra),
     });
+    if let (Some(pf), Some(it)) = (p.potential(), &iterated) {
+        doc["hydro"] = json!("potential-flow");
+        for (m, i) in doc["modes"]
+            .as_array_mut()
+            .expect("array")
+            .iter_mut()
+            .zip(it)
+        {
+            m["added_mass"] = matrix(&i.added_mass);
+            m["radiation_damping"] = matrix(&p.radiation_damping_at(i.mode.omega_rad_s));
+            m["iterations"] = json!(i.iterations);
+            m["converged"] = json!(i.converged);
+        }
+        doc["potential_flow"] = potential_json(p, pf);
+    }
     if !p.radiation().is_empty() {
         doc["radiation_damping"] = json!({
             "method": "Haskind relation on the potential-flow excitation, as modal damping at \
@@ -175,6 +210,28 @@ pub fn modes_document(run: &PlanarRun<'_>) -> Result<Value, DocError> {
         });
     }
     Ok(doc)
+}
+
+fn potential_json(p: &Planar, pf: &crate::planar::potential::PotentialFlow) -> Value {
+    let (lo, hi) = pf.omega_range();
+    let (xl, xh) = pf.excitation_range();
+    let r = pf.radiation();
+    json!({
+        "root": pf.root().display().to_string(),
+        "ulen_m": pf.ulen_m(),
+        "members": p.members().iter().filter(|m| m.potential_flow).map(|m| m.name.clone())
+            .collect::<Vec<_>>(),
+        "omega_rad_s": [lo, hi],
+        "frequencies": r.omega.len(),
+        "excitation_omega_rad_s": [xl, xh],
+        "excitation_headings_deg": [pf.excitation().headings_deg.0, pf.excitation().headings_deg.1],
+        "added_mass_infinite": matrix(pf.added_mass_infinite()),
+        "added_mass_zero": r.added_mass_zero.as_ref().map(matrix),
+        "hydrostatic_stiffness_file": matrix(pf.hydrostatic()),
+        "description": "A(omega), B(omega), X(omega) of the members with potential_flow = true \
+                        from the WAMIT-format files (their drag stays strip theory); natural \
+                        periods iterated on A(omega_n); the .hst restoring is reported, not used",
+    })
 }
 
 /// The frequencies and sea state of an RAO computation (the flags of `rao`).
@@ -345,7 +402,11 @@ pub fn rao_document(run: &PlanarRun<'_>, a: &RaoRequest) -> Result<Value, DocErr
     let mut motion: [Vec<Complex64>; 3] = Default::default();
     let mut exc: [Vec<Complex64>; 3] = Default::default();
     let mut tension: Vec<Vec<Complex64>> = vec![Vec::new(); p.tendons().len()];
+    let mut added: Vec<Value> = Vec::new();
+    let mut radiation: Vec<Value> = Vec::new();
     for &w in &omega {
+        added.push(matrix(&p.added_mass_at(w)));
+        radiation.push(matrix(&p.radiation_damping_at(w)));
         let r = p.response(&lin, &drag.strip_damping, w).map_err(fail)?;
         for i in 0..3 {
             motion[i].push(r.motion[i]);
@@ -404,8 +465,14 @@ pub fn rao_document(run: &PlanarRun<'_>, a: &RaoRequest) -> Result<Value, DocErr
             "heave_m": lin.equilibrium.heave_m,
             "pitch_rad": lin.equilibrium.pitch_rad,
         },
-        "warnings": warnings(&[]),
+        "hydro": p.hydro_kind(),
+        "added_mass": added,
+        "radiation_damping": radiation,
+        "warnings": warnings(&p.potential().map(|pf| pf.warnings()).unwrap_or_default()),
     });
+    if let Some(pf) = p.potential() {
+        doc["potential_flow"] = potential_json(p, pf);
+    }
     if doc["damping"]["linear_damping_ratio"].is_null() {
         doc["damping"]
             .as_object_mut()
@@ -462,6 +529,8 @@ pub fn sea_planar_keys(
     transient: Transient,
 ) -> Result<(serde_json::Map<String, Value>, Vec<String>), DocError> {
     let p = run.model().clone();
+    p.time_domain_check()
+        .map_err(|e| DocError::Usage(format!("{}: {e}", run.origin())))?;
     let sim = PlanarSimulator::new(p.clone(), sea.clone(), transient);
     let wave = WaveSet::of(comps);
     let fail = |e| run.failure(e);

@@ -1,0 +1,460 @@
+//! Potential-flow hydrodynamics from WAMIT-format files: files written here from known
+//! coefficients read back by the documented rule, every malformed file refused with its file,
+//! line and value, the interpolation and extrapolation rules, and the plumbing: a file holding
+//! the strip-theory coefficients gives the strip-theory RAOs and natural periods.
+#![allow(clippy::needless_range_loop, clippy::float_cmp)]
+
+use std::f64::consts::PI;
+use std::path::{Path, PathBuf};
+use tlp_surge::model::Case;
+use tlp_surge::planar::linalg;
+use tlp_surge::planar::potential::{PotentialError, PotentialFlow};
+use tlp_surge::planar::rao::{diagonal_damping, Damping};
+use tlp_surge::sea::Complex64;
+
+const RHO: f64 = 1025.0;
+const G: f64 = 9.81;
+
+fn dir(name: &str) -> PathBuf {
+    let d = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join("potential")
+        .join(name);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn write(root: &Path, ext: &str, text: &str) {
+    let mut s = root.as_os_str().to_owned();
+    s.push(ext);
+    std::fs::write(PathBuf::from(s), text).unwrap();
+}
+
+const PERIODS: [f64; 3] = [20.0, 10.0, 5.0];
+/// WAMIT DOF pairs written (with sway/roll/yaw lines too, to be ignored).
+const DOFS: [usize; 6] = [1, 2, 3, 4, 5, 6];
+
+/// Non-dimensional Abar(i, j) at period index p (p = 3: infinite, p = 4: zero frequency).
+fn abar(p: usize, i: usize, j: usize) -> f64 {
+    let (a, b) = (i.min(j) as f64, i.max(j) as f64);
+    1.0 + 0.25 * p as f64 + 0.5 * a + 0.125 * b
+}
+fn bbar(p: usize, i: usize, j: usize) -> f64 {
+    0.01 * (1 + p) as f64 + 0.001 * (i * j) as f64
+}
+fn xbar(p: usize, i: usize) -> (f64, f64) {
+    (0.3 + 0.1 * i as f64 + 0.02 * p as f64, -0.05 * i as f64)
+}
+
+fn file_1(limits: bool) -> String {
+    let mut s = String::new();
+    if limits {
+        for (per, p) in [(-1.0, 4), (0.0, 3)] {
+            for i in DOFS {
+                for j in DOFS {
+                    s += &format!("{per:e} {i} {j} {:e}\n", abar(p, i, j));
+                }
+            }
+        }
+    }
+    for (p, per) in PERIODS.iter().enumerate() {
+        for i in DOFS {
+            for j in DOFS {
+                s += &format!(
+                    "  {per:e}\t{i}\t{j}\t{:e}\t{:e}\n",
+                    abar(p, i, j),
+                    bbar(p, i, j)
+                );
+            }
+        }
+    }
+    s
+}
+
+fn file_3(headings: &[f64]) -> String {
+    let mut s = String::new();
+    for (p, per) in PERIODS.iter().enumerate() {
+        for (h, beta) in headings.iter().enumerate() {
+            for i in DOFS {
+                let (re, im) = xbar(p, i);
+                let (re, im) = (re + 0.1 * h as f64, im);
+                let c = Complex64::new(re, im);
+                s += &format!(
+                    "{per:e} {beta:e} {i} {:e} {:e} {re:e} {im:e}\n",
+                    c.norm(),
+                    c.arg().to_degrees()
+                );
+            }
+        }
+    }
+    s
+}
+
+fn file_hst() -> String {
+    let mut s = String::new();
+    for i in DOFS {
+        for j in DOFS {
+            s += &format!("{i} {j} {:e}\n", 10.0 * abar(0, i, j));
+        }
+    }
+    s
+}
+
+fn write_set(name: &str, one: &str, three: &str, hst: &str) -> PathBuf {
+    let root = dir(name).join("hull");
+    write(&root, ".1", one);
+    write(&root, ".3", three);
+    write(&root, ".hst", hst);
+    root
+}
+
+fn rot(i: usize) -> i32 {
+    i32::from(i >= 4)
+}
+
+#[test]
+fn files_read_back_by_the_documented_rule() {
+    let root = write_set("exact", &file_1(true), &file_3(&[0.0, 30.0]), &file_hst());
+    let l = 2.5;
+    let pf = PotentialFlow::from_wamit(&root, l, RHO, G).unwrap();
+    let r = pf.radiation();
+    // ascending frequency: the periods reversed
+    let omega: Vec<f64> = PERIODS.iter().map(|t| 2.0 * PI / t).collect();
+    assert_eq!(r.omega, omega);
+    let planar = [1usize, 3, 5];
+    for (q, &w) in omega.iter().enumerate() {
+        let p = q;
+        for (a, &i) in planar.iter().enumerate() {
+            for (b, &j) in planar.iter().enumerate() {
+                let k = 3 + rot(i) + rot(j);
+                assert_eq!(
+                    r.added_mass[q][a][b],
+                    RHO * 1.0 * l.powi(k) * abar(p, i, j),
+                    "A({i},{j}) at T = {}",
+                    PERIODS[p]
+                );
+                assert_eq!(r.damping[q][a][b], RHO * w * l.powi(k) * bbar(p, i, j));
+            }
+        }
+        for (a, &i) in planar.iter().enumerate() {
+            let m = 2 + rot(i);
+            let (re, im) = xbar(p, i);
+            let x = pf.excitation().force[q][a];
+            assert_eq!(x, Complex64::new(re, im) * (RHO * G * l.powi(m)), "X({i})");
+        }
+    }
+    for (a, &i) in planar.iter().enumerate() {
+        for (b, &j) in planar.iter().enumerate() {
+            let k = 3 + rot(i) + rot(j);
+            assert_eq!(
+                pf.added_mass_infinite()[a][b],
+                RHO * 1.0 * l.powi(k) * abar(3, i, j)
+            );
+            assert_eq!(
+                r.added_mass_zero.unwrap()[a][b],
+                RHO * 1.0 * l.powi(k) * abar(4, i, j)
+            );
+            let kc = 2 + rot(i) + rot(j);
+            assert_eq!(
+                pf.hydrostatic()[a][b],
+                RHO * G * l.powi(kc) * 10.0 * abar(0, i, j)
+            );
+        }
+    }
+    // the concrete powers: A11 ~ L^3, A15 ~ L^4, A55 ~ L^5; X1 ~ L^2, X5 ~ L^3; C33 ~ L^2
+    let a = &r.added_mass[0];
+    assert!((a[0][0] / (RHO * abar(0, 1, 1)) - l.powi(3)).abs() < 1e-12);
+    assert!((a[0][2] / (RHO * abar(0, 1, 5)) - l.powi(4)).abs() < 1e-12);
+    assert!((a[2][2] / (RHO * abar(0, 5, 5)) - l.powi(5)).abs() < 1e-11);
+    assert!((pf.hydrostatic()[1][1] / (RHO * G * 10.0 * abar(0, 3, 3)) - l * l).abs() < 1e-12);
+}
+
+#[test]
+fn interpolation_and_extrapolation_rules() {
+    let root = write_set(
+        "interp",
+        &file_1(true),
+        &file_3(&[-10.0, 10.0]),
+        &file_hst(),
+    );
+    let pf = PotentialFlow::from_wamit(&root, 1.0, RHO, G).unwrap();
+    let r = pf.radiation();
+    let (w0, w1) = (r.omega[0], r.omega[1]);
+    let mid = 0.25 * w0 + 0.75 * w1;
+    let a = pf.added_mass(mid);
+    let expect = 0.25 * r.added_mass[0][0][0] + 0.75 * r.added_mass[1][0][0];
+    assert!((a[0][0] - expect).abs() < 1e-9 * expect.abs());
+    // at the tabulated frequencies: the table
+    assert_eq!(pf.added_mass(w1), r.added_mass[1]);
+    assert_eq!(pf.damping(w0), r.damping[0]);
+    // below: A towards A(0), B towards 0; above: A(inf), B = 0, X = 0
+    let a0 = r.added_mass_zero.unwrap();
+    let half = pf.added_mass(0.5 * w0);
+    assert!((half[1][1] - 0.5 * (a0[1][1] + r.added_mass[0][1][1])).abs() < 1e-9 * a0[1][1]);
+    assert!((pf.damping(0.5 * w0)[0][0] - 0.5 * r.damping[0][0][0]).abs() < 1e-12);
+    let hi = pf.omega_range().1 * 1.01;
+    assert_eq!(pf.added_mass(hi), *pf.added_mass_infinite());
+    assert_eq!(pf.damping(hi), [[0.0; 3]; 3]);
+    assert_eq!(pf.wave_excitation(hi)[0], Complex64::new(0.0, 0.0));
+    assert_eq!(pf.wave_excitation(0.1 * w0), pf.excitation().force[0]);
+    // headings -10 and +10: the mean of the two
+    assert_eq!(pf.excitation().headings_deg, (-10.0, 10.0));
+    let (re, im) = xbar(0, 1);
+    let x = pf.excitation().force[0][0];
+    let want = Complex64::new(re + 0.05, im) * (RHO * G);
+    assert!((x - want).norm() < 1e-9 * want.norm(), "{x} vs {want}");
+}
+
+fn err_of(name: &str, one: &str, three: &str, hst: &str) -> String {
+    let root = write_set(name, one, three, hst);
+    PotentialFlow::from_wamit(&root, 1.0, RHO, G)
+        .unwrap_err()
+        .to_string()
+}
+
+#[test]
+fn malformed_files_are_refused_with_file_line_and_value() {
+    let (one, three, hst) = (file_1(true), file_3(&[0.0]), file_hst());
+    let good_lines: Vec<&str> = one.lines().collect();
+    // no infinite-frequency limit
+    let no_inf: String = one
+        .lines()
+        .filter(|l| !l.starts_with("0e0"))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let e = err_of("no-inf", &no_inf, &three, &hst);
+    assert!(
+        e.contains("hull.1") && e.contains("no infinite-frequency limit"),
+        "{e}"
+    );
+    // periods out of order: 20, 10, 5 -> 20, 5, 10
+    let n = DOFS.len() * DOFS.len();
+    let mut swapped: Vec<&str> = good_lines[..2 * n].to_vec();
+    swapped.extend(&good_lines[2 * n..3 * n]);
+    swapped.extend(&good_lines[4 * n..5 * n]);
+    swapped.extend(&good_lines[3 * n..4 * n]);
+    let e = err_of("order", &(swapped.join("\n") + "\n"), &three, &hst);
+    assert!(
+        e.contains(&format!("hull.1:{}:", 4 * n + 1)) && e.contains("period 1e1 s out of order")
+            || e.contains("period 10 s out of order"),
+        "{e}"
+    );
+    // a period split in two blocks
+    let mut split: Vec<&str> = good_lines[..2 * n + 1].to_vec();
+    split.extend(&good_lines[3 * n..]);
+    split.push(good_lines[2 * n + 1]);
+    let e = err_of("split", &(split.join("\n") + "\n"), &three, &hst);
+    assert!(e.contains("comes again after other periods"), "{e}");
+    // a missing diagonal pair (3,3) at T = 10 s
+    let no33: String = one
+        .lines()
+        .filter(|l| !(l.trim_start().starts_with("1e1") && l.contains("\t3\t3\t")))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let e = err_of("no33", &no33, &three, &hst);
+    assert!(
+        e.contains("no entry for DOF pair (3,3)") && e.contains("period 10 s"),
+        "{e}"
+    );
+    // a regular line without B
+    let short = one.replacen(&format!("\t{:e}\n", bbar(0, 1, 1)), "\n", 1);
+    let e = err_of("short", &short, &three, &hst);
+    assert!(e.contains("4 numbers: a .1 line has 5"), "{e}");
+    // not a number, with the line
+    let bad = one.replacen("-1e0", "-1x0", 1);
+    let e = err_of("nan", &bad, &three, &hst);
+    assert!(
+        e.contains("hull.1:1:") && e.contains("`-1x0` is not a number"),
+        "{e}"
+    );
+    // a DOF index out of range
+    let bad = one.replacen("-1e0 1 1", "-1e0 7 1", 1);
+    let e = err_of("dof7", &bad, &three, &hst);
+    assert!(e.contains("hull.1:1:") && e.contains("DOF index 7"), "{e}");
+    // a pair given twice
+    let twice = format!("{}{}\n{}", good_lines[0], "", one);
+    let e = err_of("twice", &twice, &three, &hst);
+    assert!(e.contains("given twice"), "{e}");
+    // .3: a missing DOF 5
+    let no5: String = three
+        .lines()
+        .filter(|l| l.split_whitespace().nth(2) != Some("5"))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let e = err_of("x-no5", &one, &no5, &hst);
+    assert!(e.contains("hull.3:") && e.contains("no DOF 5"), "{e}");
+    // .3: headings all on one side of 0
+    let e = err_of("x-side", &one, &file_3(&[20.0, 40.0]), &hst);
+    assert!(
+        e.contains("no heading 0 deg") && e.contains("[20.0, 40.0]"),
+        "{e}"
+    );
+    // .3: a line of 6 numbers
+    let bad3 = three.replacen('\n', " \n", 0);
+    let first = bad3.lines().next().unwrap().to_string();
+    let cut: Vec<&str> = first.split_whitespace().collect();
+    let bad3 = bad3.replacen(&first, &cut[..6].join(" "), 1);
+    let e = err_of("x-six", &one, &bad3, &hst);
+    assert!(e.contains("hull.3:1:") && e.contains("6 numbers"), "{e}");
+    // .hst: no (5,5)
+    let no55: String = hst
+        .lines()
+        .filter(|l| !l.starts_with("5 5 "))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let e = err_of("h-no55", &one, &three, &no55);
+    assert!(e.contains("hull.hst") && e.contains("(5,5)"), "{e}");
+    // a missing file
+    let root = dir("missing").join("nothing");
+    let e = PotentialFlow::from_wamit(&root, 1.0, RHO, G).unwrap_err();
+    assert!(matches!(e, PotentialError::Io { .. }), "{e}");
+    assert!(e.to_string().contains("nothing.1"), "{e}");
+    // ULEN not > 0
+    let root = write_set("ulen", &one, &three, &hst);
+    let e = PotentialFlow::from_wamit(&root, 0.0, RHO, G).unwrap_err();
+    assert!(e.to_string().contains("ulen_m = 0"), "{e}");
+    // off-diagonal pairs may be missing (symmetry): transposes fill them, else zero
+    let sparse: String = one
+        .lines()
+        .filter(|l| {
+            let t: Vec<&str> = l.split_whitespace().collect();
+            !((t[1] == "1" && t[2] == "5")
+                || (t[1] == "3" && (t[2] == "1" || t[2] == "5"))
+                || (t[1] == "1" && t[2] == "3")
+                || (t[1] == "5" && t[2] == "3"))
+        })
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let root = write_set("sparse", &sparse, &three, &hst);
+    let pf = PotentialFlow::from_wamit(&root, 1.0, RHO, G).unwrap();
+    let a = pf.radiation().added_mass[0];
+    assert_eq!(a[0][2], a[2][0]);
+    assert_eq!(a[0][2], RHO * abar(0, 5, 1));
+    assert_eq!(a[0][1], 0.0);
+    assert_eq!(a[1][2], 0.0);
+}
+
+/// A one-column case (Cd as given, Ca = 1, no MacCamy-Fuchs), optionally naming the files.
+fn column_case(cd: f64, potential: Option<&Path>, ulen: Option<f64>) -> Case {
+    Case::from_toml_str(&column_case_text(cd, potential, ulen)).unwrap()
+}
+
+/// Writes the strip-theory coefficients of the column case as WAMIT files (ULEN = `l`).
+fn strip_files(name: &str, l: f64, omegas: &[f64]) -> PathBuf {
+    let case = column_case(0.0, None, None);
+    let p = case.planar().unwrap();
+    let a = p.added_mass();
+    let wam = [1usize, 3, 5];
+    let k = |a: usize, b: usize| 3 + rot(wam[a]) + rot(wam[b]);
+    let mut one = String::new();
+    for a_ in 0..3 {
+        for b_ in 0..3 {
+            one += &format!(
+                "0.0 {} {} {:e}\n",
+                wam[a_],
+                wam[b_],
+                a[a_][b_] / (RHO * l.powi(k(a_, b_)))
+            );
+        }
+    }
+    let mut three = String::new();
+    for &w in omegas {
+        let per = 2.0 * PI / w;
+        for a_ in 0..3 {
+            for b_ in 0..3 {
+                one += &format!(
+                    "{per:e} {} {} {:e} 0.0\n",
+                    wam[a_],
+                    wam[b_],
+                    a[a_][b_] / (RHO * l.powi(k(a_, b_)))
+                );
+            }
+        }
+        let x = p.frequency(w).unwrap().inertia;
+        for a_ in 0..3 {
+            let m = 2 + rot(wam[a_]);
+            let xb = x[a_] / (RHO * G * l.powi(m));
+            three += &format!(
+                "{per:e} 0.0 {} {:e} {:e} {:e} {:e}\n",
+                wam[a_],
+                xb.norm(),
+                xb.arg().to_degrees(),
+                xb.re,
+                xb.im
+            );
+        }
+    }
+    let hst = "3 3 1.0\n5 5 1.0\n";
+    write_set(name, &one, &three, hst)
+}
+
+#[test]
+fn strip_coefficients_in_the_files_give_the_strip_theory_rao() {
+    let omegas: Vec<f64> = (1..=40).map(|i| 0.05 * i as f64).collect();
+    let l = 3.0;
+    let root = strip_files("strip", l, &omegas);
+    let strip = column_case(0.6, None, None);
+    let with_ulen = column_case(0.6, Some(&root), Some(l));
+    let ps = strip.planar().unwrap();
+    let pp = with_ulen.planar().unwrap();
+    assert_eq!(pp.hydro_kind(), "potential-flow");
+    assert_eq!(ps.hydro_kind(), "strip");
+    let ls = ps.linearise(ps.equilibrium(0.0).unwrap());
+    let lp = pp.linearise(pp.equilibrium(0.0).unwrap());
+    for i in 0..3 {
+        for j in 0..3 {
+            assert!(
+                (ls.added_mass[i][j] - lp.added_mass[i][j]).abs() <= 1e-12 * ls.added_mass[0][0]
+            );
+        }
+    }
+    // drag dropped and the same stated damping (5 % of critical per DOF) on both: the
+    // frequencies asked for are the file's, so no interpolation enters
+    let mut ls = ls;
+    let mut lp = lp;
+    let b = diagonal_damping(&ls, 0.05);
+    ls.damping = linalg::add(&ls.damping, &b);
+    lp.damping = linalg::add(&lp.damping, &b);
+    let ds = ps.linearise_drag(&ls, &Damping::Linear).unwrap();
+    let dp = pp.linearise_drag(&lp, &Damping::Linear).unwrap();
+    for &w in &omegas {
+        let rs = ps.response(&ls, &ds.strip_damping, w).unwrap();
+        let rp = pp.response(&lp, &dp.strip_damping, w).unwrap();
+        for d in 0..3 {
+            let scale = rs.motion[d].norm().max(1e-30);
+            assert!(
+                (rs.motion[d] - rp.motion[d]).norm() <= 1e-9 * scale,
+                "omega {w} dof {d}: strip {} vs potential {}",
+                rs.motion[d],
+                rp.motion[d]
+            );
+        }
+    }
+}
+
+fn column_case_text(cd: f64, potential: Option<&Path>, ulen: Option<f64>) -> String {
+    let pf_key = match potential {
+        Some(root) => format!(
+            "potential_flow = {:?}\n{}",
+            root.display().to_string(),
+            ulen.map(|u| format!("ulen_m = {u:e}\n"))
+                .unwrap_or_default()
+        ),
+        None => String::new(),
+    };
+    let member_key = if potential.is_some() {
+        "potential_flow = true\n"
+    } else {
+        ""
+    };
+    format!(
+        "water_density_kg_m3 = 1025.0\ngravity_m_s2 = 9.81\n\
+         [body]\nmass_kg = 9297260.0\ncg_z_m = -32.78\niyy_cg_kg_m2 = 8.32e9\n\
+         [hydro]\nwater_depth_m = 200.0\n{pf_key}\
+         [[hydro.members]]\nname = \"column\"\nfrom_m = [0.0, 0.0, -47.89]\nto_m = [0.0, 0.0, 10.0]\n\
+         diameter_m = 18.0\ncd = {cd:e}\nca = 1.0\n{member_key}\
+         [[tendon]]\nname = \"down\"\nfairlead_m = [27.0, 0.0, -47.89]\nanchor_m = [27.0, 0.0, -200.0]\n\
+         count = 4\nea_n = 1.5e9\nunstretched_length_m = 151.73\nouter_diameter_m = 0.127\nwall_thickness_m = 0.02196\n\
+         [[tendon]]\nname = \"up\"\nfairlead_m = [-27.0, 0.0, -47.89]\nanchor_m = [-27.0, 0.0, -200.0]\n\
+         count = 4\nea_n = 1.5e9\nunstretched_length_m = 151.73\nouter_diameter_m = 0.127\nwall_thickness_m = 0.02196\n"
+    )
+}
