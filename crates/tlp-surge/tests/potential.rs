@@ -458,3 +458,65 @@ fn column_case_text(cd: f64, potential: Option<&Path>, ulen: Option<f64>) -> Str
          count = 4\nea_n = 1.5e9\nunstretched_length_m = 151.73\nouter_diameter_m = 0.127\nwall_thickness_m = 0.02196\n"
     )
 }
+
+/// The shipped Capytaine data of the MIT/NREL hull (cases/wamit/, scripts/make-wamit-mit-nrel-tlp.py)
+/// against strip theory with Ca = 1: the surge added mass at the lowest frequency and at the
+/// surge natural frequency is a few percent below ρ π R² T, as a finite-draft cylinder's must be
+/// (the flow escapes round the bottom).
+#[test]
+fn mit_nrel_capytaine_surge_added_mass_against_strip_theory() {
+    let cases = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../cases");
+    let pf = PotentialFlow::from_wamit(&cases.join("wamit/mit-nrel-5mw-tlp"), 1.0, RHO, G).unwrap();
+    let strip = RHO * PI * 9.0 * 9.0 * 47.89;
+    let low = pf.radiation().added_mass[0][0][0];
+    let at_surge = pf.added_mass(0.1)[0][0];
+    let inf = pf.added_mass_infinite()[0][0];
+    let pct = |a: f64| 100.0 * (a - strip) / strip;
+    println!(
+        "strip {strip:.4e} kg; Capytaine A11 at {:.3} rad/s {low:.4e} kg ({:+.2} %), at 0.1 rad/s \
+         {at_surge:.4e} kg ({:+.2} %), A11(inf) {inf:.4e} kg ({:+.2} %)",
+        pf.omega_range().0,
+        pct(low),
+        pct(at_surge),
+        pct(inf)
+    );
+    assert!((-12.0..-3.0).contains(&pct(low)), "{}", pct(low));
+    assert!((-12.0..-3.0).contains(&pct(at_surge)), "{}", pct(at_surge));
+    // heave added mass of the bottom, about that of a half sphere of the column's radius
+    // (ρ (2/3) π R³ = 1.565e6 kg) for a deep column
+    let a33 = pf.radiation().added_mass[0][1][1];
+    let half_sphere = RHO * 2.0 / 3.0 * PI * 9.0f64.powi(3);
+    assert!(
+        (a33 / half_sphere - 1.0).abs() < 0.1,
+        "{a33} vs {half_sphere}"
+    );
+    // the radiation damping is positive in surge and pitch at every frequency; the deep
+    // column's heave damping is tiny (Capytaine's is noise of either sign, below 1e-5 of the
+    // largest surge damping)
+    let b11_max = pf
+        .radiation()
+        .damping
+        .iter()
+        .map(|b| b[0][0])
+        .fold(0.0, f64::max);
+    for b in &pf.radiation().damping {
+        assert!(b[0][0] > 0.0 && b[2][2] > 0.0, "{b:?}");
+        assert!(b[1][1] > -1e-5 * b11_max, "{b:?}");
+    }
+    // the surge excitation at long waves against Morison with Cm = 2 on the column
+    // (X = ρ Cm A g [sinh kh − sinh k(h − d)] / cosh kh, leading η by 90°)
+    let w = pf.excitation().omega[0];
+    let airy = tlp_surge::sea::Airy::new(200.0, G).unwrap();
+    let k = airy.wavenumber(w).unwrap();
+    let h = 200.0;
+    let morison =
+        RHO * 2.0 * PI * 81.0 * G * ((k * h).sinh() - (k * (h - 47.89)).sinh()) / (k * h).cosh();
+    let x = pf.excitation().force[0][0];
+    println!("X1 at {w} rad/s: {x} (Morison Cm = 2: {morison} i)");
+    assert!(
+        (x.norm() / morison - 1.0).abs() < 0.1,
+        "{} vs {morison}",
+        x.norm()
+    );
+    assert!((x.arg() - 0.5 * PI).abs() < 0.1, "{}", x.arg());
+}

@@ -216,7 +216,7 @@ fn potential_json(p: &Planar, pf: &crate::planar::potential::PotentialFlow) -> V
     let (lo, hi) = pf.omega_range();
     let (xl, xh) = pf.excitation_range();
     let r = pf.radiation();
-    json!({
+    let mut doc = json!({
         "root": pf.root().display().to_string(),
         "ulen_m": pf.ulen_m(),
         "members": p.members().iter().filter(|m| m.potential_flow).map(|m| m.name.clone())
@@ -226,12 +226,15 @@ fn potential_json(p: &Planar, pf: &crate::planar::potential::PotentialFlow) -> V
         "excitation_omega_rad_s": [xl, xh],
         "excitation_headings_deg": [pf.excitation().headings_deg.0, pf.excitation().headings_deg.1],
         "added_mass_infinite": matrix(pf.added_mass_infinite()),
-        "added_mass_zero": r.added_mass_zero.as_ref().map(matrix),
         "hydrostatic_stiffness_file": matrix(pf.hydrostatic()),
         "description": "A(omega), B(omega), X(omega) of the members with potential_flow = true \
                         from the WAMIT-format files (their drag stays strip theory); natural \
                         periods iterated on A(omega_n); the .hst restoring is reported, not used",
-    })
+    });
+    if let Some(a0) = &r.added_mass_zero {
+        doc["added_mass_zero"] = matrix(a0);
+    }
+    doc
 }
 
 /// The frequencies and sea state of an RAO computation (the flags of `rao`).
