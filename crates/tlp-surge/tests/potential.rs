@@ -193,7 +193,9 @@ fn interpolation_and_extrapolation_rules() {
     assert!((pf.damping(0.5 * w0)[0][0] - 0.5 * r.damping[0][0][0]).abs() < 1e-12);
     let hi = pf.omega_range().1 * 1.01;
     assert_eq!(pf.added_mass(hi), *pf.added_mass_infinite());
-    assert_eq!(pf.damping(hi), [[0.0; 3]; 3]);
+    let last = pf.radiation().damping[2][0][0];
+    assert!((pf.damping(pf.omega_range().1 * 1.25)[0][0] - 0.5 * last).abs() < 1e-9 * last);
+    assert_eq!(pf.damping(pf.omega_range().1 * 1.5), [[0.0; 3]; 3]);
     assert_eq!(pf.wave_excitation(hi)[0], Complex64::new(0.0, 0.0));
     assert_eq!(pf.wave_excitation(0.1 * w0), pf.excitation().force[0]);
     // headings -10 and +10: the mean of the two
@@ -519,4 +521,207 @@ fn mit_nrel_capytaine_surge_added_mass_against_strip_theory() {
         x.norm()
     );
     assert!((x.arg() - 0.5 * PI).abs() < 0.1, "{}", x.arg());
+}
+
+fn mit_pf() -> PotentialFlow {
+    let cases = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../cases");
+    PotentialFlow::from_wamit(&cases.join("wamit/mit-nrel-5mw-tlp"), 1.0, RHO, G).unwrap()
+}
+
+/// The exact piecewise-linear cosine transform against a fine midpoint quadrature of
+/// (2/π) ∫ B(ω) cos ωt dω with the model's own B(ω).
+#[test]
+fn retardation_kernel_against_quadrature() {
+    use tlp_surge::planar::potential::retardation::kernel;
+    let pf = mit_pf();
+    let top = 1.5 * pf.omega_range().1;
+    let n = 200_000;
+    let dw = top / n as f64;
+    for t in [0.0, 0.7, 3.0, 12.5, 40.0] {
+        let k = kernel(&pf, t);
+        let mut q = [[0.0; 3]; 3];
+        for m in 0..n {
+            let w = (m as f64 + 0.5) * dw;
+            let b = pf.damping(w);
+            for i in 0..3 {
+                for j in 0..3 {
+                    q[i][j] += 2.0 / PI * 0.5 * (b[i][j] + b[j][i]) * (w * t).cos() * dw;
+                }
+            }
+        }
+        for (i, j) in [(0, 0), (0, 2), (2, 2)] {
+            let peak = kernel(&pf, 0.0)[i][i]
+                .abs()
+                .max(kernel(&pf, 0.0)[j][j].abs());
+            let _ = peak;
+            let scale = kernel(&pf, 0.0)[i][j].abs();
+            assert!(
+                (k[i][j] - q[i][j]).abs() < 1e-5 * scale,
+                "t {t} ({i},{j}): {} vs {}",
+                k[i][j],
+                q[i][j]
+            );
+        }
+    }
+}
+
+/// The state-space fit of the MIT/NREL kernels within 1e-3 of each kernel's peak, stable by
+/// construction and passive on its grid; and the state-space radiation force of a velocity
+/// history against the convolution with the exact kernel.
+#[test]
+fn state_space_fit_against_the_convolution() {
+    use tlp_surge::planar::potential::retardation::{convolution, Fit};
+    let pf = mit_pf();
+    let fit = Fit::new(&pf, 1e-3);
+    for p in &fit.pairs {
+        println!(
+            "pair ({},{}): order {} (complex states), error {:.2e} of peak {:.3e}, converged {}",
+            p.i,
+            p.j,
+            p.coef.len(),
+            p.error,
+            p.peak,
+            p.converged
+        );
+    }
+    println!("states {}, passivity {:.2e}", fit.states(), fit.passivity);
+    for p in &fit.pairs {
+        assert!(
+            p.converged && p.error <= 1e-3,
+            "({},{}): {}",
+            p.i,
+            p.j,
+            p.error
+        );
+    }
+    assert!(fit.passivity > -1e-3, "{}", fit.passivity);
+    // the radiation force of a velocity history: the states stepped by RK4 against the
+    // trapezoidal convolution with the exact kernel (dt = 0.02 s over 80 s)
+    let states = fit.state_list();
+    let dt = 0.02;
+    let n = 4000;
+    let vel = |t: f64| -> [f64; 3] {
+        let ramp = (t / 20.0).min(1.0);
+        [
+            ramp * (0.4 * (0.3 * t).sin() + 0.2 * (1.1 * t + 0.5).sin()),
+            ramp * 0.05 * (2.0 * t).cos(),
+            ramp * 0.01 * ((0.9 * t).sin() + (1.7 * t).cos() - 1.0),
+        ]
+    };
+    let mut z = vec![Complex64::new(0.0, 0.0); states.len()];
+    let mut hist = vec![vel(0.0)];
+    let mut worst = [0.0f64; 3];
+    let mut peak = [0.0f64; 3];
+    for m in 0..n {
+        let t = m as f64 * dt;
+        let (v0, vh, v1) = (vel(t), vel(t + 0.5 * dt), vel(t + dt));
+        for (s, zr) in states.iter().zip(z.iter_mut()) {
+            let f = |z: Complex64, v: f64| s.pole * z + v;
+            let k1 = f(*zr, v0[s.col]);
+            let k2 = f(*zr + k1 * (0.5 * dt), vh[s.col]);
+            let k3 = f(*zr + k2 * (0.5 * dt), vh[s.col]);
+            let k4 = f(*zr + k3 * dt, v1[s.col]);
+            *zr += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0);
+        }
+        hist.push(v1);
+        if (m + 1) % 200 == 0 {
+            let mut fss = [0.0; 3];
+            for (s, zr) in states.iter().zip(&z) {
+                fss[s.row] -= s.b * zr.re + s.c * zr.im;
+            }
+            let fc = convolution(&pf, &hist, dt);
+            for d in 0..3 {
+                worst[d] = worst[d].max((fss[d] - fc[d]).abs());
+                peak[d] = peak[d].max(fc[d].abs());
+            }
+        }
+    }
+    println!("state space vs convolution: worst {worst:?} of peak {peak:?}");
+    for d in [0, 2] {
+        assert!(
+            worst[d] <= 2e-3 * peak[d],
+            "dof {d}: {} of {}",
+            worst[d],
+            peak[d]
+        );
+    }
+}
+
+/// The Cummins time domain in a regular wave (no drag, 5 % of critical stated damping on each
+/// DOF, potential flow on the column) against the frequency-domain RAO with the same added
+/// mass and damping: the fitted memory's own Â(ω) − A(∞) and B̂(ω).
+#[test]
+fn cummins_regular_wave_matches_the_rao_with_the_same_a_and_b() {
+    use tlp_surge::planar::sea::{PlanarSimulator, WaveSet};
+    use tlp_surge::sea::{Amplitudes, Grid, SeaState, Transient};
+    let cases = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../cases");
+    let text = std::fs::read_to_string(cases.join("mit-nrel-5mw-tlp-planar-potential.toml"))
+        .unwrap()
+        .replacen("cd = 0.6", "cd = 0.0", 1);
+    let case = Case::from_toml_in(&text, "potential", Some(&cases)).unwrap();
+    let p = case.planar().unwrap().clone();
+    let lin = p.linearise(p.equilibrium(0.0).unwrap());
+    let p = p.with_linear_damping(diagonal_damping(&lin, 0.05));
+    let lin = p.linearise(p.equilibrium(0.0).unwrap());
+    let spectrum = tlp_surge::sea::Spectrum::new(tlp_surge::sea::SpectrumSpec {
+        kind: tlp_surge::sea::SpectrumKind::Jonswap,
+        hs_m: 1.0,
+        tp_s: 10.0,
+        gamma: tlp_surge::sea::Gamma::Dnv,
+        renormalise: tlp_surge::sea::Renormalise::No,
+    })
+    .unwrap();
+    let grid = Grid::new(600.0, 0.05).unwrap();
+    let sea = SeaState {
+        spectrum,
+        grid,
+        omega_max: 4.0,
+        amplitudes: Amplitudes::Deterministic,
+    };
+    for (k, a, phase) in [(60, 1e-3, 0.3), (120, 1e-3, -1.0)] {
+        let wave = WaveSet::regular(&grid, k, a, phase);
+        let w = wave.omega(k - 1);
+        let sim = PlanarSimulator::new(p.clone(), sea.clone(), Transient::Seconds(4000.0));
+        let fit = sim.memory().unwrap().clone();
+        let n = grid.len();
+        let mut coef = [Complex64::new(0.0, 0.0); 3];
+        sim.stream(&wave, None, &mut |s| {
+            let e = Complex64::from_polar(2.0 / n as f64, -w * s.t);
+            for d in 0..3 {
+                coef[d] += e * s.q[d];
+            }
+        })
+        .unwrap();
+        let mut f = p.frequency(w).unwrap();
+        f.potential = Some(fit.transfer(w));
+        let r = p
+            .response_at(&lin, &vec![0.0; p.strips().len()], &f)
+            .unwrap();
+        let unit = Complex64::from_polar(a, phase);
+        for d in 0..3 {
+            let expected = r.motion[d] * unit;
+            println!("omega {w:.4}: dof {d}: TD {} vs FD {expected}", coef[d]);
+            assert!(
+                (coef[d] - expected).norm() < 1e-3 * expected.norm(),
+                "omega {w}: dof {d}: {} vs {expected}",
+                coef[d]
+            );
+        }
+        // the fit's B against the file's at this frequency; the file's A and the fit's
+        // Kramers-Kronig A differ by the BEM data's own inconsistency (printed)
+        let (da, b) = fit.transfer(w);
+        let pf = p.potential().unwrap();
+        let bf = pf.damping(w);
+        assert!(
+            (b[0][0] / bf[0][0] - 1.0).abs() < 0.02,
+            "{} vs {}",
+            b[0][0],
+            bf[0][0]
+        );
+        let af = pf.added_mass(w)[0][0] - pf.added_mass_infinite()[0][0];
+        println!(
+            "A11 - A11(inf) at {w:.4}: fit {:.4e}, file {af:.4e}",
+            da[0][0]
+        );
+    }
 }

@@ -69,10 +69,6 @@ pub fn run(a: ExtremesArgs) -> Result<()> {
     // The flags are checked before the case is read.
     req.validate()?;
     let (case, origin) = super::modes::load_case(&a.case)?;
-    if let (Some(p), "planar") = (case.planar(), a.model.as_str()) {
-        p.time_domain_check()
-            .map_err(|e| crate::UsageError(format!("{origin}: {e}")))?;
-    }
     let (doc, r) = extremes_report(&case, &origin, &req)?;
     if a.json {
         return print_json(&doc);

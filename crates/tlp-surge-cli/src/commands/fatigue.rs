@@ -148,10 +148,6 @@ pub fn run(a: FatigueArgs) -> Result<()> {
             case_path.display()
         )));
     }
-    if let Some(p) = case.planar().filter(|_| planar) {
-        p.time_domain_check()
-            .map_err(|e| usage(format!("{}: {e}", case_path.display())))?;
-    }
     if planar && a.shard.is_some() {
         return Err(usage(
             "--shard is not available with --model planar (a shard file holds one tension \

@@ -346,25 +346,6 @@ impl Planar {
         }
     }
 
-    /// Whether the time domain can run this model.
-    ///
-    /// # Errors
-    /// [`PlanarError::Conflict`] with potential flow: the Cummins time domain (radiation
-    /// memory) is not built yet, and a record without it would not be the model the frequency
-    /// domain solves.
-    pub fn time_domain_check(&self) -> Result<(), PlanarError> {
-        match &self.potential {
-            Some(pf) => Err(PlanarError::Conflict(format!(
-                "[hydro] potential_flow = {:?}: the time domain (sea, fatigue and extremes with \
-                 --model planar) does not take potential-flow hydrodynamics yet (no radiation \
-                 memory); modes and rao do. Remove [hydro] potential_flow (and the members' \
-                 potential_flow = true) for strip theory",
-                pf.root().display().to_string()
-            ))),
-            None => Ok(()),
-        }
-    }
-
     /// Whether the hydrodynamics is "strip" or "potential-flow".
     pub fn hydro_kind(&self) -> &'static str {
         if self.potential.is_some() {

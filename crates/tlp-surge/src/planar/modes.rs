@@ -139,7 +139,8 @@ pub struct IteratedMode {
 /// modes of (M + `added_mass(∞)`), mode m's ω is updated to the m-th (longest period first)
 /// eigenfrequency of (M + A(ω), K) until it changes by less than 1e-10 ω (at most 100 times).
 /// `added_mass(ω)` returns the full added-mass matrix at ω [rad/s]; `start` the one to begin
-/// with.
+/// with. M + A is symmetrised, (M + A + (M + A)ᵀ)/2, before each solve (a boundary-element
+/// A_ij equals A_ji only to its discretisation error; [`modes`] reads the lower triangle).
 ///
 /// # Errors
 /// As [`modes`].
@@ -150,7 +151,17 @@ pub fn iterated_modes(
     lever_m: f64,
     added_mass: &dyn Fn(f64) -> Mat3,
 ) -> Result<Vec<IteratedMode>, PlanarError> {
-    let first = modes(&super::linalg::add(mass, start), stiffness, lever_m)?;
+    let sym = |a: &Mat3| -> Mat3 {
+        let t = super::linalg::add(mass, a);
+        let mut o = t;
+        for i in 0..3 {
+            for j in 0..3 {
+                o[i][j] = 0.5 * (t[i][j] + t[j][i]);
+            }
+        }
+        o
+    };
+    let first = modes(&sym(start), stiffness, lever_m)?;
     let mut out = Vec::new();
     for (m, m0) in first.iter().enumerate() {
         let mut w = m0.omega_rad_s;
@@ -161,7 +172,7 @@ pub fn iterated_modes(
         for it in 1..=100 {
             iterations = it;
             a = added_mass(w);
-            let md = modes(&super::linalg::add(mass, &a), stiffness, lever_m)?;
+            let md = modes(&sym(&a), stiffness, lever_m)?;
             last = md[m].clone();
             let dw = (last.omega_rad_s - w).abs();
             w = last.omega_rad_s;

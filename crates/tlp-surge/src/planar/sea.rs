@@ -30,6 +30,11 @@ use realfft::{ComplexToReal, RealFftPlanner};
 use serde::Serialize;
 use std::sync::Arc;
 
+use super::potential::retardation::{Fit, State};
+
+/// The relative kernel tolerance of the radiation-memory fit (of each kernel's peak).
+pub const MEMORY_TOLERANCE: f64 = 1e-3;
+
 /// Wave components on a record's grid: ω_k = k dω (k = 1..K), amplitudes [m], phases [rad].
 #[derive(Debug, Clone, PartialEq)]
 pub struct WaveSet {
@@ -173,6 +178,7 @@ pub struct PlanarSimulator {
     transient: Transient,
     fine: Grid,
     plan: Arc<dyn ComplexToReal<f64>>,
+    memory: Option<Arc<Fit>>,
 }
 
 impl std::fmt::Debug for PlanarSimulator {
@@ -188,13 +194,22 @@ impl PlanarSimulator {
     pub fn new(model: Planar, sea: SeaState, transient: Transient) -> Self {
         let fine = sea.grid.refined(2);
         let plan = RealFftPlanner::<f64>::new().plan_fft_inverse(fine.len());
+        let memory = model
+            .potential()
+            .map(|pf| Arc::new(Fit::new(pf, MEMORY_TOLERANCE)));
         Self {
             model,
             sea,
             transient,
             fine,
             plan,
+            memory,
         }
+    }
+
+    /// The state-space fit of the radiation memory (with potential flow).
+    pub fn memory(&self) -> Option<&Fit> {
+        self.memory.as_deref()
     }
     /// The model.
     pub fn model(&self) -> &Planar {
@@ -283,7 +298,13 @@ impl PlanarSimulator {
         sink: &mut dyn FnMut([f64; 3], [f64; 3]),
     ) -> Result<(), PlanarError> {
         let p = &self.model;
-        p.time_domain_check()?;
+        if p.potential().is_some() {
+            return Err(PlanarError::Conflict(
+                "free motion (energy checks) with potential flow is not built (no radiation \
+                 memory in it)"
+                    .into(),
+            ));
+        }
         let body = *p.body();
         let a_mat = p.added_mass();
         let damping: Mat3 = add(p.linear_damping(), &p.wind().damping());
@@ -340,7 +361,6 @@ impl PlanarSimulator {
         sink: &mut dyn FnMut(&PlanarSample),
     ) -> Result<PlanarSummary, PlanarError> {
         let p = &self.model;
-        p.time_domain_check()?;
         let n2 = self.fine.len();
         let n = n2 / 2;
         let dt = self.sea.grid.dt();
@@ -355,14 +375,21 @@ impl PlanarSimulator {
                 if wave.amplitudes[i] == 0.0 {
                     [Complex64::new(0.0, 0.0); 3]
                 } else {
-                    super::members::inertia_excitation(
+                    let mut x = super::members::inertia_excitation(
                         p.strips(),
                         p.caps(),
                         &airy,
                         p.rho(),
                         wave.omega(i),
                         ks[i],
-                    )
+                    );
+                    if let Some(pf) = p.potential() {
+                        let xp = pf.wave_excitation(wave.omega(i));
+                        for d in 0..3 {
+                            x[d] += xp[d];
+                        }
+                    }
+                    x
                 }
             })
             .collect();
@@ -451,22 +478,90 @@ impl PlanarSimulator {
         let n_tr = (transient / dt - 1e-9).ceil().max(0.0) as usize;
         let a_mat = lin.added_mass;
         let body = *p.body();
-        let accel = |j: usize, q: [f64; 3], v: [f64; 3]| -> Option<[f64; 3]> {
-            let r = p.restoring(q);
-            let w = p.wind().load(q);
-            let dr = drag(j, v);
-            let (rx, rz) = body.cg_offset(q[2]);
-            let cent = body.mass_kg * v[2] * v[2];
+        let accel_with =
+            |j: usize, q: [f64; 3], v: [f64; 3], rad: Option<&[f64; 3]>| -> Option<[f64; 3]> {
+                let r = p.restoring(q);
+                let w = p.wind().load(q);
+                let dr = drag(j, v);
+                let (rx, rz) = body.cg_offset(q[2]);
+                let cent = body.mass_kg * v[2] * v[2];
+                let mut f = [0.0; 3];
+                for d in 0..3 {
+                    f[d] = r[d] + w[d] + x_records[d][j] + dr[d]
+                        - (0..3).map(|k| damping[d][k] * v[k]).sum::<f64>();
+                }
+                if let Some(rad) = rad {
+                    for d in 0..3 {
+                        f[d] += rad[d];
+                    }
+                }
+                f[0] += drift[j] + cent * rx;
+                f[1] += cent * rz;
+                let m = add(&body.mass_matrix(q[2]), &a_mat);
+                solve_real(&m, f)
+            };
+        let accel = |j: usize, q: [f64; 3], v: [f64; 3]| accel_with(j, q, v, None);
+        // radiation memory (potential flow): complex states z, ż = p z + q̇_col (module doc of
+        // super::potential::retardation), stepped by the same RK4 stages
+        let states: Vec<State> = self
+            .memory
+            .as_ref()
+            .map(|m| m.state_list())
+            .unwrap_or_default();
+        let ns = states.len();
+        let mut z = vec![Complex64::new(0.0, 0.0); ns];
+        let mut zs = vec![Complex64::new(0.0, 0.0); ns];
+        let mut kacc = vec![Complex64::new(0.0, 0.0); ns];
+        let rad_force = |z: &[Complex64]| -> [f64; 3] {
             let mut f = [0.0; 3];
-            for d in 0..3 {
-                f[d] = r[d] + w[d] + x_records[d][j] + dr[d]
-                    - (0..3).map(|k| damping[d][k] * v[k]).sum::<f64>();
+            for (s, zr) in states.iter().zip(z) {
+                f[s.row] -= s.b * zr.re + s.c * zr.im;
             }
-            f[0] += drift[j] + cent * rx;
-            f[1] += cent * rz;
-            let m = add(&body.mass_matrix(q[2]), &a_mat);
-            solve_real(&m, f)
+            f
         };
+        let mut step_memory =
+            |j: usize, q: &mut [f64; 3], v: &mut [f64; 3], z: &mut [Complex64]| -> Option<()> {
+                let j1 = (j + 1) % n2;
+                let j2 = (j + 2) % n2;
+                let (q1, v1) = (*q, *v);
+                let lin = |x: [f64; 3], d: [f64; 3], h: f64| {
+                    [x[0] + h * d[0], x[1] + h * d[1], x[2] + h * d[2]]
+                };
+                let a1 = accel_with(j, q1, v1, Some(&rad_force(z)))?;
+                for r in 0..ns {
+                    let k = states[r].pole * z[r] + v1[states[r].col];
+                    kacc[r] = k;
+                    zs[r] = z[r] + k * (0.5 * dt);
+                }
+                let q2 = lin(q1, v1, 0.5 * dt);
+                let v2 = lin(v1, a1, 0.5 * dt);
+                let a2 = accel_with(j1, q2, v2, Some(&rad_force(&zs)))?;
+                for r in 0..ns {
+                    let k = states[r].pole * zs[r] + v2[states[r].col];
+                    kacc[r] += k * 2.0;
+                    zs[r] = z[r] + k * (0.5 * dt);
+                }
+                let q3 = lin(q1, v2, 0.5 * dt);
+                let v3 = lin(v1, a2, 0.5 * dt);
+                let a3 = accel_with(j1, q3, v3, Some(&rad_force(&zs)))?;
+                for r in 0..ns {
+                    let k = states[r].pole * zs[r] + v3[states[r].col];
+                    kacc[r] += k * 2.0;
+                    zs[r] = z[r] + k * dt;
+                }
+                let q4 = lin(q1, v3, dt);
+                let v4 = lin(v1, a3, dt);
+                let a4 = accel_with(j2, q4, v4, Some(&rad_force(&zs)))?;
+                for r in 0..ns {
+                    let k = states[r].pole * zs[r] + v4[states[r].col];
+                    z[r] += (kacc[r] + k) * (dt / 6.0);
+                }
+                for d in 0..3 {
+                    q[d] = q1[d] + dt / 6.0 * (v1[d] + 2.0 * v2[d] + 2.0 * v3[d] + v4[d]);
+                    v[d] = v1[d] + dt / 6.0 * (a1[d] + 2.0 * a2[d] + 2.0 * a3[d] + a4[d]);
+                }
+                Some(())
+            };
         let step = |j: usize, q: &mut [f64; 3], v: &mut [f64; 3]| -> Option<()> {
             let j1 = (j + 1) % n2;
             let j2 = (j + 2) % n2;
@@ -498,8 +593,15 @@ impl PlanarSimulator {
         let mut q = eq.q();
         let mut v = [0.0; 3];
         let mut j = (n2 - (2 * n_tr) % n2) % n2;
+        let mut advance = |j: usize, q: &mut [f64; 3], v: &mut [f64; 3]| -> Option<()> {
+            if ns == 0 {
+                step(j, q, v)
+            } else {
+                step_memory(j, q, v, &mut z)
+            }
+        };
         for i in 0..n_tr {
-            step(j, &mut q, &mut v).ok_or_else(|| diverged(-((n_tr - i) as f64) * dt))?;
+            advance(j, &mut q, &mut v).ok_or_else(|| diverged(-((n_tr - i) as f64) * dt))?;
             j = (j + 2) % n2;
         }
         let ng = p.tendons().len();
@@ -534,7 +636,7 @@ impl PlanarSimulator {
                 acc[d].push(q[d]);
             }
             sink(&sample);
-            step(jj, &mut q, &mut v).ok_or_else(|| diverged(i as f64 * dt))?;
+            advance(jj, &mut q, &mut v).ok_or_else(|| diverged(i as f64 * dt))?;
         }
         Ok(PlanarSummary {
             static_position: eq.q(),

@@ -22,14 +22,16 @@
 //! - Between tabulated frequencies A, B and X are interpolated linearly in ω (X in its real
 //!   and imaginary parts). Below the lowest frequency ω₁: A linearly to A(0) when the file has
 //!   the zero-frequency limit (else held at A(ω₁)), B linearly to 0 at ω = 0, X held at X(ω₁).
-//!   Above the highest ω_N: A = A(∞), B = 0 and X = 0 (the waves shorter than the data do not
-//!   excite the hull).
+//!   Above the highest ω_N: A = A(∞), B linearly to 0 at 1.5 ω_N (so that the retardation
+//!   kernel has no slowly decaying sin(ω_N t)/t tail) and 0 beyond, X = 0 (the waves shorter
+//!   than the data do not excite the hull).
 //! - The model's restoring stays its own (the members' exact buoyancy, gravity, tendons): the
 //!   `.hst` matrix is read and reported beside the model's hydrostatic stiffness, not used.
 //! - Only the heading along +x (0 deg, or interpolated between the headings either side).
 
 pub mod hst;
 pub mod lines;
+pub mod retardation;
 pub mod wamit1;
 pub mod wamit3;
 
@@ -205,8 +207,11 @@ impl PotentialFlow {
     pub fn damping(&self, omega: f64) -> Mat3 {
         let r = &self.radiation;
         let (lo, hi) = self.omega_range();
-        if omega > hi {
+        if omega >= 1.5 * hi {
             [[0.0; 3]; 3]
+        } else if omega > hi {
+            let last = &r.damping[r.damping.len() - 1];
+            lerp_mat(last, &[[0.0; 3]; 3], (omega - hi) / (0.5 * hi))
         } else if omega < lo {
             lerp_mat(&[[0.0; 3]; 3], &r.damping[0], omega / lo)
         } else {
@@ -238,7 +243,7 @@ impl PotentialFlow {
             format!(
                 "potential flow from {} (ULEN {} m): A, B interpolated linearly in omega on \
                  {lo:.4}..{hi:.4} rad/s, X on {xl:.4}..{xh:.4} rad/s; below: A {}, B -> 0 \
-                 linearly, X held; above: A = A(inf), B = 0, X = 0",
+                 linearly, X held; above: A = A(inf), B linearly to 0 at 1.5 omega_N, X = 0",
                 self.root.display(),
                 self.ulen_m,
                 if self.radiation.added_mass_zero.is_some() {

@@ -532,8 +532,6 @@ pub fn sea_planar_keys(
     transient: Transient,
 ) -> Result<(serde_json::Map<String, Value>, Vec<String>), DocError> {
     let p = run.model().clone();
-    p.time_domain_check()
-        .map_err(|e| DocError::Usage(format!("{}: {e}", run.origin())))?;
     let sim = PlanarSimulator::new(p.clone(), sea.clone(), transient);
     let wave = WaveSet::of(comps);
     let fail = |e| run.failure(e);
