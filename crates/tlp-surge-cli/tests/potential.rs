@@ -1,6 +1,7 @@
 //! `modes` and `rao` with potential-flow hydrodynamics (the shipped Capytaine data of the
 //! MIT/NREL hull): the JSON keys, A(omega) and B(omega) per frequency, the iterated natural
-//! periods; the time-domain commands refuse it (exit 2); bad files and keys exit 2 naming them.
+//! periods; `sea` and `fatigue` with `--model planar` run the Cummins time domain; bad files and
+//! keys exit 2 naming them.
 #![allow(clippy::float_cmp)]
 #![allow(missing_docs)]
 
@@ -168,36 +169,66 @@ fn modes_iterate_the_natural_periods_on_the_added_mass() {
     assert_eq!(names, ["surge", "pitch", "heave"]);
 }
 
+/// `sea --model planar` with potential flow: the Cummins record, its memory fit within the
+/// tolerance, the time-domain standard deviations near the frequency-domain ones (drag is
+/// nonlinear in the record, linearised in the estimate), the same sea as the strip-theory run
+/// of the same seed; `fatigue --model planar` runs on it.
 #[test]
-fn time_domain_commands_refuse_potential_flow() {
+fn sea_and_fatigue_run_the_cummins_time_domain() {
     let c = potential_case();
-    for args in [
-        vec![
-            "sea",
-            "--case",
-            c.to_str().unwrap(),
-            "--model",
-            "planar",
-            "--duration",
-            "600",
-        ],
-        vec![
-            "fatigue",
-            "--case",
-            c.to_str().unwrap(),
-            "--model",
-            "planar",
-            "--seeds",
-            "1",
-            "--duration",
-            "600",
-        ],
+    let d = json(&[
+        "sea",
+        "--case",
+        c.to_str().unwrap(),
+        "--model",
+        "planar",
+        "--duration",
+        "1800",
+    ]);
+    let r = &d["response"];
+    assert_eq!(r["hydro"], "potential-flow");
+    let m = &r["radiation_memory"];
+    assert!(m["kernel_error"].as_f64().unwrap() <= 1e-3);
+    assert!(m["states"].as_u64().unwrap() > 0);
+    assert!(m["passivity"].as_f64().unwrap() > -1e-3);
+    for (k, fd) in [
+        ("surge", "surge_std"),
+        ("heave", "heave_std"),
+        ("pitch", "pitch_std"),
     ] {
-        let out = run(&args);
-        assert_eq!(out.status.code(), Some(2), "{args:?}");
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert!(err.contains("potential_flow"), "{err}");
+        let td = r[k]["std"].as_f64().unwrap();
+        let f = r["frequency_domain"][fd].as_f64().unwrap();
+        assert!((td / f - 1.0).abs() < 0.15, "{k}: {td} vs {f}");
     }
+    let strip = json(&[
+        "sea",
+        "--case",
+        cases()
+            .join("mit-nrel-5mw-tlp-planar.toml")
+            .to_str()
+            .unwrap(),
+        "--model",
+        "planar",
+        "--duration",
+        "1800",
+    ]);
+    assert_eq!(d["record"], strip["record"]);
+    assert!(strip["response"].get("radiation_memory").is_none());
+    let f = json(&[
+        "fatigue",
+        "--case",
+        c.to_str().unwrap(),
+        "--model",
+        "planar",
+        "--seeds",
+        "1",
+        "--duration",
+        "600",
+        "--threads",
+        "1",
+    ]);
+    assert_eq!(f["model"], "planar");
+    assert!(f["annual_damage"].as_f64().unwrap() > 0.0);
 }
 
 fn temp_case(name: &str, text: &str) -> PathBuf {

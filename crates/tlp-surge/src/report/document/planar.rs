@@ -586,5 +586,38 @@ pub fn sea_planar_keys(
     );
     let mut w: Vec<String> = WARNINGS.iter().map(|s| s.to_string()).collect();
     w.push(SEA_PLANAR_WARNING.to_string());
+    if let (Some(pf), Some(fit)) = (p.potential(), sim.memory()) {
+        r.insert("hydro".into(), json!("potential-flow"));
+        r.insert("radiation_memory".into(), memory_json(fit));
+        w.extend(pf.warnings());
+        w.push(MEMORY_WARNING.to_string());
+    }
     Ok((r, w))
+}
+
+/// What the time domain does with potential flow.
+pub const MEMORY_WARNING: &str = "potential flow in the time domain: Cummins equation with \
+    (M + A(inf)) and the radiation memory as a state-space fit of the retardation kernel of the \
+    file's B(omega) (planar::potential::retardation); its added mass is the fit's own \
+    Kramers-Kronig A(omega), which differs from the file's A(omega) by the data's own \
+    inconsistency (about 1 % for the shipped Capytaine data); the frequency-domain estimate uses \
+    the file's A(omega), B(omega)";
+
+/// The `radiation_memory` object of a record with potential flow.
+pub fn memory_json(fit: &crate::planar::potential::retardation::Fit) -> Value {
+    const DOF: [&str; 3] = ["surge", "heave", "pitch"];
+    json!({
+        "method": "state-space fit of K(t) = (2/pi) int B(omega) cos(omega t) domega: fixed \
+                   poles -sigma + i omega_r, linear least squares on the kernel, order doubled \
+                   until the kernel error is below the tolerance",
+        "tolerance": fit.tolerance,
+        "kernel_error": fit.error(),
+        "states": fit.states(),
+        "passivity": fit.passivity,
+        "pairs": fit.pairs.iter().map(|p| json!({
+            "dofs": [DOF[p.i], DOF[p.j]],
+            "order": p.coef.len(), "error": p.error, "kernel_peak": p.peak,
+            "converged": p.converged,
+        })).collect::<Vec<_>>(),
+    })
 }
