@@ -30,6 +30,12 @@
 //!   damping on the hub's horizontal velocity;
 //! - B: the aerodynamic damping plus any stated linear damping.
 //!
+//! With potential flow ([`potential`]: `[hydro] potential_flow`, WAMIT-format files) the
+//! members with `potential_flow = true` take their inertia from the files: A is then the strips'
+//! of the other members plus A(∞), the wave force adds X(ω), the frequency domain adds
+//! A(ω) − A(∞) and B(ω), and the time domain is the Cummins equation with the radiation memory
+//! as a state-space fit of the retardation kernel ([`potential::retardation`]).
+//!
 //! Statics ([`statics`]): Newton's method on the exact nonlinear restoring; K is its Jacobian
 //! (tendons analytic, the rest by central differences). Modes ([`modes`]) of (M + A, K) at the
 //! equilibrium. Frequency domain ([`rao`]): [−ω² (M + A) + iω B + K] ξ = X a, drag linearised
@@ -45,7 +51,9 @@
 //! - every submerged member end is a free end cap (joined members are not detected);
 //! - mean current: drag on the resting members (uniform current along x, not included in the
 //!   stochastic drag linearisation);
-//! - wind: constant thrust (no turbulence; `thrust per m/s` would need a wind record).
+//! - wind: constant thrust (no turbulence; `thrust per m/s` would need a wind record);
+//! - potential flow: see [`potential`] (linear interpolation in ω, the extrapolation rules, the
+//!   `.hst` reported but not used, heading 0 only) and [`potential::retardation`] (the fit).
 //!
 //! Case-file keys: `[body]` (or `[[body.parts]]`), `[[hydro.members]]`, `[[tendon]]`,
 //! `[wind] hub_height_m` (see [`case`] and `cases/README.md`).
