@@ -27,6 +27,7 @@
 mod documents;
 mod errors;
 mod fatigue;
+mod hydro;
 mod interrupt;
 mod platform;
 mod response;
@@ -116,6 +117,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(fatigue::damage, m)?)?;
     m.add_function(wrap_pyfunction!(fatigue::spectral_damage, m)?)?;
     m.add_class::<fatigue::SnCurve>()?;
+    m.add_class::<hydro::Hydro>()?;
     m.add_function(wrap_pyfunction!(response::response, m)?)?;
     m.add_function(wrap_pyfunction!(sea::loads, m)?)?;
     m.add_function(wrap_pyfunction!(sea::sea, m)?)?;

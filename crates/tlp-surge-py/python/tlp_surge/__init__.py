@@ -76,7 +76,7 @@ from numpy.typing import NDArray as _NDArray
 from . import _check
 from . import _native
 from ._errors import InvalidParameterError, TlpSurgeError
-from ._native import Platform, SnCurve, Tendons
+from ._native import Hydro, Platform, SnCurve, Tendons
 from ._extremes import Assessment, Contour, Extremes, assess, contour, extremes
 from ._planar import Modes, Rao, modes, rao
 from ._sea import Loads, SeaState, loads, sea
@@ -100,6 +100,7 @@ __all__ = [
     "Platform",
     "Tendons",
     "SnCurve",
+    "Hydro",
     "Cycles",
     "SpectralDamage",
     "FrequencyResponse",
