@@ -88,6 +88,22 @@ pub fn run(a: ModesArgs) -> Result<()> {
         ]);
     }
     println!("{}", t.render());
+    if doc["hydro"] == "potential-flow" {
+        let pf = &doc["potential_flow"];
+        println!(
+            "hydrodynamics: potential flow from {} (ULEN {} m) on {}; natural periods iterated \
+             on A(omega_n)",
+            pf["root"].as_str().unwrap_or(""),
+            f(&pf["ulen_m"]),
+            pf["members"]
+                .as_array()
+                .into_iter()
+                .flatten()
+                .filter_map(Value::as_str)
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+    }
     if let Some(modes) = doc["radiation_damping"]["modes"].as_array() {
         let ratios: Vec<String> = modes
             .iter()
