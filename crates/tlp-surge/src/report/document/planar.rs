@@ -107,6 +107,22 @@ pub fn warnings(extra: &[String]) -> Value {
     json!(w)
 }
 
+/// The strip-theory added-mass warning as it reads for a model with potential flow.
+const POTENTIAL_ADDED_MASS: &str = "added mass: A(omega) and radiation damping B(omega) of the \
+    potential_flow members from the files; the other members' from Ca on the strips, constant \
+    and at the rest geometry";
+
+/// [`warnings`] for the model `p` (with potential flow the added-mass item says so).
+fn model_warnings(p: &Planar, extra: &[String]) -> Value {
+    let mut w = warnings(extra);
+    if p.potential().is_some() {
+        if let Some(items) = w.as_array_mut() {
+            items[3] = json!(POTENTIAL_ADDED_MASS);
+        }
+    }
+    w
+}
+
 /// The `modes --json` document: equilibrium, mass, added mass, stiffness, natural modes,
 /// tendons, mean loads, hydrostatics and body of a planar case.
 pub fn modes_document(run: &PlanarRun<'_>) -> Result<Value, DocError> {
@@ -183,7 +199,7 @@ pub fn modes_document(run: &PlanarRun<'_>) -> Result<Value, DocError> {
         "body": {"mass_kg": p.body().mass_kg, "cg_x_m": p.body().cg_x_m,
                  "cg_z_m": p.body().cg_z_m, "iyy_cg_kg_m2": p.body().iyy_cg_kg_m2},
         "linear_damping": matrix(p.linear_damping()),
-        "warnings": warnings(&extra),
+        "warnings": model_warnings(p, &extra),
     });
     if let (Some(pf), Some(it)) = (p.potential(), &iterated) {
         doc["hydro"] = json!("potential-flow");
@@ -471,7 +487,7 @@ pub fn rao_document(run: &PlanarRun<'_>, a: &RaoRequest) -> Result<Value, DocErr
         "hydro": p.hydro_kind(),
         "added_mass": added,
         "radiation_damping": radiation,
-        "warnings": warnings(&p.potential().map(|pf| pf.warnings()).unwrap_or_default()),
+        "warnings": model_warnings(p, &p.potential().map(|pf| pf.warnings()).unwrap_or_default()),
     });
     if let Some(pf) = p.potential() {
         doc["potential_flow"] = potential_json(p, pf);
@@ -589,6 +605,7 @@ pub fn sea_planar_keys(
     if let (Some(pf), Some(fit)) = (p.potential(), sim.memory()) {
         r.insert("hydro".into(), json!("potential-flow"));
         r.insert("radiation_memory".into(), memory_json(fit));
+        w[3] = POTENTIAL_ADDED_MASS.to_string();
         w.extend(pf.warnings());
         w.push(MEMORY_WARNING.to_string());
     }
