@@ -24,11 +24,14 @@ impl Platform {
     pub fn origin(&self) -> &str {
         &self.origin
     }
-    /// Validates a case from TOML `text`; `origin` is named in error messages.
+    /// Validates a case from TOML `text`; `origin` is named in error messages and, when it is
+    /// a file name, its folder is where relative file names in the case (the `[hydro]
+    /// potential_flow` root) are taken from, as the CLI takes them from the case file's folder.
     fn parse(text: String, origin: String) -> PyResult<Self> {
         // Every case-file failure is the user's input (the CLI's exit status 2).
-        let case =
-            Case::from_toml_with_origin(&text, &origin).map_err(|e| invalid(e.to_string()))?;
+        let base = (origin != "<input>").then(|| std::path::Path::new(&origin));
+        let case = Case::from_toml_in(&text, &origin, base.and_then(|p| p.parent()))
+            .map_err(|e| invalid(e.to_string()))?;
         Ok(Self { case, text, origin })
     }
 }

@@ -41,3 +41,16 @@ def test_from_wamit_errors_name_the_file(tmp_path) -> None:
         tlp_surge.Hydro.from_wamit(tmp_path / "nothing", 1.0)
     with pytest.raises(tlp_surge.InvalidParameterError, match="ulen_m = 0"):
         tlp_surge.Hydro.from_wamit(ROOT, 0.0)
+
+
+def test_potential_flow_case_documents_equal_cli(cli: Cli) -> None:
+    assert tlp_surge.modes(CASE).to_json() == cli.json("modes", "--case", str(CASE))
+    got = tlp_surge.rao(CASE, omega=np.array([0.5, 1.0]), linear_damping=0.05)
+    want = cli.json("rao", "--case", str(CASE), "--omega", "0.5,1.0", "--linear-damping", "0.05")
+    assert got.to_json() == want
+    assert got.hydro == "potential-flow"
+    assert got.added_mass.shape == (2, 3, 3)
+    flags = ("--hs", "1", "--duration", "600", "--dt", "0.5", "--transient", "600", "--seed", "3")
+    want = cli.json("sea", "--case", str(CASE), "--model", "planar", *flags)
+    got = tlp_surge.sea(CASE, model="planar", hs=1.0, duration=600.0, dt=0.5, transient=600.0, seed=3)
+    assert got.to_json() == want

@@ -56,6 +56,11 @@ class Modes:
     """With ``radiation_damping = "haskind"``: the method and each mode's damping ratio."""
     warnings: Tuple[str, ...]
     """The model's simplifications and range warnings."""
+    hydro: Optional[str]
+    """"potential-flow" with ``[hydro] potential_flow`` (then each mode also carries its
+    added_mass, radiation_damping, iterations, converged); None for strip theory."""
+    potential_flow: Optional[Dict[str, Any]]
+    """With potential flow: the files' root, ULEN, members, frequency ranges, A(inf), .hst."""
 
     def to_json(self) -> Dict[str, Any]:
         """The CLI's ``modes --json`` document."""
@@ -113,6 +118,15 @@ class Rao:
     spectra: Optional[Dict[str, Any]]
     """One-sided spectra on omega: wave, surge, heave, pitch, units; None without a sea
     state."""
+    hydro: str
+    """"strip" or "potential-flow"."""
+    added_mass: FloatArray
+    """The added mass at each frequency, shape (n, 3, 3) [kg, kg m, kg m^2]."""
+    radiation_damping: FloatArray
+    """The radiation damping at each frequency, shape (n, 3, 3) [N s/m, N s, N m s]: B(omega)
+    with potential flow, the modal Haskind matrix or zero for strip theory."""
+    potential_flow: Optional[Dict[str, Any]]
+    """With potential flow: the files' root, ULEN, members, frequency ranges, A(inf), .hst."""
 
     def to_json(self) -> Dict[str, Any]:
         """The CLI's ``rao --json`` document."""
