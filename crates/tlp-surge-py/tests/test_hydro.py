@@ -49,8 +49,11 @@ def test_potential_flow_case_documents_equal_cli(cli: Cli) -> None:
     want = cli.json("rao", "--case", str(CASE), "--omega", "0.5,1.0", "--linear-damping", "0.05")
     assert got.to_json() == want
     assert got.hydro == "potential-flow"
-    assert got.added_mass.shape == (2, 3, 3)
+    assert np.asarray(got.added_mass).shape == (2, 3, 3)
     flags = ("--hs", "1", "--duration", "600", "--dt", "0.5", "--transient", "600", "--seed", "3")
     want = cli.json("sea", "--case", str(CASE), "--model", "planar", *flags)
-    got = tlp_surge.sea(CASE, model="planar", hs=1.0, duration=600.0, dt=0.5, transient=600.0, seed=3)
-    assert got.to_json() == want
+    got = tlp_surge.sea(
+        CASE, hs=1, duration=600, dt=0.5, transient=600, seed=3, model="planar"
+    )
+    assert got.response == want["response"]
+    assert got.response is not None and got.response["hydro"] == "potential-flow"

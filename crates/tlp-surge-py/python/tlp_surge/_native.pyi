@@ -11,6 +11,7 @@ __all__ = [
     "Platform",
     "assess",
     "SnCurve",
+    "Hydro",
     "Tendons",
     "__version__",
     "contour",

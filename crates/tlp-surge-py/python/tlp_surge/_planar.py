@@ -120,10 +120,10 @@ class Rao:
     state."""
     hydro: str
     """"strip" or "potential-flow"."""
-    added_mass: FloatArray
-    """The added mass at each frequency, shape (n, 3, 3) [kg, kg m, kg m^2]."""
-    radiation_damping: FloatArray
-    """The radiation damping at each frequency, shape (n, 3, 3) [N s/m, N s, N m s]: B(omega)
+    added_mass: Tuple[FloatArray, ...]
+    """The added mass at each frequency, one (3, 3) array each [kg, kg m, kg m^2]."""
+    radiation_damping: Tuple[FloatArray, ...]
+    """The radiation damping at each frequency, one (3, 3) array each [N s/m, N s, N m s]: B(omega)
     with potential flow, the modal Haskind matrix or zero for strip theory."""
     potential_flow: Optional[Dict[str, Any]]
     """With potential flow: the files' root, ULEN, members, frequency ranges, A(inf), .hst."""

@@ -10,6 +10,12 @@
 //! and the dynamic pressure on their ends) then comes from the files and their drag stays
 //! strip theory; the other members keep their strip-theory inertia, added on top.
 //!
+//! Uses: `modes` (natural periods iterated on A(ω_n)), `rao` (A(ω), B(ω), X(ω) at each
+//! frequency), and the time domain (`sea`, `fatigue`, `extremes` with `--model planar`): the
+//! Cummins equation (M + A(∞)) q̈ + ∫ K(t − τ) q̇(τ) dτ + ... with the radiation memory as the
+//! state-space fit of [`retardation`] and the wave force synthesised from X(ω) with the sea's
+//! own amplitudes and phases (the same seeds as strip theory).
+//!
 //! Conventions: the files' first column is the wave period [s] (WAMIT's default output;
 //! Capytaine writes periods); PER < 0 is the zero-frequency limit, PER = 0 the infinite one
 //! (see [`wamit1`]); the powers of ULEN are in [`wamit1`], [`wamit3`] and [`hst`]; phases are
@@ -28,6 +34,11 @@
 //! - The model's restoring stays its own (the members' exact buoyancy, gravity, tendons): the
 //!   `.hst` matrix is read and reported beside the model's hydrostatic stiffness, not used.
 //! - Only the heading along +x (0 deg, or interpolated between the headings either side).
+//! - The time domain's added mass is the memory fit's own (Kramers-Kronig) A(ω), not the
+//!   file's: the two differ by the data's own inconsistency (about 1 % for the shipped
+//!   Capytaine data); the frequency domain uses the file's A(ω).
+//! - A(ω) from a boundary-element code is symmetric to its discretisation error only: the
+//!   natural modes use (A + Aᵀ)/2; the off-diagonal memory kernels use (B_ij + B_ji)/2.
 
 pub mod hst;
 pub mod lines;
