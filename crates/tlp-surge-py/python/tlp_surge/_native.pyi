@@ -11,6 +11,7 @@ __all__ = [
     "Platform",
     "assess",
     "SnCurve",
+    "Hydro",
     "Tendons",
     "__version__",
     "contour",
@@ -306,6 +307,31 @@ def spectral_damage(
     duration: float,
     split: Optional[float] = None,
 ) -> Dict[str, Any]: ...
+@final
+class Hydro:
+    """Potential-flow hydrodynamics from WAMIT-format files (`root.1`, `root.3`, `root.hst`)."""
+
+    @staticmethod
+    def from_wamit(root: Union[str, PathLike[str]], ulen: float = 1.0, rho: float = 1025.0, g: float = 9.81) -> Hydro: ...
+    @property
+    def ulen(self) -> float: ...
+    @property
+    def omega(self) -> NDArray[np.float64]: ...
+    @property
+    def added_mass(self) -> NDArray[np.float64]: ...
+    @property
+    def radiation_damping(self) -> NDArray[np.float64]: ...
+    @property
+    def added_mass_infinite(self) -> NDArray[np.float64]: ...
+    @property
+    def added_mass_zero(self) -> Optional[NDArray[np.float64]]: ...
+    @property
+    def excitation_omega(self) -> NDArray[np.float64]: ...
+    @property
+    def excitation(self) -> NDArray[np.complex128]: ...
+    @property
+    def hydrostatic_stiffness(self) -> NDArray[np.float64]: ...
+
 @final
 class SnCurve:
     """An S-N curve (DNV-RP-C203:2016 by name, or custom), with its thickness correction."""

@@ -146,6 +146,11 @@ pub fn planar_config(config: &StudyConfig, planar: &Planar) -> StudyConfig {
         "drift": planar.drift(),
         "drift_source": planar.drift_source().name(),
         "linear_damping": planar.linear_damping(),
+        // FNV-1a of the potential-flow coefficients as read (their Debug form: every value at
+        // full precision; the program version is in the configuration too)
+        "potential_flow": planar
+            .potential()
+            .map(|pf| super::study::fnv1a(format!("{pf:?}").as_bytes())),
     });
     StudyConfig {
         planar: Some(PlanarStudySpec {

@@ -477,7 +477,7 @@ pub struct PlanarGroupSpec {
 }
 
 /// FNV-1a 64 of a byte string, as 16 hex digits.
-fn fnv1a(bytes: &[u8]) -> String {
+pub(crate) fn fnv1a(bytes: &[u8]) -> String {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
     for &b in bytes {
         h ^= u64::from(b);

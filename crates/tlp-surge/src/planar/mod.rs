@@ -30,6 +30,12 @@
 //!   damping on the hub's horizontal velocity;
 //! - B: the aerodynamic damping plus any stated linear damping.
 //!
+//! With potential flow ([`potential`]: `[hydro] potential_flow`, WAMIT-format files) the
+//! members with `potential_flow = true` take their inertia from the files: A is then the strips'
+//! of the other members plus A(∞), the wave force adds X(ω), the frequency domain adds
+//! A(ω) − A(∞) and B(ω), and the time domain is the Cummins equation with the radiation memory
+//! as a state-space fit of the retardation kernel ([`potential::retardation`]).
+//!
 //! Statics ([`statics`]): Newton's method on the exact nonlinear restoring; K is its Jacobian
 //! (tendons analytic, the rest by central differences). Modes ([`modes`]) of (M + A, K) at the
 //! equilibrium. Frequency domain ([`rao`]): [−ω² (M + A) + iω B + K] ξ = X a, drag linearised
@@ -50,6 +56,8 @@
 //!   the mean drift of the vertical surface-piercing columns from the MacCamy-Fuchs far-field
 //!   formula ([`drift`]: fixed body, columns not interacting, finite draft by the energy-flux
 //!   share), unless `[hydro] mean_drift = "none"`.
+//! - potential flow: see [`potential`] (linear interpolation in ω, the extrapolation rules, the
+//!   `.hst` reported but not used, heading 0 only) and [`potential::retardation`] (the fit).
 //!
 //! Case-file keys: `[body]` (or `[[body.parts]]`), `[[hydro.members]]`, `[[tendon]]`,
 //! `[wind] hub_height_m` (see [`case`] and `cases/README.md`).
@@ -64,6 +72,7 @@ pub mod hydrostatics;
 pub mod linalg;
 pub mod members;
 pub mod modes;
+pub mod potential;
 pub mod radiation;
 pub mod rao;
 pub mod sea;
@@ -74,6 +83,8 @@ use crate::sea::{Airy, DriftTable};
 use body::Body;
 use linalg::Mat3;
 use members::{EndCap, Member, Strip, Wind};
+use potential::{PotentialError, PotentialFlow};
+use std::sync::Arc;
 use tendon::Tendon;
 use thiserror::Error;
 
@@ -117,6 +128,12 @@ impl DriftSource {
     }
 }
 
+/// The strip-theory added-mass warning ([`WARNINGS`] item 3) as it reads for a model with
+/// potential flow.
+const POTENTIAL_ADDED_MASS: &str = "added mass: A(omega) and radiation damping B(omega) of the \
+    potential_flow members from the files; the other members' from Ca on the strips, constant \
+    and at the rest geometry";
+
 /// Errors of the planar model; every message names the case-file key.
 #[derive(Debug, Clone, PartialEq, Error)]
 #[non_exhaustive]
@@ -143,6 +160,9 @@ pub enum PlanarError {
     /// No equilibrium or no valid linearisation.
     #[error("{0}")]
     NoEquilibrium(String),
+    /// The potential-flow files.
+    #[error("{0}")]
+    Potential(#[from] PotentialError),
 }
 
 impl PlanarError {
@@ -173,6 +193,8 @@ pub struct Planar {
     drift_source: DriftSource,
     damping: Mat3,
     radiation: Vec<radiation::ModalRadiation>,
+    radiation_matrix: Mat3,
+    potential: Option<Arc<PotentialFlow>>,
 }
 
 impl Planar {
@@ -237,6 +259,8 @@ impl Planar {
             drift,
             damping: [[0.0; 3]; 3],
             radiation: Vec::new(),
+            radiation_matrix: [[0.0; 3]; 3],
+            potential: None,
         };
         Ok(p)
     }
@@ -262,7 +286,30 @@ impl Planar {
         let (b, info) = radiation::modal_damping(&self)?;
         self.damping = linalg::add(&self.damping, &b);
         self.radiation = info;
+        self.radiation_matrix = b;
         Ok(self)
+    }
+
+    /// The model with potential-flow hydrodynamics for its members with `potential_flow =
+    /// true` ([`potential`]).
+    ///
+    /// # Errors
+    /// [`PlanarError::Conflict`] when no member has `potential_flow = true`.
+    pub fn with_potential_flow(mut self, pf: PotentialFlow) -> Result<Self, PlanarError> {
+        if !self.members.iter().any(|m| m.potential_flow) {
+            return Err(PlanarError::Conflict(
+                "[hydro] potential_flow names files but no [[hydro.members]] entry has \
+                 potential_flow = true (say which members the files describe)"
+                    .into(),
+            ));
+        }
+        self.potential = Some(Arc::new(pf));
+        Ok(self)
+    }
+
+    /// The potential-flow data, when the case names it.
+    pub fn potential(&self) -> Option<&PotentialFlow> {
+        self.potential.as_deref()
     }
 
     /// Each mode's radiation damping ratio (empty without `radiation_damping = "haskind"`).
@@ -339,9 +386,14 @@ impl Planar {
         }
         Ok(self)
     }
-    /// The modelling simplifications ([`WARNINGS`]) and the drift's source.
+    /// The modelling simplifications ([`WARNINGS`], the added-mass item as it reads with
+    /// potential flow, then the potential-flow data's own) and the drift's source.
     pub fn warnings(&self) -> Vec<String> {
         let mut w: Vec<String> = WARNINGS.iter().map(|s| s.to_string()).collect();
+        if let Some(pf) = self.potential() {
+            w[3] = POTENTIAL_ADDED_MASS.to_string();
+            w.extend(pf.warnings());
+        }
         w.push(match self.drift_source {
             DriftSource::Table => "drift: the case's [drift] table, mean and slow drift \
                                    (Newman's approximation)"
@@ -367,9 +419,42 @@ impl Planar {
     pub fn waterplane(&self) -> hydrostatics::Waterplane {
         hydrostatics::waterplane(&self.members)
     }
-    /// The added-mass matrix.
+    /// The added-mass matrix of the time domain and of the linearisation: the strips' (of the
+    /// members without potential flow) plus, with potential flow, A(∞) (the Cummins mass; the
+    /// frequency domain adds A(ω) − A(∞)).
     pub fn added_mass(&self) -> Mat3 {
-        members::added_mass(&self.strips, self.rho)
+        let a = members::added_mass(&self.strips, self.rho);
+        match &self.potential {
+            Some(pf) => linalg::add(&a, pf.added_mass_infinite()),
+            None => a,
+        }
+    }
+
+    /// The full added mass at ω [rad/s]: the strips' plus, with potential flow, A(ω).
+    pub fn added_mass_at(&self, omega: f64) -> Mat3 {
+        let a = members::added_mass(&self.strips, self.rho);
+        match &self.potential {
+            Some(pf) => linalg::add(&a, &pf.added_mass(omega)),
+            None => a,
+        }
+    }
+
+    /// The radiation damping at ω [rad/s]: B(ω) from the potential-flow files, the modal
+    /// Haskind matrix (constant) with `radiation_damping = "haskind"`, zero otherwise.
+    pub fn radiation_damping_at(&self, omega: f64) -> Mat3 {
+        match &self.potential {
+            Some(pf) => pf.damping(omega),
+            None => self.radiation_matrix,
+        }
+    }
+
+    /// Whether the hydrodynamics is "strip" or "potential-flow".
+    pub fn hydro_kind(&self) -> &'static str {
+        if self.potential.is_some() {
+            "potential-flow"
+        } else {
+            "strip"
+        }
     }
     /// Total number of tendon lines.
     pub fn line_count(&self) -> u32 {

@@ -121,3 +121,72 @@ fn lower_inverse(l: &Mat3) -> Mat3 {
     }
     inv
 }
+
+/// A natural mode with frequency-dependent added mass, iterated to ω_n = ω(A(ω_n)).
+#[derive(Debug, Clone, PartialEq)]
+pub struct IteratedMode {
+    /// The mode, from (M + A(ω_n), K).
+    pub mode: Mode,
+    /// The added mass at ω_n [kg, kg m, kg m²].
+    pub added_mass: Mat3,
+    /// Fixed-point iterations.
+    pub iterations: u32,
+    /// Whether |Δω| fell below 1e-10 ω within 100 iterations.
+    pub converged: bool,
+}
+
+/// The natural modes of (M + A(ω), K), each iterated on its own frequency: starting from the
+/// modes of (M + `added_mass(∞)`), mode m's ω is updated to the m-th (longest period first)
+/// eigenfrequency of (M + A(ω), K) until it changes by less than 1e-10 ω (at most 100 times).
+/// `added_mass(ω)` returns the full added-mass matrix at ω [rad/s]; `start` the one to begin
+/// with. M + A is symmetrised, (M + A + (M + A)ᵀ)/2, before each solve (a boundary-element
+/// A_ij equals A_ji only to its discretisation error; [`modes`] reads the lower triangle).
+///
+/// # Errors
+/// As [`modes`].
+pub fn iterated_modes(
+    mass: &Mat3,
+    start: &Mat3,
+    stiffness: &Mat3,
+    lever_m: f64,
+    added_mass: &dyn Fn(f64) -> Mat3,
+) -> Result<Vec<IteratedMode>, PlanarError> {
+    let sym = |a: &Mat3| -> Mat3 {
+        let t = super::linalg::add(mass, a);
+        let mut o = t;
+        for i in 0..3 {
+            for j in 0..3 {
+                o[i][j] = 0.5 * (t[i][j] + t[j][i]);
+            }
+        }
+        o
+    };
+    let first = modes(&sym(start), stiffness, lever_m)?;
+    let mut out = Vec::new();
+    for (m, m0) in first.iter().enumerate() {
+        let mut w = m0.omega_rad_s;
+        let mut iterations = 0;
+        let mut converged = false;
+        let mut last = m0.clone();
+        let mut a = *start;
+        for it in 1..=100 {
+            iterations = it;
+            a = added_mass(w);
+            let md = modes(&sym(&a), stiffness, lever_m)?;
+            last = md[m].clone();
+            let dw = (last.omega_rad_s - w).abs();
+            w = last.omega_rad_s;
+            if dw < 1e-10 * w {
+                converged = true;
+                break;
+            }
+        }
+        out.push(IteratedMode {
+            mode: last,
+            added_mass: a,
+            iterations,
+            converged,
+        });
+    }
+    Ok(out)
+}

@@ -3,9 +3,10 @@
 
 use super::DocError;
 use crate::model::Case;
+use crate::planar::modes::{iterated_modes, modes};
 use crate::planar::rao::{diagonal_damping, Damping, Linear};
 use crate::planar::sea::{PlanarSimulator, WaveSet};
-use crate::planar::{linalg, modes::modes, Equilibrium, Planar, PlanarError};
+use crate::planar::{linalg, Equilibrium, Planar, PlanarError};
 use crate::sea::{
     Complex64, Components, Gamma, Renormalise, SeaCase, SeaState, Spectrum, SpectrumKind,
     SpectrumSpec, Stats, Transient,
@@ -104,7 +105,23 @@ pub fn modes_document(run: &PlanarRun<'_>) -> Result<Value, DocError> {
     let drift = run.mean_drift(run.case_sea())?;
     let lin = run.linearise(drift)?;
     let total = linalg::add(&lin.mass, &lin.added_mass);
-    let md = modes(&total, &lin.stiffness, p.lever_m()).map_err(|e| run.failure(e))?;
+    let iterated = match p.potential() {
+        Some(_) => Some(
+            iterated_modes(
+                &lin.mass,
+                &lin.added_mass,
+                &lin.stiffness,
+                p.lever_m(),
+                &|w| p.added_mass_at(w),
+            )
+            .map_err(|e| run.failure(e))?,
+        ),
+        None => None,
+    };
+    let md = match &iterated {
+        Some(it) => it.iter().map(|m| m.mode.clone()).collect(),
+        None => modes(&total, &lin.stiffness, p.lever_m()).map_err(|e| run.failure(e))?,
+    };
     let eq = lin.equilibrium;
     let tendons: Vec<Value> = p
         .tendons()
@@ -154,6 +171,21 @@ pub fn modes_document(run: &PlanarRun<'_>) -> Result<Value, DocError> {
         "linear_damping": matrix(p.linear_damping()),
         "warnings": warnings(p, &extra),
     });
+    if let (Some(pf), Some(it)) = (p.potential(), &iterated) {
+        doc["hydro"] = json!("potential-flow");
+        for (m, i) in doc["modes"]
+            .as_array_mut()
+            .expect("array")
+            .iter_mut()
+            .zip(it)
+        {
+            m["added_mass"] = matrix(&i.added_mass);
+            m["radiation_damping"] = matrix(&p.radiation_damping_at(i.mode.omega_rad_s));
+            m["iterations"] = json!(i.iterations);
+            m["converged"] = json!(i.converged);
+        }
+        doc["potential_flow"] = potential_json(p, pf);
+    }
     if !p.radiation().is_empty() {
         doc["radiation_damping"] = json!({
             "method": "Haskind relation on the potential-flow excitation, as modal damping at \
@@ -164,6 +196,31 @@ pub fn modes_document(run: &PlanarRun<'_>) -> Result<Value, DocError> {
         });
     }
     Ok(doc)
+}
+
+fn potential_json(p: &Planar, pf: &crate::planar::potential::PotentialFlow) -> Value {
+    let (lo, hi) = pf.omega_range();
+    let (xl, xh) = pf.excitation_range();
+    let r = pf.radiation();
+    let mut doc = json!({
+        "root": pf.root().display().to_string(),
+        "ulen_m": pf.ulen_m(),
+        "members": p.members().iter().filter(|m| m.potential_flow).map(|m| m.name.clone())
+            .collect::<Vec<_>>(),
+        "omega_rad_s": [lo, hi],
+        "frequencies": r.omega.len(),
+        "excitation_omega_rad_s": [xl, xh],
+        "excitation_headings_deg": [pf.excitation().headings_deg.0, pf.excitation().headings_deg.1],
+        "added_mass_infinite": matrix(pf.added_mass_infinite()),
+        "hydrostatic_stiffness_file": matrix(pf.hydrostatic()),
+        "description": "A(omega), B(omega), X(omega) of the members with potential_flow = true \
+                        from the WAMIT-format files (their drag stays strip theory); natural \
+                        periods iterated on A(omega_n); the .hst restoring is reported, not used",
+    });
+    if let Some(a0) = &r.added_mass_zero {
+        doc["added_mass_zero"] = matrix(a0);
+    }
+    doc
 }
 
 /// The frequencies and sea state of an RAO computation (the flags of `rao`).
@@ -342,7 +399,11 @@ pub fn rao_document(run: &PlanarRun<'_>, a: &RaoRequest) -> Result<Value, DocErr
     let mut motion: [Vec<Complex64>; 3] = Default::default();
     let mut exc: [Vec<Complex64>; 3] = Default::default();
     let mut tension: Vec<Vec<Complex64>> = vec![Vec::new(); p.tendons().len()];
+    let mut added: Vec<Value> = Vec::new();
+    let mut radiation: Vec<Value> = Vec::new();
     for &w in &omega {
+        added.push(matrix(&p.added_mass_at(w)));
+        radiation.push(matrix(&p.radiation_damping_at(w)));
         let r = p.response(&lin, &drag.strip_damping, w).map_err(fail)?;
         for i in 0..3 {
             motion[i].push(r.motion[i]);
@@ -401,8 +462,14 @@ pub fn rao_document(run: &PlanarRun<'_>, a: &RaoRequest) -> Result<Value, DocErr
             "heave_m": lin.equilibrium.heave_m,
             "pitch_rad": lin.equilibrium.pitch_rad,
         },
+        "hydro": p.hydro_kind(),
+        "added_mass": added,
+        "radiation_damping": radiation,
         "warnings": warnings(p, &[]),
     });
+    if let Some(pf) = p.potential() {
+        doc["potential_flow"] = potential_json(p, pf);
+    }
     if doc["damping"]["linear_damping_ratio"].is_null() {
         doc["damping"]
             .as_object_mut()
@@ -516,5 +583,38 @@ pub fn sea_planar_keys(
     );
     let mut w = p.warnings();
     w.push(SEA_PLANAR_WARNING.to_string());
+    // (the potential-flow data's own warnings are among the model's)
+    if let (Some(_), Some(fit)) = (p.potential(), sim.memory()) {
+        r.insert("hydro".into(), json!("potential-flow"));
+        r.insert("radiation_memory".into(), memory_json(fit));
+        w.push(MEMORY_WARNING.to_string());
+    }
     Ok((r, w))
+}
+
+/// What the time domain does with potential flow.
+pub const MEMORY_WARNING: &str = "potential flow in the time domain: Cummins equation with \
+    (M + A(inf)) and the radiation memory as a state-space fit of the retardation kernel of the \
+    file's B(omega) (planar::potential::retardation); its added mass is the fit's own \
+    Kramers-Kronig A(omega), which differs from the file's A(omega) by the data's own \
+    inconsistency (about 1 % for the shipped Capytaine data); the frequency-domain estimate uses \
+    the file's A(omega), B(omega)";
+
+/// The `radiation_memory` object of a record with potential flow.
+pub fn memory_json(fit: &crate::planar::potential::retardation::Fit) -> Value {
+    const DOF: [&str; 3] = ["surge", "heave", "pitch"];
+    json!({
+        "method": "state-space fit of K(t) = (2/pi) int B(omega) cos(omega t) domega: fixed \
+                   poles -sigma + i omega_r, linear least squares on the kernel, order doubled \
+                   until the kernel error is below the tolerance",
+        "tolerance": fit.tolerance,
+        "kernel_error": fit.error(),
+        "states": fit.states(),
+        "passivity": fit.passivity,
+        "pairs": fit.pairs.iter().map(|p| json!({
+            "dofs": [DOF[p.i], DOF[p.j]],
+            "order": p.coef.len(), "error": p.error, "kernel_peak": p.peak,
+            "converged": p.converged,
+        })).collect::<Vec<_>>(),
+    })
 }
