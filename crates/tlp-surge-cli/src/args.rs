@@ -195,9 +195,10 @@ pub struct FreeArgs {
     /// A platform case file (TOML) instead of --wn/--eps: physical units (m, s, N).
     #[arg(long, value_name = "CASE.toml", conflicts_with_all = ["wn", "eps"])]
     pub case: Option<PathBuf>,
-    /// Tendon model for --case: paper, geometric or setdown.
-    #[arg(long, default_value = "paper", requires = "case")]
-    pub tendon: String,
+    /// Tendon model for --case: paper, geometric or setdown
+    /// [default: setdown when the case gives waterplane_area_m2, else geometric].
+    #[arg(long, requires = "case")]
+    pub tendon: Option<String>,
     /// Method, integration, sampling and output flags.
     #[command(flatten)]
     pub run: RunArgs,
@@ -236,9 +237,10 @@ pub struct ForcedArgs {
     /// A platform case file (TOML) instead of --wn/--eps/--force/--omega (m, s, N).
     #[arg(long, value_name = "CASE.toml", conflicts_with_all = ["wn", "eps", "force", "omega"])]
     pub case: Option<PathBuf>,
-    /// Tendon model for --case: paper, geometric or setdown.
-    #[arg(long, default_value = "paper", requires = "case")]
-    pub tendon: String,
+    /// Tendon model for --case: paper, geometric or setdown
+    /// [default: setdown when the case gives waterplane_area_m2, else geometric].
+    #[arg(long, requires = "case")]
+    pub tendon: Option<String>,
     /// Method, integration, sampling and output flags.
     #[command(flatten)]
     pub run: RunArgs,
@@ -251,7 +253,7 @@ pub struct PlatformArgs {
     #[arg(value_name = "CASE.toml")]
     pub case: PathBuf,
     /// Tendon model marked as the headline (all the case supports are tabulated): paper,
-    /// geometric or setdown [default: setdown when the case gives waterplane_area_m2, else paper].
+    /// geometric or setdown [default: setdown when the case gives waterplane_area_m2, else geometric].
     #[arg(long)]
     pub tendon: Option<String>,
     /// Surge offsets [m] for the force / tension / set-down tables, comma-separated.
@@ -379,9 +381,10 @@ pub struct ResponseArgs {
     /// A platform case file (TOML) instead of --wn/--eps: physical units (m, s, N).
     #[arg(long, value_name = "CASE.toml", conflicts_with_all = ["wn", "eps"])]
     pub case: Option<PathBuf>,
-    /// Tendon model for --case: paper, geometric or setdown (the exact forces go through AFT).
-    #[arg(long, default_value = "paper", requires = "case")]
-    pub tendon: String,
+    /// Tendon model for --case: paper, geometric or setdown (the exact forces go through AFT)
+    /// [default: setdown when the case gives waterplane_area_m2, else geometric].
+    #[arg(long, requires = "case")]
+    pub tendon: Option<String>,
     /// Damping ratio zeta in [0, 1) [default: 0, or the case file's damping with --case].
     #[arg(long, allow_hyphen_values = true)]
     pub zeta: Option<f64>,

@@ -558,6 +558,8 @@ fn free_case_out_has_tension_series() {
             "exact,rk4",
             "--duration",
             "50",
+            "--tendon",
+            "paper",
             "--case",
         ])
         .arg(mit_case())

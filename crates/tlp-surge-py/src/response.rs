@@ -108,7 +108,7 @@ fn response_error(e: ResponseError) -> PyErr {
 #[pyo3(signature = (
     *, wn=None, eps=None, zeta=None, force=None, omega_from=0.5, omega_to=3.5, harmonics=None,
     tol=None, parity="odd", oversampling=None, backbone_points=60, floquet_check=true,
-    sweep=false, platform=None, tendon="paper"
+    sweep=false, platform=None, tendon=None
 ))]
 #[allow(clippy::too_many_arguments)]
 pub fn response<'py>(
@@ -127,7 +127,7 @@ pub fn response<'py>(
     floquet_check: bool,
     sweep: bool,
     platform: Option<PyRef<'py, Platform>>,
-    tendon: &str,
+    tendon: Option<&str>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let parity = match parity {
         "odd" => Parity::Odd,
@@ -165,11 +165,14 @@ pub fn response<'py>(
                 )));
             }
         }
-        let model: TendonModel = tendon
-            .parse()
-            .map_err(|e| invalid(format!("invalid tendon = {tendon:?}: {e}")))?;
-        let origin = p.origin().to_string();
         let platform = p.case().platform();
+        let model = TendonModel::resolve(tendon, platform).map_err(|e| {
+            invalid(format!(
+                "invalid tendon = {:?}: {e}",
+                tendon.unwrap_or_default()
+            ))
+        })?;
+        let origin = p.origin().to_string();
         let in_case = |e: tlp_surge::model::ModelError| {
             invalid(format!("{origin}: {}", tlp_surge::Error::from(e)))
         };

@@ -58,10 +58,13 @@ fn conflict(key: &str) -> PyErr {
 }
 
 impl PlatformCase {
-    fn load(p: &Platform, tendon: &str, zeta: Option<f64>, forced: bool) -> PyResult<Self> {
-        let model: TendonModel = tendon
-            .parse()
-            .map_err(|e| invalid(format!("invalid tendon = {tendon:?}: {e}")))?;
+    fn load(p: &Platform, tendon: Option<&str>, zeta: Option<f64>, forced: bool) -> PyResult<Self> {
+        let model = TendonModel::resolve(tendon, p.case().platform()).map_err(|e| {
+            invalid(format!(
+                "invalid tendon = {:?}: {e}",
+                tendon.unwrap_or_default()
+            ))
+        })?;
         let origin = p.origin().to_string();
         let in_case = |e: tlp_surge::model::ModelError| {
             let err = tlp_surge::Error::from(e);
@@ -129,7 +132,7 @@ impl PlatformCase {
 #[pyo3(signature = (
     *, wn=None, eps=None, amplitude=None, zeta=None, methods=None, dt=0.01, rtol=1e-10,
     atol=1e-12, duration=None, output_dt=None, spectrum="accurate", peaks=3,
-    ignore_damping=false, platform=None, tendon="paper"
+    ignore_damping=false, platform=None, tendon=None
 ))]
 #[allow(clippy::too_many_arguments)]
 pub fn free<'py>(
@@ -148,7 +151,7 @@ pub fn free<'py>(
     peaks: usize,
     ignore_damping: bool,
     platform: Option<PyRef<'py, Platform>>,
-    tendon: &str,
+    tendon: Option<&str>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let settings = RunSettings {
         methods,
@@ -198,7 +201,7 @@ pub fn free<'py>(
     *, wn=None, eps=None, force=None, omega=None, x0=0.0, v0=0.0, zeta=None, alpha_min=None,
     alpha_max=None, methods=None, dt=0.01, rtol=1e-10, atol=1e-12, duration=None,
     output_dt=None, spectrum="accurate", peaks=3, ignore_damping=false, platform=None,
-    tendon="paper"
+    tendon=None
 ))]
 #[allow(clippy::too_many_arguments)]
 pub fn forced<'py>(
@@ -222,7 +225,7 @@ pub fn forced<'py>(
     peaks: usize,
     ignore_damping: bool,
     platform: Option<PyRef<'py, Platform>>,
-    tendon: &str,
+    tendon: Option<&str>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let settings = RunSettings {
         methods,

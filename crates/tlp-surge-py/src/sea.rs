@@ -116,13 +116,12 @@ pub fn sea<'py>(
     };
     let sc = sea_case(&platform)?;
     let pf = sc.platform().clone();
-    let tendon_model = match tendon {
-        Some(t) => t
-            .parse::<TendonModel>()
-            .map_err(|e| invalid(format!("invalid tendon = {t:?}: {e}")))?,
-        None if pf.waterplane_area_m2().is_some() => TendonModel::SetDown,
-        None => TendonModel::Geometric,
-    };
+    let tendon_model = TendonModel::resolve(tendon, &pf).map_err(|e| {
+        invalid(format!(
+            "invalid tendon = {:?}: {e}",
+            tendon.unwrap_or_default()
+        ))
+    })?;
     let mut s = sc.settings().clone();
     if let Some(v) = hs {
         s.hs_m = Some(v);

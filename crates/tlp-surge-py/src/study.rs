@@ -25,7 +25,7 @@ struct Study {
 #[allow(clippy::too_many_arguments)]
 fn study(
     p: &Platform,
-    tendon: &str,
+    tendon: Option<&str>,
     hs: Option<f64>,
     tp: Option<f64>,
     scatter: Option<Vec<(f64, f64, f64)>>,
@@ -36,9 +36,12 @@ fn study(
     threads: Option<usize>,
     seed: u64,
 ) -> PyResult<Study> {
-    let model: TendonModel = tendon
-        .parse()
-        .map_err(|e| invalid(format!("invalid tendon = {tendon}: {e}")))?;
+    let model = TendonModel::resolve(tendon, p.case().platform()).map_err(|e| {
+        invalid(format!(
+            "invalid tendon = {}: {e}",
+            tendon.unwrap_or_default()
+        ))
+    })?;
     // A curve given as `sn` is refused as such, not as the case file's [fatigue] section.
     if let Some(name) = sn {
         tlp_surge::fatigue::sn::SnCurve::parse(name).map_err(|e| {
@@ -245,14 +248,14 @@ fn result_dict<'py>(py: Python<'py>, r: &StudyResult) -> PyResult<Bound<'py, PyD
 /// --model planar`): the worst group's keys plus `model`, `worst_tendon`, `tendons`, `warnings`.
 #[pyfunction]
 #[pyo3(signature = (
-    platform, *, tendon="setdown", hs=None, tp=None, scatter=None, seeds=10, duration=None,
+    platform, *, tendon=None, hs=None, tp=None, scatter=None, seeds=10, duration=None,
     sn=None, dff=None, threads=None, seed=1, model="surge"
 ))]
 #[allow(clippy::too_many_arguments)]
 pub fn fatigue<'py>(
     py: Python<'py>,
     platform: PyRef<'py, Platform>,
-    tendon: &str,
+    tendon: Option<&str>,
     hs: Option<f64>,
     tp: Option<f64>,
     scatter: Option<Vec<(f64, f64, f64)>>,
@@ -325,7 +328,7 @@ pub fn fatigue<'py>(
 /// sea_state, seed_index, seed, damage, tension_max) for `fatigue_combine`.
 #[pyfunction]
 #[pyo3(signature = (
-    platform, index, *, tendon="setdown", hs=None, tp=None, scatter=None, seeds=10,
+    platform, index, *, tendon=None, hs=None, tp=None, scatter=None, seeds=10,
     duration=None, sn=None, dff=None, threads=None, seed=1
 ))]
 #[allow(clippy::too_many_arguments)]
@@ -333,7 +336,7 @@ pub fn fatigue_sea_state<'py>(
     py: Python<'py>,
     platform: PyRef<'py, Platform>,
     index: usize,
-    tendon: &str,
+    tendon: Option<&str>,
     hs: Option<f64>,
     tp: Option<f64>,
     scatter: Option<Vec<(f64, f64, f64)>>,
@@ -367,7 +370,7 @@ pub fn fatigue_sea_state<'py>(
 /// Combines the task dicts of every sea state (any order) into the study's result.
 #[pyfunction]
 #[pyo3(signature = (
-    platform, tasks, *, tendon="setdown", hs=None, tp=None, scatter=None, seeds=10,
+    platform, tasks, *, tendon=None, hs=None, tp=None, scatter=None, seeds=10,
     duration=None, sn=None, dff=None, seed=1
 ))]
 #[allow(clippy::too_many_arguments)]
@@ -375,7 +378,7 @@ pub fn fatigue_combine<'py>(
     py: Python<'py>,
     platform: PyRef<'py, Platform>,
     tasks: Vec<Bound<'py, PyDict>>,
-    tendon: &str,
+    tendon: Option<&str>,
     hs: Option<f64>,
     tp: Option<f64>,
     scatter: Option<Vec<(f64, f64, f64)>>,

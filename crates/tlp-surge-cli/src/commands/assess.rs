@@ -137,11 +137,12 @@ pub fn run(a: AssessArgs) -> Result<()> {
     }
     print!("{}", checks_table(&r));
     println!(
-        "design point: Hs = {} m, Tz = {} s, Tp = {} s ({} model)",
+        "design point: Hs = {} m, Tz = {} s, Tp = {} s ({} model{})",
         crate::output::format_sig(r.design_point.0, 4),
         crate::output::format_sig(r.design_point.1, 4),
         crate::output::format_sig(r.design_point.2, 4),
-        r.model
+        r.model,
+        tendon_note(&r)
     );
     for w in &r.warnings {
         eprintln!("warning: {w}");
@@ -296,8 +297,9 @@ fn write_report(
     let mut blocks = vec![
         Block::Heading(1, format!("Design assessment: {origin}")),
         Block::Para(format!(
-            "Model: **{}**. Overall: **{}**.",
+            "Model: **{}**{}. Overall: **{}**.",
             r.model,
+            tendon_note(&r),
             if all_pass {
                 "every check passes"
             } else {
@@ -400,4 +402,11 @@ fn write_report(
     dir.write("report.md", &md)?;
     dir.write("index.html", html)?;
     Ok(())
+}
+
+/// ", tendon model setdown" for the surge model, nothing for the planar one.
+fn tendon_note(r: &tlp_surge::report::assess::Assessment) -> String {
+    r.tendon_model
+        .map(|m| format!(", tendon model {m}"))
+        .unwrap_or_default()
 }

@@ -189,8 +189,9 @@ pub fn run(a: ContourArgs) -> Result<()> {
     if !d.is_null() {
         let p = &d["design_point"];
         println!(
-            "design point (surge model): Hs = {} m, Tz = {} s, Tp = {} s; design surge {} m, \
+            "design point (surge model, {} tendons): Hs = {} m, Tz = {} s, Tp = {} s; design surge {} m, \
              tension per tendon {} N ({})",
+            d["tendon_model"].as_str().unwrap_or(""),
             fmt(f(&p["hs"]), 3),
             fmt(f(&p["tz"]), 3),
             fmt(f(&p["tp"]), 3),

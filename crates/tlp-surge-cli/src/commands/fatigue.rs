@@ -28,9 +28,10 @@ pub struct FatigueArgs {
     /// The case file (TOML) with [hydro] (and optional [sea], [fatigue]; see cases/README.md).
     #[arg(long, value_name = "CASE.toml", required = true)]
     pub case: Option<PathBuf>,
-    /// Tendon model: paper, geometric or setdown.
-    #[arg(long, default_value = "setdown")]
-    pub tendon: String,
+    /// Tendon model: paper, geometric or setdown
+    /// [default: setdown when the case gives waterplane_area_m2, else geometric].
+    #[arg(long)]
+    pub tendon: Option<String>,
     /// Platform model: surge (the surge equation, one tension for every tendon) or planar
     /// (surge, heave and pitch with elastic tendons, the damage of every tendon group; needs a
     /// planar case; no --shard) [default: surge].
@@ -111,10 +112,12 @@ pub fn run(a: FatigueArgs) -> Result<()> {
         .clone()
         .ok_or_else(|| usage("missing --case".to_string()))?;
     let case = Case::from_path(&case_path)?;
-    let model: TendonModel = a
-        .tendon
-        .parse()
-        .map_err(|e| usage(format!("invalid --tendon = {}: {e}", a.tendon)))?;
+    let model = TendonModel::resolve(a.tendon.as_deref(), case.platform()).map_err(|e| {
+        usage(format!(
+            "invalid --tendon = {}: {e}",
+            a.tendon.as_deref().unwrap_or_default()
+        ))
+    })?;
     let scatter = match &a.scatter {
         Some(p) => {
             let text = std::fs::read_to_string(p)
@@ -451,6 +454,7 @@ fn result_json(r: &StudyResult, core_seconds: f64, threads: Option<usize>) -> Va
     let mut doc = Map::new();
     doc.insert("source".into(), json!(r.config.source));
     doc.insert("fingerprint".into(), json!(r.config.fingerprint()));
+    doc.insert("tendon_model".into(), json!(r.config.tendon_model));
     doc.insert("sn_curve".into(), json!(r.config.sn_curve));
     doc.insert("scf".into(), json!(r.config.scf));
     doc.insert("thickness_factor".into(), json!(r.config.thickness_factor));

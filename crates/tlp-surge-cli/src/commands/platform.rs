@@ -40,17 +40,20 @@ fn load_case(path: &Path) -> Result<Case> {
 }
 
 impl PhysicalCase {
-    /// Loads `path` for tendon model `tendon`; `zeta` overrides the case's damping ratio,
+    /// Loads `path` for tendon model `tendon` (`None`: [`TendonModel::default_for`] the case); `zeta` overrides the case's damping ratio,
     /// `amplitude` (free runs) the case's `[analysis] amplitude_m`. Free runs drop the wave.
     pub fn load(
         path: &Path,
-        tendon: &str,
+        tendon: Option<&str>,
         zeta: Option<f64>,
         amplitude: Option<Option<f64>>,
         forced: bool,
     ) -> Result<Self> {
-        let model = parse_model(tendon)?;
         let case = load_case(path)?;
+        let model = match tendon {
+            Some(t) => parse_model(t)?,
+            None => TendonModel::default_for(case.platform()),
+        };
         let (name, platform, analysis) = case.into_parts();
         let platform = if forced {
             if platform.wave().is_none() {
@@ -185,11 +188,7 @@ pub fn run(a: PlatformArgs) -> Result<()> {
     let explicit = a.tendon.as_deref().map(parse_model).transpose()?;
     let case = load_case(&a.case)?;
     let platform = case.platform();
-    let headline = explicit.unwrap_or(if platform.waterplane_area_m2().is_some() {
-        TendonModel::SetDown
-    } else {
-        TendonModel::Paper
-    });
+    let headline = explicit.unwrap_or(TendonModel::default_for(platform));
     let amplitude = match a.amplitude {
         Some(v) if !(v.is_finite() && v >= 0.0) => {
             return Err(InvalidParameter::new("amplitude", v, "a finite number >= 0 m").into())
@@ -289,7 +288,7 @@ pub fn run(a: PlatformArgs) -> Result<()> {
             "tendons": platform.tendon_count(), "pretension": platform.pretension_n(),
             "tendon_length": platform.tendon_length_m(), "ea": platform.ea_n(),
 
-            "amplitude": amplitude, "headline_model": headline.name(),
+            "amplitude": amplitude, "headline_model": headline.name(), "tendon_model": headline.name(),
             "units": {"mass": "kg", "k1": "N/m", "k3": "N/m^3", "wn": "rad/s", "natural_period": "s",
                       "eps": "1/(m^2 s^2)", "x": "m", "force": "N", "tension_per_tendon": "N", "setdown": "m"},
             "models": model_json, "offsets": rows,

@@ -149,12 +149,14 @@ fn validate(a: &ResponseArgs) -> Result<Request> {
             (Source::Normalised(d), describe, heading, None)
         }
         Some(path) => {
-            let model: TendonModel = a
-                .tendon
-                .parse()
-                .map_err(|e| UsageError(format!("invalid --tendon = {:?}: {e}", a.tendon)))?;
             let case = Case::from_path(path).map_err(|e| UsageError(e.to_string()))?;
             let p = case.platform();
+            let model = TendonModel::resolve(a.tendon.as_deref(), p).map_err(|e| {
+                UsageError(format!(
+                    "invalid --tendon = {:?}: {e}",
+                    a.tendon.as_deref().unwrap_or_default()
+                ))
+            })?;
             let restoring = p
                 .restoring(model)
                 .map_err(|e| UsageError(format!("{}: {e}", path.display())))?;
@@ -173,7 +175,7 @@ fn validate(a: &ResponseArgs) -> Result<Request> {
             let damping = 2.0 * zeta * wn;
             let describe = json!({
                 "case": path.display().to_string(), "name": case.name(),
-                "tendon": model.name(), "mass_kg": m, "wn": wn, "zeta": zeta,
+                "tendon": model.name(), "tendon_model": model.name(), "mass_kg": m, "wn": wn, "zeta": zeta,
                 "force_n": force_n, "force": force_n / m, "damping": damping,
                 "units": {"omega": "rad/s", "amplitude": "m", "force_n": "N", "force": "m/s^2"},
             });

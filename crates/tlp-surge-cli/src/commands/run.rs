@@ -45,7 +45,7 @@ enum Kind {
 
 pub fn free(a: FreeArgs) -> Result<()> {
     if let Some(path) = &a.case {
-        let case = PhysicalCase::load(path, &a.tendon, a.zeta, Some(a.amplitude), false)?;
+        let case = PhysicalCase::load(path, a.tendon.as_deref(), a.zeta, Some(a.amplitude), false)?;
         let initial = State::new(case.amplitude.unwrap_or(0.0), 0.0)?;
         return execute(
             case.duffing,
@@ -71,7 +71,7 @@ pub fn free(a: FreeArgs) -> Result<()> {
 pub fn forced(a: ForcedArgs) -> Result<()> {
     let initial = State::new(a.x0, a.v0)?;
     if let Some(path) = &a.case {
-        let case = PhysicalCase::load(path, &a.tendon, a.zeta, None, true)?;
+        let case = PhysicalCase::load(path, a.tendon.as_deref(), a.zeta, None, true)?;
         let search = root_search(a.alpha_min, a.alpha_max, &case.duffing)?;
         return execute(
             case.duffing,

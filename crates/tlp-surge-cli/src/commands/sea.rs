@@ -33,13 +33,12 @@ pub fn run(a: SeaArgs) -> Result<()> {
     let planar = super::planar_model(a.model.as_deref())?;
     let sc = load_sea_case(&a.case)?;
     let platform = sc.platform().clone();
-    let model = match &a.tendon {
-        Some(t) => t
-            .parse::<TendonModel>()
-            .map_err(|e| usage(format!("invalid --tendon = {t:?}: {e}")))?,
-        None if platform.waterplane_area_m2().is_some() => TendonModel::SetDown,
-        None => TendonModel::Geometric,
-    };
+    let model = TendonModel::resolve(a.tendon.as_deref(), &platform).map_err(|e| {
+        usage(format!(
+            "invalid --tendon = {:?}: {e}",
+            a.tendon.as_deref().unwrap_or_default()
+        ))
+    })?;
     let mut s = sc.settings().clone();
     if let Some(v) = a.hs {
         s.hs_m = Some(v);
@@ -223,6 +222,7 @@ pub fn run(a: SeaArgs) -> Result<()> {
     let mut doc = json!({
         "case": a.case.display().to_string(),
         "tendon": model.name(),
+        "tendon_model": model.name(),
         "spectrum": {
             "kind": spec.kind().name(),
             "hs": spec.hs(),

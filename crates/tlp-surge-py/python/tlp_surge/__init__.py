@@ -479,7 +479,7 @@ def _run_args(
         spectrum=_check.string("spectrum", spectrum),
         peaks=_check.integer("peaks", peaks, 1, 10_000),
         ignore_damping=_check.boolean("ignore_damping", ignore_damping),
-        tendon=_check.string("tendon", tendon, TENDON_MODELS),
+        tendon=_check.opt_string("tendon", tendon, TENDON_MODELS),
     )
 
 
@@ -499,7 +499,7 @@ def free(
     peaks: int = 3,
     ignore_damping: bool = False,
     case: _Optional[_PlatformLike] = None,
-    tendon: str = "paper",
+    tendon: _Optional[str] = None,
     platform: _Optional[_PlatformLike] = None,
 ) -> Run:
     """Free vibration x(0) = A, x'(0) = 0 by every method (the CLI's ``free``).
@@ -520,7 +520,8 @@ def free(
         peaks: spectral peaks reported per quantity, >= 1.
         ignore_damping: run exact and HPM on a damped case by dropping the damping.
         case: a :class:`Platform` or a case-file path instead of wn/eps (SI units).
-        tendon: tendon model of ``case``: "paper", "geometric" or "setdown".
+        tendon: tendon model of ``case``: "paper", "geometric" or "setdown" (default: setdown
+            when the case gives ``waterplane_area_m2``, else geometric; the CLI's rule).
         platform: deprecated alias of ``case`` (DeprecationWarning).
 
     Raises:
@@ -563,7 +564,7 @@ def forced(
     peaks: int = 3,
     ignore_damping: bool = False,
     case: _Optional[_PlatformLike] = None,
-    tendon: str = "paper",
+    tendon: _Optional[str] = None,
     platform: _Optional[_PlatformLike] = None,
 ) -> Run:
     """Forced vibration x'' + 2 zeta wn x' + wn^2 x + eps x^3 = f cos(W t) from (x0, v0) by every
@@ -918,7 +919,7 @@ def response(
     floquet_check: bool = True,
     sweep: bool = False,
     case: _Optional[_PlatformLike] = None,
-    tendon: str = "paper",
+    tendon: _Optional[str] = None,
     platform: _Optional[_PlatformLike] = None,
 ) -> FrequencyResponse:
     """The steady-state frequency-response curve of x'' + 2 zeta wn x' + g(x) = f cos(W t) by
@@ -988,7 +989,7 @@ def response(
         floquet_check=_check.boolean("floquet_check", floquet_check),
         sweep=_check.boolean("sweep", sweep),
         platform=_platform(case),
-        tendon=_check.string("tendon", tendon, TENDON_MODELS),
+        tendon=_check.opt_string("tendon", tendon, TENDON_MODELS),
     )
     arrays: _Dict[str, _Any] = {
         k: _frozen(d.pop(k))

@@ -61,7 +61,7 @@ class FatigueStudy:
 
 
 def _args(
-    tendon: str,
+    tendon: Optional[str],
     hs: Optional[float],
     tp: Optional[float],
     scatter: Optional[ScatterRows],
@@ -72,7 +72,7 @@ def _args(
     seed: int,
 ) -> Dict[str, Any]:
     return dict(
-        tendon=_check.string("tendon", tendon, ("paper", "geometric", "setdown")),
+        tendon=_check.opt_string("tendon", tendon, ("paper", "geometric", "setdown")),
         hs=_check.opt_real("hs", hs),
         tp=_check.opt_real("tp", tp),
         scatter=None if scatter is None else _check.scatter("scatter", scatter),
@@ -109,7 +109,7 @@ def _study(d: Dict[str, Any]) -> FatigueStudy:
 def fatigue(
     case: PlatformLike,
     *,
-    tendon: str = "setdown",
+    tendon: Optional[str] = None,
     hs: Optional[float] = None,
     tp: Optional[float] = None,
     scatter: Optional[ScatterRows] = None,
@@ -127,7 +127,8 @@ def fatigue(
     Args:
         case: a :class:`Platform` or a case-file path (with ``[hydro]``; ``[sea]``,
             ``[fatigue]`` optional).
-        tendon: tendon model ("paper", "geometric", "setdown").
+        tendon: tendon model ("paper", "geometric", "setdown"; default: setdown when the case
+            gives ``waterplane_area_m2``, else geometric).
         hs, tp: one sea state [m], [s] (default: the case's ``[sea]``); or
         scatter: sea states as (hs [m], tp [s], probability) rows, probabilities summing to 1.
         seeds: records per sea state, >= 1.
@@ -153,7 +154,7 @@ def fatigue_sea_state(
     case: PlatformLike,
     index: int,
     *,
-    tendon: str = "setdown",
+    tendon: Optional[str] = None,
     hs: Optional[float] = None,
     tp: Optional[float] = None,
     scatter: Optional[ScatterRows] = None,
@@ -178,7 +179,7 @@ def fatigue_combine(
     case: PlatformLike,
     tasks: Iterable[Dict[str, Any]],
     *,
-    tendon: str = "setdown",
+    tendon: Optional[str] = None,
     hs: Optional[float] = None,
     tp: Optional[float] = None,
     scatter: Optional[ScatterRows] = None,

@@ -52,6 +52,44 @@ impl TendonModel {
     }
 }
 
+impl TendonModel {
+    /// The default rule, in words, as help texts and outputs state it.
+    pub const DEFAULT_RULE: &'static str =
+        "setdown when the case gives waterplane_area_m2, else geometric";
+
+    /// The default tendon model of a platform, the one rule every command and binding uses when
+    /// none is named ([`TendonModel::DEFAULT_RULE`]): the most complete model the case supports,
+    /// [`TendonModel::SetDown`] when it gives the waterplane area, else the exact constant-heave
+    /// [`TendonModel::Geometric`]. The paper's cubic is never a default: name it.
+    ///
+    /// ```
+    /// use tlp_surge::model::{Case, TendonModel};
+    /// let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../cases");
+    /// let mit = Case::from_path(dir.join("mit-nrel-5mw-tlp.toml")).unwrap();
+    /// assert_eq!(TendonModel::default_for(mit.platform()), TendonModel::SetDown);
+    /// let paper = Case::from_path(dir.join("paper.toml")).unwrap();
+    /// assert_eq!(TendonModel::default_for(paper.platform()), TendonModel::Geometric);
+    /// ```
+    pub fn default_for(platform: &super::Platform) -> TendonModel {
+        if platform.waterplane_area_m2().is_some() {
+            TendonModel::SetDown
+        } else {
+            TendonModel::Geometric
+        }
+    }
+
+    /// The model named `name`, or [`TendonModel::default_for`] the platform when `None`.
+    ///
+    /// # Errors
+    /// [`ModelError::UnknownTendonModel`] for an unknown name.
+    pub fn resolve(name: Option<&str>, platform: &super::Platform) -> Result<Self, ModelError> {
+        match name {
+            Some(n) => n.parse(),
+            None => Ok(TendonModel::default_for(platform)),
+        }
+    }
+}
+
 impl fmt::Display for TendonModel {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.pad(self.name())

@@ -220,6 +220,9 @@ pub struct NaturalPeriod {
 pub struct Assessment {
     /// "planar" or "surge".
     pub model: String,
+    /// The surge model's tendon model ([`TendonModel::default_for`] the case); `None` for the
+    /// planar model, whose tendons are elastic lines of their own.
+    pub tendon_model: Option<TendonModel>,
     /// Natural periods, longest first.
     pub natural_periods: Vec<NaturalPeriod>,
     /// Tendon groups (name, lines, steel area per line [m²], capacity per line [N]).
@@ -366,11 +369,7 @@ pub fn assess(
         return Err(usage("the contour has no points".into()));
     }
     let sc = SeaCase::from_case(case).map_err(|e| usage(format!("{origin}: {e}")))?;
-    let tendon = if sc.platform().waterplane_area_m2().is_some() {
-        TendonModel::SetDown
-    } else {
-        TendonModel::Geometric
-    };
+    let tendon = TendonModel::default_for(sc.platform());
     let duration = spec.state_hours * 3600.0;
     let planar = case.planar();
     let model = if planar.is_some() { "planar" } else { "surge" };
@@ -669,6 +668,7 @@ pub fn assess(
     }
     Ok(Assessment {
         model: model.into(),
+        tendon_model: planar.is_none().then_some(tendon),
         natural_periods,
         tendons,
         design_point: (along[i_tmax].hs, along[i_tmax].tz, along[i_tmax].tp),
@@ -834,6 +834,7 @@ pub fn document(origin: &str, r: &Assessment, contour: &serde_json::Value) -> se
     json!({
         "case": origin,
         "model": r.model,
+        "tendon_model": r.tendon_model.map(TendonModel::name),
         "checks": r.checks,
         "passes": r.checks.iter().all(|c| c.pass),
         "design_point": {"hs": r.design_point.0, "tz": r.design_point.1, "tp": r.design_point.2},

@@ -26,16 +26,14 @@ pub fn sea_case(case: &Case, origin: &str) -> Result<SeaCase, DocError> {
     SeaCase::from_case(case).map_err(|e| usage(format!("{origin}: {e}")))
 }
 
-/// The tendon model by name, or the default: setdown when the case gives
-/// `waterplane_area_m2`, else geometric.
+/// The tendon model by name, or the default ([`TendonModel::default_for`]).
 pub fn tendon_model(sc: &SeaCase, name: Option<&str>) -> Result<TendonModel, DocError> {
-    match name {
-        Some(t) => t
-            .parse::<TendonModel>()
-            .map_err(|e| usage(format!("invalid --tendon = {t:?}: {e}"))),
-        None if sc.platform().waterplane_area_m2().is_some() => Ok(TendonModel::SetDown),
-        None => Ok(TendonModel::Geometric),
-    }
+    TendonModel::resolve(name, sc.platform()).map_err(|e| {
+        usage(format!(
+            "invalid --tendon = {:?}: {e}",
+            name.unwrap_or_default()
+        ))
+    })
 }
 
 /// A scatter diagram to fit the joint model to (`contour --fit`).
@@ -254,9 +252,10 @@ pub fn contour_document(a: &ContourRequest<'_>) -> Result<Value, DocError> {
         "tp_relation": relation,
         "warnings": warnings,
     });
-    if let Some(d) = &design {
+    if let Some((d, tendon)) = &design {
         doc["design"] = serde_json::to_value(d)
             .map_err(|e| DocError::Failure(format!("internal: design: {e}")))?;
+        doc["design"]["tendon_model"] = json!(tendon.name());
         if let Some(path) = super::find_null(&doc) {
             return Err(DocError::Failure(format!(
                 "internal: a non-finite value at {path}"
@@ -266,7 +265,11 @@ pub fn contour_document(a: &ContourRequest<'_>) -> Result<Value, DocError> {
     Ok(doc)
 }
 
-fn design(state_hours: f64, d: &DesignRequest<'_>, c: &Contour) -> Result<AlongContour, DocError> {
+fn design(
+    state_hours: f64,
+    d: &DesignRequest<'_>,
+    c: &Contour,
+) -> Result<(AlongContour, TendonModel), DocError> {
     let sc = sea_case(d.case, d.origin)?;
     let tendon = tendon_model(&sc, d.tendon.as_deref())?;
     let pts: Vec<(f64, f64, f64)> = c.points.iter().map(|p| (p.hs, p.tz, p.tp)).collect();
@@ -280,7 +283,9 @@ fn design(state_hours: f64, d: &DesignRequest<'_>, c: &Contour) -> Result<AlongC
         seeds: d.seeds,
         first_seed: 1,
     };
-    along_contour(&sc, tendon, &pts, &spec).map_err(|e| DocError::from_error(d.origin, e))
+    along_contour(&sc, tendon, &pts, &spec)
+        .map(|r| (r, tendon))
+        .map_err(|e| DocError::from_error(d.origin, e))
 }
 
 /// The flags of `extremes`.
@@ -477,6 +482,7 @@ pub fn extremes_report(
         "case": origin,
         "model": if own_key == "planar" { "planar" } else { "surge" },
         "tendon": tendon.name(),
+        "tendon_model": tendon.name(),
         "hs": spec_sea.hs(),
         "tp": spec_sea.tp(),
         "gamma": spec_sea.gamma(),
