@@ -767,22 +767,40 @@ pub fn format_number(v: f64) -> String {
 }
 
 /// A float for text output, with `digits` significant digits (exponent notation below 1e-3
-/// and from 1e7), `-` for NaN and infinities. Files and JSON keep full precision.
+/// and from 1e7), `0` for zero, `-` for NaN and infinities. Files and JSON keep full precision.
 pub fn format_sig(v: f64, digits: usize) -> String {
     if !v.is_finite() {
         return "-".to_string();
     }
     let a = v.abs();
     let digits = digits.max(1);
-    if a != 0.0 && !(1e-3..1e7).contains(&a) {
-        return format!("{:.*e}", digits - 1, v);
+    if a == 0.0 {
+        return "0".to_string();
     }
-    let decimals = if a == 0.0 {
-        digits - 1
-    } else {
-        (digits as i32 - 1 - a.log10().floor() as i32).max(0) as usize
-    };
+    if !(1e-3..1e7).contains(&a) {
+        // 1.5e9, not 1.500000e9: the mantissa's trailing zeros say nothing
+        let s = format!("{:.*e}", digits - 1, v);
+        let (mantissa, exponent) = s.split_once('e').unwrap_or((&s, "0"));
+        let mantissa = if mantissa.contains('.') {
+            mantissa.trim_end_matches('0').trim_end_matches('.')
+        } else {
+            mantissa
+        };
+        return format!("{mantissa}e{exponent}");
+    }
+    let decimals = (digits as i32 - 1 - a.log10().floor() as i32).max(0) as usize;
     format!("{v:.decimals$}")
+}
+
+/// [`format_sig`] without the trailing zeros of a positional number: `1`, `0.5`, `0.1467785`,
+/// for parameters quoted in a sentence (a table keeps [`format_sig`]'s aligned digits).
+pub fn format_short(v: f64, digits: usize) -> String {
+    let s = format_sig(v, digits);
+    if s.contains('.') && !s.contains('e') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
 }
 
 /// A plain-text table with right-aligned columns.
@@ -891,9 +909,16 @@ mod size_tests {
         assert_eq!(format_sig(0.0000714, 3), "7.14e-5");
         assert_eq!(format_sig(3336.5789596220557, 4), "3337");
         assert_eq!(format_sig(0.146153, 3), "0.146");
-        assert_eq!(format_sig(0.0, 3), "0.00");
-        assert_eq!(format_sig(7.5e10, 3), "7.50e10");
+        assert_eq!(format_sig(0.0, 3), "0");
+        assert_eq!(format_sig(-0.0, 3), "0");
+        assert_eq!(format_sig(7.5e10, 3), "7.5e10");
+        assert_eq!(format_sig(1.5e9, 7), "1.5e9");
+        assert_eq!(format_sig(1.767072e7, 7), "1.767072e7");
         assert_eq!(format_sig(f64::INFINITY, 3), "-");
+        assert_eq!(format_short(1.0, 7), "1");
+        assert_eq!(format_short(0.5, 7), "0.5");
+        assert_eq!(format_short(0.1467785490198653, 7), "0.1467785");
+        assert_eq!(format_short(6.1583171089268546e-6, 7), "6.158317e-6");
     }
 
     #[test]

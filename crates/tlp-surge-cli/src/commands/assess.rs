@@ -155,8 +155,8 @@ fn checks_table(r: &Assessment) -> String {
     for c in &r.checks {
         t.row(vec![
             c.name.clone(),
-            format!("{:.6e}", c.value),
-            format!("{:.6e}", c.limit),
+            crate::output::format_sig(c.value, 7),
+            crate::output::format_sig(c.limit, 7),
             c.unit.clone(),
             if c.pass { "pass" } else { "FAIL" }.to_string(),
         ]);

@@ -127,7 +127,7 @@ pub fn run(a: ExtremesArgs) -> Result<()> {
     for x in responses {
         let sp = x.spectral.as_ref();
         let si = x.simulated.as_ref();
-        let d = |v: Option<f64>| v.map_or("-".to_string(), |v| fmt(v, 4));
+        let d = |v: Option<f64>| v.map_or("-".to_string(), |v| crate::output::format_sig(v, 7));
         t.row(vec![
             format!("{} [{}]", x.name, x.unit),
             d(sp.map(|s| s.most_probable)),

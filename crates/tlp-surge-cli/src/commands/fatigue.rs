@@ -542,14 +542,14 @@ fn print_tendons(r: &tlp_surge::fatigue::planar_study::PlanarStudyResult) {
             g.name.clone(),
             g.count.to_string(),
             format_number(g.steel_area_m2),
-            format!("{:.4e}", g.result.check.annual_damage),
+            crate::output::format_sig(g.result.check.annual_damage, 5),
             if g.result.check.life_years.is_finite() {
-                format!("{:.4e}", g.result.check.life_years)
+                crate::output::format_sig(g.result.check.life_years, 5)
             } else {
                 "unbounded".to_string()
             },
-            format!("{:.6e}", g.tension_min),
-            format!("{:.6e}", g.tension_max),
+            crate::output::format_sig(g.tension_min, 7),
+            crate::output::format_sig(g.tension_max, 7),
             format_number(g.slack_s),
         ]);
     }
@@ -614,17 +614,17 @@ fn print_tables(r: &StudyResult, core_seconds: f64) {
             format_number(s.state.hs),
             format_number(s.state.tp),
             format_number(s.state.probability),
-            format!("{:.4e}", s.damage_mean),
-            format!("{:.4e}", s.damage_std),
-            format!("{tmax:.6e}"),
+            crate::output::format_sig(s.damage_mean, 5),
+            crate::output::format_sig(s.damage_std, 5),
+            crate::output::format_sig(tmax, 7),
         ]);
     }
     print!("{}", t.render());
     println!(
-        "\nannual damage {:.4e}, life {} years; DFF {} x design life {} years: {}",
-        r.check.annual_damage,
+        "\nannual damage {}, life {} years; DFF {} x design life {} years: {}",
+        crate::output::format_sig(r.check.annual_damage, 5),
         if r.check.life_years.is_finite() {
-            format!("{:.4e}", r.check.life_years)
+            crate::output::format_sig(r.check.life_years, 5)
         } else {
             "unbounded".to_string()
         },

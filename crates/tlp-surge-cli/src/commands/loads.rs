@@ -86,8 +86,8 @@ pub fn run(a: LoadsArgs) -> Result<()> {
             (i + 1).to_string(),
             fmt(c.diameter_m, 2),
             fmt(c.draft_m, 2),
-            format!("{:.4e}", r.inertia_n),
-            format!("{:.4e}", r.drag_n),
+            crate::output::format_sig(r.inertia_n, 5),
+            crate::output::format_sig(r.drag_n, 5),
             fmt(r.cm_morison, 3),
             fmt(r.cm_maccamy_fuchs, 4),
             fmt(r.diameter_over_wavelength, 4),
@@ -95,8 +95,10 @@ pub fn run(a: LoadsArgs) -> Result<()> {
     }
     print!("{}", t.render());
     println!(
-        "\ntotal: inertia amplitude {:.4e} N, largest drag {:.4e} N, largest total {:.4e} N",
-        l.inertia_n, l.drag_n, l.max_force_n
+        "\ntotal: inertia amplitude {} N, largest drag {} N, largest total {} N",
+        crate::output::format_sig(l.inertia_n, 5),
+        crate::output::format_sig(l.drag_n, 5),
+        crate::output::format_sig(l.max_force_n, 5)
     );
     for w in &l.warnings {
         eprintln!("warning: {w}");

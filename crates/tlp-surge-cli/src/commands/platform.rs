@@ -308,14 +308,14 @@ pub fn run(a: PlatformArgs) -> Result<()> {
         a.case.display()
     );
     println!(
-        "mass used {} kg (hull {} + added {}), {} tendons, T0 = {} N, l0 = {} m, EA = {:.6e} N, waterplane stiffness {}",
+        "mass used {} kg (hull {} + added {}), {} tendons, T0 = {} N, l0 = {} m, EA = {} N, waterplane stiffness {}",
         fmt(mass, 0),
         fmt(platform.hull_mass_kg(), 0),
         fmt(platform.added_mass_kg(), 0),
         platform.tendon_count(),
         fmt(platform.pretension_n(), 0),
         platform.tendon_length_m(),
-        platform.ea_n(),
+        crate::output::format_sig(platform.ea_n(), 7),
         platform
             .waterplane_stiffness_n_m()
             .map_or("not given".into(), |k| format!("{} N/m", fmt(k, 0)))
@@ -336,15 +336,15 @@ pub fn run(a: PlatformArgs) -> Result<()> {
         let mark = if *m == headline { " *" } else { "" };
         t.row(vec![
             format!("{}{mark}", m.name()),
-            format!("{:.6e}", v["k1"].as_f64().unwrap_or(f64::NAN)),
-            format!("{:.6e}", v["k3"].as_f64().unwrap_or(f64::NAN)),
+            crate::output::format_sig(v["k1"].as_f64().unwrap_or(f64::NAN), 7),
+            crate::output::format_sig(v["k3"].as_f64().unwrap_or(f64::NAN), 7),
             fmt(v["wn"].as_f64().unwrap_or(f64::NAN), 6),
             fmt(v["natural_period"].as_f64().unwrap_or(f64::NAN), 3),
-            format!("{:.4e}", v["eps"].as_f64().unwrap_or(f64::NAN)),
-            format!("{:.4e}", v["nonlinearity"].as_f64().unwrap_or(f64::NAN)),
-            format!(
-                "{:.6e}",
-                v["tension_rise_at_amplitude"].as_f64().unwrap_or(f64::NAN)
+            crate::output::format_sig(v["eps"].as_f64().unwrap_or(f64::NAN), 5),
+            crate::output::format_sig(v["nonlinearity"].as_f64().unwrap_or(f64::NAN), 5),
+            crate::output::format_sig(
+                v["tension_rise_at_amplitude"].as_f64().unwrap_or(f64::NAN),
+                7,
             ),
         ]);
     }
@@ -357,10 +357,10 @@ pub fn run(a: PlatformArgs) -> Result<()> {
     type Pick = fn(&tlp_surge::model::TendonState) -> String;
     let quantities: [(&str, Pick); 3] = [
         ("Horizontal restoring force F [N] (all tendons)", |s| {
-            format!("{:.6e}", s.force_n)
+            crate::output::format_sig(s.force_n, 7)
         }),
         ("Tension per tendon T [N]", |s| {
-            format!("{:.6e}", s.tension_n)
+            crate::output::format_sig(s.tension_n, 7)
         }),
         ("Set-down s [m] (0 in the constant-heave models)", |s| {
             fmt(s.setdown_m, 6)

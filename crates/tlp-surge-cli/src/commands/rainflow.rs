@@ -180,15 +180,20 @@ pub fn run_rainflow(a: RainflowArgs) -> Result<()> {
         a.residue
     );
     println!(
-        "cycles {} ({} full, {} half), max range {}, sum range x count {}",
+        "cycles {} ({} full, {} half), max range {}, sum range x count {} (ranges in the \
+         column's unit: MPa for the S-N damage)",
         format_number(s.total_cycles),
         s.full_cycles,
         s.half_cycles,
-        format_number(s.max_range),
-        format_number(s.range_count_sum)
+        crate::output::format_sig(s.max_range, 5),
+        crate::output::format_sig(s.range_count_sum, 5)
     );
     if let (Some(d), Some(c)) = (damage, &sn) {
-        println!("Miner damage with {}: {d:e}", c.name());
+        println!(
+            "Miner damage with {}: {}",
+            c.name(),
+            crate::output::format_sig(d, 5)
+        );
     }
     if let Some(h) = &hist {
         println!();
@@ -281,11 +286,11 @@ pub fn run_sn(a: SnArgs) -> Result<()> {
             },
             None => String::new(),
         },
-        c.thickness_factor()
+        crate::output::format_sig(c.thickness_factor(), 4)
     );
     let mut t = TextTable::new(&["stress range [MPa]", "cycles N"]);
     for (s, n) in a.stress.iter().zip(&n) {
-        t.row(vec![format_number(*s), format!("{n:.6e}")]);
+        t.row(vec![format_number(*s), crate::output::format_sig(*n, 7)]);
     }
     print!("{}", t.render());
     Ok(())
@@ -447,7 +452,7 @@ pub fn run_damage(a: DamageArgs) -> Result<()> {
     );
     let mut t = TextTable::new(&["method", "damage"]);
     let cell = |name: &str| match damage.get(name).and_then(Value::as_f64) {
-        Some(v) => format!("{v:.6e}"),
+        Some(v) => crate::output::format_sig(v, 7),
         None => "not computable (see warning)".to_string(),
     };
     t.row(vec!["narrow band (Rayleigh)".into(), cell("narrow_band")]);

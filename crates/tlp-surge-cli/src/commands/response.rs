@@ -180,10 +180,11 @@ fn validate(a: &ResponseArgs) -> Result<Request> {
                 "units": {"omega": "rad/s", "amplitude": "m", "force_n": "N", "force": "m/s^2"},
             });
             let heading = format!(
-                "{} ({}), tendon model {}: M = {m:.6e} kg, wn = {} rad/s, zeta = {zeta}, F = {force_n:e} N",
+                "{} ({}), tendon model {}: M = {} kg, wn = {} rad/s, zeta = {zeta}, F = {force_n:e} N",
                 case.name().unwrap_or("case"),
                 path.display(),
                 model.name(),
+                crate::output::format_sig(m, 7),
                 fmt(wn, 6)
             );
             let amp = case.analysis().amplitude_m();

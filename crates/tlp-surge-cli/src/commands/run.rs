@@ -330,10 +330,12 @@ fn execute(
         for m in &mut analysis.methods {
             if m.solver.integrator().is_none() {
                 m.notes.push(format!(
-                    "{} uses the cubic expansion of the `{}` tendon model (k1 = {k1:.6e} N/m, \
-                     k3 = {k3:.6e} N/m^3), not its exact force",
+                    "{} uses the cubic expansion of the `{}` tendon model (k1 = {} N/m, \
+                     k3 = {} N/m^3), not its exact force",
                     m.solver,
-                    case.model.name()
+                    case.model.name(),
+                    crate::output::format_sig(k1, 7),
+                    crate::output::format_sig(k3, 7)
                 ));
             }
         }
@@ -596,17 +598,18 @@ fn render_text(
 ) -> String {
     let mut o = String::new();
     let d = &analysis.duffing;
+    let short = |v: f64| crate::output::format_short(v, 7);
     match kind {
         Kind::Free => outln!(
             o,
             "Free vibration: wn = {} rad/s, eps = {}, zeta = {}, x(0) = {} m, x'(0) = {} m/s",
-            show(d.wn()), show(d.eps()), show(d.zeta()), show(analysis.initial.x), show(analysis.initial.v)
+            short(d.wn()), short(d.eps()), short(d.zeta()), short(analysis.initial.x), short(analysis.initial.v)
         ),
         Kind::Forced => outln!(
             o,
             "Forced vibration: wn = {} rad/s, eps = {}, zeta = {}, f = {} m/s^2, W = {} rad/s, x(0) = {} m, x'(0) = {} m/s",
-            show(d.wn()), show(d.eps()), show(d.zeta()), show(d.force()), show(d.omega()),
-            show(analysis.initial.x), show(analysis.initial.v)
+            short(d.wn()), short(d.eps()), short(d.zeta()), short(d.force()), short(d.omega()),
+            short(analysis.initial.x), short(analysis.initial.v)
         ),
     }
     if let Some(case) = case {
@@ -626,11 +629,11 @@ fn render_text(
                 let g = |k: &str| r[k].as_f64().unwrap_or(f64::NAN);
                 t.row(vec![
                     r["model"].as_str().unwrap_or("?").to_string(),
-                    format!("{:.6e}", g("k3")),
+                    crate::output::format_sig(g("k3"), 7),
                     fmt(g("frequency"), 6),
                     fmt(g("amplitude"), 6),
-                    format!("{:.6e}", g("max_tension")),
-                    format!("{:.6e}", g("max_rise")),
+                    crate::output::format_sig(g("max_tension"), 7),
+                    crate::output::format_sig(g("max_rise"), 7),
                 ]);
             }
             out!(o, "{}", t.render());
@@ -684,8 +687,8 @@ fn render_text(
         if let Some(c) = case {
             let tension = c.tension_summary(&m.trajectory);
             let g = |k: &str| tension[k].as_f64().unwrap_or(f64::NAN);
-            row.push(format!("{:.6e}", g("min_n")));
-            row.push(format!("{:.6e}", g("max_n")));
+            row.push(crate::output::format_sig(g("min_n"), 7));
+            row.push(crate::output::format_sig(g("max_n"), 7));
         }
         t.row(row);
     }

@@ -490,10 +490,10 @@ pub fn run(a: SeaArgs) -> Result<()> {
         ] {
             t.row(vec![
                 name.to_string(),
-                format!("{:.6e}", st.mean),
-                format!("{:.6e}", st.std),
-                format!("{:.6e}", st.min),
-                format!("{:.6e}", st.max),
+                crate::output::format_sig(st.mean, 7),
+                crate::output::format_sig(st.std, 7),
+                crate::output::format_sig(st.min, 7),
+                crate::output::format_sig(st.max, 7),
             ]);
         }
         print!("{}", t.render());

@@ -831,10 +831,9 @@ pub fn document(origin: &str, r: &Assessment, contour: &serde_json::Value) -> se
         }
         fatigue.push(Value::Object(m));
     }
-    json!({
+    let mut doc = json!({
         "case": origin,
         "model": r.model,
-        "tendon_model": r.tendon_model.map(TendonModel::name),
         "checks": r.checks,
         "passes": r.checks.iter().all(|c| c.pass),
         "design_point": {"hs": r.design_point.0, "tz": r.design_point.1, "tp": r.design_point.2},
@@ -850,5 +849,10 @@ pub fn document(origin: &str, r: &Assessment, contour: &serde_json::Value) -> se
         "fatigue": {"basis": r.fatigue_basis, "tendons": fatigue},
         "contour": contour,
         "warnings": r.warnings,
-    })
+    });
+    // the surge model's tendon model; the planar model's tendons are its own elastic lines
+    if let Some(m) = r.tendon_model {
+        doc["tendon_model"] = json!(m.name());
+    }
+    doc
 }
