@@ -411,6 +411,15 @@ fn fatigue_bad_input_exits_2() {
         2,
         "detail `Z`",
     );
+    // the flag is blamed, not the case file's [fatigue] section (issue 19.9)
+    let out = cmd()
+        .args(["fatigue", "--case", &case, "--sn", "X"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(err.contains("invalid --sn = \"X\""), "{err}");
+    assert!(!err.contains("[fatigue]"), "{err}");
     fails(
         &[
             "fatigue",

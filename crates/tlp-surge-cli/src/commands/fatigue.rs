@@ -111,6 +111,15 @@ pub fn run(a: FatigueArgs) -> Result<()> {
         .case
         .clone()
         .ok_or_else(|| usage("missing --case".to_string()))?;
+    // A curve given as --sn is refused as the flag, not as the case file's [fatigue] section.
+    if let Some(name) = &a.sn {
+        tlp_surge::fatigue::sn::SnCurve::parse(name).map_err(|e| {
+            usage(format!(
+                "invalid --sn = {name:?}: {}",
+                tlp_surge::Error::from(e)
+            ))
+        })?;
+    }
     let case = Case::from_path(&case_path)?;
     let model = TendonModel::resolve(a.tendon.as_deref(), case.platform()).map_err(|e| {
         usage(format!(
