@@ -592,6 +592,31 @@ impl Texts {
 
 /// Width and height (one em) of `text` in the font size of `style`, pixels: the layout the
 /// PNG draws and the advance width SVG's `text-anchor` uses.
+/// `title` split at spaces into lines no wider than `max_w` pixels (a single word wider than
+/// that stays on its own line).
+fn wrap_title(
+    title: &str,
+    max_w: f64,
+    size: impl Fn(&str) -> Result<(f64, f64), PlotError>,
+) -> Result<Vec<String>, PlotError> {
+    let mut lines: Vec<String> = Vec::new();
+    let mut line = String::new();
+    for word in title.split(' ') {
+        let candidate = if line.is_empty() {
+            word.to_string()
+        } else {
+            format!("{line} {word}")
+        };
+        if !line.is_empty() && size(&candidate)?.0 > max_w {
+            lines.push(std::mem::replace(&mut line, word.to_string()));
+        } else {
+            line = candidate;
+        }
+    }
+    lines.push(line);
+    Ok(lines)
+}
+
 fn text_size(text: &str, style: &TextStyle<'_>) -> Result<(f64, f64), PlotError> {
     text::measure(text, style.font.get_size())
 }
@@ -697,21 +722,28 @@ fn draw_figure<DB: DrawingBackend>(
     let margin_top = 6.0 + rows as f64 * row_h + if rows > 0 { 4.0 } else { 0.0 };
 
     // The title band: as plotters' `titled` (5 px above and below the text, one em high).
+    // A title wider than the figure is wrapped at spaces into lines that fit (none clipped).
     let area = if fig.title.is_empty() {
         root.clone()
     } else {
-        let (_, title_h) = text_size(&fig.title, &font(TITLE_SIZE))?;
-        let (top, pad) = (8.0, 5.0);
-        texts.put(
-            root,
-            &fig.title,
-            TITLE_SIZE,
-            TEXT_COLOR,
-            (0.5 * w, top + pad),
-            (HPos::Center, VPos::Top),
-            false,
-        )?;
-        root.margin((top + 2.0 * pad + title_h.round()) as i32, 0, 0, 0)
+        let title_font = font(TITLE_SIZE);
+        let lines = wrap_title(&fig.title, w - 24.0, |t| text_size(t, &title_font))?;
+        let (_, title_h) = text_size(&fig.title, &title_font)?;
+        let (top, pad, leading) = (8.0, 5.0, 4.0);
+        for (k, line) in lines.iter().enumerate() {
+            texts.put(
+                root,
+                line,
+                TITLE_SIZE,
+                TEXT_COLOR,
+                (0.5 * w, top + pad + k as f64 * (title_h.round() + leading)),
+                (HPos::Center, VPos::Top),
+                false,
+            )?;
+        }
+        let n = lines.len() as f64;
+        let band = top + 2.0 * pad + n * title_h.round() + (n - 1.0) * leading;
+        root.margin(band as i32, 0, 0, 0)
     };
     let mut builder = ChartBuilder::on(&area);
     builder

@@ -619,3 +619,29 @@ fn png_title_ink_matches_the_font_layout() {
     );
     assert!(((ink_right - ink_left) - (exp_right - exp_left)).abs() <= 1.5);
 }
+
+/// A title wider than the figure is wrapped at spaces, never clipped (issue 19.15).
+#[test]
+fn long_title_is_wrapped_into_lines_that_fit() {
+    let title =
+        "Alpha against amplitude over the wide range: HPM, exact and the Lindstedt-Poincare \
+                 series, N = 10000 samples";
+    let fig = Figure::new(title, "A [m]", "alpha [rad/s]")
+        .with_series(Series::line("a", Color::BLACK, [(0.0, 1.0), (1.0, 2.0)]))
+        .with_size(640, 400);
+    let svg = render_svg(&fig).unwrap();
+    let (texts, _) = parse_svg(&svg);
+    let lines: Vec<&String> = texts
+        .iter()
+        .filter(|t| title.contains(t.as_str()) && t.len() > 5)
+        .collect();
+    assert!(lines.len() >= 2, "not wrapped: {texts:?}");
+    assert_eq!(
+        lines
+            .iter()
+            .map(|s| s.as_str())
+            .collect::<Vec<_>>()
+            .join(" "),
+        title.split_whitespace().collect::<Vec<_>>().join(" ")
+    );
+}
