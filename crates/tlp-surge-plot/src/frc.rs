@@ -182,7 +182,15 @@ pub fn multipliers_figure(
     );
     // |mu2| first: where the multipliers are a complex pair their moduli are equal, and |mu1|
     // is drawn on top
-    for s in stability_runs(mu2, BACKBONE_COLOR, "|mu2|") {
+    // ... and the legend says so, or the |mu2| entry would name a line nobody sees
+    let equal = mu1
+        .iter()
+        .zip(mu2)
+        .any(|(a, b)| (a.value - b.value).abs() <= 1e-9 * a.value.abs());
+    for mut s in stability_runs(mu2, BACKBONE_COLOR, "|mu2|") {
+        if equal && s.style == LineStyle::Solid && !s.label.is_empty() {
+            s.label.push_str(", under |mu1|");
+        }
         fig = fig.with_series(s);
     }
     for s in stability_runs(mu1, CURVE_COLOR, "|mu1|") {

@@ -530,7 +530,7 @@ fn write_outputs(
         }
         dir.write("sweeps.csv", c.into_string())?;
     }
-    super::response_figures::write(dir, frc, sw).context("drawing the figures")?;
+    super::response_figures::write(dir, &doc["system"], frc, sw).context("drawing the figures")?;
     Ok(())
 }
 

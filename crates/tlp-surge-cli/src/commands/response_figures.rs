@@ -1,7 +1,8 @@
 //! The figures of `tlp-surge response --out`: the FRC of max|x| and of amp1, and the multipliers.
 
-use crate::output::OutputDir;
+use crate::output::{format_short, OutputDir};
 use anyhow::Result;
+use serde_json::Value;
 use tlp_surge::response::sweep::Sweeps;
 use tlp_surge::response::FrequencyResponse;
 use tlp_surge_plot::frc::{frc_figure, multipliers_figure, CurveSample, FrcData};
@@ -13,9 +14,36 @@ fn save(dir: &OutputDir, name: &str, fig: &Figure) -> Result<()> {
     Ok(())
 }
 
+/// What the figures show, from the document's `system`: wn, eps, zeta, f of the normalised
+/// equation, or the tendon model, wn, zeta and F of a case.
+fn parameters(system: &Value) -> String {
+    let v = |k: &str| format_short(system[k].as_f64().unwrap_or(f64::NAN), 4);
+    match system["tendon_model"].as_str() {
+        Some(model) => format!(
+            "{model} tendons, wn = {} rad/s, zeta = {}, F = {} N",
+            v("wn"),
+            v("zeta"),
+            v("force_n")
+        ),
+        None => format!(
+            "wn = {} rad/s, eps = {} 1/(m²\u{a0}s²), zeta = {}, f = {} m/s²",
+            v("wn"),
+            v("eps"),
+            v("zeta"),
+            v("force")
+        ),
+    }
+}
+
 /// Writes frc_max_abs_x, frc_amp1 and multipliers (SVG and PNG) into `dir`.
-pub fn write(dir: &OutputDir, frc: &FrequencyResponse, sw: Option<&Sweeps>) -> Result<()> {
+pub fn write(
+    dir: &OutputDir,
+    system: &Value,
+    frc: &FrequencyResponse,
+    sw: Option<&Sweeps>,
+) -> Result<()> {
     let h = frc.harmonics;
+    let what = parameters(system);
     for (name, label, pick) in [
         (
             "frc_max_abs_x",
@@ -34,7 +62,7 @@ pub fn write(dir: &OutputDir, frc: &FrequencyResponse, sw: Option<&Sweeps>) -> R
             })
             .collect();
         let data = FrcData {
-            title: format!("Frequency response, harmonic balance H = {h}"),
+            title: format!("Frequency response, harmonic balance H = {h}: {what}"),
             y_label: label.to_string(),
             curve,
             folds: frc
@@ -82,7 +110,7 @@ pub fn write(dir: &OutputDir, frc: &FrequencyResponse, sw: Option<&Sweeps>) -> R
     };
     let folds: Vec<f64> = frc.folds.iter().map(|f| f.omega).collect();
     let fig = multipliers_figure(
-        &format!("Floquet multipliers along the curve (Hill, H = {h})"),
+        &format!("Floquet multipliers along the curve (Hill, H = {h}): {what}"),
         &modulus(0),
         &modulus(1),
         &folds,

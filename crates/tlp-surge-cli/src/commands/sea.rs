@@ -329,22 +329,39 @@ pub fn run(a: SeaArgs) -> Result<()> {
         out.write("spectrum.csv", csv.into_string())?;
         let mut figures: Vec<(&str, Figure)> = Vec::new();
         let plot = |e: tlp_surge_plot::PlotError| anyhow::Error::from(e);
-        figures.push((
-            "spectrum",
-            tlp_surge_plot::sea::spectrum(
-                "Wave spectrum: target and record",
-                "S(ω) [m² s/rad]",
-                w,
-                &[("target", &s_target), ("record", s_rec)],
-            )
-            .map_err(plot)?,
-        ));
+        // every title says what it shows: the sea state, the seed and the tendon model
+        let sp = &doc["spectrum"];
+        let what = format!(
+            "{} Hs = {} m, Tp = {} s, {}, {} tendons",
+            sp["kind"].as_str().unwrap_or("").to_uppercase(),
+            crate::output::format_short(sp["hs"].as_f64().unwrap_or(f64::NAN), 4),
+            crate::output::format_short(sp["tp"].as_f64().unwrap_or(f64::NAN), 4),
+            match doc["record"]["seed"].as_u64() {
+                Some(seed) => format!("seed {seed}"),
+                None => "phases from a file".to_string(),
+            },
+            model.name()
+        );
+        let titled = |t: &str| format!("{t}: {what}");
+        // the record first, the target dashed over it: where they agree both stay visible
+        let mut spectrum_fig = tlp_surge_plot::sea::spectrum(
+            &titled("Wave spectrum, record and target"),
+            "S(ω) [m² s/rad]",
+            w,
+            &[
+                ("record", s_rec),
+                ("target (dashed, over the record)", &s_target),
+            ],
+        )
+        .map_err(plot)?;
+        spectrum_fig.series[1].style = tlp_surge_plot::LineStyle::Dashed;
+        figures.push(("spectrum", spectrum_fig));
         let excerpt = grid.len().min((600.0 / grid.dt()).round() as usize).max(2);
         let t: Vec<f64> = (0..grid.len()).map(|j| j as f64 * grid.dt()).collect();
         figures.push((
             "record",
             tlp_surge_plot::sea::history(
-                "Wave elevation (first 600 s)",
+                &titled("Wave elevation (first 600 s)"),
                 "η [m]",
                 &t[..excerpt],
                 &[("eta", &eta[..excerpt])],
@@ -354,7 +371,7 @@ pub fn run(a: SeaArgs) -> Result<()> {
         figures.push((
             "force",
             tlp_surge_plot::sea::history(
-                "Wave force on the fixed hull (first 600 s)",
+                &titled("Wave force on the fixed hull (first 600 s)"),
                 "force [N]",
                 &t[..excerpt],
                 &[("fixed hull", &fixed[..excerpt])],
@@ -364,16 +381,21 @@ pub fn run(a: SeaArgs) -> Result<()> {
         if let Some(r) = &response {
             figures.push((
                 "surge",
-                tlp_surge_plot::sea::history("Surge", "x [m]", &t, &[("surge", &r.surge)])
+                tlp_surge_plot::sea::history(&titled("Surge"), "x [m]", &t, &[("surge", &r.surge)])
                     .map_err(plot)?,
             ));
+            // an offset axis: the tension moves by kN about MN, "T − 3.834 MN [kN]"
+            let (offset, rel_kn) = tension_offset(&r.tension_n);
             figures.push((
                 "tension",
                 tlp_surge_plot::sea::history(
-                    "Tension per tendon",
-                    "T [N]",
+                    &titled("Tension per tendon"),
+                    &format!(
+                        "T − {} MN [kN]",
+                        crate::output::format_short(offset / 1e6, 4)
+                    ),
                     &t,
-                    &[("tension", &r.tension_n)],
+                    &[("tension", &rel_kn)],
                 )
                 .map_err(plot)?,
             ));
@@ -388,7 +410,7 @@ pub fn run(a: SeaArgs) -> Result<()> {
             figures.push((
                 "surge_spectrum",
                 tlp_surge_plot::sea::spectrum(
-                    "Surge spectrum",
+                    &titled("Surge spectrum"),
                     "S_x(ω) [m² s/rad]",
                     &w[..keep],
                     &[("surge", &sx[..keep])],
@@ -398,7 +420,7 @@ pub fn run(a: SeaArgs) -> Result<()> {
             figures.push((
                 "tension_spectrum",
                 tlp_surge_plot::sea::spectrum(
-                    "Tension spectrum",
+                    &titled("Tension spectrum"),
                     "S_T(ω) [N² s/rad]",
                     &w[..keep],
                     &[("tension", &st[..keep])],
@@ -513,4 +535,20 @@ const DAMPING_CONVENTION: &str = "damping_ratio is the fraction of the critical 
 
 fn realfft_one() -> tlp_surge::sea::Complex64 {
     tlp_surge::sea::Complex64::new(1.0, 0.0)
+}
+
+/// The tension figure's offset [N] (the record's mean to 4 significant digits) and the record
+/// relative to it in kN.
+fn tension_offset(tension_n: &[f64]) -> (f64, Vec<f64>) {
+    let mean = tension_n.iter().sum::<f64>() / tension_n.len().max(1) as f64;
+    let offset = if mean.is_finite() && mean != 0.0 {
+        let scale = 10f64.powi(mean.abs().log10().floor() as i32 - 3);
+        (mean / scale).round() * scale
+    } else {
+        0.0
+    };
+    (
+        offset,
+        tension_n.iter().map(|t| (t - offset) / 1e3).collect(),
+    )
 }
