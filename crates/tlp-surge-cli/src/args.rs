@@ -249,9 +249,17 @@ pub struct ForcedArgs {
 /// Flags of `platform`.
 #[derive(Debug, Args)]
 pub struct PlatformArgs {
-    /// The case file (TOML; keys documented in cases/README.md).
-    #[arg(value_name = "CASE.toml")]
-    pub case: PathBuf,
+    /// The case file (TOML; keys documented in cases/README.md), as --case or positional.
+    #[arg(
+        long = "case",
+        value_name = "CASE.toml",
+        required_unless_present = "case_positional",
+        conflicts_with = "case_positional"
+    )]
+    pub case: Option<PathBuf>,
+    /// The case file as a positional argument (the older spelling of --case).
+    #[arg(value_name = "CASE.toml", hide = true)]
+    pub case_positional: Option<PathBuf>,
     /// Tendon model marked as the headline (all the case supports are tabulated): paper,
     /// geometric or setdown [default: setdown when the case gives waterplane_area_m2, else geometric].
     #[arg(long)]
@@ -395,6 +403,7 @@ pub struct ResponseArgs {
     /// Start of the frequency range W0 [rad/s], > 0.
     #[arg(
         long,
+        visible_alias = "omega-from",
         allow_hyphen_values = true,
         required_unless_present = "backbone_only"
     )]
@@ -402,6 +411,7 @@ pub struct ResponseArgs {
     /// End of the frequency range W1 [rad/s], > W0.
     #[arg(
         long,
+        visible_alias = "omega-to",
         allow_hyphen_values = true,
         required_unless_present = "backbone_only"
     )]
@@ -451,4 +461,32 @@ pub fn overwrite_flag(overwrite: bool, force_deprecated: bool) -> bool {
         eprintln!("note: --force is deprecated here; use --overwrite (the same meaning)");
     }
     overwrite || force_deprecated
+}
+
+/// Older spellings of a flag that still work, as (command, old, new): each prints a note. The
+/// table of flags (one name per meaning) is in cases/README.md.
+const DEPRECATED_SPELLINGS: &[(&str, &str, &str)] = &[
+    ("sn", "--curve", "--sn"),
+    ("paper", "--force", "--overwrite"),
+    ("sea", "--force", "--overwrite"),
+];
+
+/// Notes on stderr for the deprecated spellings in `args` (the program name, the command, its
+/// flags), except `--force`, whose note [`overwrite_flag`] prints.
+pub fn note_deprecated_spellings(args: &[String]) {
+    let Some(command) = args.get(1) else {
+        return;
+    };
+    for (cmd, old, new) in DEPRECATED_SPELLINGS {
+        if cmd != command || *old == "--force" {
+            continue;
+        }
+        let used = args[2..]
+            .iter()
+            .take_while(|a| *a != "--")
+            .any(|a| a == old || a.starts_with(&format!("{old}=")));
+        if used {
+            eprintln!("note: {old} is deprecated on `{cmd}`; use {new} (the same meaning)");
+        }
+    }
 }

@@ -38,6 +38,7 @@ fn main() -> ExitCode {
         }
         default_hook(info);
     }));
+    args::note_deprecated_spellings(&std::env::args().collect::<Vec<_>>());
     let cli = match args::Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => {

@@ -105,3 +105,54 @@ fn a_named_model_wins_and_the_help_states_the_one_rule() {
         );
     }
 }
+
+/// One vocabulary (issue 19.6): `sn --sn` as everywhere else (`--curve` still works, with a
+/// note), `platform --case` as everywhere else (the positional file still works), and the
+/// frequency range also spelled as Python's keywords.
+#[test]
+fn one_vocabulary_of_flags() {
+    let mit = case("mit-nrel-5mw-tlp.toml");
+    let run = |args: &[&str]| {
+        let out = Command::cargo_bin("tlp-surge")
+            .unwrap()
+            .args(args)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        (
+            String::from_utf8(out.stdout).unwrap(),
+            String::from_utf8(out.stderr).unwrap(),
+        )
+    };
+    let curve = ["DNV-RP-C203:2016:D:air", "--stress", "20,50"];
+    let (new, note) = run(&["sn", "--sn", curve[0], curve[1], curve[2]]);
+    assert!(note.is_empty(), "{note}");
+    let (old, note) = run(&["sn", "--curve", curve[0], curve[1], curve[2]]);
+    assert_eq!(new, old);
+    assert!(
+        note.contains("--curve is deprecated on `sn`; use --sn"),
+        "{note}"
+    );
+    let m = mit.to_str().unwrap();
+    assert_eq!(run(&["platform", "--case", m]).0, run(&["platform", m]).0);
+    let a = run(&[
+        "response", "--zeta", "0.05", "--from", "0.5", "--to", "3.5", "--json",
+    ])
+    .0;
+    let b = run(&[
+        "response",
+        "--zeta",
+        "0.05",
+        "--omega-from",
+        "0.5",
+        "--omega-to",
+        "3.5",
+        "--json",
+    ])
+    .0;
+    assert_eq!(a, b);
+}

@@ -52,7 +52,7 @@ def test_sn_equals_cli_and_closed_form(cli) -> None:
     stress = [10.0, 50.0, 83.0, 84.0, 100.0, 250.0]
     flag = ",".join(map(repr, stress))
     for thickness in (None, 40.0):
-        args = ["sn", "--curve", CURVE, "--stress", flag]
+        args = ["sn", "--sn", CURVE, "--stress", flag]
         if thickness is not None:
             args += ["--thickness-mm", repr(thickness)]
         doc = cli.json(*args)
@@ -99,12 +99,12 @@ def test_spectral_damage_equals_cli(cli, tmp_path: Path) -> None:
 
 
 def test_fatigue_errors_equal_cli(cli, tmp_path: Path) -> None:
-    code, message = cli.error("sn", "--curve", "nope", "--stress", "10")
+    code, message = cli.error("sn", "--sn", "nope", "--stress", "10")
     with pytest.raises(tlp_surge.InvalidParameterError) as e:
         tlp_surge.sn_curve("nope")
-    # The same library message; Python names the keyword (name), the CLI the flag (--curve).
+    # The same library message; Python names the keyword (name), the CLI the flag (--sn).
     assert str(e.value).startswith('invalid name = "nope": ')
-    assert code == 2 and message == "invalid --curve: " + str(e.value).split(": ", 1)[1]
+    assert code == 2 and message == "invalid --sn: " + str(e.value).split(": ", 1)[1]
     path = write_series(tmp_path / "bad.csv", [1.0, float("nan"), 2.0])
     code, message = cli.error("rainflow", str(path))
     with pytest.raises(tlp_surge.InvalidParameterError):

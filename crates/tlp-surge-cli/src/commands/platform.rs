@@ -184,9 +184,14 @@ fn state_finite(s: &tlp_surge::model::TendonState) -> bool {
     .all(|v| v.is_finite())
 }
 
-pub fn run(a: PlatformArgs) -> Result<()> {
+pub fn run(mut a: PlatformArgs) -> Result<()> {
+    let path = a
+        .case
+        .take()
+        .or(a.case_positional.take())
+        .ok_or_else(|| crate::UsageError("missing --case".to_string()))?;
     let explicit = a.tendon.as_deref().map(parse_model).transpose()?;
-    let case = load_case(&a.case)?;
+    let case = load_case(&path)?;
     let platform = case.platform();
     let headline = explicit.unwrap_or(TendonModel::default_for(platform));
     let amplitude = match a.amplitude {
@@ -218,7 +223,7 @@ pub fn run(a: PlatformArgs) -> Result<()> {
             Ok(t) => models.push((m, t)),
             Err(e) if m == headline => {
                 return Err(anyhow::Error::from(tlp_surge::Error::from(e)))
-                    .with_context(|| a.case.display().to_string())
+                    .with_context(|| path.display().to_string())
             }
             Err(_) => {}
         }
@@ -283,7 +288,7 @@ pub fn run(a: PlatformArgs) -> Result<()> {
         .collect();
     if a.json {
         let mut doc = json!({
-            "case": a.case.display().to_string(),
+            "case": path.display().to_string(),
             "mass": mass, "hull_mass": platform.hull_mass_kg(), "added_mass": platform.added_mass_kg(),
             "tendons": platform.tendon_count(), "pretension": platform.pretension_n(),
             "tendon_length": platform.tendon_length_m(), "ea": platform.ea_n(),
@@ -305,7 +310,7 @@ pub fn run(a: PlatformArgs) -> Result<()> {
     println!(
         "{} ({})",
         case.name().unwrap_or("(unnamed platform)"),
-        a.case.display()
+        path.display()
     );
     println!(
         "mass used {} kg (hull {} + added {}), {} tendons, T0 = {} N, l0 = {} m, EA = {} N, waterplane stiffness {}",

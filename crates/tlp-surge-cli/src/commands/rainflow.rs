@@ -56,7 +56,8 @@ pub struct SnArgs {
     /// m=3,log_a=12.164 or m1=3,log_a1=..,m2=5,log_a2=..,n_switch=1e7. Line 2 of a bilinear
     /// curve is as printed (log a2 of the table); add `:continuous-knee` (custom:
     /// `,knee=continuous`) for line 2 through the knee of line 1.
-    #[arg(long, value_name = "CURVE")]
+    /// (`--sn`, as on rainflow, damage and fatigue; `--curve` is a deprecated spelling.)
+    #[arg(long = "sn", alias = "curve", value_name = "CURVE")]
     pub curve: String,
     /// Plate or wall thickness [mm] for the thickness correction (t/t_ref)^k above t_ref.
     #[arg(long, value_name = "T", allow_hyphen_values = true, value_parser = number(Range::positive("mm")))]
@@ -82,7 +83,7 @@ pub struct DamageArgs {
     /// S [MPa^2 s/rad] (one-sided, m0 = integral of S d omega).
     #[arg(long, value_name = "FILE.csv")]
     pub psd: PathBuf,
-    /// S-N curve (as for `sn --curve`).
+    /// S-N curve (as for `sn --sn`).
     #[arg(long, value_name = "CURVE")]
     pub sn: String,
     /// Exposure time [s], > 0.
@@ -227,7 +228,7 @@ pub fn run_rainflow(a: RainflowArgs) -> Result<()> {
 
 /// `tlp-surge sn`.
 pub fn run_sn(a: SnArgs) -> Result<()> {
-    let mut c = curve(&a.curve, "--curve")?;
+    let mut c = curve(&a.curve, "--sn")?;
     if let Some(t) = a.thickness_mm {
         c = c.with_thickness(t).context("invalid --thickness-mm")?;
     }

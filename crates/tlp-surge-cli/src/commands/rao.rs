@@ -20,10 +20,10 @@ pub struct RaoArgs {
     #[arg(long, value_name = "CASE.toml")]
     pub case: PathBuf,
     /// Lowest frequency [rad/s] of the grid [default: 0.05].
-    #[arg(long, allow_hyphen_values = true, value_parser = number(Range::positive("rad/s")), conflicts_with = "omega")]
+    #[arg(long, visible_alias = "omega-from", allow_hyphen_values = true, value_parser = number(Range::positive("rad/s")), conflicts_with = "omega")]
     pub from: Option<f64>,
     /// Highest frequency [rad/s] of the grid [default: 4].
-    #[arg(long, allow_hyphen_values = true, value_parser = number(Range::positive("rad/s")), conflicts_with = "omega")]
+    #[arg(long, visible_alias = "omega-to", allow_hyphen_values = true, value_parser = number(Range::positive("rad/s")), conflicts_with = "omega")]
     pub to: Option<f64>,
     /// Number of grid frequencies, uniformly spaced from --from to --to [default: 200].
     #[arg(long, value_parser = count(2, 100_000), conflicts_with = "omega")]

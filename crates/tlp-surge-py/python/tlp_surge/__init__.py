@@ -689,7 +689,7 @@ def rainflow(series: _ArrayLike, residue: str = "half") -> Cycles:
 
 
 def sn_curve(name: str, thickness_mm: _Optional[float] = None) -> SnCurve:
-    """An S-N curve by name (the CLI's ``sn --curve``): ``DNV-RP-C203:2016:<detail>:<air|
+    """An S-N curve by name (the CLI's ``sn --sn``): ``DNV-RP-C203:2016:<detail>:<air|
     seawater-cp|free-corrosion>``, or custom ``m=3,log_a=12.164`` or
     ``m1=..,log_a1=..,m2=..,log_a2=..,n_switch=..``; ``thickness_mm`` [mm] applies the
     thickness correction (t / t_ref)^k above t_ref. Stress ranges in MPa.
