@@ -881,7 +881,7 @@ pub fn folder_bytes(dir: &Path) -> u64 {
 
 #[cfg(test)]
 mod size_tests {
-    use super::{format_number, format_sig, show_bytes};
+    use super::{format_number, format_short, format_sig, show_bytes};
 
     /// CSV numbers: positional in [1e-4, 1e15), exponent outside, every one read back to the
     /// same bits (issue 19.11: 0.0000000000000000000000000000000551 was written).

@@ -299,7 +299,7 @@ fn write_report(
         Block::Para(format!(
             "Model: **{}**{}. Overall: **{}**.",
             r.model,
-            tendon_note(&r),
+            tendon_note(r),
             if all_pass {
                 "every check passes"
             } else {
