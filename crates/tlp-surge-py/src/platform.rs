@@ -34,10 +34,14 @@ impl Platform {
 }
 
 /// `model` ("paper" when None).
-fn parse_model(model: Option<&Bound<'_, PyAny>>) -> PyResult<TendonModel> {
+/// The model named, or the one default rule ([`TendonModel::default_for`] the platform).
+fn parse_model(
+    model: Option<&Bound<'_, PyAny>>,
+    platform: &tlp_surge::model::Platform,
+) -> PyResult<TendonModel> {
     let model: String = match model {
         Some(m) if !m.is_none() => crate::errors::check("string", "model", m)?.extract()?,
-        _ => TendonModel::Paper.name().to_string(),
+        _ => TendonModel::default_for(platform).name().to_string(),
     };
     model
         .parse()
@@ -172,10 +176,11 @@ impl Platform {
             .map(TendonModel::name)
             .collect()
     }
-    /// The tendons under `model` ("paper", "geometric" or "setdown").
+    /// The tendons under `model` ("paper", "geometric" or "setdown"; default: setdown when the
+    /// case gives `waterplane_area_m2`, else geometric).
     #[pyo3(signature = (model=None))]
     fn tendons(&self, model: Option<&Bound<'_, PyAny>>) -> PyResult<Tendons> {
-        let m = parse_model(model)?;
+        let m = parse_model(model, self.case.platform())?;
         let t = self.case.platform().tendons(m).map_err(|e| {
             invalid(format!(
                 "{}: {}",
@@ -193,7 +198,7 @@ impl Platform {
         py: Python<'py>,
         model: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let m = parse_model(model)?;
+        let m = parse_model(model, self.case.platform())?;
         let d = self
             .case
             .platform()

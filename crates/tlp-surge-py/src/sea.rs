@@ -352,6 +352,7 @@ fn compute(
 fn to_dict(py: Python<'_>, c: Computed) -> PyResult<Bound<'_, PyDict>> {
     let d = PyDict::new(py);
     d.set_item("tendon", c.model.name())?;
+    d.set_item("tendon_model", c.model.name())?;
     let sp = &c.spectrum;
     let spec = PyDict::new(py);
     spec.set_item("kind", sp.kind().name())?;

@@ -330,12 +330,10 @@ fn execute(
         for m in &mut analysis.methods {
             if m.solver.integrator().is_none() {
                 m.notes.push(format!(
-                    "{} uses the cubic expansion of the `{}` tendon model (k1 = {} N/m, \
-                     k3 = {} N/m^3), not its exact force",
+                    "{} uses the cubic expansion of the `{}` tendon model (k1 = {k1:.6e} N/m, \
+                     k3 = {k3:.6e} N/m^3), not its exact force",
                     m.solver,
-                    case.model.name(),
-                    crate::output::format_sig(k1, 7),
-                    crate::output::format_sig(k3, 7)
+                    case.model.name()
                 ));
             }
         }

@@ -192,6 +192,8 @@ class Extremes:
     """Response model ("surge" or "planar")."""
     tendon: str
     """Tendon model."""
+    tendon_model: str
+    """Tendon model (the key every output that uses one has; the same as ``tendon``)."""
     hs: float
     """Significant wave height [m]."""
     tp: float
@@ -304,6 +306,8 @@ class Assessment:
     """The contour document (as ``contour()``'s)."""
     warnings: Tuple[str, ...]
     """The simplifications the numbers rest on."""
+    tendon_model: Optional[str] = None
+    """The surge model's tendon model; None for the planar model (its own elastic lines)."""
 
     def to_json(self) -> Dict[str, Any]:
         """The CLI's ``assess --json`` document."""

@@ -53,7 +53,7 @@ def free(
     peaks: int = 3,
     ignore_damping: bool = False,
     platform: Optional[Platform] = None,
-    tendon: str = "paper",
+    tendon: Optional[str] = None,
 ) -> Dict[str, Any]: ...
 def forced(
     *,
@@ -76,7 +76,7 @@ def forced(
     peaks: int = 3,
     ignore_damping: bool = False,
     platform: Optional[Platform] = None,
-    tendon: str = "paper",
+    tendon: Optional[str] = None,
 ) -> Dict[str, Any]: ...
 
 @final
@@ -173,7 +173,7 @@ def response(
     floquet_check: bool = True,
     sweep: bool = False,
     platform: Optional[Platform] = None,
-    tendon: str = "paper",
+    tendon: Optional[str] = None,
 ) -> Dict[str, Any]: ...
 def loads(platform: Platform, *, omega: float, amplitude: float) -> Dict[str, Any]: ...
 def sea(

@@ -88,6 +88,8 @@ class SeaState:
 
     tendon: str
     """Tendon model of the response."""
+    tendon_model: str
+    """Tendon model (the key every output that uses one has; the same as ``tendon``)."""
     spectrum: Dict[str, Any]
     """kind, hs [m], tp [s], gamma, a_gamma, renormalised, m0 [m^2], m1 [m^2 rad/s],
     m2 [m^2 rad^2/s^2], hs_m0 [m], tz [s], tm01 [s]."""

@@ -21,6 +21,8 @@ class FatigueStudy:
     """Case, name and tendon model of the records."""
     fingerprint: str
     """FNV-1a 64 of the study configuration (as the CLI's; shards and merges check it)."""
+    tendon_model: str
+    """Tendon model of the records (the key every output that uses one has)."""
     sn_curve: str
     """S-N curve name."""
     scf: float
