@@ -3,6 +3,7 @@ series, spectral peaks, integrator statistics, notes, HPM details; plus dtype, s
 
 from __future__ import annotations
 
+import pathlib
 import pickle
 from typing import Any, Dict, List, Sequence
 
@@ -173,3 +174,12 @@ def test_results_pickle() -> None:
         assert (b.peaks, b.stats, b.notes) == (m.peaks, m.stats, m.notes)
     for obj in (tlp_surge.frequency(wn=1, eps=0.5, amplitude=1), tlp_surge.table1()):
         assert pickle.loads(pickle.dumps(obj)) == obj
+
+
+def test_default_tendon_model_is_the_one_rule() -> None:
+    # Issue 19.8: setdown when the case gives waterplane_area_m2, else geometric, as the CLI.
+    cases = pathlib.Path(__file__).resolve().parents[3] / "cases"
+    mit = tlp_surge.free(case=str(cases / "mit-nrel-5mw-tlp.toml"), duration=20.0)
+    assert mit.platform is not None and mit.platform.tendon_model == "setdown"
+    paper = tlp_surge.free(case=str(cases / "paper.toml"), duration=20.0)
+    assert paper.platform is not None and paper.platform.tendon_model == "geometric"
