@@ -110,21 +110,34 @@ pub(crate) fn stability_runs(curve: &[CurveSample], color: Color, what: &str) ->
 /// ```
 pub fn frc_figure(d: &FrcData) -> Figure {
     let mut fig = Figure::new(&d.title, "forcing frequency W [rad/s]", &d.y_label);
-    // sweep points first, so the curve is drawn over them
+    // sweep points first, so the curve is drawn over them; thinned to about SWEEP_MARKS
+    // across the range, or their dots would form a band that hides the curve's line style
+    let span = d
+        .curve
+        .iter()
+        .map(|p| p.omega)
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), w| {
+            (lo.min(w), hi.max(w))
+        });
+    let min_step = if span.1 > span.0 {
+        (span.1 - span.0) / SWEEP_MARKS
+    } else {
+        0.0
+    };
     if !d.sweep_up.is_empty() {
         fig = fig.with_series(Series::new(
-            "up-sweep",
+            "up-sweep (points thinned)",
             SWEEP_UP_COLOR,
             LineStyle::Points,
-            d.sweep_up.iter().copied(),
+            thinned(&d.sweep_up, min_step),
         ));
     }
     if !d.sweep_down.is_empty() {
         fig = fig.with_series(Series::new(
-            "down-sweep",
+            "down-sweep (points thinned)",
             SWEEP_DOWN_COLOR,
             LineStyle::Points,
-            d.sweep_down.iter().copied(),
+            thinned(&d.sweep_down, min_step),
         ));
     }
     for s in stability_runs(&d.curve, CURVE_COLOR, "HB") {
@@ -163,6 +176,20 @@ pub fn frc_figure(d: &FrcData) -> Figure {
         }
     }
     fig
+}
+
+/// Markers per frequency range of a sweep in [`frc_figure`].
+const SWEEP_MARKS: f64 = 40.0;
+
+/// The points at least `min_step` apart in omega from the previous one kept (the first kept).
+fn thinned(points: &[(f64, f64)], min_step: f64) -> Vec<(f64, f64)> {
+    let mut out: Vec<(f64, f64)> = Vec::new();
+    for &p in points {
+        if out.last().is_none_or(|q| (p.0 - q.0).abs() >= min_step) {
+            out.push(p);
+        }
+    }
+    out
 }
 
 /// The multipliers figure: |mu| of both multipliers along the curve (stable solid, unstable

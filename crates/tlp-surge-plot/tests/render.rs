@@ -645,3 +645,31 @@ fn long_title_is_wrapped_into_lines_that_fit() {
         title.split_whitespace().collect::<Vec<_>>().join(" ")
     );
 }
+
+/// Sweep markers are thinned so their dots do not hide the curve's line style (issue 19.17).
+#[test]
+fn sweep_markers_are_thinned_and_say_so() {
+    use tlp_surge_plot::frc::{frc_figure, CurveSample, FrcData};
+    let curve: Vec<CurveSample> = (0..=300)
+        .map(|i| CurveSample {
+            omega: 0.5 + 0.01 * f64::from(i),
+            value: 1.0,
+            stable: i % 2 == 0,
+        })
+        .collect();
+    let sweep: Vec<(f64, f64)> = (0..=3000)
+        .map(|i| (0.5 + 0.001 * f64::from(i), 1.0))
+        .collect();
+    let fig = frc_figure(&FrcData {
+        curve,
+        sweep_up: sweep,
+        ..Default::default()
+    });
+    let up = &fig.series[0];
+    assert_eq!(up.label, "up-sweep (points thinned)");
+    assert!(
+        up.points.len() <= 41 && up.points.len() >= 39,
+        "{}",
+        up.points.len()
+    );
+}
