@@ -593,15 +593,27 @@ impl Texts {
 /// Width and height (one em) of `text` in the font size of `style`, pixels: the layout the
 /// PNG draws and the advance width SVG's `text-anchor` uses.
 /// `title` split at spaces into lines no wider than `max_w` pixels (a single word wider than
-/// that stays on its own line).
+/// that stays on its own line); `name = value` is never split.
 fn wrap_title(
     title: &str,
     max_w: f64,
     size: impl Fn(&str) -> Result<(f64, f64), PlotError>,
 ) -> Result<Vec<String>, PlotError> {
+    let mut words: Vec<String> = Vec::new();
+    let mut glue = false;
+    for word in title.split(' ') {
+        match words.last_mut() {
+            Some(last) if glue || word == "=" => {
+                last.push(' ');
+                last.push_str(word);
+            }
+            _ => words.push(word.to_string()),
+        }
+        glue = word == "=";
+    }
     let mut lines: Vec<String> = Vec::new();
     let mut line = String::new();
-    for word in title.split(' ') {
+    for word in &words {
         let candidate = if line.is_empty() {
             word.to_string()
         } else {

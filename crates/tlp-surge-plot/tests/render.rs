@@ -636,6 +636,13 @@ fn long_title_is_wrapped_into_lines_that_fit() {
         .filter(|t| title.contains(t.as_str()) && t.len() > 5)
         .collect();
     assert!(lines.len() >= 2, "not wrapped: {texts:?}");
+    // `name = value` stays on one line
+    assert!(
+        lines
+            .iter()
+            .all(|l| !l.ends_with('=') && !l.starts_with('=')),
+        "{lines:?}"
+    );
     assert_eq!(
         lines
             .iter()

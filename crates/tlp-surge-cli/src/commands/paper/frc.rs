@@ -124,9 +124,21 @@ pub(super) fn figures(s: &ResponseSection) -> Vec<Fig> {
         curve: zoom,
         ..Default::default()
     })
+    // the undamped curve lies on the damped one: its own colour, dotted on top, and the
+    // legend says by how much they differ, or its entry would name a line nobody sees
     .with_series(Series::new(
-        "HB without damping",
-        CURVE_COLOR,
+        format!(
+            "HB without damping (dotted, on the damped curve to {}%)",
+            crate::output::format_sig(
+                100.0
+                    * p.zoom
+                        .iter()
+                        .map(|q| ((q.amp1_undamped - q.amp1) / q.amp1).abs())
+                        .fold(0.0, f64::max),
+                2
+            )
+        ),
+        tlp_surge_plot::frc::SWEEP_UP_COLOR,
         LineStyle::Dotted,
         p.zoom.iter().map(|q| (q.omega, q.amp1_undamped)),
     ))
