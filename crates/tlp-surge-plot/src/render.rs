@@ -865,6 +865,11 @@ fn draw_figure<DB: DrawingBackend>(
     for p in &plan.series {
         draw_series(root, p, &map, plan.log, &mut occ)?;
     }
+    // the legend keeps off the marker lines too (they mark what the figure is about)
+    for m in &visible_markers {
+        let x = map.map((m.x, 0.0)).0;
+        occ.add_segment((x, rect.y0), (x, rect.y1));
+    }
 
     // Frame around the plot area.
     root.draw(&Rectangle::new(
@@ -922,12 +927,26 @@ fn draw_figure<DB: DrawingBackend>(
         let bw = pad_x + glyph_w + gap + text_w + pad_x;
         let bh = 2.0 * pad_y + row_h * entries.len() as f64;
         let inset = 10.0;
-        let candidates = [
+        // the four corners first (a tie keeps the earlier), then a grid of places inside the
+        // plot area, for a figure whose corners all hold data
+        let mut candidates = vec![
             (rect.x1 - inset - bw, rect.y0 + inset),
             (rect.x0 + inset, rect.y0 + inset),
             (rect.x1 - inset - bw, rect.y1 - inset - bh),
             (rect.x0 + inset, rect.y1 - inset - bh),
         ];
+        let free_w = rect.x1 - rect.x0 - 2.0 * inset - bw;
+        let free_h = rect.y1 - rect.y0 - 2.0 * inset - bh;
+        if free_w > 0.0 && free_h > 0.0 {
+            for ky in 0..=4 {
+                for kx in 0..=8 {
+                    candidates.push((
+                        rect.x0 + inset + free_w * f64::from(kx) / 8.0,
+                        rect.y0 + inset + free_h * f64::from(ky) / 4.0,
+                    ));
+                }
+            }
+        }
         let score = |(x0, y0): (f64, f64)| {
             let r = Rect {
                 x0,

@@ -680,3 +680,40 @@ fn sweep_markers_are_thinned_and_say_so() {
         up.points.len()
     );
 }
+
+/// With data in all four corners and a marker line, the legend goes to a free place inside
+/// the plot area, off the marker line (issue 19.16: fig11/fig12 zooms).
+#[test]
+fn legend_avoids_corners_with_data_and_marker_lines() {
+    // four peaks in the corners (up at both ends, a dip at both ends below), empty middle
+    let mut pts: Vec<(f64, f64)> = Vec::new();
+    for k in 0..=100 {
+        let x = k as f64 * 0.1;
+        let edge = (x - 5.0).abs() > 3.8;
+        pts.push((x, if edge { 10.0 } else { 5.0 + 0.0 * x }));
+    }
+    let fig = Figure::new("legend", "x [m]", "y [m]")
+        .with_series(Series::for_method("linear", LineStyle::Solid, pts))
+        .with_series(Series::for_method(
+            "hpm",
+            LineStyle::Solid,
+            [(0.0, 0.0), (10.0, 0.0)],
+        ))
+        .with_marker(Marker::new(2.0, "a marker"))
+        .with_x_range(0.0, 10.0)
+        .with_y_range(-1.0, 11.0);
+    let svg = render_svg(&fig).unwrap();
+    let legend_x: f64 = svg
+        .split("<text")
+        .find(|t| t.contains("\nlinear\n"))
+        .and_then(|t| t.split("x=\"").nth(1))
+        .and_then(|t| t.split('"').next())
+        .and_then(|x| x.parse().ok())
+        .expect("legend text");
+    // the plot spans about x = 80..790 px: the marker at 2 m is near 220 px, the corner
+    // peaks within 1.2 m of each side; the legend's text starts right of the marker
+    assert!(
+        legend_x > 260.0 && legend_x < 650.0,
+        "legend at x = {legend_x} is in a corner or on the marker line"
+    );
+}
