@@ -185,7 +185,7 @@ const SWEEP_MARKS: f64 = 40.0;
 fn thinned(points: &[(f64, f64)], min_step: f64) -> Vec<(f64, f64)> {
     let mut out: Vec<(f64, f64)> = Vec::new();
     for &p in points {
-        if out.last().is_none_or(|q| (p.0 - q.0).abs() >= min_step) {
+        if out.last().map_or(true, |q| (p.0 - q.0).abs() >= min_step) {
             out.push(p);
         }
     }
