@@ -195,9 +195,10 @@ pub struct FreeArgs {
     /// A platform case file (TOML) instead of --wn/--eps: physical units (m, s, N).
     #[arg(long, value_name = "CASE.toml", conflicts_with_all = ["wn", "eps"])]
     pub case: Option<PathBuf>,
-    /// Tendon model for --case: paper, geometric or setdown.
-    #[arg(long, default_value = "paper", requires = "case")]
-    pub tendon: String,
+    /// Tendon model for --case: paper, geometric or setdown
+    /// [default: setdown when the case gives waterplane_area_m2, else geometric].
+    #[arg(long, requires = "case")]
+    pub tendon: Option<String>,
     /// Method, integration, sampling and output flags.
     #[command(flatten)]
     pub run: RunArgs,
@@ -236,9 +237,10 @@ pub struct ForcedArgs {
     /// A platform case file (TOML) instead of --wn/--eps/--force/--omega (m, s, N).
     #[arg(long, value_name = "CASE.toml", conflicts_with_all = ["wn", "eps", "force", "omega"])]
     pub case: Option<PathBuf>,
-    /// Tendon model for --case: paper, geometric or setdown.
-    #[arg(long, default_value = "paper", requires = "case")]
-    pub tendon: String,
+    /// Tendon model for --case: paper, geometric or setdown
+    /// [default: setdown when the case gives waterplane_area_m2, else geometric].
+    #[arg(long, requires = "case")]
+    pub tendon: Option<String>,
     /// Method, integration, sampling and output flags.
     #[command(flatten)]
     pub run: RunArgs,
@@ -247,11 +249,19 @@ pub struct ForcedArgs {
 /// Flags of `platform`.
 #[derive(Debug, Args)]
 pub struct PlatformArgs {
-    /// The case file (TOML; keys documented in cases/README.md).
-    #[arg(value_name = "CASE.toml")]
-    pub case: PathBuf,
+    /// The case file (TOML; keys documented in cases/README.md), as --case or positional.
+    #[arg(
+        long = "case",
+        value_name = "CASE.toml",
+        required_unless_present = "case_positional",
+        conflicts_with = "case_positional"
+    )]
+    pub case: Option<PathBuf>,
+    /// The case file as a positional argument (the older spelling of --case).
+    #[arg(value_name = "CASE.toml", hide = true)]
+    pub case_positional: Option<PathBuf>,
     /// Tendon model marked as the headline (all the case supports are tabulated): paper,
-    /// geometric or setdown [default: setdown when the case gives waterplane_area_m2, else paper].
+    /// geometric or setdown [default: setdown when the case gives waterplane_area_m2, else geometric].
     #[arg(long)]
     pub tendon: Option<String>,
     /// Surge offsets [m] for the force / tension / set-down tables, comma-separated.
@@ -379,9 +389,10 @@ pub struct ResponseArgs {
     /// A platform case file (TOML) instead of --wn/--eps: physical units (m, s, N).
     #[arg(long, value_name = "CASE.toml", conflicts_with_all = ["wn", "eps"])]
     pub case: Option<PathBuf>,
-    /// Tendon model for --case: paper, geometric or setdown (the exact forces go through AFT).
-    #[arg(long, default_value = "paper", requires = "case")]
-    pub tendon: String,
+    /// Tendon model for --case: paper, geometric or setdown (the exact forces go through AFT)
+    /// [default: setdown when the case gives waterplane_area_m2, else geometric].
+    #[arg(long, requires = "case")]
+    pub tendon: Option<String>,
     /// Damping ratio zeta in [0, 1) [default: 0, or the case file's damping with --case].
     #[arg(long, allow_hyphen_values = true)]
     pub zeta: Option<f64>,
@@ -392,6 +403,7 @@ pub struct ResponseArgs {
     /// Start of the frequency range W0 [rad/s], > 0.
     #[arg(
         long,
+        visible_alias = "omega-from",
         allow_hyphen_values = true,
         required_unless_present = "backbone_only"
     )]
@@ -399,6 +411,7 @@ pub struct ResponseArgs {
     /// End of the frequency range W1 [rad/s], > W0.
     #[arg(
         long,
+        visible_alias = "omega-to",
         allow_hyphen_values = true,
         required_unless_present = "backbone_only"
     )]
@@ -448,4 +461,32 @@ pub fn overwrite_flag(overwrite: bool, force_deprecated: bool) -> bool {
         eprintln!("note: --force is deprecated here; use --overwrite (the same meaning)");
     }
     overwrite || force_deprecated
+}
+
+/// Older spellings of a flag that still work, as (command, old, new): each prints a note. The
+/// table of flags (one name per meaning) is in cases/README.md.
+const DEPRECATED_SPELLINGS: &[(&str, &str, &str)] = &[
+    ("sn", "--curve", "--sn"),
+    ("paper", "--force", "--overwrite"),
+    ("sea", "--force", "--overwrite"),
+];
+
+/// Notes on stderr for the deprecated spellings in `args` (the program name, the command, its
+/// flags), except `--force`, whose note [`overwrite_flag`] prints.
+pub fn note_deprecated_spellings(args: &[String]) {
+    let Some(command) = args.get(1) else {
+        return;
+    };
+    for (cmd, old, new) in DEPRECATED_SPELLINGS {
+        if cmd != command || *old == "--force" {
+            continue;
+        }
+        let used = args[2..]
+            .iter()
+            .take_while(|a| *a != "--")
+            .any(|a| a == old || a.starts_with(&format!("{old}=")));
+        if used {
+            eprintln!("note: {old} is deprecated on `{cmd}`; use {new} (the same meaning)");
+        }
+    }
 }

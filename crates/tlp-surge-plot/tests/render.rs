@@ -619,3 +619,101 @@ fn png_title_ink_matches_the_font_layout() {
     );
     assert!(((ink_right - ink_left) - (exp_right - exp_left)).abs() <= 1.5);
 }
+
+/// A title wider than the figure is wrapped at spaces, never clipped (issue 19.15).
+#[test]
+fn long_title_is_wrapped_into_lines_that_fit() {
+    let title =
+        "Alpha against amplitude over the wide range: HPM, exact and the Lindstedt-Poincare \
+                 series, N = 10000 samples";
+    let fig = Figure::new(title, "A [m]", "alpha [rad/s]")
+        .with_series(Series::line("a", Color::BLACK, [(0.0, 1.0), (1.0, 2.0)]))
+        .with_size(640, 400);
+    let svg = render_svg(&fig).unwrap();
+    let (texts, _) = parse_svg(&svg);
+    let lines: Vec<&String> = texts
+        .iter()
+        .filter(|t| title.contains(t.as_str()) && t.len() > 5)
+        .collect();
+    assert!(lines.len() >= 2, "not wrapped: {texts:?}");
+    // `name = value` stays on one line
+    assert!(
+        lines
+            .iter()
+            .all(|l| !l.ends_with('=') && !l.starts_with('=')),
+        "{lines:?}"
+    );
+    assert_eq!(
+        lines
+            .iter()
+            .map(|s| s.as_str())
+            .collect::<Vec<_>>()
+            .join(" "),
+        title.split_whitespace().collect::<Vec<_>>().join(" ")
+    );
+}
+
+/// Sweep markers are thinned so their dots do not hide the curve's line style (issue 19.17).
+#[test]
+fn sweep_markers_are_thinned_and_say_so() {
+    use tlp_surge_plot::frc::{frc_figure, CurveSample, FrcData};
+    let curve: Vec<CurveSample> = (0..=300)
+        .map(|i| CurveSample {
+            omega: 0.5 + 0.01 * f64::from(i),
+            value: 1.0,
+            stable: i % 2 == 0,
+        })
+        .collect();
+    let sweep: Vec<(f64, f64)> = (0..=3000)
+        .map(|i| (0.5 + 0.001 * f64::from(i), 1.0))
+        .collect();
+    let fig = frc_figure(&FrcData {
+        curve,
+        sweep_up: sweep,
+        ..Default::default()
+    });
+    let up = &fig.series[0];
+    assert_eq!(up.label, "up-sweep (points thinned)");
+    assert!(
+        up.points.len() <= 41 && up.points.len() >= 39,
+        "{}",
+        up.points.len()
+    );
+}
+
+/// With data in all four corners and a marker line, the legend goes to a free place inside
+/// the plot area, off the marker line (issue 19.16: fig11/fig12 zooms).
+#[test]
+fn legend_avoids_corners_with_data_and_marker_lines() {
+    // four peaks in the corners (up at both ends, a dip at both ends below), empty middle
+    let mut pts: Vec<(f64, f64)> = Vec::new();
+    for k in 0..=100 {
+        let x = k as f64 * 0.1;
+        let edge = (x - 5.0).abs() > 3.8;
+        pts.push((x, if edge { 10.0 } else { 5.0 + 0.0 * x }));
+    }
+    let fig = Figure::new("legend", "x [m]", "y [m]")
+        .with_series(Series::for_method("linear", LineStyle::Solid, pts))
+        .with_series(Series::for_method(
+            "hpm",
+            LineStyle::Solid,
+            [(0.0, 0.0), (10.0, 0.0)],
+        ))
+        .with_marker(Marker::new(2.0, "a marker"))
+        .with_x_range(0.0, 10.0)
+        .with_y_range(-1.0, 11.0);
+    let svg = render_svg(&fig).unwrap();
+    let legend_x: f64 = svg
+        .split("<text")
+        .find(|t| t.contains("\nlinear\n"))
+        .and_then(|t| t.split("x=\"").nth(1))
+        .and_then(|t| t.split('"').next())
+        .and_then(|x| x.parse().ok())
+        .expect("legend text");
+    // the plot spans about x = 80..790 px: the marker at 2 m is near 220 px, the corner
+    // peaks within 1.2 m of each side; the legend's text starts right of the marker
+    assert!(
+        legend_x > 260.0 && legend_x < 650.0,
+        "legend at x = {legend_x} is in a corner or on the marker line"
+    );
+}

@@ -28,9 +28,10 @@ pub struct FatigueArgs {
     /// The case file (TOML) with [hydro] (and optional [sea], [fatigue]; see cases/README.md).
     #[arg(long, value_name = "CASE.toml", required = true)]
     pub case: Option<PathBuf>,
-    /// Tendon model: paper, geometric or setdown.
-    #[arg(long, default_value = "setdown")]
-    pub tendon: String,
+    /// Tendon model: paper, geometric or setdown
+    /// [default: setdown when the case gives waterplane_area_m2, else geometric].
+    #[arg(long)]
+    pub tendon: Option<String>,
     /// Platform model: surge (the surge equation, one tension for every tendon) or planar
     /// (surge, heave and pitch with elastic tendons, the damage of every tendon group; needs a
     /// planar case; sharded as the surge study) [default: surge].
@@ -110,11 +111,22 @@ pub fn run(a: FatigueArgs) -> Result<()> {
         .case
         .clone()
         .ok_or_else(|| usage("missing --case".to_string()))?;
+    // A curve given as --sn is refused as the flag, not as the case file's [fatigue] section.
+    if let Some(name) = &a.sn {
+        tlp_surge::fatigue::sn::SnCurve::parse(name).map_err(|e| {
+            usage(format!(
+                "invalid --sn = {name:?}: {}",
+                tlp_surge::Error::from(e)
+            ))
+        })?;
+    }
     let case = Case::from_path(&case_path)?;
-    let model: TendonModel = a
-        .tendon
-        .parse()
-        .map_err(|e| usage(format!("invalid --tendon = {}: {e}", a.tendon)))?;
+    let model = TendonModel::resolve(a.tendon.as_deref(), case.platform()).map_err(|e| {
+        usage(format!(
+            "invalid --tendon = {}: {e}",
+            a.tendon.as_deref().unwrap_or_default()
+        ))
+    })?;
     let scatter = match &a.scatter {
         Some(p) => {
             let text = std::fs::read_to_string(p)
@@ -462,6 +474,7 @@ fn result_json(r: &StudyResult, core_seconds: f64, threads: Option<usize>) -> Va
     let mut doc = Map::new();
     doc.insert("source".into(), json!(r.config.source));
     doc.insert("fingerprint".into(), json!(r.config.fingerprint()));
+    doc.insert("tendon_model".into(), json!(r.config.tendon_model));
     doc.insert("sn_curve".into(), json!(r.config.sn_curve));
     doc.insert("scf".into(), json!(r.config.scf));
     doc.insert("thickness_factor".into(), json!(r.config.thickness_factor));
@@ -549,14 +562,14 @@ fn print_tendons(r: &tlp_surge::fatigue::planar_study::PlanarStudyResult) {
             g.name.clone(),
             g.count.to_string(),
             format_number(g.steel_area_m2),
-            format!("{:.4e}", g.result.check.annual_damage),
+            crate::output::format_sig(g.result.check.annual_damage, 5),
             if g.result.check.life_years.is_finite() {
-                format!("{:.4e}", g.result.check.life_years)
+                crate::output::format_sig(g.result.check.life_years, 5)
             } else {
                 "unbounded".to_string()
             },
-            format!("{:.6e}", g.tension_min),
-            format!("{:.6e}", g.tension_max),
+            crate::output::format_sig(g.tension_min, 7),
+            crate::output::format_sig(g.tension_max, 7),
             format_number(g.slack_s),
         ]);
     }
@@ -621,17 +634,17 @@ fn print_tables(r: &StudyResult, core_seconds: f64) {
             format_number(s.state.hs),
             format_number(s.state.tp),
             format_number(s.state.probability),
-            format!("{:.4e}", s.damage_mean),
-            format!("{:.4e}", s.damage_std),
-            format!("{tmax:.6e}"),
+            crate::output::format_sig(s.damage_mean, 5),
+            crate::output::format_sig(s.damage_std, 5),
+            crate::output::format_sig(tmax, 7),
         ]);
     }
     print!("{}", t.render());
     println!(
-        "\nannual damage {:.4e}, life {} years; DFF {} x design life {} years: {}",
-        r.check.annual_damage,
+        "\nannual damage {}, life {} years; DFF {} x design life {} years: {}",
+        crate::output::format_sig(r.check.annual_damage, 5),
         if r.check.life_years.is_finite() {
-            format!("{:.4e}", r.check.life_years)
+            crate::output::format_sig(r.check.life_years, 5)
         } else {
             "unbounded".to_string()
         },

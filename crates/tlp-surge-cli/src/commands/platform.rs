@@ -40,17 +40,20 @@ fn load_case(path: &Path) -> Result<Case> {
 }
 
 impl PhysicalCase {
-    /// Loads `path` for tendon model `tendon`; `zeta` overrides the case's damping ratio,
+    /// Loads `path` for tendon model `tendon` (`None`: [`TendonModel::default_for`] the case); `zeta` overrides the case's damping ratio,
     /// `amplitude` (free runs) the case's `[analysis] amplitude_m`. Free runs drop the wave.
     pub fn load(
         path: &Path,
-        tendon: &str,
+        tendon: Option<&str>,
         zeta: Option<f64>,
         amplitude: Option<Option<f64>>,
         forced: bool,
     ) -> Result<Self> {
-        let model = parse_model(tendon)?;
         let case = load_case(path)?;
+        let model = match tendon {
+            Some(t) => parse_model(t)?,
+            None => TendonModel::default_for(case.platform()),
+        };
         let (name, platform, analysis) = case.into_parts();
         let platform = if forced {
             if platform.wave().is_none() {
@@ -181,15 +184,16 @@ fn state_finite(s: &tlp_surge::model::TendonState) -> bool {
     .all(|v| v.is_finite())
 }
 
-pub fn run(a: PlatformArgs) -> Result<()> {
+pub fn run(mut a: PlatformArgs) -> Result<()> {
+    let path = a
+        .case
+        .take()
+        .or(a.case_positional.take())
+        .ok_or_else(|| crate::UsageError("missing --case".to_string()))?;
     let explicit = a.tendon.as_deref().map(parse_model).transpose()?;
-    let case = load_case(&a.case)?;
+    let case = load_case(&path)?;
     let platform = case.platform();
-    let headline = explicit.unwrap_or(if platform.waterplane_area_m2().is_some() {
-        TendonModel::SetDown
-    } else {
-        TendonModel::Paper
-    });
+    let headline = explicit.unwrap_or(TendonModel::default_for(platform));
     let amplitude = match a.amplitude {
         Some(v) if !(v.is_finite() && v >= 0.0) => {
             return Err(InvalidParameter::new("amplitude", v, "a finite number >= 0 m").into())
@@ -219,7 +223,7 @@ pub fn run(a: PlatformArgs) -> Result<()> {
             Ok(t) => models.push((m, t)),
             Err(e) if m == headline => {
                 return Err(anyhow::Error::from(tlp_surge::Error::from(e)))
-                    .with_context(|| a.case.display().to_string())
+                    .with_context(|| path.display().to_string())
             }
             Err(_) => {}
         }
@@ -284,12 +288,12 @@ pub fn run(a: PlatformArgs) -> Result<()> {
         .collect();
     if a.json {
         let mut doc = json!({
-            "case": a.case.display().to_string(),
+            "case": path.display().to_string(),
             "mass": mass, "hull_mass": platform.hull_mass_kg(), "added_mass": platform.added_mass_kg(),
             "tendons": platform.tendon_count(), "pretension": platform.pretension_n(),
             "tendon_length": platform.tendon_length_m(), "ea": platform.ea_n(),
 
-            "amplitude": amplitude, "headline_model": headline.name(),
+            "amplitude": amplitude, "headline_model": headline.name(), "tendon_model": headline.name(),
             "units": {"mass": "kg", "k1": "N/m", "k3": "N/m^3", "wn": "rad/s", "natural_period": "s",
                       "eps": "1/(m^2 s^2)", "x": "m", "force": "N", "tension_per_tendon": "N", "setdown": "m"},
             "models": model_json, "offsets": rows,
@@ -306,17 +310,17 @@ pub fn run(a: PlatformArgs) -> Result<()> {
     println!(
         "{} ({})",
         case.name().unwrap_or("(unnamed platform)"),
-        a.case.display()
+        path.display()
     );
     println!(
-        "mass used {} kg (hull {} + added {}), {} tendons, T0 = {} N, l0 = {} m, EA = {:.6e} N, waterplane stiffness {}",
+        "mass used {} kg (hull {} + added {}), {} tendons, T0 = {} N, l0 = {} m, EA = {} N, waterplane stiffness {}",
         fmt(mass, 0),
         fmt(platform.hull_mass_kg(), 0),
         fmt(platform.added_mass_kg(), 0),
         platform.tendon_count(),
         fmt(platform.pretension_n(), 0),
         platform.tendon_length_m(),
-        platform.ea_n(),
+        crate::output::format_sig(platform.ea_n(), 7),
         platform
             .waterplane_stiffness_n_m()
             .map_or("not given".into(), |k| format!("{} N/m", fmt(k, 0)))
@@ -337,15 +341,15 @@ pub fn run(a: PlatformArgs) -> Result<()> {
         let mark = if *m == headline { " *" } else { "" };
         t.row(vec![
             format!("{}{mark}", m.name()),
-            format!("{:.6e}", v["k1"].as_f64().unwrap_or(f64::NAN)),
-            format!("{:.6e}", v["k3"].as_f64().unwrap_or(f64::NAN)),
+            crate::output::format_sig(v["k1"].as_f64().unwrap_or(f64::NAN), 7),
+            crate::output::format_sig(v["k3"].as_f64().unwrap_or(f64::NAN), 7),
             fmt(v["wn"].as_f64().unwrap_or(f64::NAN), 6),
             fmt(v["natural_period"].as_f64().unwrap_or(f64::NAN), 3),
-            format!("{:.4e}", v["eps"].as_f64().unwrap_or(f64::NAN)),
-            format!("{:.4e}", v["nonlinearity"].as_f64().unwrap_or(f64::NAN)),
-            format!(
-                "{:.6e}",
-                v["tension_rise_at_amplitude"].as_f64().unwrap_or(f64::NAN)
+            crate::output::format_sig(v["eps"].as_f64().unwrap_or(f64::NAN), 5),
+            crate::output::format_sig(v["nonlinearity"].as_f64().unwrap_or(f64::NAN), 5),
+            crate::output::format_sig(
+                v["tension_rise_at_amplitude"].as_f64().unwrap_or(f64::NAN),
+                7,
             ),
         ]);
     }
@@ -358,10 +362,10 @@ pub fn run(a: PlatformArgs) -> Result<()> {
     type Pick = fn(&tlp_surge::model::TendonState) -> String;
     let quantities: [(&str, Pick); 3] = [
         ("Horizontal restoring force F [N] (all tendons)", |s| {
-            format!("{:.6e}", s.force_n)
+            crate::output::format_sig(s.force_n, 7)
         }),
         ("Tension per tendon T [N]", |s| {
-            format!("{:.6e}", s.tension_n)
+            crate::output::format_sig(s.tension_n, 7)
         }),
         ("Set-down s [m] (0 in the constant-heave models)", |s| {
             fmt(s.setdown_m, 6)

@@ -56,7 +56,8 @@ pub struct SnArgs {
     /// m=3,log_a=12.164 or m1=3,log_a1=..,m2=5,log_a2=..,n_switch=1e7. Line 2 of a bilinear
     /// curve is as printed (log a2 of the table); add `:continuous-knee` (custom:
     /// `,knee=continuous`) for line 2 through the knee of line 1.
-    #[arg(long, value_name = "CURVE")]
+    /// (`--sn`, as on rainflow, damage and fatigue; `--curve` is a deprecated spelling.)
+    #[arg(long = "sn", alias = "curve", value_name = "CURVE")]
     pub curve: String,
     /// Plate or wall thickness [mm] for the thickness correction (t/t_ref)^k above t_ref.
     #[arg(long, value_name = "T", allow_hyphen_values = true, value_parser = number(Range::positive("mm")))]
@@ -82,7 +83,7 @@ pub struct DamageArgs {
     /// S [MPa^2 s/rad] (one-sided, m0 = integral of S d omega).
     #[arg(long, value_name = "FILE.csv")]
     pub psd: PathBuf,
-    /// S-N curve (as for `sn --curve`).
+    /// S-N curve (as for `sn --sn`).
     #[arg(long, value_name = "CURVE")]
     pub sn: String,
     /// Exposure time [s], > 0.
@@ -180,15 +181,20 @@ pub fn run_rainflow(a: RainflowArgs) -> Result<()> {
         a.residue
     );
     println!(
-        "cycles {} ({} full, {} half), max range {}, sum range x count {}",
+        "cycles {} ({} full, {} half), max range {}, sum range x count {} (ranges in the \
+         column's unit: MPa for the S-N damage)",
         format_number(s.total_cycles),
         s.full_cycles,
         s.half_cycles,
-        format_number(s.max_range),
-        format_number(s.range_count_sum)
+        crate::output::format_sig(s.max_range, 5),
+        crate::output::format_sig(s.range_count_sum, 5)
     );
     if let (Some(d), Some(c)) = (damage, &sn) {
-        println!("Miner damage with {}: {d:e}", c.name());
+        println!(
+            "Miner damage with {}: {}",
+            c.name(),
+            crate::output::format_sig(d, 5)
+        );
     }
     if let Some(h) = &hist {
         println!();
@@ -222,7 +228,7 @@ pub fn run_rainflow(a: RainflowArgs) -> Result<()> {
 
 /// `tlp-surge sn`.
 pub fn run_sn(a: SnArgs) -> Result<()> {
-    let mut c = curve(&a.curve, "--curve")?;
+    let mut c = curve(&a.curve, "--sn")?;
     if let Some(t) = a.thickness_mm {
         c = c.with_thickness(t).context("invalid --thickness-mm")?;
     }
@@ -281,11 +287,11 @@ pub fn run_sn(a: SnArgs) -> Result<()> {
             },
             None => String::new(),
         },
-        c.thickness_factor()
+        crate::output::format_sig(c.thickness_factor(), 4)
     );
     let mut t = TextTable::new(&["stress range [MPa]", "cycles N"]);
     for (s, n) in a.stress.iter().zip(&n) {
-        t.row(vec![format_number(*s), format!("{n:.6e}")]);
+        t.row(vec![format_number(*s), crate::output::format_sig(*n, 7)]);
     }
     print!("{}", t.render());
     Ok(())
@@ -447,7 +453,7 @@ pub fn run_damage(a: DamageArgs) -> Result<()> {
     );
     let mut t = TextTable::new(&["method", "damage"]);
     let cell = |name: &str| match damage.get(name).and_then(Value::as_f64) {
-        Some(v) => format!("{v:.6e}"),
+        Some(v) => crate::output::format_sig(v, 7),
         None => "not computable (see warning)".to_string(),
     };
     t.row(vec!["narrow band (Rayleigh)".into(), cell("narrow_band")]);

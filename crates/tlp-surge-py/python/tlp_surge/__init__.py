@@ -480,7 +480,7 @@ def _run_args(
         spectrum=_check.string("spectrum", spectrum),
         peaks=_check.integer("peaks", peaks, 1, 10_000),
         ignore_damping=_check.boolean("ignore_damping", ignore_damping),
-        tendon=_check.string("tendon", tendon, TENDON_MODELS),
+        tendon=_check.opt_string("tendon", tendon, TENDON_MODELS),
     )
 
 
@@ -500,7 +500,7 @@ def free(
     peaks: int = 3,
     ignore_damping: bool = False,
     case: _Optional[_PlatformLike] = None,
-    tendon: str = "paper",
+    tendon: _Optional[str] = None,
     platform: _Optional[_PlatformLike] = None,
 ) -> Run:
     """Free vibration x(0) = A, x'(0) = 0 by every method (the CLI's ``free``).
@@ -521,7 +521,8 @@ def free(
         peaks: spectral peaks reported per quantity, >= 1.
         ignore_damping: run exact and HPM on a damped case by dropping the damping.
         case: a :class:`Platform` or a case-file path instead of wn/eps (SI units).
-        tendon: tendon model of ``case``: "paper", "geometric" or "setdown".
+        tendon: tendon model of ``case``: "paper", "geometric" or "setdown" (default: setdown
+            when the case gives ``waterplane_area_m2``, else geometric; the CLI's rule).
         platform: deprecated alias of ``case`` (DeprecationWarning).
 
     Raises:
@@ -564,7 +565,7 @@ def forced(
     peaks: int = 3,
     ignore_damping: bool = False,
     case: _Optional[_PlatformLike] = None,
-    tendon: str = "paper",
+    tendon: _Optional[str] = None,
     platform: _Optional[_PlatformLike] = None,
 ) -> Run:
     """Forced vibration x'' + 2 zeta wn x' + wn^2 x + eps x^3 = f cos(W t) from (x0, v0) by every
@@ -689,7 +690,7 @@ def rainflow(series: _ArrayLike, residue: str = "half") -> Cycles:
 
 
 def sn_curve(name: str, thickness_mm: _Optional[float] = None) -> SnCurve:
-    """An S-N curve by name (the CLI's ``sn --curve``): ``DNV-RP-C203:2016:<detail>:<air|
+    """An S-N curve by name (the CLI's ``sn --sn``): ``DNV-RP-C203:2016:<detail>:<air|
     seawater-cp|free-corrosion>``, or custom ``m=3,log_a=12.164`` or
     ``m1=..,log_a1=..,m2=..,log_a2=..,n_switch=..``; ``thickness_mm`` [mm] applies the
     thickness correction (t / t_ref)^k above t_ref. Stress ranges in MPa.
@@ -919,7 +920,7 @@ def response(
     floquet_check: bool = True,
     sweep: bool = False,
     case: _Optional[_PlatformLike] = None,
-    tendon: str = "paper",
+    tendon: _Optional[str] = None,
     platform: _Optional[_PlatformLike] = None,
 ) -> FrequencyResponse:
     """The steady-state frequency-response curve of x'' + 2 zeta wn x' + g(x) = f cos(W t) by
@@ -989,7 +990,7 @@ def response(
         floquet_check=_check.boolean("floquet_check", floquet_check),
         sweep=_check.boolean("sweep", sweep),
         platform=_platform(case),
-        tendon=_check.string("tendon", tendon, TENDON_MODELS),
+        tendon=_check.opt_string("tendon", tendon, TENDON_MODELS),
     )
     arrays: _Dict[str, _Any] = {
         k: _frozen(d.pop(k))

@@ -54,7 +54,7 @@ def free(
     peaks: int = 3,
     ignore_damping: bool = False,
     platform: Optional[Platform] = None,
-    tendon: str = "paper",
+    tendon: Optional[str] = None,
 ) -> Dict[str, Any]: ...
 def forced(
     *,
@@ -77,7 +77,7 @@ def forced(
     peaks: int = 3,
     ignore_damping: bool = False,
     platform: Optional[Platform] = None,
-    tendon: str = "paper",
+    tendon: Optional[str] = None,
 ) -> Dict[str, Any]: ...
 
 @final
@@ -174,7 +174,7 @@ def response(
     floquet_check: bool = True,
     sweep: bool = False,
     platform: Optional[Platform] = None,
-    tendon: str = "paper",
+    tendon: Optional[str] = None,
 ) -> Dict[str, Any]: ...
 def loads(platform: Platform, *, omega: float, amplitude: float) -> Dict[str, Any]: ...
 def sea(
@@ -257,7 +257,7 @@ def assess(
 def fatigue(
     platform: Platform,
     *,
-    tendon: str = "setdown",
+    tendon: Optional[str] = None,
     hs: Optional[float] = None,
     tp: Optional[float] = None,
     scatter: Optional[List[Tuple[float, float, float]]] = None,
@@ -273,7 +273,7 @@ def fatigue_sea_state(
     platform: Platform,
     index: int,
     *,
-    tendon: str = "setdown",
+    tendon: Optional[str] = None,
     hs: Optional[float] = None,
     tp: Optional[float] = None,
     scatter: Optional[List[Tuple[float, float, float]]] = None,
@@ -288,7 +288,7 @@ def fatigue_combine(
     platform: Platform,
     tasks: List[Dict[str, Any]],
     *,
-    tendon: str = "setdown",
+    tendon: Optional[str] = None,
     hs: Optional[float] = None,
     tp: Optional[float] = None,
     scatter: Optional[List[Tuple[float, float, float]]] = None,
