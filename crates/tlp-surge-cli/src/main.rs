@@ -58,7 +58,7 @@ fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(err) => {
             let code = exit_code(&err);
-            eprintln!("error: {err:#}");
+            eprintln!("error: {}", message(&err));
             ExitCode::from(code)
         }
     }
@@ -85,6 +85,24 @@ fn invalid_value_message(e: &clap::Error) -> Option<String> {
         return None;
     }
     Some(format!("invalid {flag} = {value}: {why}"))
+}
+
+/// The error and its causes, joined by ": " as `{:#}` does, without a cause whose text the
+/// message already holds: a library error whose `Display` includes its `source()` (a case
+/// file's location wrapper, say) would otherwise print its reason twice.
+fn message(err: &anyhow::Error) -> String {
+    let mut text = String::new();
+    for cause in err.chain() {
+        let part = cause.to_string();
+        if text.contains(&part) {
+            continue;
+        }
+        if !text.is_empty() {
+            text.push_str(": ");
+        }
+        text.push_str(&part);
+    }
+    text
 }
 
 /// 2 when the error chain holds a usage error or a library error caused by invalid input,

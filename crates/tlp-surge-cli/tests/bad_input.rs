@@ -501,3 +501,31 @@ fn issue17_items5_6_huge_stiffness_and_column_counts_are_refused() {
         &["2001 [hydro] columns", "50000000"],
     );
 }
+
+/// A refusal says its reason once: `fatigue` printed a case file's refusal twice
+/// ("ea.toml:26:1: invalid ea_n = 1e300: ... overflow: invalid ea_n = 1e300: ... overflow"),
+/// the location wrapper's text and then its source again, where every other command printed
+/// it once. Every command that reads a surge case, with the same bad case.
+#[test]
+fn a_case_files_refusal_is_said_once_by_every_command() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(PLATFORM).unwrap();
+    let p = dir.path().join("ea.toml");
+    std::fs::write(&p, text.replace("ea_n = 1.5e9", "ea_n = 1e300")).unwrap();
+    let p = p.to_str().unwrap();
+    for args in [
+        vec!["fatigue", "--case", p, "--seeds", "1", "--duration", "60"],
+        vec!["sea", "--case", p, "--duration", "60"],
+        vec!["extremes", "--case", p],
+        vec!["assess", "--case", p],
+        vec!["loads", "--case", p, "--omega", "1", "--amplitude", "1"],
+        vec!["platform", p],
+    ] {
+        let err = refused(&args, &["invalid ea_n = 1e300"]);
+        assert_eq!(
+            err.matches("invalid ea_n").count(),
+            1,
+            "{args:?}: the reason is repeated: {err}"
+        );
+    }
+}

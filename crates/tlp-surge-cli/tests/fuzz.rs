@@ -35,6 +35,10 @@ const PLANAR: &str = concat!(
 );
 
 static RUNS: AtomicUsize = AtomicUsize::new(0);
+/// Runs that took longer than [`SLOW`] (each is printed with its arguments).
+static SLOW_RUNS: AtomicUsize = AtomicUsize::new(0);
+/// A run longer than this is counted and printed (the "30 s without progress").
+const SLOW: Duration = Duration::from_secs(30);
 /// Runs by exit status 0, 1, 2.
 static CODES: [AtomicUsize; 3] = [
     AtomicUsize::new(0),
@@ -44,11 +48,12 @@ static CODES: [AtomicUsize; 3] = [
 
 fn tally() -> String {
     format!(
-        "{} runs (exit 0: {}, exit 1: {}, exit 2: {})",
+        "{} runs (exit 0: {}, exit 1: {}, exit 2: {}; longer than {SLOW:?}: {})",
         RUNS.load(Ordering::Relaxed),
         CODES[0].load(Ordering::Relaxed),
         CODES[1].load(Ordering::Relaxed),
-        CODES[2].load(Ordering::Relaxed)
+        CODES[2].load(Ordering::Relaxed),
+        SLOW_RUNS.load(Ordering::Relaxed)
     )
 }
 
@@ -285,17 +290,32 @@ fn command_line() -> impl Strategy<Value = Vec<String>> {
     prop_oneof![1 => frequency, 1 => platform, 2 => free, 2 => forced, 1 => fatigue]
 }
 
+/// A message that ends by saying again what came just before it (`X: Y` where X ends with Y):
+/// an error's cause printed after an error whose text already holds it.
+fn repeats_its_reason(body: &str) -> bool {
+    body.match_indices(": ").any(|(i, _)| {
+        let tail = &body[i + 2..];
+        tail.len() >= 20 && body[..i].ends_with(tail)
+    })
+}
+
 /// Runs one command line and checks the invariants of the module documentation.
 fn check(args: &[String]) -> Result<(), TestCaseError> {
     if (RUNS.fetch_add(1, Ordering::Relaxed) + 1) % 500 == 0 {
         eprintln!("fuzz: {}", tally());
     }
+    let start = std::time::Instant::now();
     let out = Command::cargo_bin("tlp-surge")
         .unwrap()
         .args(args)
         .timeout(TIMEOUT)
         .output()
         .unwrap();
+    let took = start.elapsed();
+    if took > SLOW {
+        SLOW_RUNS.fetch_add(1, Ordering::Relaxed);
+        eprintln!("fuzz: slow run ({took:.1?}): {args:?}");
+    }
     let stdout = String::from_utf8_lossy(&out.stdout);
     let stderr = String::from_utf8_lossy(&out.stderr);
     let code = out.status.code();
@@ -320,6 +340,10 @@ fn check(args: &[String]) -> Result<(), TestCaseError> {
         prop_assert!(
             !body.ends_with(':'),
             "{args:?}: message ends in ':' {stderr:?}"
+        );
+        prop_assert!(
+            !repeats_its_reason(body),
+            "{args:?}: message says its reason twice {stderr:?}"
         );
     } else {
         for token in stdout.split(|c: char| !(c.is_alphanumeric() || c == '-')) {
