@@ -956,7 +956,15 @@ fn jiao_moan_against_rainflow_on_a_bimodal_spectrum() {
         nb / td,
         se / td
     );
-    // Jiao-Moan is far closer than narrow band on such spectra and errs on the safe side.
-    assert!(jm / td > 0.98 && jm / td < 1.10, "{}", jm / td);
+    // Jiao-Moan is far closer than narrow band on such spectra and errs on the safe side:
+    // measured JM / rainflow = 1.0030 (standard error 0.0015), so the band is 1 % above
+    // rainflow plus three standard errors of the rainflow mean either side (was 0.98-1.10,
+    // which a JM 9 % off would have passed).
+    let band = 3.0 * se / td;
+    assert!(
+        jm / td > 1.0 - band && jm / td < 1.01 + band,
+        "{} (band {band})",
+        jm / td
+    );
     assert!((jm / td - 1.0).abs() < (nb / td - 1.0).abs());
 }
