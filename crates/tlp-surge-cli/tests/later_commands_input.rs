@@ -106,8 +106,32 @@ fn inputs_beyond_any_sea_are_refused_not_failed() {
             "--duration",
             "300",
         ],
-        "(0, 100] m",
+        "[1e-6, 100] m",
     );
+    // A vanishing Hs: the spectrum's moments underflow (1e-160 was refused as "invalid
+    // omega_max", 1e-300 as "record.tz_discrete cannot be computed", "invalid m0 = 0" in
+    // `extremes`, and `rao` printed zeros); refused naming hs and its range in every command.
+    for args in [
+        vec!["sea", "--case", c, "--hs", "1e-300", "--duration", "300"],
+        vec!["sea", "--case", c, "--hs", "1e-160", "--duration", "300"],
+        vec!["extremes", "--case", c, "--hs", "1e-300"],
+        vec![
+            "fatigue",
+            "--case",
+            c,
+            "--hs",
+            "1e-300",
+            "--seeds",
+            "1",
+            "--duration",
+            "300",
+        ],
+        vec!["rao", "--case", planar, "--hs", "1e-300"],
+        vec!["extremes", "--case", planar, "--hs", "9e-7"],
+    ] {
+        refused(&args, "invalid hs = ");
+        refused(&args, "[1e-6, 100] m");
+    }
     refused(
         &[
             "rao", "--case", planar, "--from", "0.4", "--to", "1e308", "--points", "10",

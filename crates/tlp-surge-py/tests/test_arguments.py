@@ -341,7 +341,7 @@ def test_messages_use_python_keywords_not_cli_flags() -> None:
     "call,pattern",
     [
         (lambda: tlp_surge.loads(P, omega=0.6, amplitude=1e300), r"invalid amplitude = 1e\+?300: must be a wave amplitude > 0 m and at most the water depth"),
-        (lambda: tlp_surge.sea(P, hs=1e-300, duration=60.0, dt=0.5, response=False), r"is nan for hs = 1e-300"),
+        (lambda: tlp_surge.sea(P, hs=1e-300, duration=60.0, dt=0.5, response=False), r"invalid hs = 1e-300: must be a significant wave height in \[1e-6, 100\] m"),
         (lambda: CURVE.cycles(0), r"invalid stress = 0: must be a finite stress range > 0 MPa"),
         (lambda: CURVE.cycles(1e-300), r"stress range S = 1e-300 MPa .*N overflows f64; S must be > "),
         (lambda: CURVE.cycles([10.0, 0.0]), r"invalid stress = 0"),

@@ -154,19 +154,26 @@ const LOW_END: f64 = 0.25;
 /// (about 20 m); above it the loads and responses overflow rather than mean anything.
 pub const MAX_HS_M: f64 = 100.0;
 
+/// Smallest significant wave height a spectrum accepts [m]: a micrometre, far below any sea
+/// (the calm-sea tests use 1 mm); from about 1e-150 m the spectrum's moments (m0 = Hs²/16)
+/// underflow and the record's statistics, the extremes' m0 and the frequency cutoff come out
+/// 0 or NaN and were refused naming them instead of `hs`.
+pub const MIN_HS_M: f64 = 1e-6;
+
 impl Spectrum {
     /// Validates the parameters and computes the moments m0..m3.
     ///
     /// # Errors
-    /// [`SeaError::Invalid`] naming `hs` (finite > 0 m), `tp` (finite > 0 s) or `gamma`
+    /// [`SeaError::Invalid`] naming `hs` (finite, in [[`MIN_HS_M`], [`MAX_HS_M`]] m), `tp` (finite > 0 s) or `gamma`
     /// (finite, 1 ≤ γ ≤ 20).
     pub fn new(spec: SpectrumSpec) -> Result<Spectrum, SeaError> {
         let hs = positive("hs", spec.hs_m, "a finite number > 0 m")?;
-        if hs > MAX_HS_M {
+        if !(MIN_HS_M..=MAX_HS_M).contains(&hs) {
             return Err(crate::validate::InvalidParameter::new(
                 "hs",
                 hs,
-                "a significant wave height in (0, 100] m (the largest measured are about 20 m)",
+                "a significant wave height in [1e-6, 100] m (the largest measured are about 20 \
+                 m; below a micrometre no sea is meant and the spectrum underflows)",
             )
             .into());
         }
