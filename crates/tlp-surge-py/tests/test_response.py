@@ -150,6 +150,11 @@ def test_sweeps_mirror_the_cli(cli) -> None:
         (dict(omega_to=float("inf")), r"invalid omega_to = inf"),
         (dict(force=float("nan")), r"invalid force = NaN"),
         (dict(zeta=1.0), r"invalid zeta = 1"),
+        # Issue 17 item 8: outside [wn / 100, 100 wn] the method cannot be meant; wn = 2**64
+        # over the default 0.5-3.5 rad/s ran for minutes before the library checked it.
+        (dict(wn=2.0**64), r"invalid omega_from = 0.5: must be >= wn / 100 = 1.8446744073709552e17 rad/s"),
+        (dict(wn=1e6, omega_from=1.6, omega_to=2.5), r"invalid omega_from = 1.6: must be >= wn / 100"),
+        (dict(omega_to=1e3), r"invalid omega_to = 1000: must be <= 100 wn = 100 rad/s"),
     ],
 )
 def test_response_usage_errors_are_value_errors(kwargs: dict, pattern: str) -> None:

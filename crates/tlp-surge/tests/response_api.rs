@@ -736,3 +736,37 @@ fn hill_with_all_harmonics_catches_the_symmetry_breaking_of_an_odd_orbit() {
     let e = symmetry_error(State { x: end.x, v: end.v });
     assert!(e > 0.05, "{e}");
 }
+
+/// Issue 17 item 8: the method's range, [wn / 100, 100 wn], is checked by the library before
+/// any work, not by the CLI alone. `response(wn=2**64)` in Python (over the default 0.5-3.5
+/// rad/s, far below wn / 100) ran for minutes with nothing shown; a range far above 100 wn
+/// stepped through the inertia-dominated tail.
+#[test]
+fn frequency_range_outside_the_method_is_refused_before_any_work() {
+    let start = std::time::Instant::now();
+    for (wn, range, needle) in [
+        (
+            2f64.powi(64),
+            (0.5, 3.5),
+            "invalid --from = 0.5: must be >= wn / 100 = 1.8446744073709552e17 rad/s",
+        ),
+        (
+            1e6,
+            (1.6, 2.5),
+            "invalid --from = 1.6: must be >= wn / 100 = 10000 rad/s",
+        ),
+        (
+            1.0,
+            (0.5, 1e3),
+            "invalid --to = 1000: must be <= 100 wn = 100 rad/s",
+        ),
+    ] {
+        let d = Duffing::new(DuffingParams::forced(wn, 0.5, 1.0, 1.0).with_zeta(0.05)).unwrap();
+        let osc = Oscillator::from_duffing(&d);
+        let e = frequency_response(&osc, &FrcConfig::new(range.0, range.1)).unwrap_err();
+        assert!(e.is_usage(), "{e}");
+        assert!(matches!(e, ResponseError::OutsideRange { .. }), "{e}");
+        assert!(e.to_string().starts_with(needle), "{e} vs {needle}");
+    }
+    assert!(start.elapsed().as_secs_f64() < 1.0, "{:?}", start.elapsed());
+}

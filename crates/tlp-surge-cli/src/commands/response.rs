@@ -197,38 +197,13 @@ fn validate(a: &ResponseArgs) -> Result<Request> {
             )
         }
     };
-    // The method's range: harmonic balance with at most 99 harmonics resolves the
-    // superharmonic resonances W = wn / k for k <= H only, so below wn / 100 it cannot be
-    // meant; far above the linear frequency (100 wn) the response is the inertia-dominated
-    // tail, where continuation takes steps without end.
+    // The method's range (wn / 100 to 100 wn), before any work.
     let wn_linear = match &source {
         Source::Normalised(d) => d.wn(),
         Source::Case { restoring, .. } => restoring.tangent(0.0).sqrt(),
     };
     if !a.backbone_only {
-        let (lo, hi) = (wn_linear / 100.0, 100.0 * wn_linear);
-        if omega0 < lo {
-            return Err(UsageError(format!(
-                "invalid --from = {}: must be >= wn / 100 = {} rad/s (wn = {} rad/s, the linear \
-                 natural frequency): harmonic balance with H <= 99 harmonics is valid from \
-                 wn / 100 to 100 wn",
-                crate::numeric::show(omega0),
-                crate::numeric::show(lo),
-                crate::numeric::show(wn_linear)
-            ))
-            .into());
-        }
-        if omega1 > hi {
-            return Err(UsageError(format!(
-                "invalid --to = {}: must be <= 100 wn = {} rad/s (wn = {} rad/s, the linear \
-                 natural frequency): harmonic balance with H <= 99 harmonics is valid from \
-                 wn / 100 to 100 wn",
-                crate::numeric::show(omega1),
-                crate::numeric::show(hi),
-                crate::numeric::show(wn_linear)
-            ))
-            .into());
-        }
+        tlp_surge::response::check_frequency_range(wn_linear, omega0, omega1).map_err(lib_error)?;
     }
     let force = match &source {
         Source::Normalised(d) => d.force(),

@@ -420,6 +420,7 @@ pub fn frequency_response<R: RestoringForce + Clone>(
     config: &FrcConfig,
 ) -> Result<FrequencyResponse, ResponseError> {
     config.validate()?;
+    super::check_frequency_range(osc.wn, config.omega0, config.omega1)?;
     if osc.force == 0.0 {
         return Err(
             InvalidParameter::new("force", 0.0, "non-zero for a frequency-response curve").into(),

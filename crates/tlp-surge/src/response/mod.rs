@@ -117,6 +117,28 @@ pub enum ResponseError {
     /// A parameter outside its valid range.
     #[error(transparent)]
     Invalid(#[from] InvalidParameter),
+    /// A frequency range outside the one harmonic balance can mean ([`check_frequency_range`]):
+    /// `flag` is `--from` or `--to` (Python spells them `omega_from`, `omega_to`).
+    #[error(
+        "invalid {flag} = {}: must be {relation} = {} rad/s (wn = {} rad/s, the linear \
+         natural frequency): harmonic balance with H <= 99 harmonics is valid from wn / 100 to \
+         100 wn",
+        crate::validate::display_value(*value),
+        crate::validate::display_value(*bound),
+        crate::validate::display_value(*wn)
+    )]
+    OutsideRange {
+        /// `--from` or `--to`.
+        flag: &'static str,
+        /// The frequency given [rad/s].
+        value: f64,
+        /// `>= wn / 100` or `<= 100 wn`.
+        relation: &'static str,
+        /// The bound [rad/s].
+        bound: f64,
+        /// The linear natural frequency [rad/s].
+        wn: f64,
+    },
     /// Newton's method did not converge at a point the analysis cannot do without.
     #[error("harmonic balance did not converge at W = {omega} rad/s ({what})")]
     NoConvergence {
@@ -169,6 +191,45 @@ pub enum ResponseError {
     Integrate(crate::solve::integrate::IntegrateError),
 }
 
+/// The method's range: harmonic balance with at most 99 harmonics resolves the superharmonic
+/// resonances W = wn / k for k <= H only, so below wn / 100 a curve cannot be meant; far above
+/// the linear frequency (100 wn) the response is the inertia-dominated tail, where the
+/// continuation takes steps without end (`response(wn=2**64)` over the default 0.5-3.5 rad/s
+/// ran for minutes). Checked by [`frequency_response`] before any work, and by the CLI.
+///
+/// ```
+/// use tlp_surge::response::check_frequency_range;
+/// assert!(check_frequency_range(1.0, 0.01, 100.0).is_ok());
+/// let e = check_frequency_range(1e6, 1.6, 2.5).unwrap_err();
+/// assert!(e.is_usage());
+/// assert!(e.to_string().starts_with("invalid --from = 1.6: must be >= wn / 100 = 10000 rad/s"));
+/// ```
+///
+/// # Errors
+/// [`ResponseError::OutsideRange`] naming the end outside [wn / 100, 100 wn].
+pub fn check_frequency_range(wn: f64, omega0: f64, omega1: f64) -> Result<(), ResponseError> {
+    let (lo, hi) = (wn / 100.0, 100.0 * wn);
+    if omega0 < lo {
+        return Err(ResponseError::OutsideRange {
+            flag: "--from",
+            value: omega0,
+            relation: ">= wn / 100",
+            bound: lo,
+            wn,
+        });
+    }
+    if omega1 > hi {
+        return Err(ResponseError::OutsideRange {
+            flag: "--to",
+            value: omega1,
+            relation: "<= 100 wn",
+            bound: hi,
+            wn,
+        });
+    }
+    Ok(())
+}
+
 impl From<crate::solve::integrate::IntegrateError> for ResponseError {
     fn from(e: crate::solve::integrate::IntegrateError) -> Self {
         ResponseError::Integrate(e)
@@ -191,7 +252,7 @@ impl ResponseError {
     pub fn is_usage(&self) -> bool {
         use crate::solve::integrate::IntegrateError;
         match self {
-            ResponseError::Invalid(_) => true,
+            ResponseError::Invalid(_) | ResponseError::OutsideRange { .. } => true,
             ResponseError::Integrate(i) => matches!(
                 i,
                 IntegrateError::Invalid(_) | IntegrateError::SymplecticNeedsUndamped
