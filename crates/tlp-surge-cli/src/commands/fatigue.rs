@@ -399,6 +399,14 @@ fn place_shard(tmp: &Path, file: &Path, text: &str, overwrite: bool) -> Result<(
         return std::fs::rename(tmp, file)
             .with_context(|| format!("renaming {} into {}", tmp.display(), file.display()));
     }
+    create_from(tmp, file, text)
+}
+
+/// Puts the written `tmp` (holding `text`) at `file` only if nothing is there, in one step: a
+/// hard link (which fails if anything, a dangling link included, appeared since the check),
+/// else an exclusive create (O_EXCL) on file systems without hard links. Something at `file`
+/// is refused and left as it is.
+fn create_from(tmp: &Path, file: &Path, text: &str) -> Result<()> {
     match std::fs::hard_link(tmp, file) {
         Ok(()) => Ok(()),
         Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => Err(usage(format!(
@@ -663,4 +671,43 @@ fn run_merge(m: MergeArgs) -> Result<()> {
     }
     print_tables(&result, core_seconds);
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Issue 17 item 2: of two runs writing the same shard, the one that finishes second is
+    /// refused and the first one's file is kept, even when the target appears between the
+    /// check and the commit (a rename there replaced it: one result lost, both runs exit 0).
+    #[test]
+    fn a_shard_file_that_appeared_meanwhile_is_never_replaced() {
+        let dir = tempfile::tempdir().unwrap();
+        let file = dir.path().join("shard-0-of-2.json");
+        let tmp = dir.path().join(".shard-0-of-2.json.tmp");
+        std::fs::write(&tmp, "second").unwrap();
+        std::fs::write(&file, "first").unwrap();
+        let e = create_from(&tmp, &file, "second").unwrap_err();
+        assert!(e.downcast_ref::<UsageError>().is_some(), "{e:#}");
+        assert!(
+            format!("{e:#}").contains("written by another run meanwhile"),
+            "{e:#}"
+        );
+        assert_eq!(std::fs::read_to_string(&file).unwrap(), "first");
+        // A dangling link that appeared meanwhile is kept too.
+        #[cfg(unix)]
+        {
+            std::fs::remove_file(&file).unwrap();
+            std::os::unix::fs::symlink(dir.path().join("nowhere"), &file).unwrap();
+            assert!(create_from(&tmp, &file, "second").is_err());
+            assert!(std::fs::symlink_metadata(&file)
+                .unwrap()
+                .file_type()
+                .is_symlink());
+            std::fs::remove_file(&file).unwrap();
+        }
+        // Nothing there: created with the content.
+        create_from(&tmp, &file, "second").unwrap();
+        assert_eq!(std::fs::read_to_string(&file).unwrap(), "second");
+    }
 }
