@@ -157,3 +157,46 @@ fn inputs_beyond_any_sea_are_refused_not_failed() {
         "invalid hs",
     );
 }
+
+/// Found by the big fuzz run: a three-row PSD whose irregularity is 1 - 1e-16 gives finite R
+/// but D1 = 0 and Q = .../D1 not finite; `damage` marked Dirlik not computable with "(NaN)
+/// ... scale the PSD down" (wrong advice for m0 = 1.1 MPa², and a NaN in an exit-0 document).
+/// Any non-finite Dirlik parameter is the single-frequency case, said in words.
+#[test]
+fn damage_names_the_single_frequency_case_and_prints_no_nan() {
+    let dir = tempfile::tempdir().unwrap();
+    let psd = dir.path().join("psd.csv");
+    std::fs::write(
+        &psd,
+        "0.000000001,-0e0\n0.21447392036964794,2.196853187834421\n1.0006956137143075,1e-300\n",
+    )
+    .unwrap();
+    let out = Command::cargo_bin("tlp-surge")
+        .unwrap()
+        .args(["damage", "--psd"])
+        .arg(&psd)
+        .args([
+            "--sn",
+            "DNV-RP-C203:2016:D:air",
+            "--duration",
+            "3600",
+            "--json",
+        ])
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let doc: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    let why = doc["not_computable"]["dirlik"].as_str().unwrap();
+    assert!(why.contains("single-frequency spectrum"), "{why}");
+    assert!(
+        !stdout.contains("NaN") && !stdout.contains("scale the PSD down"),
+        "{stdout}"
+    );
+    assert!(doc["damage"]["narrow_band"].as_f64().unwrap() > 0.0);
+}

@@ -338,7 +338,9 @@ pub fn run_damage(a: DamageArgs) -> Result<()> {
         if v.is_finite() {
             damage.insert(name.into(), json!(v));
         } else {
-            let why = if name == "dirlik" && !dirlik.r.is_finite() {
+            // Dirlik's parameters themselves not finite (any of them: Q = .../D1 with D1 = 0
+            // for gamma = 1 - 1e-16 while R stays finite) is the single-frequency case.
+            let why = if name == "dirlik" && !dirlik.is_finite() {
                 format!(
                     "Dirlik's parameters are not finite for this spectrum (gamma = {}, x_m = \
                      {}): a (nearly) single-frequency spectrum, for which the narrow-band \
@@ -348,8 +350,13 @@ pub fn run_damage(a: DamageArgs) -> Result<()> {
                 )
             } else {
                 format!(
-                    "the damage is not a finite number in floating point ({v}) for this PSD \
-                     (m0 = {} MPa^2) and curve: scale the PSD down",
+                    "the damage {} in floating point for this PSD (m0 = {} MPa^2) and curve: \
+                     scale the PSD down",
+                    if v.is_nan() {
+                        "is undefined (0/0 or inf - inf)"
+                    } else {
+                        "overflows"
+                    },
                     crate::numeric::show(m.m0)
                 )
             };

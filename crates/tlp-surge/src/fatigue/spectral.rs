@@ -371,16 +371,21 @@ pub struct DirlikParameters {
 }
 
 impl DirlikParameters {
+    /// Whether every parameter (D1, D2, D3, Q, R) is a finite number: not so for a (nearly)
+    /// single-frequency spectrum, where D1 or the denominator of R vanishes.
+    pub fn is_finite(&self) -> bool {
+        [self.d1, self.d2, self.d3, self.q, self.r]
+            .iter()
+            .all(|x| x.is_finite())
+    }
+
     /// Where the spectrum is outside the validity of Dirlik's formula, in words: his fit was
     /// made on spectra for which 0 < R < 1, D1, D2, D3 >= 0 and Q > 0 (then p(Z) is a
     /// probability density). Empty when inside.
     pub fn warnings(&self) -> Vec<String> {
         let mut w = Vec::new();
         let v = |x: f64| crate::validate::display_rounded(x, 4);
-        if [self.d1, self.d2, self.d3, self.q, self.r]
-            .iter()
-            .any(|x| !x.is_finite())
-        {
+        if !self.is_finite() {
             w.push(format!(
                 "Dirlik's parameters are not finite numbers for this spectrum (gamma = {}, \
                  x_m = {}): a (nearly) single-frequency spectrum; use the narrow-band result",
