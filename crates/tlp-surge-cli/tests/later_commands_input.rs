@@ -132,6 +132,35 @@ fn inputs_beyond_any_sea_are_refused_not_failed() {
         refused(&args, "invalid hs = ");
         refused(&args, "[1e-6, 100] m");
     }
+    // A Tp outside any sea (found by the big fuzz run): 5e-324 s failed in the planar study as
+    // "the stiffness matrix is singular" and 9e-288 s in `rao` as "invalid omega = 2.3e287"
+    // (both exit 1, their numbers in 300 digits); 1e300 s gave "invalid m0 = 0" and `rao`
+    // printed a response. Refused naming tp and its range.
+    for tp in ["5e-324", "9.235275557313929e-288", "0.4", "1e300"] {
+        for args in [
+            vec!["rao", "--case", planar, "--hs", "7.7", "--tp", tp],
+            vec![
+                "fatigue",
+                "--case",
+                planar,
+                "--model",
+                "planar",
+                "--hs",
+                "17.6",
+                "--tp",
+                tp,
+                "--seeds",
+                "1",
+                "--duration",
+                "300",
+            ],
+            vec!["extremes", "--case", c, "--tp", tp],
+            vec!["sea", "--case", c, "--tp", tp, "--duration", "300"],
+        ] {
+            refused(&args, "invalid tp = ");
+            refused(&args, "[0.5, 100] s");
+        }
+    }
     refused(
         &[
             "rao", "--case", planar, "--from", "0.4", "--to", "1e308", "--points", "10",

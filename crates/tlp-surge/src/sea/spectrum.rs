@@ -160,11 +160,17 @@ pub const MAX_HS_M: f64 = 100.0;
 /// 0 or NaN and were refused naming them instead of `hs`.
 pub const MIN_HS_M: f64 = 1e-6;
 
+/// Range of peak periods a spectrum accepts [s]: ocean waves have 1-30 s. Outside it the
+/// spectral peak 2 pi / Tp leaves every frequency grid: a Tp of 5e-324 or 9e-288 s failed as
+/// "the stiffness matrix is singular" or "invalid omega = 2.3e287" (exit 1), 1e300 s as
+/// "invalid m0 = 0", and `rao` printed a response to no sea.
+pub const TP_RANGE_S: (f64, f64) = (0.5, 100.0);
+
 impl Spectrum {
     /// Validates the parameters and computes the moments m0..m3.
     ///
     /// # Errors
-    /// [`SeaError::Invalid`] naming `hs` (finite, in [[`MIN_HS_M`], [`MAX_HS_M`]] m), `tp` (finite > 0 s) or `gamma`
+    /// [`SeaError::Invalid`] naming `hs` (finite, in [[`MIN_HS_M`], [`MAX_HS_M`]] m), `tp` (in [`TP_RANGE_S`]) or `gamma`
     /// (finite, 1 ≤ γ ≤ 20).
     pub fn new(spec: SpectrumSpec) -> Result<Spectrum, SeaError> {
         let hs = positive("hs", spec.hs_m, "a finite number > 0 m")?;
@@ -178,6 +184,14 @@ impl Spectrum {
             .into());
         }
         let tp = positive("tp", spec.tp_s, "a finite number > 0 s")?;
+        if !(TP_RANGE_S.0..=TP_RANGE_S.1).contains(&tp) {
+            return Err(InvalidParameter::new(
+                "tp",
+                tp,
+                "a peak period in [0.5, 100] s (ocean waves have 1-30 s)",
+            )
+            .into());
+        }
         let gamma = match spec.kind {
             SpectrumKind::Pm => 1.0,
             SpectrumKind::Jonswap => match spec.gamma {
