@@ -229,3 +229,36 @@ fn damage_names_the_single_frequency_case_and_prints_no_nan() {
     );
     assert!(doc["damage"]["narrow_band"].as_f64().unwrap() > 0.0);
 }
+
+/// Found by the big fuzz run: a planar case with `water_depth_m = 1e308` made `rao` fail
+/// (exit 1) with the false "invalid omega = 1.66: must be a finite number > 0 rad/s" (omega^2
+/// h / g overflowed in the wavenumber). The depth is refused where it is read, naming it.
+#[test]
+fn a_water_depth_beyond_any_ocean_is_refused_naming_it() {
+    let planar = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../cases/mit-nrel-5mw-tlp-planar.toml"
+    );
+    let text = std::fs::read_to_string(planar).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("deep.toml");
+    let deep = text.replacen("water_depth_m = 200.0", "water_depth_m = 1e308", 1);
+    assert_ne!(deep, text);
+    std::fs::write(&p, deep).unwrap();
+    let p = p.to_str().unwrap();
+    for args in [
+        vec![
+            "rao",
+            "--case",
+            p,
+            "--points",
+            "4",
+            "--linear-damping",
+            "0.02",
+        ],
+        vec!["modes", "--case", p],
+    ] {
+        refused(&args, "invalid water_depth_m = 1e308");
+        refused(&args, "(0, 1e5] m");
+    }
+}

@@ -38,10 +38,29 @@ impl Airy {
     /// Water depth h [m] and gravity g [m/s²].
     ///
     /// # Errors
-    /// [`SeaError::Invalid`] naming `water_depth_m` or `gravity_m_s2` when not finite and > 0.
+    /// [`SeaError::Invalid`] naming `water_depth_m` (in (0, 1e5] m: the deepest ocean is
+    /// 11 km) or `gravity_m_s2` (in [0.01, 100] m/s²). Beyond them ω² h / g overflows in
+    /// [`Airy::wavenumber`]: `water_depth_m = 1e308` made `rao` fail with the false
+    /// "invalid omega = 1.66: must be a finite number > 0 rad/s".
     pub fn new(depth_m: f64, gravity_m_s2: f64) -> Result<Self, SeaError> {
         positive("water_depth_m", depth_m, "a finite number > 0 m")?;
         positive("gravity_m_s2", gravity_m_s2, "a finite number > 0 m/s²")?;
+        if depth_m > 1e5 {
+            return Err(InvalidParameter::new(
+                "water_depth_m",
+                depth_m,
+                "a water depth in (0, 1e5] m (the deepest ocean is 11 km)",
+            )
+            .into());
+        }
+        if !(0.01..=100.0).contains(&gravity_m_s2) {
+            return Err(InvalidParameter::new(
+                "gravity_m_s2",
+                gravity_m_s2,
+                "a gravity in [0.01, 100] m/s² (9.81 on Earth)",
+            )
+            .into());
+        }
         Ok(Self {
             depth: depth_m,
             g: gravity_m_s2,
