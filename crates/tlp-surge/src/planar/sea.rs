@@ -28,6 +28,7 @@
 
 use super::linalg::{add, solve_adjugate, Mat3};
 use super::members::{kinematics, strip_drag};
+use super::potential::retardation::{Fit, State};
 use super::rao::{Damping, Linear};
 use super::{Planar, PlanarError};
 use crate::sea::{Components, DriftSynthesizer, Grid, SeaState, Stats, Transient};
@@ -84,8 +85,6 @@ impl NormalPlane {
         }
     }
 }
-
-use super::potential::retardation::{Fit, State};
 
 /// The relative kernel tolerance of the radiation-memory fit (of each kernel's peak).
 pub const MEMORY_TOLERANCE: f64 = 1e-3;
