@@ -190,15 +190,20 @@ proptest! {
 
     #[test]
     fn airy_accepts_positive_depth_and_gravity(depth in any_f64(), g in any_f64()) {
-        let depth_ok = depth.is_finite() && depth > 0.0;
-        let g_ok = g.is_finite() && g > 0.0;
+        // the order of the checks: both positive and finite, then depth <= 1e5 m, then
+        // gravity in [0.01, 100] m/s²
+        let depth_pos = depth.is_finite() && depth > 0.0;
+        let g_pos = g.is_finite() && g > 0.0;
+        let depth_ok = depth_pos && depth <= 1e5;
+        let g_ok = g_pos && (0.01..=100.0).contains(&g);
         match Airy::new(depth, g) {
             Ok(a) => {
                 prop_assert!(depth_ok && g_ok);
                 prop_assert!(same(a.depth(), depth) && same(a.gravity(), g));
             }
             Err(SeaError::Invalid(i)) => {
-                let (name, value) = if !depth_ok { ("water_depth_m", depth) } else { ("gravity_m_s2", g) };
+                let depth_first = !depth_pos || (g_pos && !depth_ok);
+                let (name, value) = if depth_first { ("water_depth_m", depth) } else { ("gravity_m_s2", g) };
                 prop_assert_eq!(i.name, name);
                 prop_assert!(same(i.value, value));
             }
