@@ -594,7 +594,8 @@ fn state_space_fit_against_the_convolution() {
             p.error
         );
     }
-    assert!(fit.passivity > -1e-3, "{}", fit.passivity);
+    // passivity enforced to a penalty's accuracy: -1.6e-6 measured, -6.4e-4 without it
+    assert!(fit.passivity > -1e-5, "{}", fit.passivity);
     // the radiation force of a velocity history: the states stepped by RK4 against the
     // trapezoidal convolution with the exact kernel (dt = 0.02 s over 80 s)
     let states = fit.state_list();

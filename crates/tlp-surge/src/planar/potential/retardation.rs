@@ -16,8 +16,13 @@
 //! at most 1024; the best fit and its error are kept otherwise). Each pole is one complex
 //! state, ż_r = (−σ + iω_r) z_r + q̇_j, with the force −(b_r Re z_r + c_r Im z_r) on DOF i:
 //! **stable** by construction (every pole has real part −σ < 0); **passivity** (B̂(ω) ≥ 0 on
-//! the diagonal) is not imposed but checked on a grid to 3 ω_N and reported as the smallest
-//! B̂_ii / max B_ii ([`Fit::passivity`]). The off-diagonal pairs use the symmetric part
+//! the diagonal) is pushed towards it on a grid of 2001 frequencies to 3 ω_N: where the plain
+//! fit is negative, weighted equations B̂ = 1e-6 max B join the least squares (an active set,
+//! `passive_solve`). The weights are a penalty, so the result is not exactly ≥ 0: on the
+//! shipped MIT/NREL data the smallest B̂_ii / max B_ii is −1.6e-6 (−6.4e-4 without the
+//! enforcement), reported as [`Fit::passivity`]. Stronger weights or a positive floor cost the
+//! kernel its 1e-3 accuracy (the heave kernel, tiny and near zero, stops converging).
+//! The off-diagonal pairs use the symmetric part
 //! (B_ij + B_ji)/2.
 //! The fitted model's own added mass follows from the Kramers-Kronig relation,
 //! Â(ω) − A(∞) = −(1/ω) ∫ K̂ sin ωt dt ([`Fit::transfer`]), which the time domain reproduces
@@ -185,6 +190,80 @@ fn solve_dense(mut a: Vec<Vec<f64>>, mut b: Vec<f64>) -> Option<Vec<f64>> {
     x.iter().all(|v| v.is_finite()).then_some(x)
 }
 
+/// The passivity grid: 2001 frequencies on [0, 2 `top`] [rad/s] (where [`Fit::passivity`] is
+/// checked).
+fn passivity_grid(top: f64) -> impl Iterator<Item = f64> {
+    (0..=2000).map(move |k| 2.0 * top * k as f64 / 2000.0)
+}
+
+/// The row a(ω) with B̂(ω) = a(ω) · (b, c) for the poles (`omega`, σ) ([`PairFit::transforms`]).
+fn damping_row(omega: &[f64], sigma: f64, w: f64) -> Vec<f64> {
+    let s2 = sigma * sigma;
+    let r = omega.len();
+    let mut a = vec![0.0; 2 * r];
+    for (k, wr) in omega.iter().enumerate() {
+        let (m, p) = (w - wr, w + wr);
+        let (lm, lp) = (1.0 / (s2 + m * m), 1.0 / (s2 + p * p));
+        a[k] = 0.5 * sigma * (lm + lp);
+        a[r + k] = 0.5 * (p * lp - m * lm);
+    }
+    a
+}
+
+/// The kernel least squares of a diagonal pair with passivity enforced: while the fitted B̂ is
+/// negative somewhere on the passivity grid, the frequencies where it is are added as heavily
+/// weighted equations B̂(ω) = 1e-6 max B (an active set that only grows), and the system is
+/// solved again (at most 40 rounds; the last solution otherwise). A diagonal damping that is
+/// positive keeps the memory from putting energy into the motion.
+fn passive_solve(
+    g: Vec<Vec<f64>>,
+    h: Vec<f64>,
+    omega: &[f64],
+    sigma: f64,
+    top: f64,
+    nodes: &[(f64, f64)],
+) -> Option<Vec<f64>> {
+    let bmax = nodes.iter().fold(0.0f64, |m, n| m.max(n.1));
+    let mut coef = solve_dense(g.clone(), h.clone())?;
+    if bmax <= 0.0 {
+        return Some(coef);
+    }
+    let n2 = h.len();
+    let trace: f64 = (0..n2).map(|a| g[a][a]).sum::<f64>() / n2 as f64;
+    let rows: Vec<(f64, Vec<f64>)> = passivity_grid(top)
+        .map(|w| (w, damping_row(omega, sigma, w)))
+        .collect();
+    let mut active = vec![false; rows.len()];
+    let (mut ga, mut ha) = (g, h);
+    for _ in 0..40 {
+        let mut added = false;
+        for (k, (_, a)) in rows.iter().enumerate() {
+            let b: f64 = a.iter().zip(&coef).map(|(x, y)| x * y).sum();
+            if b < 0.0 && !active[k] {
+                active[k] = true;
+                added = true;
+                let norm2: f64 = a.iter().map(|x| x * x).sum();
+                let weight = 1e4 * trace / norm2.max(f64::MIN_POSITIVE);
+                let target = 1e-6 * bmax;
+                for p in 0..n2 {
+                    if a[p] == 0.0 {
+                        continue;
+                    }
+                    ha[p] += weight * a[p] * target;
+                    for q in 0..n2 {
+                        ga[p][q] += weight * a[p] * a[q];
+                    }
+                }
+            }
+        }
+        if !added {
+            break;
+        }
+        coef = solve_dense(ga.clone(), ha.clone())?;
+    }
+    Some(coef)
+}
+
 fn fit_pair(pf: &PotentialFlow, i: usize, j: usize, tol: f64) -> PairFit {
     let nodes = damping_nodes(pf, i, j);
     let top = nodes[nodes.len() - 1].0;
@@ -227,7 +306,12 @@ fn fit_pair(pf: &PotentialFlow, i: usize, j: usize, tol: f64) -> PairFit {
             }
             g[a][a] += 1e-13 * trace / n2 as f64;
         }
-        if let Some(mut coef) = solve_dense(g, h) {
+        let solved = if i == j {
+            passive_solve(g, h, &omega, sigma, top, &nodes)
+        } else {
+            solve_dense(g, h)
+        };
+        if let Some(mut coef) = solved {
             let coef_sin = coef.split_off(r);
             let fit = PairFit {
                 i,
@@ -293,8 +377,7 @@ impl Fit {
                 continue;
             }
             let top = nodes[nodes.len() - 1].0;
-            for k in 0..=2000 {
-                let w = 2.0 * top * k as f64 / 2000.0;
+            for w in passivity_grid(top) {
                 passivity = passivity.min(p.transforms(w).0 / bmax);
             }
         }
