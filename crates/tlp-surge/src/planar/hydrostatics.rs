@@ -46,10 +46,12 @@ pub fn displaced(m: &Member, q: [f64; 3]) -> (f64, [f64; 2]) {
     if hi[2] <= 0.0 {
         return (area * len, [0.5 * (lo[0] + hi[0]), 0.5 * (lo[2] + hi[2])]);
     }
+    // (one division per quantity: this runs at every stage of the time-domain integration)
+    let inv_len = 1.0 / len;
     let e = [
-        (hi[0] - lo[0]) / len,
-        (hi[1] - lo[1]) / len,
-        (hi[2] - lo[2]) / len,
+        (hi[0] - lo[0]) * inv_len,
+        (hi[1] - lo[1]) * inv_len,
+        (hi[2] - lo[2]) * inv_len,
     ];
     let ls = -lo[2] / e[2];
     // unit vector across the axis, in the vertical plane through the axis, pointing up-slope
@@ -57,20 +59,20 @@ pub fn displaced(m: &Member, q: [f64; 3]) -> (f64, [f64; 2]) {
     let nn = (nz[0] * nz[0] + nz[1] * nz[1] + nz[2] * nz[2]).sqrt();
     let sin_phi = nn;
     let cos_phi = e[2];
-    let (zeta, xi) = if nn > 0.0 {
+    let (zeta, xi, nx, nzz) = if nn > 0.0 {
         let t = sin_phi / cos_phi;
-        let i = 0.25 * PI * m.radius_m().powi(4);
+        let r2 = m.radius_m() * m.radius_m();
+        let i = 0.25 * PI * r2 * r2;
+        let ti_over = t * i / (area * ls);
+        let inv_nn = 1.0 / nn;
         (
-            0.5 * ls + t * t * i / (2.0 * area * ls),
-            -t * i / (area * ls),
+            0.5 * ls + 0.5 * t * ti_over,
+            -ti_over,
+            nz[0] * inv_nn,
+            nz[2] * inv_nn,
         )
     } else {
-        (0.5 * ls, 0.0)
-    };
-    let (nx, nzz) = if nn > 0.0 {
-        (nz[0] / nn, nz[2] / nn)
-    } else {
-        (0.0, 0.0)
+        (0.5 * ls, 0.0, 0.0, 0.0)
     };
     (
         area * ls,
