@@ -22,8 +22,11 @@ pub fn solve_complex(a: [[Complex64; 3]; 3], b: [Complex64; 3]) -> Option<[Compl
     let mut m = a;
     let mut r = b;
     for col in 0..3 {
-        let p = (col..3).max_by(|&i, &j| m[i][col].norm().total_cmp(&m[j][col].norm()))?;
-        if m[p][col].norm() == 0.0 {
+        // the largest |m| by |m|² (no hypot: the RAO grids solve 20000 of these); entries of
+        // the planar model's matrices are far inside the range where |m|² neither under- nor
+        // overflows
+        let p = (col..3).max_by(|&i, &j| m[i][col].norm_sqr().total_cmp(&m[j][col].norm_sqr()))?;
+        if m[p][col].re == 0.0 && m[p][col].im == 0.0 {
             return None;
         }
         m.swap(col, p);
