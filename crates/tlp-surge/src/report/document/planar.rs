@@ -142,7 +142,6 @@ pub fn modes_document(run: &PlanarRun<'_>) -> Result<Value, DocError> {
         })
         .collect();
     let w = p.waterplane();
-    let extra = Vec::new();
     let mut doc = json!({
         "case": run.origin(),
         "dofs": ["surge", "heave", "pitch"],
@@ -169,7 +168,7 @@ pub fn modes_document(run: &PlanarRun<'_>) -> Result<Value, DocError> {
         "body": {"mass_kg": p.body().mass_kg, "cg_x_m": p.body().cg_x_m,
                  "cg_z_m": p.body().cg_z_m, "iyy_cg_kg_m2": p.body().iyy_cg_kg_m2},
         "linear_damping": matrix(p.linear_damping()),
-        "warnings": warnings(p, &extra),
+        "warnings": warnings(p, &[]),
     });
     if let (Some(pf), Some(it)) = (p.potential(), &iterated) {
         doc["hydro"] = json!("potential-flow");
