@@ -9,7 +9,7 @@ use numpy::PyReadonlyArray1;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use serde_json::Value;
-use tlp_surge::model::Case;
+use tlp_surge::case::Case;
 use tlp_surge::report::document::extremes::{
     contour_document, extremes_document, ContourRequest, DesignRequest, ExtremesRequest, FitSource,
     ModelSource,

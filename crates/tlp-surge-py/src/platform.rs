@@ -4,8 +4,9 @@ use crate::errors::{invalid, to_py};
 use numpy::{AllowTypeChange, PyArrayDyn, PyArrayLikeDyn, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyFloat, PyInt, PyTuple};
+use tlp_surge::case::Case;
 use tlp_surge::error::InvalidParameter;
-use tlp_surge::model::{Case, TendonModel, Tendons as CoreTendons};
+use tlp_surge::model::{TendonModel, Tendons as CoreTendons};
 
 /// A platform case file: the validated platform and its `[analysis]` settings.
 #[pyclass(frozen, module = "tlp_surge._native")]

@@ -15,7 +15,9 @@ use tlp_surge::sea::{
 
 /// The sea sections of a platform's case; every failure is the user's input (as the CLI).
 fn sea_case(p: &Platform) -> PyResult<SeaCase> {
-    SeaCase::from_case(p.case()).map_err(|e| invalid(format!("{}: {e}", p.origin())))
+    p.case()
+        .sea_case()
+        .map_err(|e| invalid(format!("{}: {e}", p.origin())))
 }
 
 fn stats<'py>(py: Python<'py>, s: &Stats) -> PyResult<Bound<'py, PyDict>> {
@@ -241,7 +243,7 @@ fn compute(
     s: tlp_surge::sea::SeaSettings,
     response: bool,
     origin: &str,
-    planar: Option<&tlp_surge::model::Case>,
+    planar: Option<&tlp_surge::case::Case>,
 ) -> Result<Computed, Failure> {
     let phases = s.phases.clone();
     let sea = s.sea_state()?;

@@ -74,7 +74,7 @@ fn study(
         None => std::thread::available_parallelism().map_or(1, |n| n.get()),
     };
     let study = LibStudy::new(
-        p.case(),
+        p.case().study_input(),
         StudySettings {
             origin: p.origin().to_string(),
             tendon: model,

@@ -49,7 +49,7 @@ fn bench(c: &mut Criterion) {
             )
         })
     });
-    let sc = SeaCase::from_case(&tlp_surge::samples::mit_nrel_case()).unwrap();
+    let sc = tlp_surge::samples::mit_nrel_case().sea_case().unwrap();
     let mut sim = sc
         .simulator(TendonModel::SetDown, |st| {
             st.duration_s = 10800.0;

@@ -5,8 +5,9 @@
 #![allow(missing_docs)]
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use tlp_surge::case::Case;
 use tlp_surge::eom::{State, SurgeEquation};
-use tlp_surge::model::{Case, TendonModel};
+use tlp_surge::model::TendonModel;
 use tlp_surge::samples;
 use tlp_surge::solve::hpm::free::HpmFree;
 use tlp_surge::solve::integrate::{integrate, IntegratorConfig, Method};

@@ -10,7 +10,9 @@ fn main() {
     let args: Vec<String> = std::env::args().collect();
     let what = args.get(1).map(String::as_str).unwrap_or("synthesis");
     let n: u64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(100);
-    let sc = SeaCase::from_case(&tlp_surge::samples::mit_nrel_case()).expect("shipped case");
+    let sc = tlp_surge::samples::mit_nrel_case()
+        .sea_case()
+        .expect("shipped case");
     match what {
         "synthesis" => {
             let sea = {

@@ -39,9 +39,12 @@ pub enum Error {
     /// Spectral analysis failed.
     #[error(transparent)]
     Spectral(#[from] crate::spectral::SpectralError),
-    /// Platform model or case file rejected.
+    /// Platform model rejected.
     #[error(transparent)]
     Model(#[from] crate::model::ModelError),
+    /// Case file unreadable or rejected.
+    #[error(transparent)]
+    Case(#[from] crate::case::CaseError),
     /// Fatigue analysis failed or was given invalid input.
     #[error(transparent)]
     Fatigue(#[from] crate::fatigue::FatigueError),
@@ -100,7 +103,8 @@ impl Error {
                 s,
                 SpectralError::Invalid(_) | SpectralError::UnknownName { .. }
             ),
-            Error::Model(m) => !matches!(m.kind(), ModelError::SetDownNoConvergence { .. }),
+            Error::Model(m) => !matches!(m, ModelError::SetDownNoConvergence { .. }),
+            Error::Case(c) => c.is_usage(),
             Error::Fatigue(f) => f.is_usage(),
             Error::Sea(s) => s.is_usage(),
             Error::Response(r) => r.is_usage(),

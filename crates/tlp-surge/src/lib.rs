@@ -25,10 +25,10 @@
 //!
 //! ## Modules
 //!
-//! By floor: each module uses only modules on lower floors, with one knot left: the case file
-//! ([`model::Case`], floor 2) reads its `[hydro]`, `[sea]` and `[fatigue]` sections into specs of
-//! [`sea`] and [`fatigue`], which use [`model`]; moving the case file to a layer above model, sea
-//! and fatigue is left for later (issue 18.1).
+//! By floor: each module uses only modules on lower floors (tests and doc examples aside). The
+//! case file is read by a layer of its own, [`case`], above every topic whose spec it holds:
+//! each topic validates its own sections ([`model::Platform::new`], [`sea::SeaCase::new`],
+//! [`fatigue::study::Study::new`], [`planar`]'s reader) and no topic reads a case.
 //!
 //! | floor | module | what |
 //! |---|---|---|
@@ -37,7 +37,7 @@
 //! | 0 | [`files`] | the one reader of numeric input files: CSV tables (csv crate) and 1-D float64 .npy (npyz) |
 //! | 0 | [`special`] | complete elliptic integral K(m), Jacobi sn, cn, dn; Γ and the incomplete gamma functions |
 //! | 1 | [`eom`] | the equation of motion, restoring forces, the validated [`eom::Duffing`] parameters |
-//! | 2 | [`model`] | physical platforms in SI units, tendon models `paper`, `geometric`, `setdown`, case files |
+//! | 2 | [`model`] | physical platforms in SI units, tendon models `paper`, `geometric`, `setdown` |
 //! | 2 | [`solve::exact`] | exact free solution x = A cn(ω t \| m) (and its softening form), period, harmonics |
 //! | 2 | [`solve::hpm`] | HPM free (eqs 5-18) and forced (eqs 19-31), He's and Lindstedt's frequencies |
 //! | 2 | [`solve::linear`] | the linear ("ordinary differential method") solution, damped and forced |
@@ -46,11 +46,13 @@
 //! | 3 | [`response`] | frequency-response curves by harmonic balance: continuation, Hill/Floquet stability, folds, peak, backbone, sweeps |
 //! | 3 | [`sea`] | irregular seas: JONSWAP/PM, synthesis, Morison loads, drift, surge and tension records |
 //! | 3 | [`planar`] | the surge-heave-pitch platform with elastic tendons: statics, modes, RAOs, time domain, tendon tensions |
-//! | 3 | [`samples`] | the canonical cases: the paper's free and forced cases, Table 1 |
 //! | 4 | [`fatigue`] | tendon fatigue: rainflow (ASTM E1049), DNV-RP-C203 S-N curves, Miner, spectral damage, the sea-state study, its planar form (every tendon group) |
 //! | 4 | [`extremes`] | short-term extremes (Rayleigh, Cartwright-Longuet-Higgins, Gumbel, peaks over threshold), DNV-RP-C205 Hs-Tz model, IFORM/ISORM contours |
-//! | 5 | [`error`] | the top-level [`Error`], gathering every module's error with `#[from]` (and, for one release, the validation helpers under their old paths) |
-//! | 6 | [`report`] | analyses of several methods on one case, comparison tables, the paper reproduction, the design assessment (`report::assess`), the JSON documents shared by the CLI and Python (`report::document`) |
+//! | 5 | [`case`] | case files (TOML): reads a platform and its sections, hands each topic its spec, with the place of every refused key |
+//! | 6 | [`samples`] | the canonical cases: the paper's free and forced cases, Table 1, the shipped MIT/NREL case file |
+//! | 6 | [`error`] | the top-level [`Error`], gathering every module's error with `#[from]` (and, for one release, the validation helpers under their old paths) |
+//! | 7 | [`defaults`] | the defaults of the user-facing computations, shared by the CLI's flags and the Python keywords |
+//! | 7 | [`report`] | analyses of several methods on one case, comparison tables, the paper reproduction, the design assessment (`report::assess`), the JSON documents shared by the CLI and Python (`report::document`) |
 //!
 //! ## Conventions
 //!
@@ -66,6 +68,7 @@
 //! - **Errors** name the field, its value and the valid range.
 #![deny(clippy::float_cmp)]
 
+pub mod case;
 pub mod defaults;
 pub mod eom;
 pub mod error;

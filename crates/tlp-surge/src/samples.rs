@@ -119,8 +119,8 @@ pub fn paper_forced_damped() -> Duffing {
 pub const PAPER_FRC_OMEGA_RANGE: (f64, f64) = (0.5, 3.5);
 /// The shipped MIT/NREL 5-MW TLP case (`cases/mit-nrel-5mw-tlp.toml`, compiled in), with its
 /// `[hydro]` column and `[sea]` state.
-pub fn mit_nrel_case() -> crate::model::Case {
-    crate::model::Case::from_toml_with_origin(
+pub fn mit_nrel_case() -> crate::case::Case {
+    crate::case::Case::from_toml_with_origin(
         include_str!("../../../cases/mit-nrel-5mw-tlp.toml"),
         "cases/mit-nrel-5mw-tlp.toml",
     )

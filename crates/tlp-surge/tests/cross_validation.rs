@@ -6,8 +6,9 @@
 //! Measured numbers are printed: `cargo test --release -p tlp-surge --test cross_validation --
 //! --nocapture`.
 
+use tlp_surge::case::Case;
 use tlp_surge::eom::{Duffing, DuffingParams, EquationOfMotion, State};
-use tlp_surge::model::{Case, TendonModel};
+use tlp_surge::model::TendonModel;
 use tlp_surge::samples::{paper_forced, paper_free, paper_free_state, PAPER_FREE_AMPLITUDE};
 use tlp_surge::solve::exact::ExactFree;
 use tlp_surge::solve::hpm::forced::{HpmForced, RootSearch};

@@ -2,10 +2,10 @@
 //! case where the linear model is exact (no drag, linear spring): an independent method
 //! (RK4 records of the synthesised sea vs the transfer function integrated over the spectrum).
 
+use tlp_surge::case::Case;
 use tlp_surge::extremes::surge::{linear_surge, surge_extremes, SurgeExtremesSpec};
 use tlp_surge::extremes::{ExtremeSettings, Side};
-use tlp_surge::model::Case;
-use tlp_surge::sea::{Phases, SeaCase, SeaSimulator, SurgeRestoring, Transient};
+use tlp_surge::sea::{Phases, SeaSimulator, SurgeRestoring, Transient};
 
 fn case_text(cd: &str) -> String {
     let text = std::fs::read_to_string(concat!(
@@ -30,7 +30,7 @@ fn linear_surge_matches_simulated_records_without_drag() {
     let text = case_text("0.0");
     assert!(text.contains("cd = 0.0 "));
     let case = Case::from_toml_str(&text).unwrap();
-    let sc = SeaCase::from_case(&case).unwrap();
+    let sc = case.sea_case().unwrap();
     let p = sc.platform().clone();
     let mut s = sc.settings().clone();
     s.duration_s = 7200.0;
@@ -68,7 +68,7 @@ fn linear_surge_matches_simulated_records_without_drag() {
 /// ones without NaN.
 #[test]
 fn surge_extremes_on_the_mit_nrel_case() {
-    let sc = SeaCase::from_case(&tlp_surge::samples::mit_nrel_case()).unwrap();
+    let sc = tlp_surge::samples::mit_nrel_case().sea_case().unwrap();
     let p = sc.platform().clone();
     let mut sim = sc
         .simulator(tlp_surge::model::TendonModel::SetDown, |s| {

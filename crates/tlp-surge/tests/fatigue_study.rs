@@ -309,7 +309,7 @@ fn tendon_stress_from_a_case_fatigue_section() {
 fn one_short_record_of_the_sea_model() {
     // The irregular-sea model as a record source (600 s, so the test stays fast).
     let case = tlp_surge::samples::mit_nrel_case();
-    let sea = tlp_surge::sea::SeaCase::from_case(&case).unwrap();
+    let sea = case.sea_case().unwrap();
     let source = SeaTensionSource::new(sea, tlp_surge::model::TendonModel::SetDown);
     let s = TendonStress::new(&FatigueSpec::default(), case.platform(), None, None).unwrap();
     let mut cfg = config(
@@ -338,8 +338,9 @@ fn one_short_record_of_the_sea_model() {
 /// bits and their seeds the study's.
 #[test]
 fn fingerprint_over_content_and_checked_shard_results() {
+    use tlp_surge::case::Case;
     use tlp_surge::fatigue::study::{Study, StudySettings};
-    use tlp_surge::model::{Case, TendonModel};
+    use tlp_surge::model::TendonModel;
     let text = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../../cases/mit-nrel-5mw-tlp.toml"
@@ -358,8 +359,12 @@ fn fingerprint_over_content_and_checked_shard_results() {
         study_seed: 1,
     };
     let case = Case::from_toml_str(&text).unwrap();
-    let a = Study::new(&case, settings("case.toml")).unwrap().config;
-    let b = Study::new(&case, settings("./case.toml")).unwrap().config;
+    let a = Study::new(case.study_input(), settings("case.toml"))
+        .unwrap()
+        .config;
+    let b = Study::new(case.study_input(), settings("./case.toml"))
+        .unwrap()
+        .config;
     assert_ne!(a.source, b.source);
     assert_eq!(
         a.fingerprint(),
@@ -368,13 +373,17 @@ fn fingerprint_over_content_and_checked_shard_results() {
     );
     // Comments and layout are not content either.
     let spaced = Case::from_toml_str(&text.replace("hs_m = 6.0", "hs_m   =   6.0 # six")).unwrap();
-    let c = Study::new(&spaced, settings("x")).unwrap().config;
+    let c = Study::new(spaced.study_input(), settings("x"))
+        .unwrap()
+        .config;
     assert_eq!(a.fingerprint(), c.fingerprint());
     // Content, every setting and the version are.
     let edited =
         Case::from_toml_str(&text.replace("omega_max_rad_s = 4.0", "omega_max_rad_s = 3.5"))
             .unwrap();
-    let d = Study::new(&edited, settings("case.toml")).unwrap().config;
+    let d = Study::new(edited.study_input(), settings("case.toml"))
+        .unwrap()
+        .config;
     assert_ne!(a.fingerprint(), d.fingerprint());
     assert_eq!(
         a.differences(&d, 4),
@@ -393,7 +402,7 @@ fn fingerprint_over_content_and_checked_shard_results() {
     for v in &variants {
         let mut s = settings("case.toml");
         v(&mut s);
-        let e = Study::new(&case, s).unwrap().config;
+        let e = Study::new(case.study_input(), s).unwrap().config;
         assert_ne!(a.fingerprint(), e.fingerprint(), "{e:?}");
     }
     let mut v = a.clone();

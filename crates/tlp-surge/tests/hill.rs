@@ -9,8 +9,9 @@
 
 use std::f64::consts::TAU;
 use std::path::PathBuf;
+use tlp_surge::case::Case;
 use tlp_surge::eom::{Cubic, RestoringForce};
-use tlp_surge::model::{Case, TendonModel};
+use tlp_surge::model::TendonModel;
 use tlp_surge::response::stability::{floquet, Hill, HillMethod, Multipliers};
 use tlp_surge::response::{
     frequency_response, multiplier_distance, Basis, FrcConfig, Harmonics, Oscillator, Parity,

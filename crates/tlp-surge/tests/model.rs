@@ -7,10 +7,9 @@
 
 use approx::assert_relative_eq;
 use std::path::PathBuf;
+use tlp_surge::case::{Case, CaseError, Location};
 use tlp_surge::eom::RestoringForce;
-use tlp_surge::model::{
-    Case, Location, ModelError, Platform, PlatformSpec, TendonModel, Tendons, WaveSpec,
-};
+use tlp_surge::model::{ModelError, Platform, PlatformSpec, TendonModel, Tendons, WaveSpec};
 
 /// Tolerances in one place.
 mod tol {
@@ -578,8 +577,14 @@ hull_mass_kg = 50.0
 waterplane_area_m2 = 0.01
 ";
 
-fn parse(text: &str) -> Result<Case, ModelError> {
+fn parse(text: &str) -> Result<Case, CaseError> {
     Case::from_toml_with_origin(text, "cases/x.toml")
+}
+
+/// The platform model's error under a case error's location wrappers.
+fn model_kind(e: &CaseError) -> &ModelError {
+    e.model()
+        .unwrap_or_else(|| panic!("not a platform error: {e:?}"))
 }
 
 fn with_line(key: &str, value: &str) -> String {
@@ -635,7 +640,7 @@ fn missing_keys_are_named() {
     }
     let e = parse(&without("ea_n")).unwrap_err();
     assert!(
-        matches!(e.kind(), ModelError::Missing { key: "ea_n", .. }),
+        matches!(model_kind(&e), ModelError::Missing { key: "ea_n", .. }),
         "{e}"
     );
     assert!(
@@ -645,7 +650,7 @@ fn missing_keys_are_named() {
     let e = parse(&(without("ea_n") + "tendon_area_m2 = 0.5\n")).unwrap_err();
     assert!(
         matches!(
-            e.kind(),
+            model_kind(&e),
             ModelError::Missing {
                 key: "youngs_modulus_pa",
                 ..
@@ -656,7 +661,7 @@ fn missing_keys_are_named() {
     let e = parse(&(without("ea_n") + "youngs_modulus_pa = 2e11\n")).unwrap_err();
     assert!(
         matches!(
-            e.kind(),
+            model_kind(&e),
             ModelError::Missing {
                 key: "tendon_area_m2",
                 ..
@@ -674,7 +679,7 @@ fn both_ea_and_area_modulus_is_rejected_naming_both() {
         .unwrap_err();
     assert!(
         matches!(
-            e.kind(),
+            model_kind(&e),
             ModelError::Conflict {
                 first: "ea_n",
                 second: "tendon_area_m2",
@@ -692,7 +697,7 @@ fn both_ea_and_area_modulus_is_rejected_naming_both() {
     let e = parse(&(GOOD.to_string() + "youngs_modulus_pa = 1000.0\n")).unwrap_err();
     assert!(
         matches!(
-            e.kind(),
+            model_kind(&e),
             ModelError::Conflict {
                 first: "ea_n",
                 second: "youngs_modulus_pa",
@@ -704,7 +709,7 @@ fn both_ea_and_area_modulus_is_rejected_naming_both() {
     let e = parse(&(GOOD.to_string() + "damping_ratio = 0.1\ndamping_n_s_m = 5.0\n")).unwrap_err();
     assert!(
         matches!(
-            e.kind(),
+            model_kind(&e),
             ModelError::Conflict {
                 first: "damping_ratio",
                 second: "damping_n_s_m",
@@ -810,7 +815,9 @@ fn invalid_values_are_rejected_with_key_value_range_and_place() {
         let text = with_line(key, value);
         let e = parse(&text).unwrap_err();
         match e.kind() {
-            ModelError::Invalid(p) => assert_eq!(p.name, key),
+            CaseError::Invalid(p) | CaseError::Model(ModelError::Invalid(p)) => {
+                assert_eq!(p.name, key)
+            }
             other => panic!("{key} = {value}: {other:?}"),
         }
         let line = text.lines().position(|l| l.starts_with(key)).unwrap() + 1;
@@ -885,7 +892,7 @@ fn malformed_toml_reports_line_and_column() {
     let text = "tendons = 2\npretension_n = = 100.0\n";
     let e = parse(text).unwrap_err();
     match &e {
-        ModelError::Toml { location, .. } => {
+        CaseError::Toml { location, .. } => {
             // the second '=' of line 2 is at column 16
             assert_eq!(
                 *location,
@@ -921,7 +928,7 @@ fn malformed_toml_reports_line_and_column() {
 #[test]
 fn missing_file_is_an_io_error() {
     let e = Case::from_path("/nonexistent/case.toml").unwrap_err();
-    assert!(matches!(e, ModelError::Io { .. }), "{e}");
+    assert!(matches!(e, CaseError::Io { .. }), "{e}");
     assert!(
         e.to_string()
             .starts_with("cannot read /nonexistent/case.toml"),

@@ -4,7 +4,8 @@
 #![allow(clippy::needless_range_loop, clippy::float_cmp)]
 
 use std::f64::consts::PI;
-use tlp_surge::model::{Case, TendonModel};
+use tlp_surge::case::Case;
+use tlp_surge::model::TendonModel;
 use tlp_surge::planar::{linalg, modes::modes};
 
 const RHO: f64 = 1025.0;

@@ -5,14 +5,15 @@
 
 #![allow(clippy::float_cmp)] // exact equalities: the same records, the same bits
 use std::f64::consts::PI;
+use tlp_surge::case::Case;
 use tlp_surge::fatigue::miner::{damage, SECONDS_PER_YEAR};
 use tlp_surge::fatigue::planar_study::run_planar;
 use tlp_surge::fatigue::rainflow::{rainflow, Residue};
 use tlp_surge::fatigue::study::{Study, StudySettings};
 use tlp_surge::fatigue::synth::task_seed;
-use tlp_surge::model::{Case, TendonModel};
+use tlp_surge::model::TendonModel;
 use tlp_surge::planar::sea::{PlanarSimulator, WaveSet};
-use tlp_surge::sea::{Phases, SeaCase};
+use tlp_surge::sea::Phases;
 
 fn mit() -> Case {
     Case::from_path(concat!(
@@ -45,14 +46,14 @@ fn settings(seeds: usize, duration: f64) -> StudySettings {
 fn each_tendon_damage_is_the_recount_of_its_records() {
     let case = mit();
     let (seeds, duration) = (2, 900.0);
-    let study = Study::new(&case, settings(seeds, duration)).unwrap();
+    let study = Study::new(case.study_input(), settings(seeds, duration)).unwrap();
     let planar = case.planar().unwrap();
     let result = run_planar(&study, planar, &|| {}).unwrap();
     assert_eq!(result.records, seeds);
     assert_eq!(result.tendons.len(), 4);
 
     let area = PI * (0.127f64.powi(2) - (0.127f64 - 2.0 * 0.02196).powi(2)) / 4.0;
-    let sea_case = SeaCase::from_case(&case).unwrap();
+    let sea_case = case.sea_case().unwrap();
     let mut sums = [0.0f64; 4];
     let mut tmax = [f64::NEG_INFINITY; 4];
     for j in 0..seeds {
@@ -131,7 +132,7 @@ fn each_tendon_damage_is_the_recount_of_its_records() {
 #[test]
 fn planar_damage_dwarfs_the_surge_models_and_repeats_bit_for_bit() {
     let case = mit();
-    let study = Study::new(&case, settings(1, 600.0)).unwrap();
+    let study = Study::new(case.study_input(), settings(1, 600.0)).unwrap();
     let planar = case.planar().unwrap();
     let a = run_planar(&study, planar, &|| {}).unwrap();
     let b = run_planar(&study, planar, &|| {}).unwrap();

@@ -6,7 +6,7 @@
 
 use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
-use tlp_surge::model::Case;
+use tlp_surge::case::Case;
 use tlp_surge::planar::linalg;
 use tlp_surge::planar::potential::{PotentialError, PotentialFlow};
 use tlp_surge::planar::rao::{diagonal_damping, Damping};

@@ -2,8 +2,9 @@
 //! direct summation, frequency-domain response, a different integrator).
 
 use std::f64::consts::PI;
+use tlp_surge::case::Case;
 use tlp_surge::eom::{EquationOfMotion, State};
-use tlp_surge::model::{Case, TendonModel};
+use tlp_surge::model::TendonModel;
 use tlp_surge::sea::*;
 use tlp_surge::solve::integrate::{integrate, IntegratorConfig, Method};
 use tlp_surge::solve::OutputGrid;
@@ -565,7 +566,7 @@ fn static_offset_is_the_root_of_the_tendon_force() {
 #[test]
 fn record_starts_at_static_offset_under_wind_and_current() {
     let case = mit();
-    let sc = SeaCase::from_case(&case).unwrap();
+    let sc = case.sea_case().unwrap();
     let mut env = sc.environment().clone();
     env.wind_thrust_n = 8.0e5;
     env.current_m_s = 0.5;
@@ -616,7 +617,7 @@ fn linear_surge_std_matches_frequency_domain() {
         )
         .replace("cd = 0.6 ", "cd = 0.0 ");
     let case = Case::from_toml_str(&text).unwrap();
-    let sc = SeaCase::from_case(&case).unwrap();
+    let sc = case.sea_case().unwrap();
     assert!(sc.environment().hydro.columns()[0].cd == 0.0);
     let p = case.platform();
     let k1 = p.linear_stiffness_n_m();
@@ -713,7 +714,7 @@ impl EquationOfMotion for Direct {
 
 fn rk4_surge(dt: f64, duration: f64) -> (Vec<f64>, Direct) {
     let case = mit();
-    let sc = SeaCase::from_case(&case).unwrap();
+    let sc = case.sea_case().unwrap();
     let mut sim = sc
         .simulator(TendonModel::SetDown, |s| {
             s.duration_s = duration;
@@ -832,7 +833,7 @@ fn set_down_tables_match_exact_model() {
 
 #[test]
 fn tabulated_and_exact_records_agree() {
-    let sc = SeaCase::from_case(&mit()).unwrap();
+    let sc = mit().sea_case().unwrap();
     let edit = |s: &mut SeaSettings| {
         s.duration_s = 300.0;
         s.dt_s = 0.25;

@@ -11,9 +11,10 @@
 
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicU64, Ordering};
+use tlp_surge::case::Case;
 use tlp_surge::eom::State;
 use tlp_surge::eom::{RestoringForce, SurgeEquation};
-use tlp_surge::model::{Case, Platform, PlatformSpec, TendonModel, Tendons};
+use tlp_surge::model::{Platform, PlatformSpec, TendonModel, Tendons};
 use tlp_surge::solve::integrate::{integrate, IntegratorConfig, Method};
 use tlp_surge::solve::OutputGrid;
 

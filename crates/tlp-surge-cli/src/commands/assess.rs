@@ -11,8 +11,8 @@ use anyhow::{Context, Result};
 use clap::Args;
 use serde_json::Value;
 use std::path::PathBuf;
+use tlp_surge::case::Case;
 use tlp_surge::fatigue::study::Scatter;
-use tlp_surge::model::Case;
 use tlp_surge::report::assess::{assess_report, AssessError, AssessRequest, Assessment};
 use tlp_surge_plot::{render_png_scaled, render_svg, Color, Figure, LineStyle, Series};
 

@@ -10,7 +10,7 @@ use anyhow::Result;
 use clap::Args;
 use serde_json::Value;
 use std::path::PathBuf;
-use tlp_surge::model::Case;
+use tlp_surge::case::Case;
 use tlp_surge::report::document::extremes::{
     contour_document, ContourRequest, DesignRequest, FitSource, ModelSource,
 };

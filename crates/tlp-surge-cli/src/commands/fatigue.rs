@@ -11,12 +11,13 @@ use indicatif::{ProgressBar, ProgressStyle};
 use serde_json::{json, Map, Value};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
+use tlp_surge::case::Case;
 use tlp_surge::fatigue::study::{
     aggregate, merge_shards, Scatter, Shard, ShardFile, Study, StudyResult, StudySettings,
     SHARD_FORMAT,
 };
 use tlp_surge::fatigue::FatigueError;
-use tlp_surge::model::{Case, TendonModel};
+use tlp_surge::model::TendonModel;
 
 /// Flags of `fatigue`.
 #[derive(Debug, Args)]
@@ -161,7 +162,7 @@ pub fn run(a: FatigueArgs) -> Result<()> {
         )));
     }
     let study = Study::new(
-        &case,
+        case.study_input(),
         StudySettings {
             origin: case_path.display().to_string(),
             tendon: model,

@@ -89,7 +89,7 @@ pub fn classify(cause: &(dyn std::error::Error + 'static)) -> Option<bool> {
                 | HpmError::OutsideSearch { .. }
         )
     };
-    let model = |e: &ModelError| !matches!(e.kind(), ModelError::SetDownNoConvergence { .. });
+    let model = |e: &ModelError| !matches!(e, ModelError::SetDownNoConvergence { .. });
     if let Some(e) = cause.downcast_ref::<E>() {
         return Some(e.is_usage());
     }
@@ -116,6 +116,9 @@ pub fn classify(cause: &(dyn std::error::Error + 'static)) -> Option<bool> {
     }
     if let Some(e) = cause.downcast_ref::<ModelError>() {
         return Some(model(e));
+    }
+    if let Some(e) = cause.downcast_ref::<tlp_surge::case::CaseError>() {
+        return Some(e.is_usage());
     }
     if cause.downcast_ref::<ExactError>().is_some() || cause.downcast_ref::<LinearError>().is_some()
     {

@@ -9,7 +9,7 @@ use anyhow::Result;
 use clap::Args;
 use serde_json::Value;
 use std::path::{Path, PathBuf};
-use tlp_surge::model::Case;
+use tlp_surge::case::Case;
 use tlp_surge::report::document::planar::{modes_document, PlanarRun};
 
 /// Flags of `modes`.

@@ -6,9 +6,10 @@ use crate::output::TextTable;
 use anyhow::{Context, Result};
 use serde_json::{json, Map, Value};
 use std::path::{Path, PathBuf};
+use tlp_surge::case::Case;
 use tlp_surge::eom::{Duffing, DuffingParams, SurgeEquation};
 use tlp_surge::error::InvalidParameter;
-use tlp_surge::model::{Case, PerUnitMass, Platform, TendonModel, Tendons, Wave};
+use tlp_surge::model::{PerUnitMass, Platform, TendonModel, Tendons, Wave};
 use tlp_surge::solve::Trajectory;
 
 /// A platform case resolved for one tendon model: the normalised Duffing equation of its cubic

@@ -8,8 +8,9 @@ use crate::UsageError;
 use anyhow::{Context, Result};
 use serde_json::{json, Value};
 use std::path::PathBuf;
+use tlp_surge::case::Case;
 use tlp_surge::eom::{Duffing, DuffingParams, RestoringForce};
-use tlp_surge::model::{Case, TendonModel};
+use tlp_surge::model::TendonModel;
 use tlp_surge::response::stability::HillMethod;
 use tlp_surge::response::sweep::{sweeps, SweepConfig, Sweeps};
 use tlp_surge::response::{

@@ -7,7 +7,8 @@ use crate::UsageError;
 use anyhow::{Context, Result};
 use serde_json::{json, Map, Value};
 use std::path::Path;
-use tlp_surge::model::{Case, TendonModel};
+use tlp_surge::case::Case;
+use tlp_surge::model::TendonModel;
 use tlp_surge::sea::{
     parse_gamma, psd, read_phases, Phases, Renormalise, SeaCase, SeaSimulator, Stats,
     SurgeRestoring, Synthesizer, Transient, RNG_NAME,
@@ -17,7 +18,8 @@ use tlp_surge_plot::{render_png, render_svg, Figure};
 /// Reads a case and validates its sea sections; every failure is the user's input (exit 2).
 pub(super) fn load_sea_case(path: &Path) -> Result<SeaCase> {
     let case = Case::from_path(path).map_err(|e| UsageError(e.to_string()))?;
-    SeaCase::from_case(&case).map_err(|e| UsageError(format!("{}: {e}", path.display())).into())
+    case.sea_case()
+        .map_err(|e| UsageError(format!("{}: {e}", path.display())).into())
 }
 
 fn usage(msg: String) -> anyhow::Error {

@@ -539,12 +539,12 @@ pub fn exceedance_probability(
     return_period_years: f64,
     state_hours: f64,
 ) -> Result<f64, ExtremesError> {
-    crate::error::positive(
+    crate::validate::positive(
         "return_period",
         return_period_years,
         "a finite number > 0 years",
     )?;
-    crate::error::positive("state_hours", state_hours, "a finite number > 0 h")?;
+    crate::validate::positive("state_hours", state_hours, "a finite number > 0 h")?;
     let alpha = state_hours / (return_period_years * HOURS_PER_YEAR);
     if alpha >= 1.0 {
         return Err(ExtremesError::ReturnPeriod {

@@ -41,7 +41,7 @@ pub mod surge;
 
 pub use surge::SlackProbability;
 
-use crate::error::InvalidParameter;
+use crate::validate::InvalidParameter;
 use serde::Serialize;
 use thiserror::Error;
 
@@ -278,7 +278,7 @@ impl ResponseInput {
     /// [`spectral::NarrowBand::new`].
     pub fn extremes(&self, s: &ExtremeSettings) -> Result<ResponseExtremes, ExtremesError> {
         check_quantile("quantile", s.quantile)?;
-        crate::error::positive("duration", s.duration_s, "a finite number > 0 s")?;
+        crate::validate::positive("duration", s.duration_s, "a finite number > 0 s")?;
         let sg = self.side.sign();
         let spectral = match &self.moments {
             Some(m) => Some(spectral::estimate(m, self.mean, self.side, s)?),

@@ -22,7 +22,7 @@
 //!    quantile Q is y = λ ((u/λ)^k + ln(ρ T / (−ln Q)))^{1/k} (levels r + y).
 
 use super::{ExtremeSettings, ExtremesError};
-use crate::error::InvalidParameter;
+use crate::validate::InvalidParameter;
 use serde::Serialize;
 
 /// Fewest exceedances for a tail fit.
@@ -97,7 +97,7 @@ pub fn fit_tail(y: &[f64], threshold: f64) -> Result<WeibullTail, ExtremesError>
             needed: MIN_EXCEEDANCES,
         });
     }
-    crate::error::positive("threshold", threshold, "a finite number > 0 above the mean")?;
+    crate::validate::positive("threshold", threshold, "a finite number > 0 above the mean")?;
     if let Some(&v) = y.iter().find(|&&v| !(v.is_finite() && v > threshold)) {
         return Err(
             InvalidParameter::new("exceedance", v, "finite values above the threshold").into(),
@@ -198,8 +198,8 @@ pub fn estimate(
     dt: f64,
     s: &ExtremeSettings,
 ) -> Result<Option<PotEstimate>, ExtremesError> {
-    crate::error::positive("dt", dt, "a finite number > 0 s")?;
-    crate::error::positive(
+    crate::validate::positive("dt", dt, "a finite number > 0 s")?;
+    crate::validate::positive(
         "pot_threshold_std",
         s.pot_threshold_std,
         "a finite number > 0 (standard deviations above the mean)",

@@ -33,8 +33,8 @@
 //! records differ from these.
 
 use super::{check_quantile, ExtremeSettings, ExtremesError, Side, SpectralEstimate};
-use crate::error::{positive, InvalidParameter};
 use crate::special::gamma::normal_cdf;
+use crate::validate::{positive, InvalidParameter};
 use serde::Serialize;
 use std::f64::consts::PI;
 

@@ -404,14 +404,28 @@ pub struct StudyCase {
 }
 
 impl StudyCase {
-    /// The parts of `case` a study depends on.
-    pub fn of(case: &crate::model::Case) -> StudyCase {
+    /// The parts of a case a study depends on.
+    pub fn of(case: &StudyInput<'_>) -> StudyCase {
         StudyCase {
-            platform: case.platform().spec().clone(),
-            sea: case.sea_sections().clone(),
-            fatigue: case.fatigue_section().cloned(),
+            platform: case.platform.spec().clone(),
+            sea: case.sea.clone(),
+            fatigue: case.fatigue.cloned(),
         }
     }
+}
+
+/// What a study reads of a case file: its name, platform and the sections a record depends
+/// on (a case file's reader, [`crate::case::Case::study_input`], hands it over).
+#[derive(Debug, Clone, Copy)]
+pub struct StudyInput<'a> {
+    /// The case's `name`, if given (shown in the study's `source`).
+    pub name: Option<&'a str>,
+    /// The platform.
+    pub platform: &'a crate::model::Platform,
+    /// The sea-related sections as read.
+    pub sea: &'a crate::sea::SeaSections,
+    /// The `[fatigue]` section, if given.
+    pub fatigue: Option<&'a FatigueSpec>,
 }
 
 /// Everything that determines a study's result (the fingerprint covers all of it but `source`).
@@ -710,22 +724,23 @@ impl Study {
     /// [`FatigueError::Setting`] for a setting out of range (a count over its limit, no sea
     /// state, Hs/Tp with a scatter); [`FatigueError::Case`] naming the case's origin when its
     /// `[fatigue]` or sea sections are refused.
-    pub fn new(case: &crate::model::Case, settings: StudySettings) -> Result<Study, FatigueError> {
+    pub fn new(case: StudyInput<'_>, settings: StudySettings) -> Result<Study, FatigueError> {
         let origin = &settings.origin;
         let in_case = |message: String| FatigueError::Case {
             origin: origin.clone(),
             message,
         };
-        let sea = crate::sea::SeaCase::from_case(case).map_err(|e| in_case(e.to_string()))?;
-        let spec = case.fatigue_section().cloned().unwrap_or_default();
+        let sea = crate::sea::SeaCase::new(case.platform, case.sea)
+            .map_err(|e| in_case(e.to_string()))?;
+        let spec = case.fatigue.cloned().unwrap_or_default();
         let stress = TendonStress::new(
             &spec,
-            case.platform(),
+            case.platform,
             settings.sn_curve.as_deref(),
             settings.dff,
         )
         .map_err(|e| in_case(format!("[fatigue]: {e}")))?;
-        let raw_sea = case.sea_sections().sea.clone().unwrap_or_default();
+        let raw_sea = case.sea.sea.clone().unwrap_or_default();
         let scatter = match settings.scatter {
             Some(s) => {
                 if settings.hs.is_some() || settings.tp.is_some() {
@@ -759,11 +774,11 @@ impl Study {
             source: format!(
                 "{} ({}), tendon model {}",
                 origin,
-                case.name().unwrap_or("unnamed"),
+                case.name.unwrap_or("unnamed"),
                 model.name()
             ),
             program_version: env!("CARGO_PKG_VERSION").to_string(),
-            case: StudyCase::of(case),
+            case: StudyCase::of(&case),
             tendon_model: model.name().to_string(),
             sea_states: scatter.states().to_vec(),
             seeds: settings.seeds,

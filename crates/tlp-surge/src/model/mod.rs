@@ -15,10 +15,12 @@
 //! [`Platform::duffing`] the paper's normalised cubic equation (eq 4) and [`Platform::equation`]
 //! the equation of motion with the exact force of a model.
 //!
-//! Case files (TOML) are read by [`Case`]; their keys are documented in `cases/README.md`.
+//! Case files (TOML) are read by [`crate::case::Case`], a layer above this one; their keys are
+//! documented in `cases/README.md`.
 //!
 //! ```
-//! use tlp_surge::model::{Case, TendonModel};
+//! use tlp_surge::case::Case;
+//! use tlp_surge::model::TendonModel;
 //! let case = Case::from_toml_str(
 //!     "tendons = 1\npretension_n = 1\ntendon_length_m = 1\nea_n = 1\nhull_mass_kg = 1\n",
 //! )
@@ -32,11 +34,9 @@
 //!
 #![doc = include_str!("setdown.md")]
 
-mod case;
 mod platform;
 mod tendon;
 
-pub use case::{Analysis, AnalysisSpec, Case, Location};
 pub use platform::{
     Platform, PlatformSpec, Wave, WaveSpec, DEFAULT_GRAVITY_M_S2, DEFAULT_WATER_DENSITY_KG_M3,
     MAX_EA_N,
@@ -45,7 +45,7 @@ pub use tendon::{PerUnitMass, SetdownSolution, TendonModel, TendonState, Tendons
 
 use thiserror::Error;
 
-/// Errors of the platform model and case files.
+/// Errors of the platform model.
 ///
 /// Every message names the key as it is spelled in a case file.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -97,61 +97,4 @@ pub enum ModelError {
         /// Surge offset [m].
         offset_m: f64,
     },
-    /// Malformed TOML or a key of the wrong type or name, with its place in the file.
-    #[error("{}", located(origin, location, message))]
-    Toml {
-        /// File name or `<input>`.
-        origin: String,
-        /// Line and column of the error, when the parser gave one.
-        location: Option<Location>,
-        /// The parser's message, e.g. "unknown field `foo`, expected one of ...".
-        message: String,
-    },
-    /// A case file's value rejected by validation, with the place of its key when found.
-    #[error("{}", located(origin, location, source))]
-    Case {
-        /// File name or `<input>`.
-        origin: String,
-        /// Line and column of the offending key, when it could be found.
-        location: Option<Location>,
-        /// The validation error.
-        source: Box<ModelError>,
-    },
-    /// An error of a planar case's keys ([`crate::planar`]).
-    #[error(transparent)]
-    Planar(#[from] crate::planar::PlanarError),
-    /// A case file could not be read.
-    #[error("cannot read {path}: {message}")]
-    Io {
-        /// The path given.
-        path: String,
-        /// The operating system's message.
-        message: String,
-    },
-}
-
-impl ModelError {
-    /// The underlying error, with [`ModelError::Case`] location wrappers removed.
-    ///
-    /// ```
-    /// use tlp_surge::model::{Case, ModelError};
-    /// let e = Case::from_toml_str(
-    ///     "tendons = 1\npretension_n = 1\ntendon_length_m = 1\nhull_mass_kg = 1\n",
-    /// )
-    /// .unwrap_err();
-    /// assert!(matches!(e.kind(), ModelError::Missing { key: "ea_n", .. }));
-    /// ```
-    pub fn kind(&self) -> &ModelError {
-        match self {
-            ModelError::Case { source, .. } => source.kind(),
-            other => other,
-        }
-    }
-}
-
-fn located(origin: &str, location: &Option<Location>, message: &dyn std::fmt::Display) -> String {
-    match location {
-        Some(l) => format!("{origin}:{}:{}: {message}", l.line, l.column),
-        None => format!("{origin}: {message}"),
-    }
 }

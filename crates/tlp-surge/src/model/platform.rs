@@ -542,7 +542,8 @@ impl Platform {
     /// wn = √(k1/Mst), eps = k3/Mst, ζ, f = F/Mst, W.
     ///
     /// ```
-    /// use tlp_surge::model::{Case, TendonModel};
+    /// use tlp_surge::model::TendonModel;
+    /// use tlp_surge::case::Case;
     /// let case = Case::from_toml_str(
     ///     "tendons = 1\npretension_n = 1\ntendon_length_m = 1\nea_n = 1\nhull_mass_kg = 1\n\
     ///      [wave]\nforce_n = 1\nomega_rad_s = 2\n",

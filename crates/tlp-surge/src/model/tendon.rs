@@ -63,7 +63,8 @@ impl TendonModel {
     /// [`TendonModel::Geometric`]. The paper's cubic is never a default: name it.
     ///
     /// ```
-    /// use tlp_surge::model::{Case, TendonModel};
+    /// use tlp_surge::model::TendonModel;
+    /// use tlp_surge::case::Case;
     /// let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../cases");
     /// let mit = Case::from_path(dir.join("mit-nrel-5mw-tlp.toml")).unwrap();
     /// assert_eq!(TendonModel::default_for(mit.platform()), TendonModel::SetDown);
@@ -160,7 +161,8 @@ struct SetdownGeometry {
 /// Built by [`crate::model::Platform::tendons`]. Offsets x are in metres, forces in newtons.
 ///
 /// ```
-/// use tlp_surge::model::{Case, TendonModel};
+/// use tlp_surge::model::TendonModel;
+/// use tlp_surge::case::Case;
 /// let case = Case::from_toml_str(
 ///     "tendons = 2\npretension_n = 1e6\ntendon_length_m = 100\nea_n = 1e8\n\
 ///      hull_mass_kg = 1e6\nwaterplane_area_m2 = 100\n",
@@ -378,7 +380,8 @@ impl Tendons {
     /// has not converged after 8 steps. Constant-heave models report s = 0 and 0 evaluations.
     ///
     /// ```
-    /// use tlp_surge::model::{Case, TendonModel};
+    /// use tlp_surge::model::TendonModel;
+    /// use tlp_surge::case::Case;
     /// let case = Case::from_toml_str(
     ///     "tendons = 8\npretension_n = 3833338\ntendon_length_m = 152.11\nea_n = 1.5e9\n\
     ///      hull_mass_kg = 9358024\nwaterplane_area_m2 = 254.469\n",
@@ -570,7 +573,8 @@ impl Tendons {
 ///
 /// ```
 /// use tlp_surge::eom::RestoringForce;
-/// use tlp_surge::model::{Case, TendonModel};
+/// use tlp_surge::model::TendonModel;
+/// use tlp_surge::case::Case;
 /// let case = Case::from_toml_str(
 ///     "tendons = 1\npretension_n = 1\ntendon_length_m = 1\nea_n = 1\nhull_mass_kg = 1\n",
 /// )

@@ -30,7 +30,7 @@ use serde::de::DeserializeOwned;
 use std::path::Path;
 use toml::{Table, Value};
 
-/// The planar model read from a case (what [`crate::model::Case::planar`] returns).
+/// The planar model read from a case (what [`crate::case::Case::planar`] returns).
 pub type PlanarCase = Planar;
 
 const SURGE_KEYS: [&str; 9] = [

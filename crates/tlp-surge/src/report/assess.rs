@@ -30,11 +30,12 @@
 //! planar model's own simplifications (strip theory without radiation damping unless
 //! `[hydro] additional_linear_damping` gives it).
 
+use crate::case::Case;
 use crate::extremes::planar::planar_extremes;
 use crate::extremes::surge::{surge_extremes, SurgeExtremesSpec};
 use crate::extremes::{ExtremeSettings, ResponseExtremes};
 use crate::fatigue::study::{aggregate, Scatter, Shard, Study, StudySettings};
-use crate::model::{Case, TendonModel};
+use crate::model::TendonModel;
 use crate::sea::{Phases, SeaCase};
 use serde::{Deserialize, Serialize};
 
@@ -368,7 +369,9 @@ pub fn assess(
     if spec.contour_points.is_empty() {
         return Err(usage("the contour has no points".into()));
     }
-    let sc = SeaCase::from_case(case).map_err(|e| usage(format!("{origin}: {e}")))?;
+    let sc = case
+        .sea_case()
+        .map_err(|e| usage(format!("{origin}: {e}")))?;
     let tendon = TendonModel::default_for(sc.platform());
     let duration = spec.state_hours * 3600.0;
     let planar = case.planar();
@@ -401,7 +404,7 @@ pub fn assess(
     // fatigue first: its study also gives the surge model's steel area
     progress("fatigue");
     let study = Study::new(
-        case,
+        case.study_input(),
         StudySettings {
             origin: origin.to_string(),
             tendon,

@@ -6,10 +6,10 @@
 //!
 //! ```
 //! use tlp_surge::model::TendonModel;
-//! use tlp_surge::sea::{Phases, SeaCase};
+//! use tlp_surge::sea::Phases;
 //!
 //! // The MIT/NREL 5-MW TLP in its regression-test sea (JONSWAP Hs 6 m, Tp 10 s, [sea] table).
-//! let sc = SeaCase::from_case(&tlp_surge::samples::mit_nrel_case())?;
+//! let sc = tlp_surge::samples::mit_nrel_case().sea_case()?;
 //! // Settings default to the case's [sea] table; change any of them here.
 //! let mut sim = sc.simulator(TendonModel::SetDown, |s| s.duration_s = 1200.0)?;
 //! for seed in 0..2 {
@@ -76,7 +76,7 @@ pub use response::{
 pub use spectrum::{Gamma, Renormalise, Spectrum, SpectrumKind, SpectrumSpec};
 pub use synthesis::{Amplitudes, Components, Grid, Phases, Synthesizer, RNG_NAME};
 
-use crate::model::{Case, ModelError, Platform, TendonModel};
+use crate::model::{ModelError, Platform, TendonModel};
 use crate::validate::InvalidParameter;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
@@ -213,7 +213,7 @@ impl SeaError {
     pub fn is_usage(&self) -> bool {
         match self {
             SeaError::Diverged { .. } | SeaError::StaticOffset { .. } => false,
-            SeaError::Model(m) => !matches!(m.kind(), ModelError::SetDownNoConvergence { .. }),
+            SeaError::Model(m) => !matches!(m, ModelError::SetDownNoConvergence { .. }),
             _ => true,
         }
     }
@@ -255,7 +255,7 @@ pub struct SeaSpec {
     pub transient_s: Option<f64>,
 }
 
-/// The sea-related sections of a case file, as read (validated by [`SeaCase::from_case`]).
+/// The sea-related sections of a case file, as read (validated by [`crate::case::Case::sea_case`]).
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct SeaSections {
     /// `[hydro]`.
@@ -339,15 +339,15 @@ pub struct SeaCase {
 }
 
 impl SeaCase {
-    /// Validates the sea sections of a case.
+    /// Validates the sea sections of a case (read by [`crate::case::Case::sea_case`]) for its
+    /// platform.
     ///
     /// # Errors
     /// [`SeaError::Missing`] without `[hydro]`; as [`Hydro::new`], [`DriftTable::new`];
     /// [`SeaError::UnknownName`] for `spectrum`, `gamma` or `amplitudes`; [`SeaError::Invalid`]
     /// naming `speed_m_s`, `thrust_n` or `transient_s`.
-    pub fn from_case(case: &Case) -> Result<SeaCase, SeaError> {
-        let platform = case.platform().clone();
-        let sections = case.sea_sections();
+    pub fn new(platform: &Platform, sections: &SeaSections) -> Result<SeaCase, SeaError> {
+        let platform = platform.clone();
         let hydro = sections.hydro.as_ref().ok_or(SeaError::Missing {
             key: "[hydro]",
             hint: "the case needs a [hydro] table (water_depth_m) with [[hydro.columns]] \

@@ -434,9 +434,9 @@ pub struct SeaRecord {
 ///
 /// ```
 /// use tlp_surge::model::TendonModel;
-/// use tlp_surge::sea::{SeaCase, Phases};
+/// use tlp_surge::sea::Phases;
 /// let case = tlp_surge::samples::mit_nrel_case();
-/// let sc = SeaCase::from_case(&case)?;
+/// let sc = case.sea_case()?;
 /// let mut sim = sc.simulator(TendonModel::SetDown, |s| { s.duration_s = 600.0; })?;
 /// let rec = sim.simulate(&Phases::Seed(7))?;
 /// assert_eq!(rec.tension_n.len(), 2400); // 600 s at the case's dt = 0.25 s

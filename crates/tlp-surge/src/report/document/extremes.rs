@@ -3,6 +3,7 @@
 //! (short-term extremes of surge and tendon tension in one sea state).
 
 use super::DocError;
+use crate::case::Case;
 use crate::extremes::contour::{
     contour, fit, Contour, ContourMethod, ContourSpec, HsWeibull, JointModel, PeriodKind,
     ScatterCell, TpRelation, TzLognormal,
@@ -13,7 +14,7 @@ use crate::extremes::surge::{
 };
 use crate::extremes::{check_quantile, ExtremeSettings};
 use crate::fatigue::study::Scatter;
-use crate::model::{Case, TendonModel};
+use crate::model::TendonModel;
 use crate::sea::{parse_gamma, Phases, SeaCase};
 use serde_json::{json, Value};
 
@@ -23,7 +24,7 @@ fn usage(msg: String) -> DocError {
 
 /// The sea sections of a case; every failure is the user's input.
 pub fn sea_case(case: &Case, origin: &str) -> Result<SeaCase, DocError> {
-    SeaCase::from_case(case).map_err(|e| usage(format!("{origin}: {e}")))
+    case.sea_case().map_err(|e| usage(format!("{origin}: {e}")))
 }
 
 /// The tendon model by name, or the default ([`TendonModel::default_for`]).

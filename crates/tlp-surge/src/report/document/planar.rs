@@ -2,14 +2,14 @@
 //! `sea --model planar`.
 
 use super::DocError;
-use crate::model::Case;
+use crate::case::Case;
 use crate::planar::modes::{iterated_modes, modes};
 use crate::planar::rao::{diagonal_damping, Damping, Linear};
 use crate::planar::sea::{PlanarSimulator, WaveSet};
 use crate::planar::{linalg, Equilibrium, Planar, PlanarError};
 use crate::sea::{
-    Complex64, Components, Gamma, Renormalise, SeaCase, SeaState, Spectrum, SpectrumKind,
-    SpectrumSpec, Stats, Transient,
+    Complex64, Components, Gamma, Renormalise, SeaState, Spectrum, SpectrumKind, SpectrumSpec,
+    Stats, Transient,
 };
 use serde_json::{json, Value};
 
@@ -50,7 +50,7 @@ impl<'a> PlanarRun<'a> {
     /// The sea-state spectrum of Hs, Tp (the case's spectrum kind and gamma when it has a
     /// [sea]).
     pub fn spectrum(&self, hs: f64, tp: f64) -> Result<Spectrum, DocError> {
-        let (kind, gamma) = match SeaCase::from_case(self.case) {
+        let (kind, gamma) = match self.case.sea_case() {
             Ok(sc) => (sc.settings().kind, sc.settings().gamma),
             Err(_) => (SpectrumKind::Jonswap, Gamma::Dnv),
         };

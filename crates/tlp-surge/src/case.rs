@@ -1,5 +1,12 @@
 //! Case files: a platform plus optional analysis settings, in TOML.
 //!
+//! The case file is read by this layer, above the topics whose specs it holds: the platform keys
+//! and `[wave]` belong to [`crate::model`], `[hydro]`, `[current]`, `[wind]`, `[drift]` and
+//! `[sea]` to [`crate::sea`], `[fatigue]` to [`crate::fatigue`], `[body]`/`[[tendon]]` (a planar
+//! case) to [`crate::planar`]; `[checks]` is read by [`crate::report::assess`]. A [`Case`]
+//! assembles them and hands each topic its own spec ([`Case::sea_case`],
+//! [`Case::study_input`], [`Case::planar`]); no topic module reads a case.
+//!
 //! Layout (every key documented in `cases/README.md`):
 //!
 //! ```toml
@@ -14,11 +21,111 @@
 //! amplitude_m = 10.0
 //! ```
 
-use super::platform::{Platform, PlatformSpec, WaveSpec};
-use super::ModelError;
+use crate::fatigue::study::{FatigueSpec, StudyInput};
+use crate::model::{ModelError, Platform, PlatformSpec, WaveSpec};
+use crate::planar::{PlanarCase, PlanarError};
+use crate::sea::{
+    CurrentSpec, DriftSpec, HydroSpec, SeaCase, SeaError, SeaSections, SeaSpec, WindSpec,
+};
 use crate::validate::{finite, positive, InvalidParameter};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
+use thiserror::Error;
+
+/// Errors of case files: the file, its TOML, or a value a topic's validation refused.
+///
+/// Every message names the key as it is spelled in a case file.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum CaseError {
+    /// A value of `[analysis]` outside its valid range.
+    #[error(transparent)]
+    Invalid(#[from] InvalidParameter),
+    /// The platform keys or `[wave]` refused by [`Platform::new`].
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    /// An error of a planar case's keys ([`crate::planar`]).
+    #[error(transparent)]
+    Planar(#[from] PlanarError),
+    /// Malformed TOML or a key of the wrong type or name, with its place in the file.
+    #[error("{}", located(origin, location, message))]
+    Toml {
+        /// File name or `<input>`.
+        origin: String,
+        /// Line and column of the error, when the parser gave one.
+        location: Option<Location>,
+        /// The parser's message, e.g. "unknown field `foo`, expected one of ...".
+        message: String,
+    },
+    /// A case file's value rejected by validation, with the place of its key when found.
+    #[error("{}", located(origin, location, source))]
+    Case {
+        /// File name or `<input>`.
+        origin: String,
+        /// Line and column of the offending key, when it could be found.
+        location: Option<Location>,
+        /// The validation error.
+        source: Box<CaseError>,
+    },
+    /// A case file could not be read.
+    #[error("cannot read {path}: {message}")]
+    Io {
+        /// The path given.
+        path: String,
+        /// The operating system's message.
+        message: String,
+    },
+}
+
+impl CaseError {
+    /// The underlying error, with [`CaseError::Case`] location wrappers removed.
+    ///
+    /// ```
+    /// use tlp_surge::case::{Case, CaseError};
+    /// use tlp_surge::model::ModelError;
+    /// let e = Case::from_toml_str(
+    ///     "tendons = 1\npretension_n = 1\ntendon_length_m = 1\nhull_mass_kg = 1\n",
+    /// )
+    /// .unwrap_err();
+    /// assert!(matches!(e.kind(), CaseError::Model(ModelError::Missing { key: "ea_n", .. })));
+    /// ```
+    pub fn kind(&self) -> &CaseError {
+        match self {
+            CaseError::Case { source, .. } => source.kind(),
+            other => other,
+        }
+    }
+
+    /// The platform model's error underneath, if that is what refused the case.
+    pub fn model(&self) -> Option<&ModelError> {
+        match self.kind() {
+            CaseError::Model(m) => Some(m),
+            _ => None,
+        }
+    }
+
+    /// Whether the error is the input's fault (every case error is, but a set-down solve that
+    /// did not converge): see [`crate::Error::is_usage`].
+    pub fn is_usage(&self) -> bool {
+        !matches!(self.model(), Some(ModelError::SetDownNoConvergence { .. }))
+    }
+
+    /// The case-file key the error is about, when it names one.
+    fn key(&self) -> Option<&'static str> {
+        match self {
+            CaseError::Invalid(p) | CaseError::Model(ModelError::Invalid(p)) => Some(p.name),
+            CaseError::Model(ModelError::Conflict { second, .. }) => Some(*second),
+            _ => None,
+        }
+    }
+}
+
+fn located(origin: &str, location: &Option<Location>, message: &dyn std::fmt::Display) -> String {
+    match location {
+        Some(l) => format!("{origin}:{}:{}: {message}", l.line, l.column),
+        None => format!("{origin}: {message}"),
+    }
+}
 
 /// A place in a text file: 1-based line and column (the column counts characters).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -34,7 +141,7 @@ impl Location {
     /// moved back to the previous character boundary).
     ///
     /// ```
-    /// use tlp_surge::model::Location;
+    /// use tlp_surge::case::Location;
     /// assert_eq!(Location::of_offset("ab\ncd", 4), Location { line: 2, column: 2 });
     /// ```
     pub fn of_offset(text: &str, offset: usize) -> Location {
@@ -77,9 +184,9 @@ impl Analysis {
     /// Validates the settings.
     ///
     /// # Errors
-    /// [`ModelError::Invalid`] naming `amplitude_m` when not finite, `duration_s` or
+    /// [`InvalidParameter`] naming `amplitude_m` when not finite, `duration_s` or
     /// `output_dt_s` when not finite and > 0, or `output_dt_s` when larger than `duration_s`.
-    pub fn new(spec: AnalysisSpec) -> Result<Self, ModelError> {
+    pub fn new(spec: AnalysisSpec) -> Result<Self, InvalidParameter> {
         if let Some(a) = spec.amplitude_m {
             finite("amplitude_m", a)?;
         }
@@ -94,8 +201,7 @@ impl Analysis {
                         "output_dt_s",
                         dt,
                         "a finite number > 0 s, at most duration_s",
-                    )
-                    .into());
+                    ));
                 }
             }
         }
@@ -139,19 +245,19 @@ struct CaseFile {
     damping_n_s_m: Option<f64>,
     wave: Option<WaveSpec>,
     analysis: Option<AnalysisSpec>,
-    hydro: Option<crate::sea::HydroSpec>,
-    current: Option<crate::sea::CurrentSpec>,
-    wind: Option<crate::sea::WindSpec>,
-    drift: Option<crate::sea::DriftSpec>,
-    sea: Option<crate::sea::SeaSpec>,
-    fatigue: Option<crate::fatigue::study::FatigueSpec>,
+    hydro: Option<HydroSpec>,
+    current: Option<CurrentSpec>,
+    wind: Option<WindSpec>,
+    drift: Option<DriftSpec>,
+    sea: Option<SeaSpec>,
+    fatigue: Option<FatigueSpec>,
     checks: Option<toml::Table>,
 }
 
 /// A case: a validated platform with its name and analysis settings, read from TOML.
 ///
 /// ```
-/// use tlp_surge::model::Case;
+/// use tlp_surge::case::Case;
 /// let e = Case::from_toml_str("tendons = 1\nfoo = 2\n").unwrap_err();
 /// assert!(e.to_string().starts_with("<input>:2:1: unknown field `foo`"), "{e}");
 /// ```
@@ -160,15 +266,15 @@ pub struct Case {
     name: Option<String>,
     platform: Platform,
     analysis: Analysis,
-    sea: crate::sea::SeaSections,
-    fatigue: Option<crate::fatigue::study::FatigueSpec>,
-    planar: Option<crate::planar::PlanarCase>,
+    sea: SeaSections,
+    fatigue: Option<FatigueSpec>,
+    planar: Option<PlanarCase>,
     checks: Option<toml::Table>,
 }
 
 impl Case {
     /// The planar model of a case with `[body]` and `[[tendon]]` (see [`crate::planar`]).
-    pub fn planar(&self) -> Option<&crate::planar::PlanarCase> {
+    pub fn planar(&self) -> Option<&PlanarCase> {
         self.planar.as_ref()
     }
 
@@ -178,7 +284,7 @@ impl Case {
             name,
             platform,
             analysis,
-            sea: crate::sea::SeaSections::default(),
+            sea: SeaSections::default(),
             fatigue: None,
             planar: None,
             checks: None,
@@ -192,47 +298,62 @@ impl Case {
     }
 
     /// The `[fatigue]` section as read (validated by [`crate::fatigue::study::TendonStress::new`]).
-    pub fn fatigue_section(&self) -> Option<&crate::fatigue::study::FatigueSpec> {
+    pub fn fatigue_section(&self) -> Option<&FatigueSpec> {
         self.fatigue.as_ref()
     }
 
     /// The case with this `[fatigue]` section.
-    pub fn with_fatigue_section(
-        mut self,
-        spec: Option<crate::fatigue::study::FatigueSpec>,
-    ) -> Self {
+    pub fn with_fatigue_section(mut self, spec: Option<FatigueSpec>) -> Self {
         self.fatigue = spec;
         self
     }
 
     /// The case with these sea-related sections (`[hydro]`, `[current]`, `[wind]`, `[drift]`,
-    /// `[sea]`; validated by [`crate::sea::SeaCase::from_case`]).
-    pub fn with_sea_sections(mut self, sea: crate::sea::SeaSections) -> Self {
+    /// `[sea]`; validated by [`Case::sea_case`]).
+    pub fn with_sea_sections(mut self, sea: SeaSections) -> Self {
         self.sea = sea;
         self
     }
 
     /// The sea-related sections as read (see [`crate::sea::SeaCase`]).
-    pub fn sea_sections(&self) -> &crate::sea::SeaSections {
+    pub fn sea_sections(&self) -> &SeaSections {
         &self.sea
+    }
+
+    /// The platform with its validated sea-related sections (see [`SeaCase::new`]).
+    ///
+    /// # Errors
+    /// As [`SeaCase::new`].
+    pub fn sea_case(&self) -> Result<SeaCase, SeaError> {
+        SeaCase::new(&self.platform, &self.sea)
+    }
+
+    /// What a fatigue study reads of the case (see [`crate::fatigue::study::Study::new`]).
+    pub fn study_input(&self) -> StudyInput<'_> {
+        StudyInput {
+            name: self.name.as_deref(),
+            platform: &self.platform,
+            sea: &self.sea,
+            fatigue: self.fatigue.as_ref(),
+        }
     }
 
     /// Parses and validates a case from TOML text; errors are reported at `<input>`.
     ///
     /// # Errors
     /// As [`Case::from_toml_with_origin`].
-    pub fn from_toml_str(text: &str) -> Result<Case, ModelError> {
+    pub fn from_toml_str(text: &str) -> Result<Case, CaseError> {
         Self::from_toml_with_origin(text, "<input>")
     }
 
     /// Parses and validates a case from TOML text, naming `origin` (e.g. the file name) in errors.
     ///
     /// # Errors
-    /// - [`ModelError::Toml`] with line and column for malformed TOML, unknown keys (named, with
+    /// - [`CaseError::Toml`] with line and column for malformed TOML, unknown keys (named, with
     ///   the list of valid keys), missing required keys and values of the wrong type;
-    /// - [`ModelError::Case`] wrapping the validation error of [`Platform::new`] or
+    /// - [`CaseError::Case`] wrapping the validation error of [`Platform::new`] or
     ///   [`Analysis::new`], located at the offending key when it can be found in the text.
-    pub fn from_toml_with_origin(text: &str, origin: &str) -> Result<Case, ModelError> {
+    pub fn from_toml_with_origin(text: &str, origin: &str) -> Result<Case, CaseError> {
         Self::from_toml_in(text, origin, None)
     }
 
@@ -241,14 +362,14 @@ impl Case {
     ///
     /// # Errors
     /// As [`Case::from_toml_with_origin`].
-    pub fn from_toml_in(text: &str, origin: &str, base: Option<&Path>) -> Result<Case, ModelError> {
+    pub fn from_toml_in(text: &str, origin: &str, base: Option<&Path>) -> Result<Case, CaseError> {
         // TOML allows no control character but tab, anywhere (comments included); the parser
         // reports those with an empty message, so they are found and named here.
         if let Some((at, c)) = text
             .char_indices()
             .find(|&(_, c)| c.is_control() && !matches!(c, '\t' | '\n' | '\r'))
         {
-            return Err(ModelError::Toml {
+            return Err(CaseError::Toml {
                 origin: origin.to_string(),
                 location: Some(Location::of_offset(text, at)),
                 message: format!(
@@ -260,7 +381,7 @@ impl Case {
         }
         let toml_error = |e: toml::de::Error| {
             let message = e.message().trim_end();
-            ModelError::Toml {
+            CaseError::Toml {
                 origin: origin.to_string(),
                 location: e.span().map(|s| Location::of_offset(text, s.start)),
                 message: if message.is_empty() {
@@ -276,7 +397,7 @@ impl Case {
         let raw: CaseFile = match toml::from_str::<toml::Table>(text) {
             Ok(mut table) if crate::planar::case::is_planar(&table) => {
                 planar = Some(crate::planar::case::split(&mut table, base).map_err(|e| {
-                    ModelError::Case {
+                    CaseError::Case {
                         origin: origin.to_string(),
                         location: None,
                         source: Box::new(e.into()),
@@ -302,25 +423,19 @@ impl Case {
             damping_n_s_m: raw.damping_n_s_m,
             wave: raw.wave,
         };
-        let wrap = |e: ModelError| {
-            let key = match &e {
-                ModelError::Invalid(p) => Some(p.name),
-                ModelError::Conflict { second, .. } => Some(*second),
-                _ => None,
-            };
-            ModelError::Case {
-                origin: origin.to_string(),
-                location: key.and_then(|k| find_key(text, k)),
-                source: Box::new(e),
-            }
+        let wrap = |e: CaseError| CaseError::Case {
+            origin: origin.to_string(),
+            location: e.key().and_then(|k| find_key(text, k)),
+            source: Box::new(e),
         };
-        let platform = Platform::new(spec).map_err(wrap)?;
-        let analysis = Analysis::new(raw.analysis.unwrap_or_default()).map_err(wrap)?;
+        let platform = Platform::new(spec).map_err(|e| wrap(e.into()))?;
+        let analysis =
+            Analysis::new(raw.analysis.unwrap_or_default()).map_err(|e| wrap(e.into()))?;
         Ok(Case {
             name: raw.name,
             platform,
             analysis,
-            sea: crate::sea::SeaSections {
+            sea: SeaSections {
                 hydro: raw.hydro,
                 current: raw.current,
                 wind: raw.wind,
@@ -336,11 +451,11 @@ impl Case {
     /// Reads, parses and validates a case file.
     ///
     /// # Errors
-    /// [`ModelError::Io`] when the file cannot be read; otherwise as
+    /// [`CaseError::Io`] when the file cannot be read; otherwise as
     /// [`Case::from_toml_with_origin`], with the path as origin.
-    pub fn from_path(path: impl AsRef<Path>) -> Result<Case, ModelError> {
+    pub fn from_path(path: impl AsRef<Path>) -> Result<Case, CaseError> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|e| ModelError::Io {
+        let text = std::fs::read_to_string(path).map_err(|e| CaseError::Io {
             path: path.display().to_string(),
             message: e.to_string(),
         })?;
