@@ -13,8 +13,8 @@ use std::f64::consts::PI;
 use tlp_surge::fatigue::miner::MinerSum;
 use tlp_surge::fatigue::rainflow::{count_into, rainflow, Residue};
 use tlp_surge::fatigue::sn::SnCurve;
+use tlp_surge::fatigue::spectral::GaussianRecords;
 use tlp_surge::fatigue::spectral::StressPsd;
-use tlp_surge::fatigue::synth::Synthesizer;
 
 fn pm_stress_psd() -> StressPsd {
     let wp = 2.0 * PI / 10.0;
@@ -30,7 +30,7 @@ fn pm_stress_psd() -> StressPsd {
 
 fn fatigue(c: &mut Criterion) {
     let psd = pm_stress_psd();
-    let syn = Synthesizer::new(&psd, 108_000, 0.1).expect("valid grid");
+    let mut syn = GaussianRecords::new(&psd, 108_000, 0.1).expect("valid grid");
     let record = syn.record(1);
     let curve = SnCurve::parse("DNV-RP-C203:2016:D:seawater-cp").expect("known curve");
     c.bench_function("rainflow 3 h record at 0.1 s, cycles collected", |b| {

@@ -7,6 +7,8 @@
 //! they are compared exactly.
 #![allow(clippy::float_cmp)]
 
+use rand_chacha::rand_core::{RngCore, SeedableRng};
+use rand_chacha::ChaCha20Rng;
 use serde_json::Value;
 use std::collections::BTreeMap;
 use std::f64::consts::PI;
@@ -15,9 +17,10 @@ use tlp_surge::fatigue::rainflow::{
     count_into, rainflow, Cycle, CycleSummary, Histogram, RainflowCounter, RainflowError, Residue,
 };
 use tlp_surge::fatigue::sn::{Environment, Knee, SnCurve, DNV_2016};
+use tlp_surge::fatigue::spectral::GaussianRecords;
 use tlp_surge::fatigue::spectral::{rayleigh_sum_pdf, StressPsd};
-use tlp_surge::fatigue::synth::{task_seed, SplitMix64, Synthesizer};
 use tlp_surge::fatigue::FatigueError;
+use tlp_surge::sea::task_seed;
 use tlp_surge::special::gamma::{erf, gamma, gamma_p, gamma_q, ln_gamma, normal_cdf};
 
 const ASTM: [f64; 9] = [-2.0, 1.0, -3.0, 5.0, -1.0, 3.0, -4.0, 4.0, -2.0];
@@ -193,10 +196,10 @@ fn streaming_counter_refuses_nan_and_continues() {
 }
 
 fn random_series(seed: u64, n: usize, integer: bool) -> Vec<f64> {
-    let mut rng = SplitMix64::new(seed);
+    let mut rng = ChaCha20Rng::seed_from_u64(seed);
     (0..n)
         .map(|_| {
-            let u = rng.next_f64();
+            let u = (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
             if integer {
                 (u * 9.0).floor() - 4.0
             } else {
@@ -849,7 +852,7 @@ fn time_domain_damage(
     dt: f64,
     records: u64,
 ) -> (f64, f64) {
-    let syn = Synthesizer::new(psd, n, dt).unwrap();
+    let mut syn = GaussianRecords::new(psd, n, dt).unwrap();
     let d: Vec<f64> = (0..records)
         .map(|r| {
             let x = syn.record(task_seed(42, 0, r as usize));
@@ -867,7 +870,7 @@ fn time_domain_damage(
 #[test]
 fn synthesised_records_have_the_psd_variance() {
     let psd = pm_psd(30.0, 10.0, 4.0, 400);
-    let syn = Synthesizer::new(&psd, 1 << 16, 0.25).unwrap();
+    let mut syn = GaussianRecords::new(&psd, 1 << 16, 0.25).unwrap();
     assert!(rel(syn.variance(), psd.moments().m0) < 2e-3);
     let x = syn.record(7);
     let var = x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64;

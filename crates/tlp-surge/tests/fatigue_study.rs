@@ -5,13 +5,14 @@
 use std::f64::consts::PI;
 use tlp_surge::fatigue::miner::SECONDS_PER_YEAR;
 use tlp_surge::fatigue::sn::SnCurve;
+use tlp_surge::fatigue::spectral::GaussianRecords;
 use tlp_surge::fatigue::spectral::StressPsd;
 use tlp_surge::fatigue::study::{
     aggregate, merge_shards, run_tasks, FatigueSpec, RecordSource, Scatter, SeaStateEntry,
     SeaTensionSource, Shard, ShardFile, StudyCase, StudyConfig, TendonStress, TensionSimulator,
 };
-use tlp_surge::fatigue::synth::{mix64, task_seed, SplitMix64, Synthesizer};
 use tlp_surge::fatigue::FatigueError;
+use tlp_surge::sea::{mix64, task_seed};
 
 const AREA_M2: f64 = 0.01; // 1 MPa per 10 kN
 const T0_N: f64 = 3.8e6;
@@ -37,7 +38,7 @@ fn tension_psd(hs: f64, tp: f64) -> StressPsd {
 
 /// Gaussian tension records sampled every `0` seconds.
 struct Gauss(f64);
-struct GaussSim(Synthesizer);
+struct GaussSim(GaussianRecords);
 
 impl TensionSimulator for GaussSim {
     fn stream(&mut self, seed: u64, sink: &mut dyn FnMut(f64)) -> Result<(), String> {
@@ -55,7 +56,7 @@ impl RecordSource for Gauss {
         duration_s: f64,
     ) -> Result<Box<dyn TensionSimulator>, String> {
         let n = (duration_s / self.0).round() as usize;
-        let syn = Synthesizer::new(&tension_psd(state.hs, state.tp), n, self.0)
+        let syn = GaussianRecords::new(&tension_psd(state.hs, state.tp), n, self.0)
             .map_err(|e| e.to_string())?;
         Ok(Box::new(GaussSim(syn)))
     }
@@ -274,7 +275,6 @@ fn scatter_and_shard_refusals() {
 fn seeds_are_portable() {
     // Values from an independent Python implementation of the same formulas.
     assert_eq!(mix64(0x9e37_79b9_7f4a_7c15), 0xe220_a839_7b1d_cdaf); // SplitMix64(0)'s first
-    assert_eq!(SplitMix64::new(0).next_u64(), 16_294_208_416_658_607_535);
     assert_eq!(task_seed(1, 0, 0), 14_111_765_311_180_910_790);
     assert_eq!(task_seed(1, 2, 3), 7_740_764_716_603_530_029);
     assert_eq!(task_seed(20_261_215, 7, 99), 16_404_346_449_108_239_357);

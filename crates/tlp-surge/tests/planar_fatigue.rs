@@ -10,9 +10,9 @@ use tlp_surge::fatigue::miner::{damage, SECONDS_PER_YEAR};
 use tlp_surge::fatigue::planar_study::run_planar;
 use tlp_surge::fatigue::rainflow::{rainflow, Residue};
 use tlp_surge::fatigue::study::{Study, StudySettings};
-use tlp_surge::fatigue::synth::task_seed;
 use tlp_surge::model::TendonModel;
 use tlp_surge::planar::sea::{PlanarSimulator, WaveSet};
+use tlp_surge::sea::task_seed;
 use tlp_surge::sea::Phases;
 
 fn mit() -> Case {

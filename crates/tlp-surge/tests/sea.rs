@@ -860,3 +860,67 @@ fn tabulated_and_exact_records_agree() {
     assert!(diff(&a.setdown, &b.setdown) < 1e-12);
     assert!(diff(&a.tension_n, &b.tension_n) < 1e-6);
 }
+
+#[test]
+fn a_tabulated_spectrum_gives_the_spectrums_components_and_phases() {
+    // One synthesiser, one seeding scheme: the JONSWAP density tabulated at the grid's own
+    // frequencies k dω (where linear interpolation reproduces it) gives the components of the
+    // spectrum itself, the phases drawn from the same stream for the same seed.
+    let s = jonswap(6.0, 10.0, 3.3);
+    let grid = Grid::new(3600.0, 0.5).unwrap();
+    let dw = grid.d_omega();
+    let c = Components::new(&s, &grid, 3.0, Amplitudes::Deterministic, &Phases::Seed(5)).unwrap();
+    let omega: Vec<f64> = (0..=c.len()).map(|k| k as f64 * dw).collect();
+    let density: Vec<f64> = omega.iter().map(|&w| s.density(w)).collect();
+    let t = Components::from_table(
+        &omega,
+        &density,
+        &grid,
+        Amplitudes::Deterministic,
+        &Phases::Seed(5),
+    )
+    .unwrap();
+    assert_eq!(t.len(), c.len());
+    assert_eq!(t.phases(), c.phases());
+    for (a, b) in t.amplitudes().iter().zip(c.amplitudes()) {
+        assert!((a - b).abs() <= 1e-14 * b.max(1e-300), "{a} vs {b}");
+    }
+    // Halfway between the nodes the table is the chord: the density of a triangle.
+    let t = Components::from_table(
+        &[0.0, 1.0, 2.0],
+        &[0.0, 1.0, 0.0],
+        &grid,
+        Amplitudes::Deterministic,
+        &Phases::Seed(1),
+    )
+    .unwrap();
+    for (i, &d) in t.density().iter().enumerate() {
+        let w = t.omega(i);
+        assert!(
+            (d - (1.0 - (w - 1.0).abs()).max(0.0)).abs() < 1e-12,
+            "{w}: {d}"
+        );
+    }
+    // Refused tables name what is wrong.
+    let e = Components::from_table(
+        &[0.0, 1.0],
+        &[0.0],
+        &grid,
+        Amplitudes::Deterministic,
+        &Phases::Seed(1),
+    )
+    .unwrap_err();
+    assert!(
+        e.to_string().contains("omega has 2 entries and density 1"),
+        "{e}"
+    );
+    let e = Components::from_table(
+        &[1.0, 0.5],
+        &[0.0, 1.0],
+        &grid,
+        Amplitudes::Deterministic,
+        &Phases::Seed(1),
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("invalid omega = 0.5"), "{e}");
+}

@@ -9,11 +9,15 @@
 //! | endure | [`sn`] | DNV-RP-C203 (2016) curves by name (air, seawater with CP, free corrosion), thickness, SCF, custom |
 //! | damage | [`miner`] | Σ n/N, annual damage, life, the DFF check |
 //! | spectral | [`spectral`] | narrow band (also bilinear), Dirlik, Jiao-Moan from a stress PSD |
-//! | records | [`synth`] | Gaussian records from a PSD (random phases), the portable random generator |
-//! | study | [`study`] | sea states × seeds in parallel, portable seeds, shards and their exact merge |
+//! | study | [`study`] | sea states × seeds in parallel, portable seeds ([`crate::sea::task_seed`]), shards and their exact merge |
 //!
 //! Stress ranges are in MPa throughout; a tension record [N] becomes a stress record through the
 //! tendon's steel area ([`study::TendonStress`], from the case's `[fatigue]` section).
+//!
+//! Gaussian stress records from a PSD (to check a count against the spectral methods) come from
+//! the crate's one synthesiser: [`crate::sea::Components::from_table`] with
+//! [`StressPsd`](spectral::StressPsd)'s table, evaluated by [`crate::sea::Synthesizer`], seeded as
+//! every record is (see [`crate::sea::synthesis`]).
 //!
 //! ```
 //! use tlp_surge::fatigue::{miner, rainflow, sn::SnCurve};
@@ -31,8 +35,6 @@ pub mod rainflow;
 pub mod sn;
 pub mod spectral;
 pub mod study;
-
-pub mod synth;
 
 use crate::validate::InvalidParameter;
 use thiserror::Error;

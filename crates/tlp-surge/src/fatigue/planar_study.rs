@@ -27,10 +27,10 @@ use super::study::{
     aggregate, merged_tasks, PlanarGroupSpec, PlanarStudySpec, Shard, ShardFile, ShardGroup, Study,
     StudyConfig, StudyResult, TaskResult,
 };
-use super::synth::task_seed;
 use super::FatigueError;
 use crate::planar::sea::{PlanarSimulator, WaveSet};
 use crate::planar::Planar;
+use crate::sea::task_seed;
 use crate::sea::Phases;
 use rayon::prelude::*;
 use serde::Serialize;

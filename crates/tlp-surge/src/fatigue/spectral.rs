@@ -89,6 +89,101 @@ impl Moments {
     }
 }
 
+/// Gaussian stress records of a [`StressPsd`], n samples at spacing dt: the crate's one
+/// synthesiser ([`crate::sea::Components::from_table`] on the PSD's table, evaluated by
+/// [`crate::sea::Synthesizer`]), seeded as every record is ([`crate::sea::synthesis`]).
+///
+/// x(t) = Σ_k A_k cos(ω_k t + φ_k) over ω_k = 2π k / (n dt), 1 <= k < n/2, with
+/// A_k = √(2 S(ω_k) Δω) (S linear in the table, 0 outside it). The variance is the rectangle
+/// rule's m0 on that grid, which tends to the table's m0 as n dt grows; a record is exactly
+/// periodic with period n dt, so it is rainflow-counted with
+/// [`super::rainflow::Residue::Repeat`] without an end effect.
+///
+/// ```
+/// use tlp_surge::fatigue::spectral::{GaussianRecords, StressPsd};
+/// let psd = StressPsd::new(vec![0.5, 1.0, 1.5], vec![0.0, 2.0, 0.0])?; // m0 = 1 MPa²
+/// let mut records = GaussianRecords::new(&psd, 8000, 0.5)?;
+/// assert!((records.variance() - 1.0).abs() < 1e-6);
+/// let x = records.record(7);
+/// let var = x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64;
+/// assert!((var - records.variance()).abs() < 1e-12);
+/// # Ok::<(), tlp_surge::fatigue::FatigueError>(())
+/// ```
+pub struct GaussianRecords {
+    psd: StressPsd,
+    grid: crate::sea::Grid,
+    synthesizer: crate::sea::Synthesizer,
+    variance: f64,
+}
+
+impl std::fmt::Debug for GaussianRecords {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("GaussianRecords")
+            .field("grid", &self.grid)
+            .finish()
+    }
+}
+
+impl GaussianRecords {
+    /// Records of `samples` samples at spacing `dt` [s].
+    ///
+    /// # Errors
+    /// [`FatigueError::Invalid`] naming `samples` (below 2 or above
+    /// [`crate::sea::synthesis::MAX_SAMPLES`]) or `dt` (not finite and > 0).
+    pub fn new(psd: &StressPsd, samples: usize, dt: f64) -> Result<Self, FatigueError> {
+        crate::validate::positive("dt", dt, "a sample spacing > 0 s")?;
+        if !(2..=crate::sea::synthesis::MAX_SAMPLES).contains(&samples) {
+            return Err(crate::validate::InvalidParameter::new(
+                "samples",
+                samples as f64,
+                "a number of samples from 2 to 4000000",
+            )
+            .into());
+        }
+        let grid = crate::sea::Grid::new(samples as f64 * dt, dt).map_err(|_| {
+            crate::validate::InvalidParameter::new("dt", dt, "a finite sample spacing > 0 s")
+        })?;
+        let variance = Self::components(psd, &grid, 0).variance();
+        Ok(Self {
+            psd: psd.clone(),
+            grid,
+            synthesizer: crate::sea::Synthesizer::new(grid),
+            variance,
+        })
+    }
+
+    fn components(psd: &StressPsd, grid: &crate::sea::Grid, seed: u64) -> crate::sea::Components {
+        crate::sea::Components::from_table(
+            psd.omega(),
+            psd.values(),
+            grid,
+            crate::sea::Amplitudes::Deterministic,
+            &crate::sea::Phases::Seed(seed),
+        )
+        .expect("a validated PSD is a valid density table")
+    }
+
+    /// Number of samples of a record.
+    pub fn samples(&self) -> usize {
+        self.grid.len()
+    }
+    /// Sample spacing [s].
+    pub fn dt(&self) -> f64 {
+        self.grid.dt()
+    }
+    /// Variance of every record [MPa²] (Σ A_k² / 2).
+    pub fn variance(&self) -> f64 {
+        self.variance
+    }
+    /// The record of phase seed `seed` [MPa].
+    pub fn record(&mut self, seed: u64) -> Vec<f64> {
+        let c = Self::components(&self.psd, &self.grid, seed);
+        let mut out = vec![0.0; self.grid.len()];
+        self.synthesizer.elevation(&c, &mut out);
+        out
+    }
+}
+
 /// A one-sided stress PSD table: ω [rad/s] strictly increasing, S [MPa² s/rad] >= 0.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct StressPsd {

@@ -74,8 +74,8 @@
 use super::miner::{design_check, DesignCheck, MinerSum, SECONDS_PER_YEAR};
 use super::rainflow::{RainflowCounter, Residue};
 use super::sn::SnCurve;
-use super::synth::task_seed;
 use super::FatigueError;
+use crate::sea::task_seed;
 use crate::validate::{positive, InvalidParameter};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};

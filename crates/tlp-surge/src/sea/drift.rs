@@ -79,13 +79,7 @@ impl DriftTable {
 
     /// T(ω) [N/m²]: linear interpolation, 0 outside the table.
     pub fn at(&self, omega: f64) -> f64 {
-        let (w, c) = (&self.omega, &self.coef);
-        if omega < w[0] || omega > w[w.len() - 1] {
-            return 0.0;
-        }
-        let i = w.partition_point(|&x| x <= omega).clamp(1, w.len() - 1);
-        let f = (omega - w[i - 1]) / (w[i] - w[i - 1]);
-        c[i - 1] + f * (c[i] - c[i - 1])
+        crate::numeric::interpolate::linear(&self.omega, &self.coef, omega)
     }
 
     /// Time-mean drift force Σ A_k² T(ω_k) [N] of a record.

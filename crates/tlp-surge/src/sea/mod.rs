@@ -74,7 +74,9 @@ pub use response::{
     SeaSimulator, SeaState, Stats, Summary, SurgeRestoring, Transient,
 };
 pub use spectrum::{Gamma, Renormalise, Spectrum, SpectrumKind, SpectrumSpec};
-pub use synthesis::{Amplitudes, Components, Grid, Phases, Synthesizer, RNG_NAME};
+pub use synthesis::{
+    mix64, task_seed, Amplitudes, Components, Grid, Phases, Synthesizer, RNG_NAME,
+};
 
 use crate::model::{ModelError, Platform, TendonModel};
 use crate::validate::InvalidParameter;
@@ -173,6 +175,17 @@ pub enum SeaError {
         omegas: usize,
         /// Entries of `coefficient_n_m2`.
         coefficients: usize,
+    },
+    /// A density table with mismatched columns ([`Components::from_table`]).
+    #[error(
+        "density table: omega has {omegas} entries and density {values}: they must have the \
+         same length, at least 2"
+    )]
+    DensityTable {
+        /// Entries of `omega`.
+        omegas: usize,
+        /// Entries of `density`.
+        values: usize,
     },
     /// A required key or flag is missing.
     #[error("missing {key}: {hint}")]

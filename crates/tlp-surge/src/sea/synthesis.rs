@@ -17,6 +17,21 @@
 //!   ω_k t_j = 2π k j / N and the record is evaluated exactly by one inverse real FFT of length N
 //!   ([`Synthesizer`], plans and buffers reused). Over one period the record's mean is 0 and its
 //!   mean square Σ A_k² / 2 exactly (to rounding).
+//! - The density S is a sea spectrum ([`Components::new`]) or a table, interpolated linearly
+//!   and zero outside it ([`Components::from_table`]: the stress PSDs of the fatigue tests, a
+//!   response spectrum from another tool). A table's components stop below the Nyquist
+//!   frequency (k < N/2), so that the mean square is Σ A_k² / 2 for every phase.
+//!
+//! # Seeding
+//!
+//! One scheme for every record the crate synthesises (a `sea` run, the records of a fatigue
+//! or extremes study, the tests' Gaussian records): the phases of a record come from
+//! `ChaCha20Rng::seed_from_u64(seed)` as above. A study derives the seed of each of its
+//! records from the study seed with [`task_seed`] (three rounds of the SplitMix64 finaliser
+//! [`mix64`]), so a record depends only on (study seed, sea state, seed index), never on
+//! threads, task order or shards. Both steps are portable: the same numbers on every platform,
+//! thread count and Rust version (pinned by `seeds_are_portable` against an independent Python
+//! implementation).
 
 use super::spectrum::Spectrum;
 use super::SeaError;
@@ -31,6 +46,32 @@ use std::sync::Arc;
 
 /// The name of the phase generator, as reported in results.
 pub const RNG_NAME: &str = "ChaCha20Rng (rand_chacha 0.9), seed_from_u64";
+
+const GOLDEN: u64 = 0x9e37_79b9_7f4a_7c15;
+
+/// The SplitMix64 finaliser (Stafford's "mix13"; Steele, Lea & Flood 2014).
+#[inline]
+pub fn mix64(mut z: u64) -> u64 {
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^ (z >> 31)
+}
+
+/// The seed of task (sea state `sea_state`, seed `seed_index`) of a study with seed
+/// `study_seed`: `mix64(mix64(mix64(study_seed) ^ (sea_state + 1) · G) ^ (seed_index + 1) · G)`
+/// with G = 0x9e3779b97f4a7c15 and wrapping u64 arithmetic. It depends only on these three
+/// numbers, never on threads, task order or shards.
+///
+/// ```
+/// use tlp_surge::sea::task_seed;
+/// assert_ne!(task_seed(1, 0, 0), task_seed(1, 0, 1));
+/// assert_ne!(task_seed(1, 0, 1), task_seed(1, 1, 0));
+/// assert_eq!(task_seed(7, 3, 5), task_seed(7, 3, 5));
+/// ```
+pub fn task_seed(study_seed: u64, sea_state: usize, seed_index: usize) -> u64 {
+    let a = mix64(study_seed) ^ (sea_state as u64).wrapping_add(1).wrapping_mul(GOLDEN);
+    mix64(mix64(a) ^ (seed_index as u64).wrapping_add(1).wrapping_mul(GOLDEN))
+}
 
 /// How the component amplitudes are drawn.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
@@ -187,9 +228,92 @@ impl Components {
         let dw = grid.d_omega();
         let k_max = ((omega_max / dw) * (1.0 + 1e-12)).floor() as usize;
         let k_max = k_max.min(grid.len() / 2);
-        let density: Vec<f64> = (1..=k_max)
-            .map(|k| spectrum.density(k as f64 * dw))
-            .collect();
+        Self::drawn(
+            |w| spectrum.density(w),
+            dw,
+            k_max,
+            omega_max,
+            amplitudes,
+            phases,
+        )
+    }
+
+    /// Draws the components of the one-sided density tabulated at `omega` [rad/s] (`density`
+    /// [unit² s/rad], linear between the points, 0 outside them) for a record on `grid`: every
+    /// k dω up to the table's last frequency, below the Nyquist frequency (k < N/2).
+    ///
+    /// ```
+    /// use tlp_surge::sea::{Amplitudes, Components, Grid, Phases, Synthesizer};
+    /// let (w, s) = ([0.5, 1.0, 1.5], [0.0, 2.0, 0.0]); // a triangle, m0 = 1
+    /// let grid = Grid::new(4000.0, 0.5)?;
+    /// let c = Components::from_table(&w, &s, &grid, Amplitudes::Deterministic, &Phases::Seed(3))?;
+    /// assert!((c.discrete_m0() - 1.0).abs() < 1e-6);
+    /// let mut x = vec![0.0; grid.len()];
+    /// Synthesizer::new(grid).elevation(&c, &mut x);
+    /// let var = x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64;
+    /// assert!((var - c.variance()).abs() < 1e-12 * var);
+    /// # Ok::<(), tlp_surge::sea::SeaError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`SeaError::DensityTable`] for lengths that differ or are below 2; [`SeaError::Invalid`]
+    /// naming `omega` (finite, >= 0, strictly increasing) or `density` (finite, >= 0); as
+    /// [`Components::new`] for the phases.
+    pub fn from_table(
+        omega: &[f64],
+        density: &[f64],
+        grid: &Grid,
+        amplitudes: Amplitudes,
+        phases: &Phases,
+    ) -> Result<Self, SeaError> {
+        if omega.len() != density.len() || omega.len() < 2 {
+            return Err(SeaError::DensityTable {
+                omegas: omega.len(),
+                values: density.len(),
+            });
+        }
+        for (i, &w) in omega.iter().enumerate() {
+            if !(w.is_finite() && w >= 0.0) {
+                return Err(InvalidParameter::new("omega", w, "finite numbers >= 0 rad/s").into());
+            }
+            if i > 0 && w <= omega[i - 1] {
+                return Err(InvalidParameter::new(
+                    "omega",
+                    w,
+                    "strictly increasing (each entry above the one before it)",
+                )
+                .into());
+            }
+        }
+        if let Some(v) = density.iter().find(|v| !(v.is_finite() && **v >= 0.0)) {
+            return Err(InvalidParameter::new("density", *v, "finite numbers >= 0").into());
+        }
+        if matches!(phases, Phases::Given(_)) && amplitudes == Amplitudes::Rayleigh {
+            return Err(SeaError::RayleighNeedsSeed);
+        }
+        let dw = grid.d_omega();
+        let top = omega[omega.len() - 1];
+        let k_max = (((top / dw) * (1.0 + 1e-12)).floor() as usize).min((grid.len() - 1) / 2);
+        Self::drawn(
+            |w| crate::numeric::interpolate::linear(omega, density, w),
+            dw,
+            k_max,
+            top.min(k_max as f64 * dw),
+            amplitudes,
+            phases,
+        )
+    }
+
+    /// The components k = 1..`k_max` of density `s` with their amplitudes and phases.
+    fn drawn(
+        s: impl Fn(f64) -> f64,
+        dw: f64,
+        k_max: usize,
+        omega_max: f64,
+        amplitudes: Amplitudes,
+        phases: &Phases,
+    ) -> Result<Self, SeaError> {
+        let density: Vec<f64> = (1..=k_max).map(|k| s(k as f64 * dw)).collect();
         let mut amps: Vec<f64> = density.iter().map(|s| (2.0 * s * dw).sqrt()).collect();
         let (phs, seed) = match phases {
             Phases::Given(p) => {

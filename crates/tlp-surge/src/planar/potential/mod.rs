@@ -113,12 +113,6 @@ fn lerp_mat(a: &Mat3, b: &Mat3, t: f64) -> Mat3 {
     o
 }
 
-/// (index i, fraction t) with ω in [x_i, x_{i+1}], for ω inside the table.
-fn bracket(x: &[f64], w: f64) -> (usize, f64) {
-    let i = x.partition_point(|&v| v <= w).clamp(1, x.len() - 1) - 1;
-    (i, (w - x[i]) / (x[i + 1] - x[i]))
-}
-
 impl PotentialFlow {
     /// Reads `root.1`, `root.3` and `root.hst` with length scale `ulen_m` [m], water density
     /// `rho` [kg/m³] and gravity `g` [m/s²].
@@ -209,7 +203,7 @@ impl PotentialFlow {
                 None => r.added_mass[0],
             }
         } else {
-            let (i, t) = bracket(&r.omega, omega);
+            let (i, t) = crate::numeric::interpolate::bracket(&r.omega, omega);
             lerp_mat(&r.added_mass[i], &r.added_mass[i + 1], t)
         }
     }
@@ -226,7 +220,7 @@ impl PotentialFlow {
         } else if omega < lo {
             lerp_mat(&[[0.0; 3]; 3], &r.damping[0], omega / lo)
         } else {
-            let (i, t) = bracket(&r.omega, omega);
+            let (i, t) = crate::numeric::interpolate::bracket(&r.omega, omega);
             lerp_mat(&r.damping[i], &r.damping[i + 1], t)
         }
     }
@@ -241,7 +235,7 @@ impl PotentialFlow {
         } else if omega < lo {
             e.force[0]
         } else {
-            let (i, t) = bracket(&e.omega, omega);
+            let (i, t) = crate::numeric::interpolate::bracket(&e.omega, omega);
             [0, 1, 2].map(|k| e.force[i][k] + (e.force[i + 1][k] - e.force[i][k]) * t)
         }
     }
