@@ -9,10 +9,9 @@ use crate::interrupt::Cancel;
 use crate::platform::Platform;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
-use rayon::prelude::*;
 use tlp_surge::fatigue::study::{
-    aggregate, run_tasks, RecordSource, Scatter, SeaStateEntry, Shard, Study as LibStudy,
-    StudyResult, StudySettings, TaskResult, TensionSimulator,
+    aggregate, run_task_list, run_tasks, RecordSource, Scatter, SeaStateEntry, Shard,
+    Study as LibStudy, StudyResult, StudySettings, TaskResult, TensionSimulator,
 };
 use tlp_surge::model::TendonModel;
 
@@ -148,29 +147,19 @@ impl Study {
                 &|| {},
             )
             .map_err(|e| Failed::Lib(e.into())),
+            // The seeds of sea state i together: one simulator per worker thread, shared by
+            // the seeds it runs (a record is a function of its seed only).
             Some(i) => {
-                // Task t alone is the shard t of n (the library's record seeds and results do
-                // not depend on the shard a task runs in).
-                let n = self.study.config.tasks();
                 let s = self.study.config.seeds;
-                let per: Result<Vec<Vec<TaskResult>>, _> = (i * s..(i + 1) * s)
-                    .into_par_iter()
-                    .map(|t| {
-                        let shard = Shard { index: t, count: n };
-                        run_tasks(
-                            &self.study.config,
-                            &self.study.stress,
-                            &source,
-                            shard,
-                            &|| {},
-                        )
-                    })
-                    .collect();
-                Ok(per
-                    .map_err(|e| Failed::Lib(e.into()))?
-                    .into_iter()
-                    .flatten()
-                    .collect())
+                let tasks: Vec<usize> = (i * s..(i + 1) * s).collect();
+                run_task_list(
+                    &self.study.config,
+                    &self.study.stress,
+                    &source,
+                    &tasks,
+                    &|| {},
+                )
+                .map_err(|e| Failed::Lib(e.into()))
             }
         })
     }

@@ -8,8 +8,9 @@ use tlp_surge::fatigue::sn::SnCurve;
 use tlp_surge::fatigue::spectral::GaussianRecords;
 use tlp_surge::fatigue::spectral::StressPsd;
 use tlp_surge::fatigue::study::{
-    aggregate, merge_shards, run_tasks, FatigueSpec, RecordSource, Scatter, SeaStateEntry,
-    SeaTensionSource, Shard, ShardFile, StudyCase, StudyConfig, TendonStress, TensionSimulator,
+    aggregate, merge_shards, run_task_list, run_tasks, FatigueSpec, RecordSource, Scatter,
+    SeaStateEntry, SeaTensionSource, Shard, ShardFile, StudyCase, StudyConfig, TendonStress,
+    TensionSimulator,
 };
 use tlp_surge::fatigue::FatigueError;
 use tlp_surge::sea::{mix64, task_seed};
@@ -111,6 +112,46 @@ fn pool(threads: usize) -> rayon::ThreadPool {
         .num_threads(threads)
         .build()
         .unwrap()
+}
+
+/// A source that counts the simulators it builds.
+struct Counting<'a>(&'a Gauss, &'a std::sync::atomic::AtomicUsize);
+
+impl RecordSource for Counting<'_> {
+    fn simulator(
+        &self,
+        state: &SeaStateEntry,
+        duration_s: f64,
+    ) -> Result<Box<dyn TensionSimulator>, String> {
+        self.1.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        self.0.simulator(state, duration_s)
+    }
+}
+
+#[test]
+fn the_seeds_of_one_sea_state_share_a_simulator_and_give_the_whole_studys_results() {
+    // One task of a distributed study (issue 23.4): every seed of a sea state, on one
+    // simulator per worker thread, bit for bit the results the whole study gives them.
+    let cfg = config(scatter(), 5, 600.0);
+    let s = stress();
+    let whole = pool(1)
+        .install(|| run_tasks(&cfg, &s, &Gauss(0.2), Shard::WHOLE, &|| {}))
+        .unwrap();
+    let built = std::sync::atomic::AtomicUsize::new(0);
+    let source = Counting(&Gauss(0.2), &built);
+    for i in 0..cfg.sea_states.len() {
+        let tasks: Vec<usize> = (i * cfg.seeds..(i + 1) * cfg.seeds).collect();
+        let part = pool(1)
+            .install(|| run_task_list(&cfg, &s, &source, &tasks, &|| {}))
+            .unwrap();
+        assert_eq!(part, whole[i * cfg.seeds..(i + 1) * cfg.seeds]);
+        assert_eq!(built.load(std::sync::atomic::Ordering::Relaxed), i + 1);
+    }
+    let e = run_task_list(&cfg, &s, &source, &[cfg.tasks()], &|| {}).unwrap_err();
+    assert!(
+        e.to_string().contains("outside the study's 20 tasks"),
+        "{e}"
+    );
 }
 
 #[test]

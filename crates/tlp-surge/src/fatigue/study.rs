@@ -949,7 +949,36 @@ pub fn run_tasks(
     progress: &(dyn Fn() + Sync),
 ) -> Result<Vec<TaskResult>, FatigueError> {
     config.check()?;
-    let owned = shard.owned(config.tasks());
+    let tasks: Vec<usize> = (0..shard.owned(config.tasks()))
+        .map(|k| shard.task(k))
+        .collect();
+    run_task_list(config, stress, source, &tasks, progress)
+}
+
+/// Runs the tasks numbered `tasks` (each < [`StudyConfig::tasks`]) on the current rayon pool,
+/// one simulator per worker thread and sea state, shared by the tasks that thread runs;
+/// `progress` is called after each task. A task's result depends only on its number, not on
+/// the list it runs in: the seeds of one sea state run together (a task of a distributed
+/// study, as the Python `fatigue_sea_state` runs it) give the results the whole study gives
+/// them, bit for bit.
+///
+/// # Errors
+/// [`FatigueError::Shard`] for a task number outside the study; [`FatigueError::Record`] for
+/// the first task (in the list's order) whose simulation failed.
+pub fn run_task_list(
+    config: &StudyConfig,
+    stress: &TendonStress,
+    source: &dyn RecordSource,
+    tasks: &[usize],
+    progress: &(dyn Fn() + Sync),
+) -> Result<Vec<TaskResult>, FatigueError> {
+    config.check()?;
+    if let Some(&t) = tasks.iter().find(|&&t| t >= config.tasks()) {
+        return Err(FatigueError::Shard {
+            reason: format!("task {t} is outside the study's {} tasks", config.tasks()),
+        });
+    }
+    let owned = tasks.len();
     let scale = stress.mpa_per_newton();
     // One simulator per (worker thread, sea state), built on first use and reused: building
     // plans and tables is not repeated per record. Results do not depend on which simulator runs
@@ -961,7 +990,7 @@ pub fn run_tasks(
     let results: Vec<Result<TaskResult, FatigueError>> = (0..owned)
         .into_par_iter()
         .map(|k| {
-            let t = shard.task(k);
+            let t = tasks[k];
             let slot = rayon::current_thread_index().map_or(workers.len() - 1, |i| i);
             let mut cache = workers[slot.min(workers.len() - 1)]
                 .lock()
