@@ -553,10 +553,13 @@ impl SeaSimulator {
             transient,
             fine: Synthesizer::new(fine_grid),
             drift_syn: env.drift.as_ref().map(|_| DriftSynthesizer::new(fine_grid)),
-            eta: vec![0.0; n2],
-            inertia: vec![0.0; n2],
-            drift: vec![0.0; n2],
-            vel: vec![vec![0.0; n2]; q],
+            // The record buffers are allocated by the first record (`prepare`): a simulator
+            // built only to check a sea state (as `fatigue` does for each one before its
+            // workers start) costs no memory traffic.
+            eta: Vec::new(),
+            inertia: Vec::new(),
+            drift: Vec::new(),
+            vel: Vec::new(),
             weights,
             points,
             transfer: None,
@@ -666,6 +669,13 @@ impl SeaSimulator {
         let fits = |t: &SurgeTransfer| t.d_omega == comps.d_omega() && t.len == comps.len();
         if !self.transfer.as_ref().is_some_and(fits) {
             self.transfer = Some(self.surge_transfer(comps)?);
+        }
+        let n2 = self.fine.grid().len();
+        if self.eta.len() != n2 {
+            self.eta = vec![0.0; n2];
+            self.inertia = vec![0.0; n2];
+            self.drift = vec![0.0; n2];
+            self.vel = (0..self.weights.len()).map(|_| vec![0.0; n2]).collect();
         }
         let tf = self.transfer.as_ref().expect("set above");
         let z = Synthesizer::phasors(comps);
