@@ -797,20 +797,26 @@ impl Study {
         // The components too: their checks (omega_max against the spectrum) do not depend on
         // the seed, and a sea state they refuse is the input's fault (exit 2), not a record's.
         for (i, state) in config.sea_states.iter().enumerate() {
-            let sim = sea
-                .simulator(model, |s| {
+            let checked = sea
+                .check_simulator(model, |s| {
                     s.hs_m = Some(state.hs);
                     s.tp_s = Some(state.tp);
                     s.duration_s = duration;
                 })
                 .map_err(|e| in_case(e.to_string()))?;
-            sim.components(&crate::sea::Phases::Seed(0))
-                .map_err(|e| FatigueError::SeaState {
-                    sea_state: i,
-                    hs: state.hs,
-                    tp: state.tp,
-                    message: e.to_string(),
-                })?;
+            crate::sea::Components::new(
+                &checked.spectrum,
+                &checked.grid,
+                checked.omega_max,
+                checked.amplitudes,
+                &crate::sea::Phases::Seed(0),
+            )
+            .map_err(|e| FatigueError::SeaState {
+                sea_state: i,
+                hs: state.hs,
+                tp: state.tp,
+                message: e.to_string(),
+            })?;
         }
         Ok(Study {
             config,

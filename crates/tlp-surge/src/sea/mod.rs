@@ -445,6 +445,24 @@ impl SeaCase {
         &self.settings
     }
 
+    /// The checks of [`SeaCase::simulator`] without building the simulator: the validated sea
+    /// state of these settings, when a simulator of it would be built.
+    ///
+    /// # Errors
+    /// As [`SeaCase::simulator`].
+    pub fn check_simulator(
+        &self,
+        model: TendonModel,
+        edit: impl FnOnce(&mut SeaSettings),
+    ) -> Result<SeaState, SeaError> {
+        let mut s = self.settings.clone();
+        edit(&mut s);
+        let sea = s.sea_state()?;
+        self.platform.tendons(model)?;
+        SeaSimulator::check(&self.platform, &self.env, &sea, s.transient)?;
+        Ok(sea)
+    }
+
     /// A simulator for tendon model `model`, with the case's settings changed by `edit`.
     ///
     /// # Errors

@@ -487,19 +487,17 @@ impl std::fmt::Debug for SeaSimulator {
 }
 
 impl SeaSimulator {
-    /// Builds a simulator.
+    /// The checks of [`SeaSimulator::new`], without building anything (no FFT plan, force
+    /// table or buffer): what a study runs on each sea state before its workers start.
     ///
     /// # Errors
-    /// [`SeaError::Invalid`] naming `transient` (finite, >= 0, at most 10 durations),
-    /// `current_speed_m_s` or
-    /// `wind_thrust_n` (finite).
-    pub fn new(
+    /// As [`SeaSimulator::new`].
+    pub fn check(
         platform: &Platform,
-        restoring: SurgeRestoring,
-        env: Environment,
-        sea: SeaState,
+        env: &Environment,
+        sea: &SeaState,
         transient: Transient,
-    ) -> Result<Self, SeaError> {
+    ) -> Result<(), SeaError> {
         if let Transient::Seconds(s) = transient {
             if !(s.is_finite() && s >= 0.0 && s <= 10.0 * sea.grid.duration()) {
                 return Err(crate::InvalidParameter::new(
@@ -514,8 +512,44 @@ impl SeaSimulator {
         finite("wind_thrust_n", env.wind_thrust_n)?;
         let mass = platform.hull_mass_kg() + env.hydro.added_mass_kg();
         positive("mass", mass, "a finite number > 0 kg")?;
+        let n2 = sea.grid.refined(2).len();
+        let q: usize = env
+            .hydro
+            .columns()
+            .iter()
+            .filter(|c| c.cd > 0.0)
+            .map(|c| env.hydro.drag_points(c).len())
+            .sum();
+        let values = n2 as u128 * q as u128;
+        if values > MAX_KINEMATICS as u128 {
+            return Err(SeaError::TooLarge {
+                samples: n2,
+                points: q,
+                columns: env.hydro.columns().len(),
+                values,
+                limit: MAX_KINEMATICS,
+                limit_mb: MAX_KINEMATICS * 8 / 1_000_000,
+            });
+        }
+        Ok(())
+    }
+
+    /// Builds a simulator.
+    ///
+    /// # Errors
+    /// [`SeaError::Invalid`] naming `transient` (finite, >= 0, at most 10 durations),
+    /// `current_speed_m_s` or
+    /// `wind_thrust_n` (finite).
+    pub fn new(
+        platform: &Platform,
+        restoring: SurgeRestoring,
+        env: Environment,
+        sea: SeaState,
+        transient: Transient,
+    ) -> Result<Self, SeaError> {
+        Self::check(platform, &env, &sea, transient)?;
+        let mass = platform.hull_mass_kg() + env.hydro.added_mass_kg();
         let fine_grid = sea.grid.refined(2);
-        let n2 = fine_grid.len();
         let mut weights = Vec::new();
         let mut points = Vec::new();
         for (ci, c) in env.hydro.columns().iter().enumerate() {
@@ -532,18 +566,6 @@ impl SeaSimulator {
             }
             _ => None,
         };
-        let q = weights.len();
-        let values = n2 as u128 * q as u128;
-        if values > MAX_KINEMATICS as u128 {
-            return Err(SeaError::TooLarge {
-                samples: n2,
-                points: q,
-                columns: env.hydro.columns().len(),
-                values,
-                limit: MAX_KINEMATICS,
-                limit_mb: MAX_KINEMATICS * 8 / 1_000_000,
-            });
-        }
         Ok(Self {
             table,
             half_range: 0.5 * platform.tendon_length_m(),
