@@ -15,9 +15,9 @@ cd "$(dirname "$0")"
 run=$(mktemp -d)
 trap 'rm -rf "$run"' EXIT
 if [ -z "$bin" ]; then
-  cargo run --release --quiet -- sea --case ../../cases/mit-nrel-5mw-tlp.toml --seed 7 --out "$run/sea" >/dev/null
+  cargo run --release --quiet -- sea --case ../../cases/mit-nrel-5mw-tlp.toml --phase-seed 7 --out "$run/sea" >/dev/null
 else
-  "$bin" sea --case ../../cases/mit-nrel-5mw-tlp.toml --seed 7 --out "$run/sea" >/dev/null
+  "$bin" sea --case ../../cases/mit-nrel-5mw-tlp.toml --phase-seed 7 --out "$run/sea" >/dev/null
 fi
 area=$(awk 'BEGIN { printf "%.17g", 1.5e9 / 2.1e11 }')
 {

@@ -99,8 +99,8 @@ pub struct FrequencyArgs {
     /// Cubic coefficient eps [1/(m^2 s^2)] (negative: softening).
     #[arg(long, default_value_t = tlp_surge::defaults::EPS, allow_hyphen_values = true, value_parser = number(Range::finite("1/(m^2 s^2)")))]
     pub eps: f64,
-    /// Initial amplitude A [m] (x(0) = A, x'(0) = 0).
-    #[arg(long, default_value_t = tlp_surge::defaults::AMPLITUDE, allow_hyphen_values = true, value_parser = number(Range::finite("m")))]
+    /// Initial amplitude A [m] (x(0) = A, x'(0) = 0). (`--amplitude` is a deprecated spelling.)
+    #[arg(long = "initial-amplitude", alias = "amplitude", value_name = "A", default_value_t = tlp_surge::defaults::AMPLITUDE, allow_hyphen_values = true, value_parser = number(Range::finite("m")))]
     pub amplitude: f64,
     /// Print one JSON document on stdout instead of a table.
     #[arg(long)]
@@ -186,8 +186,9 @@ pub struct FreeArgs {
     /// Cubic coefficient eps [1/(m^2 s^2)] [default: 0.5].
     #[arg(long, allow_hyphen_values = true, value_parser = number(Range::finite("1/(m^2 s^2)")))]
     pub eps: Option<f64>,
-    /// Initial amplitude A [m] [default: 1, or the case file's amplitude_m with --case].
-    #[arg(long, allow_hyphen_values = true, value_parser = number(Range::finite("m")))]
+    /// Initial amplitude A [m], x(0) = A, x'(0) = 0 [default: 1, or the case file's amplitude_m
+    /// with --case]. (`--amplitude` is a deprecated spelling.)
+    #[arg(long = "initial-amplitude", alias = "amplitude", value_name = "A", allow_hyphen_values = true, value_parser = number(Range::finite("m")))]
     pub amplitude: Option<f64>,
     /// Damping ratio zeta in [0, 1) [default: 0, or the case file's damping with --case].
     #[arg(long, allow_hyphen_values = true, value_parser = number(Range::half_open(0.0, 1.0, "")))]
@@ -273,8 +274,9 @@ pub struct PlatformArgs {
         value_parser = number(Range::finite("m"))
     )]
     pub offsets: Vec<f64>,
-    /// Amplitude [m] at which eps A^2 / wn^2 is reported [default: the case's, else 10 m].
-    #[arg(long, allow_hyphen_values = true, value_parser = number(Range::finite("m")))]
+    /// Surge amplitude A [m] at which eps A^2 / wn^2 and the tension rise are reported
+    /// [default: the case's amplitude_m, else 10 m]. (`--amplitude` is a deprecated spelling.)
+    #[arg(long = "surge-amplitude", alias = "amplitude", value_name = "A", allow_hyphen_values = true, value_parser = number(Range::finite("m")))]
     pub amplitude: Option<f64>,
     /// Print one JSON document on stdout instead of tables.
     #[arg(long)]
@@ -290,8 +292,8 @@ pub struct LoadsArgs {
     /// Wave frequency W [rad/s], > 0.
     #[arg(long, allow_hyphen_values = true, value_parser = number(Range::positive("rad/s")))]
     pub omega: f64,
-    /// Wave amplitude a [m] (half the wave height), > 0.
-    #[arg(long, allow_hyphen_values = true, value_parser = number(Range::positive("m")))]
+    /// Wave amplitude a [m] (half the wave height), > 0. (`--amplitude` is a deprecated spelling.)
+    #[arg(long = "wave-amplitude", alias = "amplitude", value_name = "a", allow_hyphen_values = true, value_parser = number(Range::positive("m")))]
     pub amplitude: f64,
     /// Print one JSON document on stdout instead of tables.
     #[arg(long)]
@@ -338,8 +340,14 @@ pub struct SeaArgs {
     /// Highest component frequency [rad/s], at most pi/dt [default: the case's, else pi/dt].
     #[arg(long, allow_hyphen_values = true, value_parser = number(Range::positive("rad/s")))]
     pub omega_max: Option<f64>,
-    /// Phase seed (ChaCha20) [default: the case's, else 1].
-    #[arg(long, conflicts_with = "phases")]
+    /// Phase seed (ChaCha20) of the wave components [default: the case's, else 1]. (`--seed` is
+    /// a deprecated spelling.)
+    #[arg(
+        long = "phase-seed",
+        alias = "seed",
+        value_name = "S",
+        conflicts_with = "phases"
+    )]
     pub seed: Option<u64>,
     /// Phases file: K phases in radians for k = 1..K, a 1-D float64 .npy or a one-column CSV.
     #[arg(long, value_name = "FILE")]
@@ -400,18 +408,20 @@ pub struct ResponseArgs {
     /// force F [N] [default: the case's wave force_n].
     #[arg(long, allow_hyphen_values = true)]
     pub force: Option<f64>,
-    /// Start of the frequency range W0 [rad/s], > 0.
+    /// Start of the frequency range W0 [rad/s], > 0. (`--from` is a deprecated spelling.)
     #[arg(
-        long,
-        visible_alias = "omega-from",
+        long = "omega-from",
+        alias = "from",
+        value_name = "W0",
         allow_hyphen_values = true,
         required_unless_present = "backbone_only"
     )]
     pub from: Option<f64>,
-    /// End of the frequency range W1 [rad/s], > W0.
+    /// End of the frequency range W1 [rad/s], > W0. (`--to` is a deprecated spelling.)
     #[arg(
-        long,
-        visible_alias = "omega-to",
+        long = "omega-to",
+        alias = "to",
+        value_name = "W1",
         allow_hyphen_values = true,
         required_unless_present = "backbone_only"
     )]
@@ -435,12 +445,18 @@ pub struct ResponseArgs {
     /// Also run quasi-static up and down sweeps in the time domain (DOP853) and report the jumps.
     #[arg(long)]
     pub sweep: bool,
-    /// Only the backbone (free, undamped frequency against amplitude) up to --amplitude.
+    /// Only the backbone (free, undamped frequency against amplitude) up to
+    /// --backbone-amplitude.
     #[arg(long)]
     pub backbone_only: bool,
     /// Largest backbone amplitude [m] for --backbone-only [default: 1, or the case file's
-    /// amplitude_m].
-    #[arg(long, allow_hyphen_values = true)]
+    /// amplitude_m]. (`--amplitude` is a deprecated spelling.)
+    #[arg(
+        long = "backbone-amplitude",
+        alias = "amplitude",
+        value_name = "A",
+        allow_hyphen_values = true
+    )]
     pub amplitude: Option<f64>,
     /// Write curve.csv, folds.csv, backbone.csv, sweeps.csv, response.json and the figures (SVG
     /// and PNG) into this folder.
@@ -467,6 +483,19 @@ pub fn overwrite_flag(overwrite: bool, force_deprecated: bool) -> bool {
 /// table of flags (one name per meaning) is in cases/README.md.
 const DEPRECATED_SPELLINGS: &[(&str, &str, &str)] = &[
     ("sn", "--curve", "--sn"),
+    ("frequency", "--amplitude", "--initial-amplitude"),
+    ("free", "--amplitude", "--initial-amplitude"),
+    ("platform", "--amplitude", "--surge-amplitude"),
+    ("response", "--amplitude", "--backbone-amplitude"),
+    ("loads", "--amplitude", "--wave-amplitude"),
+    ("response", "--from", "--omega-from"),
+    ("response", "--to", "--omega-to"),
+    ("rao", "--from", "--omega-from"),
+    ("rao", "--to", "--omega-to"),
+    ("sea", "--seed", "--phase-seed"),
+    ("extremes", "--seed", "--phase-seed"),
+    ("assess", "--seed", "--phase-seed"),
+    ("fatigue", "--seed", "--study-seed"),
     ("paper", "--force", "--overwrite"),
     ("sea", "--force", "--overwrite"),
 ];

@@ -144,8 +144,8 @@ fn item4_nan_and_inf_are_refused_with_the_input_named() {
         &["invalid --offsets = 1e102 m"],
     );
     refused(
-        &["platform", PLATFORM, "--amplitude", "1e150"],
-        &["invalid --amplitude = 1e150 m"],
+        &["platform", PLATFORM, "--surge-amplitude", "1e150"],
+        &["invalid --surge-amplitude = 1e150 m"],
     );
     refused(&["frequency", "--eps", "1e308"], &["invalid eps = 1e308"]);
     let tmp = tempfile::tempdir().unwrap();
@@ -306,7 +306,7 @@ fn item6_steps_beyond_the_record_or_the_stability_limit_are_refused() {
             "free",
             "--eps",
             "2",
-            "--amplitude",
+            "--initial-amplitude",
             "2",
             "--dt",
             "0.57",
@@ -325,8 +325,8 @@ fn item6_steps_beyond_the_record_or_the_stability_limit_are_refused() {
 #[test]
 fn item7_messages_name_the_right_thing() {
     refused(
-        &["free", "--amplitude", "nan"],
-        &["invalid --amplitude = nan"],
+        &["free", "--initial-amplitude", "nan"],
+        &["invalid --initial-amplitude = nan"],
     );
     let err = refused(&["forced", "--wn", "1e308"], &["invalid wn = 1e308"]);
     assert!(!err.contains("hi ="), "{err}");
@@ -518,7 +518,15 @@ fn a_case_files_refusal_is_said_once_by_every_command() {
         vec!["sea", "--case", p, "--duration", "60"],
         vec!["extremes", "--case", p],
         vec!["assess", "--case", p],
-        vec!["loads", "--case", p, "--omega", "1", "--amplitude", "1"],
+        vec![
+            "loads",
+            "--case",
+            p,
+            "--omega",
+            "1",
+            "--wave-amplitude",
+            "1",
+        ],
         vec!["platform", p],
     ] {
         let err = refused(&args, &["invalid ea_n = 1e300"]);

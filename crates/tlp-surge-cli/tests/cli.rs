@@ -43,7 +43,15 @@ fn help_is_complete() {
 
 #[test]
 fn frequency_json_matches_the_elliptic_reference() {
-    let v = json(&["frequency", "--wn", "1", "--eps", "0.5", "--amplitude", "1"]);
+    let v = json(&[
+        "frequency",
+        "--wn",
+        "1",
+        "--eps",
+        "0.5",
+        "--initial-amplitude",
+        "1",
+    ]);
     let f = &v["frequencies"];
     // Independent reference: omega = pi sqrt(wn^2 + eps A^2) / (2 K(m)), m = 1/6, with
     // K(1/6) = 1.6431971304442 (mpmath.ellipk(1/6), 50-digit arithmetic).
@@ -135,7 +143,7 @@ fn bad_input_gives_one_clear_line_and_the_right_status() {
         (&["frequency", "--wn", "-1"], 2, "wn = -1"),
         (&["frequency", "--wn", "NaN"], 2, "wn = NaN"),
         (
-            &["frequency", "--eps", "-1", "--amplitude", "2"],
+            &["frequency", "--eps", "-1", "--initial-amplitude", "2"],
             2,
             "escape",
         ),
@@ -162,7 +170,7 @@ fn bad_input_gives_one_clear_line_and_the_right_status() {
                 "free",
                 "--eps",
                 "-1",
-                "--amplitude",
+                "--initial-amplitude",
                 "2",
                 "--method",
                 "exact",

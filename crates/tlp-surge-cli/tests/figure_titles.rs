@@ -46,7 +46,15 @@ fn response_figures_name_wn_eps_zeta_f() {
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("frc");
     run(
-        &["response", "--zeta", "0.05", "--from", "0.5", "--to", "3.5"],
+        &[
+            "response",
+            "--zeta",
+            "0.05",
+            "--omega-from",
+            "0.5",
+            "--omega-to",
+            "3.5",
+        ],
         &out,
     );
     let svg = svg_text(&out.join("frc_max_abs_x.svg"));
@@ -69,7 +77,7 @@ fn sea_figures_name_the_sea_state_seed_and_tendon_model() {
             case.to_str().unwrap(),
             "--duration",
             "600",
-            "--seed",
+            "--phase-seed",
             "4",
         ],
         &out,

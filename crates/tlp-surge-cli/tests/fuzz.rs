@@ -152,7 +152,7 @@ fn run_flags(forced: bool) -> impl Strategy<Value = Vec<String>> {
             ("--alpha-max", value(1.0, 5.0)),
         ]);
     } else {
-        pool.push(("--amplitude", value(-3.0, 3.0)));
+        pool.push(("--initial-amplitude", value(-3.0, 3.0)));
     }
     let picks: Vec<BoxedStrategy<Option<(String, String)>>> = pool
         .into_iter()
@@ -197,7 +197,7 @@ fn command_line() -> impl Strategy<Value = Vec<String>> {
     )
         .prop_map(|(wn, eps, a, json)| {
             let mut v = vec!["frequency".to_string()];
-            for (f, x) in [("--wn", wn), ("--eps", eps), ("--amplitude", a)] {
+            for (f, x) in [("--wn", wn), ("--eps", eps), ("--initial-amplitude", a)] {
                 if let Some(x) = x {
                     v.push(f.into());
                     v.push(x);
@@ -227,7 +227,7 @@ fn command_line() -> impl Strategy<Value = Vec<String>> {
                 v.push(o);
             }
             if let Some(a) = a {
-                v.push("--amplitude".into());
+                v.push("--surge-amplitude".into());
                 v.push(a);
             }
             if let Some(t) = tendon {
@@ -615,7 +615,7 @@ fn later_command() -> impl Strategy<Value = (Vec<String>, String)> {
             PLATFORM,
             "--omega",
             &w,
-            "--amplitude",
+            "--wave-amplitude",
             &a,
         ]
         .map(String::from)
@@ -705,7 +705,16 @@ fn planar_command() -> impl Strategy<Value = Vec<String>> {
         .prop_map(move |(a, b, n, sea)| {
             let n = n.to_string();
             let mut v = to(&[
-                "rao", "--case", PLANAR, "--from", &a, "--to", &b, "--points", &n, "--json",
+                "rao",
+                "--case",
+                PLANAR,
+                "--omega-from",
+                &a,
+                "--omega-to",
+                &b,
+                "--points",
+                &n,
+                "--json",
             ]);
             match sea {
                 Some((hs, tp)) => v.extend(to(&["--hs", &hs, "--tp", &tp])),
@@ -928,7 +937,7 @@ fn issue_17_bad_inputs_are_refused_or_finite() {
                 PLATFORM,
                 "--omega",
                 "4.49",
-                "--amplitude",
+                "--wave-amplitude",
                 "1e300",
                 "--json",
             ]),
@@ -942,7 +951,7 @@ fn issue_17_bad_inputs_are_refused_or_finite() {
                 PLATFORM,
                 "--omega",
                 "1e4",
-                "--amplitude",
+                "--wave-amplitude",
                 "3",
             ]),
             2,
@@ -955,7 +964,7 @@ fn issue_17_bad_inputs_are_refused_or_finite() {
                 &current,
                 "--omega",
                 "0.5",
-                "--amplitude",
+                "--wave-amplitude",
                 "1",
             ]),
             2,

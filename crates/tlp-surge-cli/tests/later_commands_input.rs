@@ -39,11 +39,27 @@ fn signed_exponents_and_infinities_reach_the_range_check() {
         "invalid --at = -1.5e-3: must be a finite number >= 0 s",
     );
     refused(
-        &["loads", "--case", c, "--omega", "-1e+6", "--amplitude", "1"],
+        &[
+            "loads",
+            "--case",
+            c,
+            "--omega",
+            "-1e+6",
+            "--wave-amplitude",
+            "1",
+        ],
         "invalid --omega = -1e+6: must be a finite number > 0 rad/s",
     );
     refused(
-        &["loads", "--case", c, "--omega", "abc", "--amplitude", "1"],
+        &[
+            "loads",
+            "--case",
+            c,
+            "--omega",
+            "abc",
+            "--wave-amplitude",
+            "1",
+        ],
         "invalid --omega = abc: not a number; must be a finite number > 0 rad/s",
     );
     refused(
@@ -75,7 +91,7 @@ fn loads_refuses_a_vanishing_wave_frequency() {
             c,
             "--omega",
             "1e-300",
-            "--amplitude",
+            "--wave-amplitude",
             "0.1",
         ];
         args.extend_from_slice(extra);
@@ -163,7 +179,15 @@ fn inputs_beyond_any_sea_are_refused_not_failed() {
     }
     refused(
         &[
-            "rao", "--case", planar, "--from", "0.4", "--to", "1e308", "--points", "10",
+            "rao",
+            "--case",
+            planar,
+            "--omega-from",
+            "0.4",
+            "--omega-to",
+            "1e308",
+            "--points",
+            "10",
         ],
         "[0.001, 20] rad/s",
     );

@@ -54,7 +54,7 @@ fn platform_json_matches_hand_formulas() {
     let v = run_json(cmd().arg("platform").arg(mit_case()).args([
         "--offsets",
         "0,2,10,20",
-        "--amplitude",
+        "--surge-amplitude",
         "10",
     ]));
     assert_rel(num(&v["mass"], "mass"), MASS, 1e-15, "mass [kg]");
@@ -684,8 +684,8 @@ fn damped_case_refuses_exact_and_hpm_unless_told_to_ignore_damping() {
     let path = forced_case(tmp.path(), "damping_ratio = 0.05\n");
     let out_dir = tmp.path().join("out");
     let refused: &[&[&str]] = &[
-        &["free", "--amplitude", "10", "--method", "exact"],
-        &["free", "--amplitude", "10", "--method", "hpm,rk4"],
+        &["free", "--initial-amplitude", "10", "--method", "exact"],
+        &["free", "--initial-amplitude", "10", "--method", "hpm,rk4"],
         &["forced", "--method", "hpm"],
     ];
     for args in refused {
@@ -708,7 +708,7 @@ fn damped_case_refuses_exact_and_hpm_unless_told_to_ignore_damping() {
     // By default the damped case runs only the methods that carry damping.
     let v = run_json(
         cmd()
-            .args(["free", "--amplitude", "10", "--case"])
+            .args(["free", "--initial-amplitude", "10", "--case"])
             .arg(&path),
     );
     assert_rel(num(&v["case"]["zeta"], "zeta"), 0.05, 1e-15, "zeta");
@@ -721,7 +721,7 @@ fn damped_case_refuses_exact_and_hpm_unless_told_to_ignore_damping() {
         c.args([sub, "--ignore-damping", "--method", list, "--case"])
             .arg(&path);
         if sub == "free" {
-            c.args(["--amplitude", "10"]);
+            c.args(["--initial-amplitude", "10"]);
         }
         let v = run_json(&mut c);
         let methods = v["methods"].as_object().unwrap();

@@ -41,13 +41,22 @@ fn assert_no_null(v: &Value, path: &str) {
 }
 
 const NLVIB: [&str; 10] = [
-    "--wn", "1", "--eps", "0.1", "--zeta", "0.025", "--force", "0.18", "--from", "0.5",
+    "--wn",
+    "1",
+    "--eps",
+    "0.1",
+    "--zeta",
+    "0.025",
+    "--force",
+    "0.18",
+    "--omega-from",
+    "0.5",
 ];
 
 #[test]
 fn json_contract_and_h1_folds_equal_the_closed_form() {
     let mut args = NLVIB.to_vec();
-    args.extend(["--to", "1.6", "--harmonics", "1"]);
+    args.extend(["--omega-to", "1.6", "--harmonics", "1"]);
     let v = json(&args);
     assert_no_null(&v, "");
     assert_eq!(v["harmonics"], 1);
@@ -113,7 +122,7 @@ fn json_contract_and_h1_folds_equal_the_closed_form() {
 #[test]
 fn auto_harmonics_report_the_convergence_table() {
     let mut args = NLVIB.to_vec();
-    args.extend(["--to", "1.6", "--tol", "1e-8"]);
+    args.extend(["--omega-to", "1.6", "--tol", "1e-8"]);
     let v = json(&args);
     let conv = v["convergence"].as_array().unwrap();
     assert!(!conv.is_empty());
@@ -129,7 +138,7 @@ fn auto_harmonics_report_the_convergence_table() {
 #[test]
 fn sweeps_report_jumps_at_the_folds() {
     let mut args = NLVIB.to_vec();
-    args.extend(["--to", "1.6", "--harmonics", "9", "--sweep"]);
+    args.extend(["--omega-to", "1.6", "--harmonics", "9", "--sweep"]);
     let v = json(&args);
     let s = &v["sweeps"];
     let (up, down) = (s["up"].as_array().unwrap(), s["down"].as_array().unwrap());
@@ -175,9 +184,9 @@ fn case_with_the_setdown_tendon_model() {
         "setdown",
         "--zeta",
         "0.05",
-        "--from",
+        "--omega-from",
         "0.07",
-        "--to",
+        "--omega-to",
         "0.3",
         "--harmonics",
         "5",
@@ -200,75 +209,88 @@ fn fails(args: &[&str], needle: &str) {
 #[test]
 fn bad_input_exits_2_with_the_flag_value_and_range() {
     fails(
-        &["--from", "2", "--to", "1"],
-        "invalid --to = 1: must be > --from = 2",
-    );
-    fails(&["--from", "2", "--to", "2"], "invalid --to = 2");
-    fails(
-        &["--from", "0", "--to", "1"],
-        "invalid --from = 0: must be > 0 rad/s",
+        &["--omega-from", "2", "--omega-to", "1"],
+        "invalid --omega-to = 1: must be > --omega-from = 2",
     );
     fails(
-        &["--from", "-1e-6", "--to", "1"],
-        "invalid --from = -0.000001",
+        &["--omega-from", "2", "--omega-to", "2"],
+        "invalid --omega-to = 2",
     );
     fails(
-        &["--from", "nan", "--to", "1"],
-        "invalid --from = NaN: must be a finite number",
+        &["--omega-from", "0", "--omega-to", "1"],
+        "invalid --omega-from = 0: must be > 0 rad/s",
     );
-    fails(&["--from", "1", "--to", "inf"], "invalid --to = inf");
     fails(
-        &["--from", "1", "--to", "2", "--harmonics", "0"],
+        &["--omega-from", "-1e-6", "--omega-to", "1"],
+        "invalid --omega-from = -0.000001",
+    );
+    fails(
+        &["--omega-from", "nan", "--omega-to", "1"],
+        "invalid --omega-from = NaN: must be a finite number",
+    );
+    fails(
+        &["--omega-from", "1", "--omega-to", "inf"],
+        "invalid --omega-to = inf",
+    );
+    fails(
+        &["--omega-from", "1", "--omega-to", "2", "--harmonics", "0"],
         "invalid --harmonics = 0",
     );
     fails(
-        &["--from", "1", "--to", "2", "--harmonics", "4"],
+        &["--omega-from", "1", "--omega-to", "2", "--harmonics", "4"],
         "must be odd",
     );
     fails(
-        &["--from", "1", "--to", "2", "--harmonics", "x"],
+        &["--omega-from", "1", "--omega-to", "2", "--harmonics", "x"],
         "invalid --harmonics = \"x\"",
     );
     fails(
-        &["--from", "1", "--to", "2", "--zeta", "1"],
+        &["--omega-from", "1", "--omega-to", "2", "--zeta", "1"],
         "invalid --zeta = 1: must be in [0, 1)",
     );
     fails(
-        &["--from", "1", "--to", "2", "--zeta", "-0.1"],
+        &["--omega-from", "1", "--omega-to", "2", "--zeta", "-0.1"],
         "invalid --zeta = -0.1",
     );
     fails(
-        &["--from", "1", "--to", "2", "--force", "0"],
+        &["--omega-from", "1", "--omega-to", "2", "--force", "0"],
         "invalid --force = 0",
     );
     fails(
-        &["--from", "1", "--to", "2", "--tol", "0"],
+        &["--omega-from", "1", "--omega-to", "2", "--tol", "0"],
         "invalid --tol = 0",
     );
     fails(
-        &["--from", "1", "--to", "2", "--wn", "0"],
+        &["--omega-from", "1", "--omega-to", "2", "--wn", "0"],
         "invalid --wn = 0",
     );
     fails(
-        &["--from", "1", "--to", "2", "--eps", "nan"],
+        &["--omega-from", "1", "--omega-to", "2", "--eps", "nan"],
         "invalid --eps = NaN",
     );
-    fails(&["--to", "2"], "--from");
+    fails(&["--omega-to", "2"], "--omega-from");
     let case = concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../../cases/mit-nrel-5mw-tlp.toml"
     );
     fails(
         &[
-            "--case", case, "--tendon", "rope", "--from", "0.1", "--to", "0.2",
+            "--case",
+            case,
+            "--tendon",
+            "rope",
+            "--omega-from",
+            "0.1",
+            "--omega-to",
+            "0.2",
         ],
         "invalid --tendon",
     );
     // even harmonics are fine with every harmonic
     let v = json(&[
-        "--from",
+        "--omega-from",
         "0.5",
-        "--to",
+        "--omega-to",
         "1",
         "--harmonics",
         "2",
@@ -283,7 +305,7 @@ fn backbone_only_accepts_no_force() {
         "--force",
         "0",
         "--backbone-only",
-        "--amplitude",
+        "--backbone-amplitude",
         "2",
         "--harmonics",
         "21",
@@ -302,7 +324,7 @@ fn out_folder_holds_tables_and_figures_and_is_not_overwritten() {
     let out = tmp.path().join("frc");
     let o = out.to_str().unwrap();
     let mut args = NLVIB.to_vec();
-    args.extend(["--to", "1.6", "--harmonics", "7", "--out", o]);
+    args.extend(["--omega-to", "1.6", "--harmonics", "7", "--out", o]);
     let run = cmd().arg("response").args(&args).output().unwrap();
     assert!(
         run.status.success(),
@@ -368,9 +390,9 @@ fn hill_methods_agree_on_every_point() {
             "0.025",
             "--force",
             "0.18",
-            "--from",
+            "--omega-from",
             "0.5",
-            "--to",
+            "--omega-to",
             "1.6",
             "--harmonics",
             "13",
@@ -402,7 +424,15 @@ fn hill_methods_agree_on_every_point() {
         }
     }
     cmd()
-        .args(["response", "--from", "0.5", "--to", "1.6", "--hill", "qr"])
+        .args([
+            "response",
+            "--omega-from",
+            "0.5",
+            "--omega-to",
+            "1.6",
+            "--hill",
+            "qr",
+        ])
         .assert()
         .code(2);
 }
@@ -412,7 +442,7 @@ fn hill_methods_agree_on_every_point() {
 #[test]
 fn undamped_curve_that_stalls_suggests_a_damping_ratio() {
     let out = cmd()
-        .args(["response", "--from", "0.5", "--to", "3.5"])
+        .args(["response", "--omega-from", "0.5", "--omega-to", "3.5"])
         .output()
         .unwrap();
     assert_eq!(out.status.code(), Some(1));
@@ -423,7 +453,14 @@ fn undamped_curve_that_stalls_suggests_a_damping_ratio() {
     );
     let out = cmd()
         .args([
-            "response", "--from", "0.5", "--to", "3.5", "--zeta", "0.02", "--json",
+            "response",
+            "--omega-from",
+            "0.5",
+            "--omega-to",
+            "3.5",
+            "--zeta",
+            "0.02",
+            "--json",
         ])
         .output()
         .unwrap();

@@ -17,7 +17,17 @@ const CASE: &str = concat!(
 );
 
 const NLVIB: [&str; 12] = [
-    "--wn", "1", "--eps", "0.1", "--zeta", "0.025", "--force", "0.18", "--from", "0.5", "--to",
+    "--wn",
+    "1",
+    "--eps",
+    "0.1",
+    "--zeta",
+    "0.025",
+    "--force",
+    "0.18",
+    "--omega-from",
+    "0.5",
+    "--omega-to",
     "1.6",
 ];
 
@@ -67,7 +77,7 @@ fn a_computation_that_fails_exits_1() {
 /// nothing on stdout.
 #[test]
 fn every_bad_input_exits_2_with_the_flag_value_and_range() {
-    let w = ["--from", "0.5", "--to", "1.6"];
+    let w = ["--omega-from", "0.5", "--omega-to", "1.6"];
     let with = |extra: &[&'static str]| {
         let mut a: Vec<&str> = w.to_vec();
         a.extend_from_slice(extra);
@@ -76,20 +86,20 @@ fn every_bad_input_exits_2_with_the_flag_value_and_range() {
     let table: Vec<(Vec<&str>, &str)> = vec![
         // W0 >= W1, W0 <= 0, non-finite W
         (
-            vec!["--from", "1.6", "--to", "0.5"],
-            "invalid --to = 0.5: must be > --from = 1.6 rad/s",
+            vec!["--omega-from", "1.6", "--omega-to", "0.5"],
+            "invalid --omega-to = 0.5: must be > --omega-from = 1.6 rad/s",
         ),
         (
-            vec!["--from", "-0", "--to", "1"],
-            "invalid --from = -0: must be > 0 rad/s",
+            vec!["--omega-from", "-0", "--omega-to", "1"],
+            "invalid --omega-from = -0: must be > 0 rad/s",
         ),
         (
-            vec!["--from", "-inf", "--to", "1"],
-            "invalid --from = -inf: must be a finite number",
+            vec!["--omega-from", "-inf", "--omega-to", "1"],
+            "invalid --omega-from = -inf: must be a finite number",
         ),
         (
-            vec!["--from", "0.5", "--to", "NaN"],
-            "invalid --to = NaN: must be a finite number",
+            vec!["--omega-from", "0.5", "--omega-to", "NaN"],
+            "invalid --omega-to = NaN: must be a finite number",
         ),
         // H < 1, even H with odd-only, H too large, not an integer
         (
@@ -149,29 +159,29 @@ fn every_bad_input_exits_2_with_the_flag_value_and_range() {
         (with(&["--tol", "inf"]), "invalid --tol = inf"),
         // --backbone-only
         (
-            vec!["--backbone-only", "--amplitude", "0"],
-            "invalid --amplitude = 0: must be a finite number > 0 m",
+            vec!["--backbone-only", "--backbone-amplitude", "0"],
+            "invalid --backbone-amplitude = 0: must be a finite number > 0 m",
         ),
         (
-            vec!["--backbone-only", "--amplitude", "nan"],
-            "invalid --amplitude = NaN",
+            vec!["--backbone-only", "--backbone-amplitude", "nan"],
+            "invalid --backbone-amplitude = NaN",
         ),
         // with a case file: zeta, F [N] = 0, non-finite F
         (
             vec![
-                "--case", CASE, "--from", "0.1", "--to", "0.3", "--zeta", "1",
+                "--case", CASE, "--omega-from", "0.1", "--omega-to", "0.3", "--zeta", "1",
             ],
             "invalid --zeta = 1: must be in [0, 1)",
         ),
         (
             vec![
-                "--case", CASE, "--from", "0.1", "--to", "0.3", "--force", "0",
+                "--case", CASE, "--omega-from", "0.1", "--omega-to", "0.3", "--force", "0",
             ],
             "invalid --force = 0: must be non-zero",
         ),
         (
             vec![
-                "--case", CASE, "--from", "0.1", "--to", "0.3", "--force", "inf",
+                "--case", CASE, "--omega-from", "0.1", "--omega-to", "0.3", "--force", "inf",
             ],
             "invalid --force = inf",
         ),
@@ -285,8 +295,8 @@ fn response_flags() -> impl Strategy<Value = Vec<String>> {
             opt(0.3, value(-1.0, 1.0), "--force"),
         ),
         (
-            opt(0.97, value(0.1, 1.0), "--from"),
-            opt(0.97, value(1.0, 3.0), "--to"),
+            opt(0.97, value(0.1, 1.0), "--omega-from"),
+            opt(0.97, value(1.0, 3.0), "--omega-to"),
             opt(
                 0.7,
                 prop::sample::select(vec![
@@ -310,7 +320,7 @@ fn response_flags() -> impl Strategy<Value = Vec<String>> {
                 vec!["--case", CASE, "--tendon", "setdown"],
                 vec!["--case", CASE, "--tendon", "geometric"],
             ]),
-            opt(0.1, value(0.1, 3.0), "--amplitude"),
+            opt(0.1, value(0.1, 3.0), "--backbone-amplitude"),
         ),
     )
         .prop_map(|((a, b, c, d), (e, f, g, h), (extra, i))| {
@@ -417,9 +427,9 @@ fn case_force_is_in_newtons() {
         CASE,
         "--zeta",
         "0.05",
-        "--from",
+        "--omega-from",
         "0.05",
-        "--to",
+        "--omega-to",
         "0.1",
         "--harmonics",
         "5",

@@ -48,7 +48,7 @@ fn loads_match_the_closed_form_inertia_of_the_mit_column() {
     let v = run_json(cmd().args(["loads", "--case"]).arg(mit_case()).args([
         "--omega",
         "0.6283",
-        "--amplitude",
+        "--wave-amplitude",
         "3",
     ]));
     let (w, a, h, d, dia, rho, g) = (0.6283f64, 3.0, 200.0, 47.89, 18.0, 1025.0, 9.81);
@@ -72,7 +72,7 @@ fn loads_match_the_closed_form_inertia_of_the_mit_column() {
     let v = run_json(cmd().args(["loads", "--case"]).arg(mit_case()).args([
         "--omega",
         "2",
-        "--amplitude",
+        "--wave-amplitude",
         "1",
     ]));
     let w = v["warnings"].as_array().unwrap();
@@ -99,7 +99,7 @@ fn sea_with_omega_max(w: &str) -> Command {
 
 #[test]
 fn sea_json_contract_and_exact_record_moments() {
-    let v = run_json(short_sea().args(["--no-response", "--seed", "4", "--at", "0,10.25"]));
+    let v = run_json(short_sea().args(["--no-response", "--phase-seed", "4", "--at", "0,10.25"]));
     let sp = &v["spectrum"];
     for key in [
         "kind", "hs", "tp", "gamma", "a_gamma", "m0", "m1", "m2", "hs_m0", "tz", "tm01",
@@ -143,9 +143,11 @@ fn sea_json_contract_and_exact_record_moments() {
     let cm = num(&hy["columns"][0]["cm_maccamy_fuchs_at_peak"]);
     assert!(cm > 1.9 && cm < 2.1, "{cm}");
     // same seed, same record; another seed, another record
-    let again = run_json(short_sea().args(["--no-response", "--seed", "4", "--at", "0,10.25"]));
+    let again =
+        run_json(short_sea().args(["--no-response", "--phase-seed", "4", "--at", "0,10.25"]));
     assert_eq!(again["record"], v["record"]);
-    let other = run_json(short_sea().args(["--no-response", "--seed", "5", "--at", "0,10.25"]));
+    let other =
+        run_json(short_sea().args(["--no-response", "--phase-seed", "5", "--at", "0,10.25"]));
     assert_ne!(other["record"]["samples"], v["record"]["samples"]);
 }
 
@@ -321,10 +323,12 @@ fn bad_inputs_exit_2_naming_the_key() {
         "invalid omega_rad_s = 0.4",
     );
     fails_with(
-        cmd()
-            .args(["loads", "--case"])
-            .arg(mit_case())
-            .args(["--omega", "-1", "--amplitude", "1"]),
+        cmd().args(["loads", "--case"]).arg(mit_case()).args([
+            "--omega",
+            "-1",
+            "--wave-amplitude",
+            "1",
+        ]),
         2,
         "invalid --omega = -1: must be a finite number > 0 rad/s",
     );

@@ -179,7 +179,7 @@ fn shard_files_are_never_replaced_without_the_flag() {
         let mut c = std::process::Command::new(bin());
         c.args(a)
             .arg(s(&race))
-            .args(["--seed", seed, "--json"])
+            .args(["--study-seed", seed, "--json"])
             .stdout(std::process::Stdio::piped())
             .stderr(std::process::Stdio::piped());
         c.spawn().unwrap()

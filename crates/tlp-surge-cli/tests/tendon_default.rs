@@ -38,8 +38,16 @@ const COMMANDS: &[&[&str]] = &[
     &["platform"],
     &["free", "--duration", "50"],
     &["forced", "--duration", "50"],
-    &["response", "--zeta", "0.05", "--from", "0.1", "--to", "0.2"],
-    &["sea", "--duration", "200", "--seed", "3"],
+    &[
+        "response",
+        "--zeta",
+        "0.05",
+        "--omega-from",
+        "0.1",
+        "--omega-to",
+        "0.2",
+    ],
+    &["sea", "--duration", "200", "--phase-seed", "3"],
     &["extremes", "--seeds", "0"],
     &["fatigue", "--seeds", "1", "--duration", "400"],
 ];
@@ -140,7 +148,14 @@ fn one_vocabulary_of_flags() {
     let m = mit.to_str().unwrap();
     assert_eq!(run(&["platform", "--case", m]).0, run(&["platform", m]).0);
     let a = run(&[
-        "response", "--zeta", "0.05", "--from", "0.5", "--to", "3.5", "--json",
+        "response",
+        "--zeta",
+        "0.05",
+        "--omega-from",
+        "0.5",
+        "--omega-to",
+        "3.5",
+        "--json",
     ])
     .0;
     let b = run(&[

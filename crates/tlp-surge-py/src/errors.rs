@@ -48,9 +48,10 @@ pub fn failure(message: String) -> PyErr {
 
 /// The CLI's flags the library's messages may name, and the Python keywords that set the same
 /// value.
-pub const FLAGS: [(&str, &str); 8] = [
-    ("--from", "omega_from"),
-    ("--to", "omega_to"),
+pub const FLAGS: [(&str, &str); 9] = [
+    ("--omega-from", "omega_from"),
+    ("--omega-to", "omega_to"),
+    ("--phase-seed", "seed"),
     ("--seed", "seed"),
     ("--phases", "phases"),
     ("--hs", "hs"),
@@ -59,7 +60,7 @@ pub const FLAGS: [(&str, &str); 8] = [
     ("--sn", "sn"),
 ];
 
-/// `message` with the CLI's flags spelled as the Python keywords (`--from` is `omega_from`).
+/// `message` with the CLI's flags spelled as the Python keywords (`--omega-from` is `omega_from`).
 pub fn python_spelling(message: &str) -> String {
     spelling(message, &FLAGS)
 }

@@ -13,10 +13,13 @@ import tlp_surge
 
 CASE = str(Path(__file__).resolve().parents[3] / "cases" / "mit-nrel-5mw-tlp.toml")
 
+# The flags whose Python keyword is not the flag's name (the table of flags in cases/README.md).
+KEYWORDS = {"initial_amplitude": "amplitude", "wave_amplitude": "amplitude", "phase_seed": "seed", "study_seed": "seed"}
+
 # (python call, CLI arguments); the CLI's exit status says which exception is expected.
 CASES: List[Any] = [
     (lambda: tlp_surge.frequency(wn=-1, eps=0.5, amplitude=1), ["frequency", "--wn", "-1"]),
-    (lambda: tlp_surge.frequency(wn=1, eps=0.5, amplitude=float("nan")), ["frequency", "--amplitude", "NaN"]),
+    (lambda: tlp_surge.frequency(wn=1, eps=0.5, amplitude=float("nan")), ["frequency", "--initial-amplitude", "NaN"]),
     (lambda: tlp_surge.frequency(wn=1, eps=-2, amplitude=1), ["frequency", "--eps", "-2"]),
     (lambda: tlp_surge.free(eps=-2, duration=10), ["free", "--eps", "-2", "--duration", "10"]),
     (lambda: tlp_surge.free(zeta=1.5), ["free", "--zeta", "1.5"]),
@@ -65,6 +68,7 @@ def test_error_equals_cli(cli, call: Callable[[], Any], args: List[str]) -> None
         # keyword instead ("invalid output_dt = 0: ..."). Either message must name the input.
         names = {a.lstrip("-").replace("-", "_") for a in args if a.startswith("--")}
         names |= {a.lstrip("-") for a in args if a.startswith("--")}
+        names |= {KEYWORDS[n] for n in names if n in KEYWORDS}
         assert any(n in got for n in names), (got, message)
     if code == 2:
         assert isinstance(e.value, tlp_surge.InvalidParameterError)

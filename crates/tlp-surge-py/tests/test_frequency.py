@@ -27,7 +27,7 @@ CASES = [(1.0, 0.5, 1.0), (1.0, 0.01, 1.0), (2.0, 3.0, 0.7), (0.3, 0.1, 2.5), (1
 
 @pytest.mark.parametrize("wn,eps,a", CASES)
 def test_frequency_equals_cli(cli, wn: float, eps: float, a: float) -> None:
-    doc = cli.json("frequency", "--wn", str(wn), "--eps", str(eps), "--amplitude", str(a))
+    doc = cli.json("frequency", "--wn", str(wn), "--eps", str(eps), "--initial-amplitude", str(a))
     f = tlp_surge.frequency(wn=wn, eps=eps, amplitude=a)
     assert isinstance(f, tlp_surge.Frequencies)
     for key in ("exact", "hpm", "he", "lindstedt"):

@@ -50,7 +50,7 @@ def test_potential_flow_case_documents_equal_cli(cli: Cli) -> None:
     assert got.to_json() == want
     assert got.hydro == "potential-flow"
     assert np.asarray(got.added_mass).shape == (2, 3, 3)
-    flags = ("--hs", "1", "--duration", "600", "--dt", "0.5", "--transient", "600", "--seed", "3")
+    flags = ("--hs", "1", "--duration", "600", "--dt", "0.5", "--transient", "600", "--phase-seed", "3")
     want = cli.json("sea", "--case", str(CASE), "--model", "planar", *flags)
     got = tlp_surge.sea(
         CASE, hs=1, duration=600, dt=0.5, transient=600, seed=3, model="planar"

@@ -53,14 +53,14 @@ def test_frequency_defaults_equal_the_cli(cli: Cli) -> None:
 def test_response_defaults_equal_the_cli(cli: Cli) -> None:
     # The CLI's defaults (the library's tlp_surge::defaults): zeta 0, harmonics auto, tol
     # 1e-10. Undamped, the curve goes to infinity along the backbone: both stall at the same W.
-    code, message = cli.error("response", "--from", "0.5", "--to", "3.5")
+    code, message = cli.error("response", "--omega-from", "0.5", "--omega-to", "3.5")
     with pytest.raises(tlp_surge.TlpSurgeError) as e:
         tlp_surge.response(omega_from=0.5, omega_to=3.5)
     assert code == 1 and message == "frequency response: " + str(e.value)
     assert "continuation stalled" in message
     # Damped (NLvib's Duffing): the same H chosen by the same convergence table.
     flags = ["--wn", "1", "--eps", "0.1", "--zeta", "0.025", "--force", "0.18"]
-    doc = cli.json("response", *flags, "--from", "0.5", "--to", "1.6")
+    doc = cli.json("response", *flags, "--omega-from", "0.5", "--omega-to", "1.6")
     r = tlp_surge.response(wn=1, eps=0.1, zeta=0.025, force=0.18, omega_from=0.5, omega_to=1.6)
     assert r.harmonics == doc["harmonics"] == 13 and r.tol == doc["tol"] == 1e-10
     assert [(c.harmonics, c.change) for c in r.convergence] == [

@@ -38,7 +38,7 @@ def test_modes_equals_cli(cli: Cli) -> None:
 
 
 def test_rao_grid_equals_cli(cli: Cli) -> None:
-    args = ("--from", "0.2", "--to", "2", "--points", "7")
+    args = ("--omega-from", "0.2", "--omega-to", "2", "--points", "7")
     want = cli.json("rao", "--case", str(PLANAR), *args)
     got = tlp_surge.rao(PLANAR, omega_from=0.2, omega_to=2, points=7)
     assert got.to_json() == want
@@ -69,7 +69,7 @@ def test_rao_defaults_omega_list_and_linear_damping_equal_cli(cli: Cli) -> None:
 
 
 def test_sea_model_planar_equals_cli(cli: Cli) -> None:
-    flags = ("--hs", "1", "--duration", "600", "--dt", "0.5", "--transient", "600", "--seed", "3")
+    flags = ("--hs", "1", "--duration", "600", "--dt", "0.5", "--transient", "600", "--phase-seed", "3")
     want = cli.json("sea", "--case", str(PLANAR), "--model", "planar", *flags)
     got = tlp_surge.sea(
         PLANAR, hs=1, duration=600, dt=0.5, transient=600, seed=3, model="planar"
@@ -115,10 +115,10 @@ def test_bad_values_raise_invalid_parameter_error(cli: Cli) -> None:
     with pytest.raises(E, match="not a planar case"):
         tlp_surge.rao(SURGE)
     # The CLI's message with the keywords for the flags.
-    status, msg = cli.error("rao", "--case", str(PLANAR), "--from", "2", "--to", "1")
+    status, msg = cli.error("rao", "--case", str(PLANAR), "--omega-from", "2", "--omega-to", "1")
     with pytest.raises(E) as e:
         tlp_surge.rao(PLANAR, omega_from=2, omega_to=1)
-    assert status == 2 and msg == "invalid --to = 1: must be above --from = 2 rad/s"
+    assert status == 2 and msg == "invalid --omega-to = 1: must be above --omega-from = 2 rad/s"
     assert str(e.value) == "invalid omega_to = 1: must be above omega_from = 2 rad/s"
     status, msg = cli.error("rao", "--case", str(PLANAR), "--linear-damping", "1")
     with pytest.raises(E) as e:

@@ -88,7 +88,7 @@ def test_response_errors(kwargs: dict, pattern: str) -> None:
 
 NLVIB_CLI = [
     "response", "--wn", "1", "--eps", "0.1", "--zeta", "0.025", "--force", "0.18",
-    "--from", "0.5", "--to", "1.6",
+    "--omega-from", "0.5", "--omega-to", "1.6",
 ]  # fmt: skip
 
 

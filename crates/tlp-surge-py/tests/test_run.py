@@ -65,7 +65,7 @@ def test_free_paper_case_equals_cli(cli) -> None:
 
 
 def test_free_options_equal_cli(cli) -> None:
-    args = ["--wn", "0.8", "--eps", "1.5", "--amplitude", "0.6", "--zeta", "0.02"]
+    args = ["--wn", "0.8", "--eps", "1.5", "--initial-amplitude", "0.6", "--zeta", "0.02"]
     args += ["--method", "linear,heun,dop853", "--dt", "0.005", "--rtol", "1e-9"]
     args += ["--duration", "100", "--output-dt", "0.01", "--spectrum", "paper", "--peaks", "2"]
     doc = cli.json("free", *args, *at_flag(AT))

@@ -15,7 +15,7 @@ import tlp_surge
 
 from conftest import REPO, Cli
 
-SHORT = ("--duration", "300", "--dt", "0.5", "--seed", "7")
+SHORT = ("--duration", "300", "--dt", "0.5", "--phase-seed", "7")
 
 
 def _without_case(doc: Dict[str, Any]) -> Dict[str, Any]:
@@ -23,7 +23,7 @@ def _without_case(doc: Dict[str, Any]) -> Dict[str, Any]:
 
 
 def test_loads_equals_cli(cli: Cli, case_path: Path) -> None:
-    want = cli.json("loads", "--case", str(case_path), "--omega", "0.6", "--amplitude", "2")
+    want = cli.json("loads", "--case", str(case_path), "--omega", "0.6", "--wave-amplitude", "2")
     got = tlp_surge.loads(case_path, omega=0.6, amplitude=2.0)
     assert got.case == str(case_path)
     got_doc = {k: getattr(got, k) for k in want if k != "case"}
@@ -113,7 +113,7 @@ def test_errors_carry_the_cli_message(cli: Cli, case_path: Path) -> None:
         tlp_surge.sea(case_path, hs=-1)
     assert str(e.value) == "invalid hs = -1: must be a finite number > 0 m"
     assert msg.startswith("invalid --hs = -1: must be a finite number > 0 m")
-    status, msg = cli.error("loads", "--case", str(case_path), "--omega", "-1", "--amplitude", "2")
+    status, msg = cli.error("loads", "--case", str(case_path), "--omega", "-1", "--wave-amplitude", "2")
     assert status == 2
     with pytest.raises(tlp_surge.InvalidParameterError) as e:
         tlp_surge.loads(case_path, omega=-1, amplitude=2)

@@ -59,7 +59,7 @@ fn invalid_input_is_a_usage_error_naming_the_field_value_and_range() {
     let cases: Vec<(FrcConfig, &str)> = vec![
         (
             FrcConfig::new(2.0, 1.0),
-            "invalid to = 1: must be a finite number > --from (W1 > W0), rad/s",
+            "invalid to = 1: must be a finite number > --omega-from (W1 > W0), rad/s",
         ),
         (FrcConfig::new(1.0, 1.0), "invalid to = 1: must be"),
         (
@@ -748,17 +748,17 @@ fn frequency_range_outside_the_method_is_refused_before_any_work() {
         (
             2f64.powi(64),
             (0.5, 3.5),
-            "invalid --from = 0.5: must be >= wn / 100 = 1.8446744073709552e17 rad/s",
+            "invalid --omega-from = 0.5: must be >= wn / 100 = 1.8446744073709552e17 rad/s",
         ),
         (
             1e6,
             (1.6, 2.5),
-            "invalid --from = 1.6: must be >= wn / 100 = 10000 rad/s",
+            "invalid --omega-from = 1.6: must be >= wn / 100 = 10000 rad/s",
         ),
         (
             1.0,
             (0.5, 1e3),
-            "invalid --to = 1000: must be <= 100 wn = 100 rad/s",
+            "invalid --omega-to = 1000: must be <= 100 wn = 100 rad/s",
         ),
     ] {
         let d = Duffing::new(DuffingParams::forced(wn, 0.5, 1.0, 1.0).with_zeta(0.05)).unwrap();

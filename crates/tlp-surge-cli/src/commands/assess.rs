@@ -47,8 +47,13 @@ pub struct AssessArgs {
     /// only).
     #[arg(long, default_value_t = 3)]
     pub seeds: usize,
-    /// First phase seed of those records.
-    #[arg(long, default_value_t = 1)]
+    /// First phase seed of those records (S, S+1, ...). (`--seed` is a deprecated spelling.)
+    #[arg(
+        long = "phase-seed",
+        alias = "seed",
+        value_name = "S",
+        default_value_t = 1
+    )]
     pub seed: u64,
     /// Fatigue: records per sea state.
     #[arg(long, default_value_t = 2)]

@@ -30,8 +30,14 @@ pub struct ExtremesArgs {
     /// Seeds (records) to simulate; 0 gives the spectral estimate only.
     #[arg(long, default_value_t = 10)]
     pub seeds: usize,
-    /// First phase seed (the seeds are S, S+1, ...).
-    #[arg(long, default_value_t = 1)]
+    /// First phase seed (the records' seeds are S, S+1, ...). (`--seed` is a deprecated
+    /// spelling.)
+    #[arg(
+        long = "phase-seed",
+        alias = "seed",
+        value_name = "S",
+        default_value_t = 1
+    )]
     pub seed: u64,
     /// Response model: surge (the one-degree-of-freedom surge simulator) or planar (surge,
     /// heave and pitch with elastic tendons: the extremes of every tendon group; needs a

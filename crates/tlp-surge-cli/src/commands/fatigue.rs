@@ -66,8 +66,14 @@ pub struct FatigueArgs {
     /// default the current folder); combine with `tlp-surge fatigue merge`.
     #[arg(long, value_name = "K/N")]
     pub shard: Option<String>,
-    /// Study seed: record (i, j) uses a portable hash of (seed, i, j).
-    #[arg(long, default_value_t = 1)]
+    /// Study seed: record (i, j) uses a portable hash of (S, i, j). (`--seed` is a deprecated
+    /// spelling.)
+    #[arg(
+        long = "study-seed",
+        alias = "seed",
+        value_name = "S",
+        default_value_t = 1
+    )]
     pub seed: u64,
     /// Output folder: result.json and seeds.csv (or, with --shard, the shard file).
     #[arg(long, value_name = "DIR")]

@@ -24,7 +24,7 @@ pub fn run(a: FrequencyArgs) -> Result<()> {
             &[
                 ("--wn", a.wn),
                 ("--eps", a.eps),
-                ("--amplitude", a.amplitude),
+                ("--initial-amplitude", a.amplitude),
             ],
         )?;
         return print_json(&doc);

@@ -101,7 +101,7 @@ impl PhysicalCase {
             Some(Some(a)) => Some(a),
             Some(None) => Some(analysis.amplitude_m().ok_or_else(|| {
                 crate::UsageError(format!(
-                    "{}: a free run needs --amplitude or [analysis] amplitude_m",
+                    "{}: a free run needs --initial-amplitude or [analysis] amplitude_m",
                     path.display()
                 ))
             })?),
@@ -196,13 +196,15 @@ pub fn run(mut a: PlatformArgs) -> Result<()> {
     let headline = explicit.unwrap_or(TendonModel::default_for(platform));
     let amplitude = match a.amplitude {
         Some(v) if !(v.is_finite() && v >= 0.0) => {
-            return Err(InvalidParameter::new("amplitude", v, "a finite number >= 0 m").into())
+            return Err(
+                InvalidParameter::new("--surge-amplitude", v, "a finite number >= 0 m").into(),
+            )
         }
         Some(v) => v,
         None => case.analysis().amplitude_m().unwrap_or(10.0),
     };
     let amplitude_name = if a.amplitude.is_some() {
-        "--amplitude"
+        "--surge-amplitude"
     } else {
         "amplitude_m (case file)"
     };

@@ -19,13 +19,13 @@ pub struct RaoArgs {
     /// The planar case file (TOML with [body], [[tendon]] and [[hydro.members]]).
     #[arg(long, value_name = "CASE.toml")]
     pub case: PathBuf,
-    /// Lowest frequency [rad/s] of the grid [default: 0.05].
-    #[arg(long, visible_alias = "omega-from", allow_hyphen_values = true, value_parser = number(Range::positive("rad/s")), conflicts_with = "omega")]
+    /// Lowest frequency [rad/s] of the grid [default: 0.05]. (`--from` is a deprecated spelling.)
+    #[arg(long = "omega-from", alias = "from", value_name = "W0", allow_hyphen_values = true, value_parser = number(Range::positive("rad/s")), conflicts_with = "omega")]
     pub from: Option<f64>,
-    /// Highest frequency [rad/s] of the grid [default: 4].
-    #[arg(long, visible_alias = "omega-to", allow_hyphen_values = true, value_parser = number(Range::positive("rad/s")), conflicts_with = "omega")]
+    /// Highest frequency [rad/s] of the grid [default: 4]. (`--to` is a deprecated spelling.)
+    #[arg(long = "omega-to", alias = "to", value_name = "W1", allow_hyphen_values = true, value_parser = number(Range::positive("rad/s")), conflicts_with = "omega")]
     pub to: Option<f64>,
-    /// Number of grid frequencies, uniformly spaced from --from to --to [default: 200].
+    /// Number of grid frequencies, uniformly spaced from --omega-from to --omega-to [default: 200].
     #[arg(long, value_parser = count(2, 100_000), conflicts_with = "omega")]
     pub points: Option<u64>,
     /// Frequencies [rad/s], comma-separated, instead of a grid.

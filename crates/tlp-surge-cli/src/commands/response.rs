@@ -109,13 +109,17 @@ fn validate(a: &ResponseArgs) -> Result<Request> {
     let (omega0, omega1) = if a.backbone_only {
         (a.from.unwrap_or(1.0), a.to.unwrap_or(2.0))
     } else {
-        let w0 = finite("--from", a.from.unwrap_or(f64::NAN))?;
-        let w1 = finite("--to", a.to.unwrap_or(f64::NAN))?;
+        let w0 = finite("--omega-from", a.from.unwrap_or(f64::NAN))?;
+        let w1 = finite("--omega-to", a.to.unwrap_or(f64::NAN))?;
         if w0 <= 0.0 {
-            return Err(usage("--from", w0, "> 0 rad/s"));
+            return Err(usage("--omega-from", w0, "> 0 rad/s"));
         }
         if w1 <= w0 {
-            return Err(usage("--to", w1, &format!("> --from = {w0} rad/s")));
+            return Err(usage(
+                "--omega-to",
+                w1,
+                &format!("> --omega-from = {w0} rad/s"),
+            ));
         }
         (w0, w1)
     };
@@ -124,7 +128,7 @@ fn validate(a: &ResponseArgs) -> Result<Request> {
     }
     if let Some(amp) = a.amplitude {
         if !(amp.is_finite() && amp > 0.0) {
-            return Err(usage("--amplitude", amp, "a finite number > 0 m"));
+            return Err(usage("--backbone-amplitude", amp, "a finite number > 0 m"));
         }
     }
     let (source, describe, heading, case_amplitude) = match &a.case {

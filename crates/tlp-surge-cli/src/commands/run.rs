@@ -456,7 +456,7 @@ fn inputs(duffing: &Duffing, initial: State, kind: Kind, case: bool) -> Vec<(&'s
         vec![("--wn", duffing.wn()), ("--eps", duffing.eps())]
     };
     match kind {
-        Kind::Free => v.push(("--amplitude", initial.x)),
+        Kind::Free => v.push(("--initial-amplitude", initial.x)),
         Kind::Forced => {
             if !case {
                 v.push(("--force", duffing.force()));

@@ -152,8 +152,8 @@ def rao(
     Args:
         case: a :class:`Platform` or a case-file path of a planar case.
         omega: frequencies [rad/s] (a 1-D array-like), instead of the grid.
-        omega_from: lowest grid frequency [rad/s] (the CLI's ``--from``; default 0.05).
-        omega_to: highest grid frequency [rad/s] (``--to``; default 4).
+        omega_from: lowest grid frequency [rad/s] (the CLI's ``--omega-from``; default 0.05).
+        omega_to: highest grid frequency [rad/s] (``--omega-to``; default 4).
         points: grid frequencies, from 2 to 100000 (default 200).
         hs: significant wave height [m] of the drag linearisation and the statistics
             (default: the case's [sea] hs_m). tp: peak period [s] (default the case's).

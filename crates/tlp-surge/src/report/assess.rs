@@ -698,7 +698,7 @@ pub struct AssessRequest {
     pub points: usize,
     /// Records on each worst point (`--seeds`, default 3, at most 1000).
     pub seeds: usize,
-    /// First phase seed (`--seed`, default 1).
+    /// First phase seed (`--phase-seed`, default 1).
     pub first_seed: u64,
     /// Fatigue records per sea state (`--fatigue-seeds`, default 2, at most 1000).
     pub fatigue_seeds: usize,

@@ -84,7 +84,7 @@ impl FrcConfig {
             return Err(InvalidParameter::new(
                 "to",
                 self.omega1,
-                "a finite number > --from (W1 > W0), rad/s",
+                "a finite number > --omega-from (W1 > W0), rad/s",
             )
             .into());
         }

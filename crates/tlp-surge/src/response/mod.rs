@@ -118,7 +118,7 @@ pub enum ResponseError {
     #[error(transparent)]
     Invalid(#[from] InvalidParameter),
     /// A frequency range outside the one harmonic balance can mean ([`check_frequency_range`]):
-    /// `flag` is `--from` or `--to` (Python spells them `omega_from`, `omega_to`).
+    /// `flag` is `--omega-from` or `--omega-to` (Python's `omega_from`, `omega_to`).
     #[error(
         "invalid {flag} = {}: must be {relation} = {} rad/s (wn = {} rad/s, the linear \
          natural frequency): harmonic balance with H <= 99 harmonics is valid from wn / 100 to \
@@ -128,7 +128,7 @@ pub enum ResponseError {
         crate::validate::display_value(*wn)
     )]
     OutsideRange {
-        /// `--from` or `--to`.
+        /// `--omega-from` or `--omega-to`.
         flag: &'static str,
         /// The frequency given [rad/s].
         value: f64,
@@ -202,7 +202,7 @@ pub enum ResponseError {
 /// assert!(check_frequency_range(1.0, 0.01, 100.0).is_ok());
 /// let e = check_frequency_range(1e6, 1.6, 2.5).unwrap_err();
 /// assert!(e.is_usage());
-/// assert!(e.to_string().starts_with("invalid --from = 1.6: must be >= wn / 100 = 10000 rad/s"));
+/// assert!(e.to_string().starts_with("invalid --omega-from = 1.6: must be >= wn / 100 = 10000 rad/s"));
 /// ```
 ///
 /// # Errors
@@ -211,7 +211,7 @@ pub fn check_frequency_range(wn: f64, omega0: f64, omega1: f64) -> Result<(), Re
     let (lo, hi) = (wn / 100.0, 100.0 * wn);
     if omega0 < lo {
         return Err(ResponseError::OutsideRange {
-            flag: "--from",
+            flag: "--omega-from",
             value: omega0,
             relation: ">= wn / 100",
             bound: lo,
@@ -220,7 +220,7 @@ pub fn check_frequency_range(wn: f64, omega0: f64, omega1: f64) -> Result<(), Re
     }
     if omega1 > hi {
         return Err(ResponseError::OutsideRange {
-            flag: "--to",
+            flag: "--omega-to",
             value: omega1,
             relation: "<= 100 wn",
             bound: hi,

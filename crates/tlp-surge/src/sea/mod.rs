@@ -147,7 +147,9 @@ pub enum SeaError {
         expected: usize,
     },
     /// Rayleigh amplitudes with given phases.
-    #[error("Rayleigh amplitudes are drawn from the seed's generator: use --seed, not --phases")]
+    #[error(
+        "Rayleigh amplitudes are drawn from the seed's generator: use --phase-seed, not --phases"
+    )]
     RayleighNeedsSeed,
     /// `[hydro]` without columns.
     #[error("[hydro] needs at least one [[hydro.columns]] entry")]

@@ -299,7 +299,7 @@ pub struct ExtremesRequest {
     pub duration: f64,
     /// Seeds to simulate, at most 100000 (`--seeds`, default 10; 0: spectral only).
     pub seeds: usize,
-    /// First phase seed (`--seed`, default 1).
+    /// First phase seed (`--phase-seed`, default 1).
     pub seed: u64,
     /// Response model (`--model`): surge, or planar (a planar case's surge, pitch and every
     /// tendon group).

@@ -227,9 +227,9 @@ fn potential_json(p: &Planar, pf: &crate::planar::potential::PotentialFlow) -> V
 pub struct RaoRequest {
     /// Frequencies [rad/s] instead of a grid (`--omega`; not with `from`, `to`, `points`).
     pub omega: Option<Vec<f64>>,
-    /// Lowest grid frequency [rad/s] (`--from`, default 0.05).
+    /// Lowest grid frequency [rad/s] (`--omega-from`, default 0.05).
     pub from: Option<f64>,
-    /// Highest grid frequency [rad/s] (`--to`, default 4).
+    /// Highest grid frequency [rad/s] (`--omega-to`, default 4).
     pub to: Option<f64>,
     /// Grid frequencies, from 2 to 100000 (`--points`, default 200).
     pub points: Option<u64>,
@@ -270,7 +270,7 @@ impl RaoRequest {
         let grid = self.from.is_some() || self.to.is_some() || self.points.is_some();
         if self.omega.is_some() && grid {
             return Err(DocError::Usage(
-                "--omega cannot be given with --from, --to or --points".into(),
+                "--omega cannot be given with --omega-from, --omega-to or --points".into(),
             ));
         }
         if self.linear_damping.is_some() && (self.hs.is_some() || self.tp.is_some()) {
@@ -291,8 +291,8 @@ impl RaoRequest {
                 )));
             }
         }
-        check("--from", self.from, wave_omega, WAVE_OMEGA)?;
-        check("--to", self.to, wave_omega, WAVE_OMEGA)?;
+        check("--omega-from", self.from, wave_omega, WAVE_OMEGA)?;
+        check("--omega-to", self.to, wave_omega, WAVE_OMEGA)?;
         if let Some(n) = self.points {
             if !(2..=100_000).contains(&n) {
                 return Err(DocError::Usage(format!(
@@ -332,7 +332,7 @@ pub fn rao_document(run: &PlanarRun<'_>, a: &RaoRequest) -> Result<Value, DocErr
             let to = a.to.unwrap_or(4.0);
             if to <= from {
                 return Err(DocError::Usage(format!(
-                    "invalid --to = {to}: must be above --from = {from} rad/s"
+                    "invalid --omega-to = {to}: must be above --omega-from = {from} rad/s"
                 )));
             }
             let n = a.points.unwrap_or(200) as usize;
