@@ -16,10 +16,28 @@ pub enum LineStyle {
     Dotted,
     /// One filled circle (radius 4 px) per point, no line.
     Points,
+    /// One hollow circle (radius 5 px, 2 px ring) per point, no line: for points drawn
+    /// beneath a curve whose line style must stay visible through them (time-domain sweeps
+    /// under a frequency-response curve).
+    Rings,
     /// A vertical 2 px line from the base to each point, topped by a dot: for spectral peaks.
     /// The base is y = 0 on a linear axis (clamped into the visible range) and the bottom of
     /// the axis on a log axis.
     Stems,
+}
+
+/// Where the legend goes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+#[non_exhaustive]
+pub enum Legend {
+    /// Inside the plot area, at the place (corners first, upper right preferred) that covers
+    /// the fewest drawn data pixels and marker lines.
+    #[default]
+    Inside,
+    /// Inside the plot area where it covers no data and no marker line; when every place
+    /// inside covers something, in a column right of the plot area (the plot narrows to
+    /// make room), unless that would leave the plot less than half the figure's width.
+    InsideOrRight,
 }
 
 /// The scale of the y axis.
@@ -167,7 +185,8 @@ impl Marker {
 /// draw it with [`render_svg`](crate::render_svg) or [`render_png`](crate::render_png).
 ///
 /// Defaults (of [`Figure::new`] and [`Default`]): no series, no markers, automatic ranges
-/// (`None`), linear y axis, [`Figure::DEFAULT_WIDTH`] x [`Figure::DEFAULT_HEIGHT`] pixels.
+/// (`None`), linear y axis, [`Figure::DEFAULT_WIDTH`] x [`Figure::DEFAULT_HEIGHT`] pixels,
+/// the legend [`Legend::Inside`].
 ///
 /// ```
 /// use tlp_surge_plot::{Figure, LineStyle, Scale, Series};
@@ -203,6 +222,8 @@ pub struct Figure {
     pub width: u32,
     /// The height in pixels (SVG user units), 150..=8192.
     pub height: u32,
+    /// Where the legend goes.
+    pub legend: Legend,
 }
 
 impl Default for Figure {
@@ -218,6 +239,7 @@ impl Default for Figure {
             y_scale: Scale::Linear,
             width: Figure::DEFAULT_WIDTH,
             height: Figure::DEFAULT_HEIGHT,
+            legend: Legend::Inside,
         }
     }
 }
@@ -270,6 +292,12 @@ impl Figure {
     /// Sets the y axis scale.
     pub fn with_y_scale(mut self, scale: Scale) -> Self {
         self.y_scale = scale;
+        self
+    }
+
+    /// Sets where the legend goes.
+    pub fn with_legend(mut self, legend: Legend) -> Self {
+        self.legend = legend;
         self
     }
 

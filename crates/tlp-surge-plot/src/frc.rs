@@ -5,7 +5,7 @@
 //! [`crate::render_svg`] / [`crate::render_png`].
 
 use crate::color::Color;
-use crate::figure::{Figure, LineStyle, Marker, Series};
+use crate::figure::{Figure, Legend, LineStyle, Marker, Series};
 
 /// Colour of the curve (Okabe-Ito blue).
 pub const CURVE_COLOR: Color = Color(0, 114, 178);
@@ -90,7 +90,9 @@ pub(crate) fn stability_runs(curve: &[CurveSample], color: Color, what: &str) ->
 }
 
 /// The FRC figure: stable solid, unstable dashed, folds and peak as points with vertical markers,
-/// the backbone dotted, sweep points.
+/// the backbone dotted, sweep points as hollow rings beneath the curve (its line styles show
+/// through them; the legend says so). The legend goes inside where it hides nothing, else
+/// right of the plot ([`Legend::InsideOrRight`]).
 ///
 /// ```
 /// use tlp_surge_plot::frc::{frc_figure, CurveSample, FrcData};
@@ -109,9 +111,11 @@ pub(crate) fn stability_runs(curve: &[CurveSample], color: Color, what: &str) ->
 /// assert!(tlp_surge_plot::render_svg(&fig).unwrap().contains("unstable"));
 /// ```
 pub fn frc_figure(d: &FrcData) -> Figure {
-    let mut fig = Figure::new(&d.title, "forcing frequency W [rad/s]", &d.y_label);
-    // sweep points first, so the curve is drawn over them; thinned to about SWEEP_MARKS
-    // across the range, or their dots would form a band that hides the curve's line style
+    let mut fig = Figure::new(&d.title, "forcing frequency W [rad/s]", &d.y_label)
+        .with_legend(Legend::InsideOrRight);
+    // sweep points first, so the curve is drawn over them, as hollow rings, through which the
+    // curve's solid or dashed line shows; thinned to about SWEEP_MARKS across the range, or
+    // their rings would still form a band along the curve
     let span = d
         .curve
         .iter()
@@ -126,17 +130,17 @@ pub fn frc_figure(d: &FrcData) -> Figure {
     };
     if !d.sweep_up.is_empty() {
         fig = fig.with_series(Series::new(
-            "up-sweep (points thinned)",
+            SWEEP_UP_LABEL,
             SWEEP_UP_COLOR,
-            LineStyle::Points,
+            LineStyle::Rings,
             thinned(&d.sweep_up, min_step),
         ));
     }
     if !d.sweep_down.is_empty() {
         fig = fig.with_series(Series::new(
-            "down-sweep (points thinned)",
+            SWEEP_DOWN_LABEL,
             SWEEP_DOWN_COLOR,
-            LineStyle::Points,
+            LineStyle::Rings,
             thinned(&d.sweep_down, min_step),
         ));
     }
@@ -178,8 +182,13 @@ pub fn frc_figure(d: &FrcData) -> Figure {
     fig
 }
 
+/// Legend entry of the up-sweep in [`frc_figure`].
+pub const SWEEP_UP_LABEL: &str = "up-sweep (under the curve)";
+/// Legend entry of the down-sweep in [`frc_figure`].
+pub const SWEEP_DOWN_LABEL: &str = "down-sweep (under the curve)";
+
 /// Markers per frequency range of a sweep in [`frc_figure`].
-const SWEEP_MARKS: f64 = 40.0;
+const SWEEP_MARKS: f64 = 24.0;
 
 /// The points at least `min_step` apart in omega from the previous one kept (the first kept).
 fn thinned(points: &[(f64, f64)], min_step: f64) -> Vec<(f64, f64)> {

@@ -39,9 +39,12 @@
 //! - **Layout**: title 22 px, axis labels 18.5 px, tick labels and legend 17 px, marker
 //!   labels 16 px (SVG font-size), 2 px lines, light major/minor grid, a frame around the
 //!   plot area. The legend (semi-transparent white box) goes to the corner of the plot area that hides the fewest
-//!   drawn data pixels, preferring upper right; marker labels sit in a band above the plot
-//!   area, touching their lines, and stack into rows (with a thin connector) rather than
-//!   overlap, so they never hide data.
+//!   drawn data pixels, preferring upper right ([`Legend::InsideOrRight`]: to a column right
+//!   of the plot when every place inside covers data); marker labels sit in a band above the
+//!   plot area, touching their lines, so they never hide data. Labels too close to sit side by
+//!   side over their lines are spread into one row, each joined to its line by a thin leader
+//!   (lines and labels in the same order, so leaders never cross a label or each other); only
+//!   when one row is too narrow for them do they stack into rows.
 //! - **Fonts**: DejaVu Sans is bundled (`include_bytes!`); system fonts are never used.
 //!   All text is laid out by this crate with `ab_glyph` (advance widths, `kern` table
 //!   kerning, fractional pen positions) at the em size of the SVG `font-size`; the same
@@ -66,5 +69,5 @@ mod ticks;
 
 pub use color::{method_color, Color, FALLBACK_COLORS, METHOD_COLORS};
 pub use error::{Axis, PlotError};
-pub use figure::{Figure, LineStyle, Marker, Scale, Series};
+pub use figure::{Figure, Legend, LineStyle, Marker, Scale, Series};
 pub use render::{render_png, render_png_scaled, render_svg, FONT_FAMILY, LOG_AUTO_MAX_DECADES};

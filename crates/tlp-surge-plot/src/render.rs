@@ -13,7 +13,7 @@ use plotters::style::FontTransform;
 
 use crate::color::Color;
 use crate::error::{Axis, PlotError};
-use crate::figure::{Figure, LineStyle, Scale, Series};
+use crate::figure::{Figure, Legend, LineStyle, Scale, Series};
 use crate::geometry::{clip_polyline, decimate_min_max, dedup_pixels, is_monotone_x, Rect};
 use crate::text::{self, TextOp, FONT_BYTES};
 use crate::ticks::{linear_ticks, log_ticks, Ticks};
@@ -295,6 +295,18 @@ fn ipt((x, y): (f64, f64)) -> (i32, i32) {
     (x.round() as i32, y.round() as i32)
 }
 
+/// Radius [px] of a [`LineStyle::Rings`] circle.
+const RING_RADIUS: u32 = 5;
+
+/// The stroke of a [`LineStyle::Rings`] circle: a 2 px ring, no fill.
+fn ring_style(c: Color) -> ShapeStyle {
+    ShapeStyle {
+        color: c.rgb().to_rgba(),
+        filled: false,
+        stroke_width: 2,
+    }
+}
+
 fn line_style(c: Color) -> ShapeStyle {
     ShapeStyle {
         color: c.rgb().to_rgba(),
@@ -470,6 +482,18 @@ fn draw_series<DB: DrawingBackend>(
                 }
             }
         }
+        LineStyle::Rings => {
+            let mut seen = HashSet::new();
+            let ring = ring_style(s.color);
+            for q in p.runs.iter().flatten() {
+                let q = map.map(*q);
+                if rect.contains(q) && seen.insert(ipt(q)) {
+                    occ.points.push(q);
+                    root.draw(&Circle::new(ipt(q), RING_RADIUS, ring))
+                        .map_err(backend_err)?;
+                }
+            }
+        }
         LineStyle::Stems => {
             let base = if log {
                 rect.y1
@@ -527,6 +551,13 @@ fn draw_legend_glyph<DB: DrawingBackend>(
     match s.style {
         LineStyle::Points => root
             .draw(&Circle::new(ipt((cx, cy)), 4, fill))
+            .map_err(backend_err),
+        LineStyle::Rings => root
+            .draw(&Circle::new(
+                ipt((cx, cy)),
+                RING_RADIUS,
+                ring_style(s.color),
+            ))
             .map_err(backend_err),
         LineStyle::Stems => {
             draw_path(
@@ -637,13 +668,16 @@ fn box_element(r: &Rect, fill: RGBAColor) -> Rectangle<(i32, i32)> {
     Rectangle::new([ipt((r.x0, r.y0)), ipt((r.x1, r.y1))], fill.filled())
 }
 
-/// Draws the whole figure on a backend.
+/// Draws the whole figure on a backend, the legend in a column right of the plot area when
+/// `legend_right` (and the plot keeps at least half the width), else inside. Returns how much
+/// drawn data the legend covers when placed inside (`None`: no legend, or placed right).
 fn draw_figure<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     fig: &Figure,
     plan: &Plan<'_>,
     texts: &mut Texts,
-) -> Result<(), PlotError> {
+    legend_right: bool,
+) -> Result<Option<usize>, PlotError> {
     root.fill(&WHITE).map_err(backend_err)?;
     let (w, h) = (f64::from(fig.width), f64::from(fig.height));
 
@@ -678,11 +712,36 @@ fn draw_figure<DB: DrawingBackend>(
             desc_h + 14.0
         };
 
-    // Marker labels go in a band above the plot area, centred on their lines and stacked in
-    // rows where they would overlap. The plot's horizontal pixel extent is known before the
+    // The legend's size, known before the layout: a legend right of the plot narrows it.
+    let legend_font = font(LEGEND_SIZE);
+    let entries: Vec<&Series> = fig.series.iter().filter(|s| !s.label.is_empty()).collect();
+    let (mut text_w, mut text_h): (f64, f64) = (0.0, 0.0);
+    for s in &entries {
+        let (tw, th) = text_size(&s.label, &legend_font)?;
+        text_w = text_w.max(tw);
+        text_h = text_h.max(th);
+    }
+    let (pad_x, pad_y, glyph_w, glyph_gap) = (12.0, 8.0, 40.0, 10.0);
+    let legend_row_h = text_h.max(16.0) + 8.0;
+    let legend_w = pad_x + glyph_w + glyph_gap + text_w + pad_x;
+    let legend_h = 2.0 * pad_y + legend_row_h * entries.len() as f64;
+    let legend_gap = 14.0;
+
+    // Marker labels go in a band above the plot area, centred on their lines; labels too close
+    // for that are spread into one row with leaders to their lines, or else stacked in rows
+    // (see `layout_marker_labels`). The plot's horizontal pixel extent is known before the
     // chart is built (ChartBuilder: left margin + y label area .. width - right margin).
-    let (margin_left, margin_right) = (12.0, 28.0);
-    let (plot_x0, plot_x1) = (margin_left + y_area.ceil(), w - margin_right);
+    let margin_left = 12.0;
+    let plot_x0 = margin_left + y_area.ceil();
+    let right = legend_right
+        && !entries.is_empty()
+        && (w - 28.0 - legend_gap - legend_w) - plot_x0 >= 0.5 * w;
+    let margin_right = if right {
+        (28.0 + legend_gap + legend_w).ceil()
+    } else {
+        28.0
+    };
+    let plot_x1 = w - margin_right;
     let marker_font = font(MARKER_SIZE).color(&MARKER_COLOR);
     let visible_markers: Vec<_> = fig
         .markers
@@ -693,45 +752,18 @@ fn draw_figure<DB: DrawingBackend>(
     sorted.sort_by(|a, b| a.x.total_cmp(&b.x));
     let (_, marker_h) = text_size("Ag", &marker_font)?;
     let row_h = marker_h + 6.0;
-    // (label, line x, label box x0, x1, row)
-    let mut labels: Vec<(&str, f64, f64, f64, usize)> = Vec::new();
+    let mut texts_of: Vec<&str> = Vec::new();
+    let mut items: Vec<(f64, f64)> = Vec::new();
     for m in sorted.iter().filter(|m| !m.label.is_empty()) {
         let x = plot_x0 + (m.x - plan.x.0) / (plan.x.1 - plan.x.0) * (plot_x1 - plot_x0);
         let (tw, _) = text_size(&m.label, &marker_font)?;
-        let bw = tw + 8.0;
-        let (lo_bound, hi_bound) = (2.0, w - 2.0);
-        let centred = (x - 0.5 * bw).clamp(lo_bound, (hi_bound - bw).max(lo_bound));
-        let gap = 8.0;
-        let mut row = 0;
-        let x0 = loop {
-            // Labels are placed left to right: the last one of a row is its rightmost.
-            let Some(i) = labels.iter().rposition(|l| l.4 == row) else {
-                break centred;
-            };
-            let x0 = centred.max(labels[i].3 + gap);
-            if x0 <= x - 4.0 && x0 + bw <= hi_bound {
-                break x0;
-            }
-            // Shift the previous label left, as far as it still touches its own line and
-            // clears its own left neighbour.
-            let d = x0 - (x - 4.0).min(hi_bound - bw);
-            let (_, px, p0, p1, _) = labels[i];
-            let floor = labels[..i]
-                .iter()
-                .rev()
-                .find(|l| l.4 == row)
-                .map_or(lo_bound, |l| l.3 + gap);
-            if d > 0.0 && p0 - d >= (px + 4.0 - (p1 - p0)).max(floor) {
-                labels[i].2 -= d;
-                labels[i].3 -= d;
-                break x0 - d;
-            }
-            row += 1;
-        };
-        labels.push((&m.label, x, x0, x0 + bw, row));
+        texts_of.push(&m.label);
+        items.push((x, tw + 8.0));
     }
-    let rows = labels.iter().map(|l| l.4 + 1).max().unwrap_or(0);
-    let margin_top = 6.0 + rows as f64 * row_h + if rows > 0 { 4.0 } else { 0.0 };
+    let (places, leaders) = layout_marker_labels(&items, (2.0, w - 2.0));
+    let rows = places.iter().map(|l| l.row + 1).max().unwrap_or(0);
+    let leader_h = if leaders { LEADER_HEIGHT } else { 0.0 };
+    let margin_top = 6.0 + rows as f64 * row_h + (if rows > 0 { 4.0 } else { 0.0 }) + leader_h;
 
     // The title band: as plotters' `titled` (5 px above and below the text, one em high).
     // A title wider than the figure is wrapped at spaces into lines that fit (none clipped).
@@ -878,23 +910,33 @@ fn draw_figure<DB: DrawingBackend>(
     ))
     .map_err(backend_err)?;
 
-    // Marker labels above the plot area; labels of higher rows are joined to their lines by
-    // a thin connector (drawn first, so lower labels cover it).
-    for &(_, x, _, _, row) in &labels {
-        if row > 0 {
-            let y1 = rect.y0 - 4.0 - row as f64 * row_h;
-            root.draw(&PathElement::new(
-                vec![ipt((x, rect.y0)), ipt((x, y1))],
-                RGBColor(170, 170, 170).stroke_width(1),
-            ))
-            .map_err(backend_err)?;
-        }
+    // Marker labels above the plot area: in one spread row, each joined to its line by a
+    // leader (straight, to the nearest point of its box's lower edge); stacked, labels of
+    // higher rows joined to their lines by a thin connector (drawn first, so lower labels
+    // cover it).
+    let label_bottom = |row: usize| rect.y0 - 4.0 - leader_h - row as f64 * row_h;
+    for l in &places {
+        let (a, b) = if leaders {
+            (
+                (l.line, rect.y0),
+                (l.line.clamp(l.x0 + 4.0, l.x1 - 4.0), label_bottom(0)),
+            )
+        } else if l.row > 0 {
+            ((l.line, rect.y0), (l.line, label_bottom(l.row)))
+        } else {
+            continue;
+        };
+        root.draw(&PathElement::new(
+            vec![ipt(a), ipt(b)],
+            RGBColor(170, 170, 170).stroke_width(1),
+        ))
+        .map_err(backend_err)?;
     }
-    for &(label, _, x0, x1, row) in &labels {
-        let y1 = rect.y0 - 4.0 - row as f64 * row_h;
+    for (l, label) in places.iter().zip(&texts_of) {
+        let y1 = label_bottom(l.row);
         let b = Rect {
-            x0,
-            x1,
+            x0: l.x0,
+            x1: l.x1,
             y0: y1 - marker_h - 2.0,
             y1,
         };
@@ -911,60 +953,55 @@ fn draw_figure<DB: DrawingBackend>(
         )?;
     }
 
-    // Legend in the corner of the plot area with the least data under it.
-    let legend_font = font(LEGEND_SIZE);
-    let entries: Vec<&Series> = fig.series.iter().filter(|s| !s.label.is_empty()).collect();
+    // Legend in the corner of the plot area with the least data under it, or right of it.
+    let mut covered = None;
     if !entries.is_empty() {
-        let mut text_w: f64 = 0.0;
-        let mut text_h: f64 = 0.0;
-        for s in &entries {
-            let (tw, th) = text_size(&s.label, &legend_font)?;
-            text_w = text_w.max(tw);
-            text_h = text_h.max(th);
-        }
-        let (pad_x, pad_y, glyph_w, gap) = (12.0, 8.0, 40.0, 10.0);
-        let row_h = text_h.max(16.0) + 8.0;
-        let bw = pad_x + glyph_w + gap + text_w + pad_x;
-        let bh = 2.0 * pad_y + row_h * entries.len() as f64;
+        let (bw, bh) = (legend_w, legend_h);
         let inset = 10.0;
-        // the four corners first (a tie keeps the earlier), then a grid of places inside the
-        // plot area, for a figure whose corners all hold data
-        let mut candidates = vec![
-            (rect.x1 - inset - bw, rect.y0 + inset),
-            (rect.x0 + inset, rect.y0 + inset),
-            (rect.x1 - inset - bw, rect.y1 - inset - bh),
-            (rect.x0 + inset, rect.y1 - inset - bh),
-        ];
-        let free_w = rect.x1 - rect.x0 - 2.0 * inset - bw;
-        let free_h = rect.y1 - rect.y0 - 2.0 * inset - bh;
-        if free_w > 0.0 && free_h > 0.0 {
-            for ky in 0..=4 {
-                for kx in 0..=8 {
-                    candidates.push((
-                        rect.x0 + inset + free_w * f64::from(kx) / 8.0,
-                        rect.y0 + inset + free_h * f64::from(ky) / 4.0,
-                    ));
+        let best = if right {
+            (rect.x1 + legend_gap, rect.y0)
+        } else {
+            // the four corners first (a tie keeps the earlier), then a grid of places inside
+            // the plot area, for a figure whose corners all hold data
+            let mut candidates = vec![
+                (rect.x1 - inset - bw, rect.y0 + inset),
+                (rect.x0 + inset, rect.y0 + inset),
+                (rect.x1 - inset - bw, rect.y1 - inset - bh),
+                (rect.x0 + inset, rect.y1 - inset - bh),
+            ];
+            let free_w = rect.x1 - rect.x0 - 2.0 * inset - bw;
+            let free_h = rect.y1 - rect.y0 - 2.0 * inset - bh;
+            if free_w > 0.0 && free_h > 0.0 {
+                for ky in 0..=4 {
+                    for kx in 0..=8 {
+                        candidates.push((
+                            rect.x0 + inset + free_w * f64::from(kx) / 8.0,
+                            rect.y0 + inset + free_h * f64::from(ky) / 4.0,
+                        ));
+                    }
                 }
             }
-        }
-        let score = |(x0, y0): (f64, f64)| {
-            let r = Rect {
-                x0,
-                x1: x0 + bw,
-                y0,
-                y1: y0 + bh,
+            let score = |(x0, y0): (f64, f64)| {
+                let r = Rect {
+                    x0,
+                    x1: x0 + bw,
+                    y0,
+                    y1: y0 + bh,
+                };
+                occ.count_in(&r)
             };
-            occ.count_in(&r)
-        };
-        let mut best = candidates[0];
-        let mut best_score = score(best);
-        for &c in &candidates[1..] {
-            let sc = score(c);
-            if sc < best_score {
-                best = c;
-                best_score = sc;
+            let mut best = candidates[0];
+            let mut best_score = score(best);
+            for &c in &candidates[1..] {
+                let sc = score(c);
+                if sc < best_score {
+                    best = c;
+                    best_score = sc;
+                }
             }
-        }
+            covered = Some(best_score);
+            best
+        };
         let r = Rect {
             x0: best.0,
             x1: best.0 + bw,
@@ -979,21 +1016,183 @@ fn draw_figure<DB: DrawingBackend>(
         ))
         .map_err(backend_err)?;
         for (i, s) in entries.iter().enumerate() {
-            let cy = r.y0 + pad_y + (i as f64 + 0.5) * row_h;
+            let cy = r.y0 + pad_y + (i as f64 + 0.5) * legend_row_h;
             draw_legend_glyph(root, s, (r.x0 + pad_x, r.x0 + pad_x + glyph_w), cy)?;
             texts.put(
                 root,
                 &s.label,
                 LEGEND_SIZE,
                 TEXT_COLOR,
-                (r.x0 + pad_x + glyph_w + gap, cy),
+                (r.x0 + pad_x + glyph_w + glyph_gap, cy),
                 (HPos::Left, VPos::Center),
                 false,
             )?;
         }
     }
     let _ = (w, h);
-    Ok(())
+    Ok(covered)
+}
+
+/// Height [px] of the band between the plot area and a spread row of marker labels, where the
+/// leaders run.
+const LEADER_HEIGHT: f64 = 16.0;
+
+/// Least space [px] between two marker labels in a row.
+const LABEL_GAP: f64 = 8.0;
+
+/// Where a marker label's box goes above the plot area.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct LabelPlace {
+    /// The marker line's x [px].
+    line: f64,
+    /// The box's left edge [px].
+    x0: f64,
+    /// The box's right edge [px].
+    x1: f64,
+    /// The row, 0 nearest the plot area.
+    row: usize,
+}
+
+/// Lays out marker labels, given as (line x, box width) [px] sorted by line x, within
+/// `bounds`: each centred on its line where they all fit in one row so (shifted along its line
+/// while the box still touches it); otherwise spread into one row without overlaps, as close
+/// to their lines as the row allows (returns `true`: draw leaders); only when one row is
+/// too narrow for all of them, stacked in rows over their lines.
+fn layout_marker_labels(items: &[(f64, f64)], bounds: (f64, f64)) -> (Vec<LabelPlace>, bool) {
+    let stacked = stack_labels(items, bounds);
+    if stacked.iter().all(|l| l.row == 0) {
+        return (stacked, false);
+    }
+    match spread_labels(items, bounds, LABEL_GAP) {
+        Some(row) => (row, true),
+        None => (stacked, false),
+    }
+}
+
+/// Labels over their lines, in rows where they would overlap (each box touching its line).
+fn stack_labels(items: &[(f64, f64)], (lo_bound, hi_bound): (f64, f64)) -> Vec<LabelPlace> {
+    let mut labels: Vec<LabelPlace> = Vec::new();
+    let gap = LABEL_GAP;
+    for &(x, bw) in items {
+        let centred = (x - 0.5 * bw).clamp(lo_bound, (hi_bound - bw).max(lo_bound));
+        let mut row = 0;
+        let x0 = loop {
+            // Labels are placed left to right: the last one of a row is its rightmost.
+            let Some(i) = labels.iter().rposition(|l| l.row == row) else {
+                break centred;
+            };
+            let x0 = centred.max(labels[i].x1 + gap);
+            if x0 <= x - 4.0 && x0 + bw <= hi_bound {
+                break x0;
+            }
+            // Shift the previous label left, as far as it still touches its own line and
+            // clears its own left neighbour.
+            let d = x0 - (x - 4.0).min(hi_bound - bw);
+            let LabelPlace {
+                line: px,
+                x0: p0,
+                x1: p1,
+                ..
+            } = labels[i];
+            let floor = labels[..i]
+                .iter()
+                .rev()
+                .find(|l| l.row == row)
+                .map_or(lo_bound, |l| l.x1 + gap);
+            if d > 0.0 && p0 - d >= (px + 4.0 - (p1 - p0)).max(floor) {
+                labels[i].x0 -= d;
+                labels[i].x1 -= d;
+                break x0 - d;
+            }
+            row += 1;
+        };
+        labels.push(LabelPlace {
+            line: x,
+            x0,
+            x1: x0 + bw,
+            row,
+        });
+    }
+    labels
+}
+
+/// Labels in one row, in the order of their lines, at least `gap` apart and within `bounds`,
+/// each as near its line as the others allow: a run of labels that would overlap is set
+/// side by side, centred on the mean of its labels' ideal positions (least squares), and runs
+/// are merged until none overlap (pool-adjacent-violators). `None` when the row is too
+/// narrow for all of them.
+fn spread_labels(items: &[(f64, f64)], (lo, hi): (f64, f64), gap: f64) -> Option<Vec<LabelPlace>> {
+    let n = items.len();
+    // offset of each label's left edge from the first's when set side by side
+    let mut offset = Vec::with_capacity(n);
+    let mut acc = 0.0;
+    for &(_, bw) in items {
+        offset.push(acc);
+        acc += bw + gap;
+    }
+    let total = acc - gap;
+    if n == 0 || total > hi - lo {
+        return (n == 0).then(Vec::new);
+    }
+    let width = |a: usize, b: usize| offset[b - 1] - offset[a] + items[b - 1].1;
+    // the best left edge of labels a..b set side by side, within the bounds
+    let left = |a: usize, b: usize| {
+        let mean = (a..b)
+            .map(|k| items[k].0 - 0.5 * items[k].1 - (offset[k] - offset[a]))
+            .sum::<f64>()
+            / (b - a) as f64;
+        mean.clamp(lo, hi - width(a, b))
+    };
+    // runs as (first, end, left edge)
+    let mut runs: Vec<(usize, usize, f64)> = Vec::new();
+    for k in 0..n {
+        runs.push((k, k + 1, left(k, k + 1)));
+        while runs.len() >= 2 {
+            let (a0, a1, al) = runs[runs.len() - 2];
+            let (_, b1, bl) = runs[runs.len() - 1];
+            if al + width(a0, a1) + gap <= bl + 1e-9 {
+                break;
+            }
+            runs.pop();
+            let last = runs.len() - 1;
+            runs[last] = (a0, b1, left(a0, b1));
+        }
+    }
+    let mut out = Vec::with_capacity(n);
+    for (a, b, l) in runs {
+        for k in a..b {
+            let x0 = l + offset[k] - offset[a];
+            out.push(LabelPlace {
+                line: items[k].0,
+                x0,
+                x1: x0 + items[k].1,
+                row: 0,
+            });
+        }
+    }
+    Some(out)
+}
+
+/// Whether the legend goes right of the plot area: for [`Legend::InsideOrRight`], when its best
+/// place inside covers drawn data or a marker line (a trial layout, drawn into a discarded SVG,
+/// tells; the pixel layout is the same for SVG and PNG).
+fn legend_right(fig: &Figure, plan: &Plan<'_>) -> Result<bool, PlotError> {
+    if fig.legend != Legend::InsideOrRight {
+        return Ok(false);
+    }
+    let mut scratch = String::new();
+    let previous = SVG_POLYLINES.with(|c| c.borrow_mut().replace(Vec::new()));
+    let covered = {
+        let root =
+            SVGBackend::with_string(&mut scratch, (fig.width, fig.height)).into_drawing_area();
+        let mut texts = Texts {
+            svg: true,
+            ops: Vec::new(),
+        };
+        draw_figure(&root, fig, plan, &mut texts, false)
+    };
+    SVG_POLYLINES.with(|c| *c.borrow_mut() = previous);
+    Ok(covered?.is_some_and(|n| n > 0))
 }
 
 /// Renders a figure as a self-contained SVG document.
@@ -1020,6 +1219,7 @@ fn draw_figure<DB: DrawingBackend>(
 pub fn render_svg(fig: &Figure) -> Result<String, PlotError> {
     ensure_font()?;
     let plan = plan(fig)?;
+    let right = legend_right(fig, &plan)?;
     let mut out = String::new();
     SVG_POLYLINES.with(|c| *c.borrow_mut() = Some(Vec::new()));
     let drawn = (|| {
@@ -1028,7 +1228,7 @@ pub fn render_svg(fig: &Figure) -> Result<String, PlotError> {
             svg: true,
             ops: Vec::new(),
         };
-        draw_figure(&root, fig, &plan, &mut texts)?;
+        draw_figure(&root, fig, &plan, &mut texts, right)?;
         root.present().map_err(backend_err)
     })();
     let polylines = SVG_POLYLINES
@@ -1059,6 +1259,7 @@ pub fn render_svg(fig: &Figure) -> Result<String, PlotError> {
 pub fn render_png(fig: &Figure) -> Result<Vec<u8>, PlotError> {
     ensure_font()?;
     let plan = plan(fig)?;
+    let right = legend_right(fig, &plan)?;
     let (w, h) = (fig.width, fig.height);
     let mut buf = vec![255u8; w as usize * h as usize * 3];
     let mut texts = Texts {
@@ -1067,7 +1268,7 @@ pub fn render_png(fig: &Figure) -> Result<Vec<u8>, PlotError> {
     };
     {
         let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
-        draw_figure(&root, fig, &plan, &mut texts)?;
+        draw_figure(&root, fig, &plan, &mut texts, right)?;
         root.present().map_err(backend_err)?;
     }
     for op in &texts.ops {
@@ -1145,4 +1346,126 @@ pub fn render_png_scaled(fig: &Figure, scale: f64) -> Result<Vec<u8>, PlotError>
         writer.finish().map_err(|e| PlotError::Png(e.to_string()))?;
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod label_layout_tests {
+    use super::*;
+
+    /// Every pair of boxes is at least `LABEL_GAP` apart, inside the bounds, in line order;
+    /// with leaders, each leader runs from its line at the plot's top edge (y = 1) to its box's
+    /// lower edge (y = 0) and no two leaders cross, so no leader passes through another label.
+    fn check(items: &[(f64, f64)], bounds: (f64, f64), places: &[LabelPlace], leaders: bool) {
+        assert_eq!(places.len(), items.len());
+        for (p, &(line, bw)) in places.iter().zip(items) {
+            assert!((p.line - line).abs() < 1e-12);
+            assert!((p.x1 - p.x0 - bw).abs() < 1e-9, "{p:?} width {bw}");
+            assert!(
+                p.x0 >= bounds.0 - 1e-9 && p.x1 <= bounds.1 + 1e-9,
+                "{p:?} out of {bounds:?}"
+            );
+        }
+        for (i, a) in places.iter().enumerate() {
+            for b in &places[i + 1..] {
+                if a.row == b.row {
+                    let apart = if a.x0 <= b.x0 {
+                        b.x0 - a.x1
+                    } else {
+                        a.x0 - b.x1
+                    };
+                    assert!(apart >= LABEL_GAP - 1e-9, "{a:?} and {b:?} overlap");
+                }
+            }
+        }
+        if leaders {
+            assert!(places.iter().all(|p| p.row == 0));
+            let foot = |p: &LabelPlace| p.line.clamp(p.x0 + 4.0, p.x1 - 4.0);
+            for w in places.windows(2) {
+                assert!(w[0].x1 < w[1].x0, "boxes out of line order: {w:?}");
+                // two segments between y = 0 and y = 1 cross iff their order swaps
+                assert!(w[0].line <= w[1].line && foot(&w[0]) < foot(&w[1]), "{w:?}");
+            }
+            // a leader's foot is inside its own box, so it meets no other box
+            for p in places {
+                assert!(foot(p) >= p.x0 && foot(p) <= p.x1);
+            }
+        }
+    }
+
+    /// fig-bins-100s: printed 1.17, exact 1.1708, HPM alpha 1.1744 and printed 1.19 within 25 px
+    /// of each other (issue 19.15): one row, side by side, leaders, each label near its line.
+    #[test]
+    fn crowded_labels_spread_into_one_row_with_leaders() {
+        let items = [
+            (535.0, 132.0),
+            (537.0, 134.0),
+            (546.0, 136.0),
+            (558.0, 132.0),
+        ];
+        let bounds = (2.0, 898.0);
+        let (places, leaders) = layout_marker_labels(&items, bounds);
+        assert!(leaders);
+        check(&items, bounds, &places, leaders);
+        // the run is centred on its lines: the mean box centre is the mean line (least squares)
+        let mean_line = items.iter().map(|i| i.0).sum::<f64>() / 4.0;
+        let mean_centre = places.iter().map(|p| 0.5 * (p.x0 + p.x1)).sum::<f64>() / 4.0;
+        assert!(
+            (mean_line - mean_centre).abs() < 1e-9,
+            "{mean_line} {mean_centre}"
+        );
+        // and packed: no wider than the labels and gaps
+        let span = places[3].x1 - places[0].x0;
+        assert!((span - (534.0 + 3.0 * LABEL_GAP)).abs() < 1e-9, "{span}");
+    }
+
+    /// Labels far apart stay centred on their lines, without leaders (figures without crowded
+    /// markers draw as before).
+    #[test]
+    fn sparse_labels_stay_centred_on_their_lines() {
+        let items = [(100.0, 60.0), (400.0, 80.0), (700.0, 60.0)];
+        let (places, leaders) = layout_marker_labels(&items, (2.0, 898.0));
+        assert!(!leaders);
+        check(&items, (2.0, 898.0), &places, leaders);
+        for (p, i) in places.iter().zip(&items) {
+            assert_eq!(p.row, 0);
+            assert!((0.5 * (p.x0 + p.x1) - i.0).abs() < 1e-12);
+        }
+    }
+
+    /// A crowd at the right edge is pushed left inside the bounds; a row too narrow for all
+    /// labels falls back to stacked rows.
+    #[test]
+    fn bounds_are_kept_and_a_full_row_stacks() {
+        let items = [(880.0, 120.0), (884.0, 120.0), (890.0, 120.0)];
+        let (places, leaders) = layout_marker_labels(&items, (2.0, 898.0));
+        assert!(leaders);
+        check(&items, (2.0, 898.0), &places, leaders);
+        assert!((places[2].x1 - 898.0).abs() < 1e-9);
+        let many: Vec<(f64, f64)> = (0..8).map(|k| (400.0 + k as f64, 150.0)).collect();
+        let (places, leaders) = layout_marker_labels(&many, (2.0, 898.0));
+        assert!(!leaders);
+        check(&many, (2.0, 898.0), &places, leaders);
+        assert!(places.iter().any(|p| p.row > 0));
+    }
+
+    /// Many random crowds (a fixed-seed generator): every layout keeps the invariants.
+    #[test]
+    fn random_crowds_keep_the_invariants() {
+        let mut state: u64 = 0x9E37_79B9_7F4A_7C15;
+        let mut next = || {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for _ in 0..2000 {
+            let n = 1 + (next() * 6.0) as usize;
+            let mut items: Vec<(f64, f64)> = (0..n)
+                .map(|_| (2.0 + next() * 896.0, 30.0 + next() * 170.0))
+                .collect();
+            items.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let (places, leaders) = layout_marker_labels(&items, (2.0, 898.0));
+            check(&items, (2.0, 898.0), &places, leaders);
+        }
+    }
 }

@@ -3,8 +3,8 @@
 use quick_xml::events::Event;
 use quick_xml::Reader;
 use tlp_surge_plot::{
-    method_color, render_png, render_svg, Axis, Color, Figure, LineStyle, Marker, PlotError, Scale,
-    Series, FALLBACK_COLORS, METHOD_COLORS,
+    method_color, render_png, render_svg, Axis, Color, Figure, Legend, LineStyle, Marker,
+    PlotError, Scale, Series, FALLBACK_COLORS, METHOD_COLORS,
 };
 
 fn sine(n: usize, t_end: f64, w: f64, phase: f64) -> Vec<(f64, f64)> {
@@ -653,9 +653,10 @@ fn long_title_is_wrapped_into_lines_that_fit() {
     );
 }
 
-/// Sweep markers are thinned so their dots do not hide the curve's line style (issue 19.17).
+/// Sweep markers are thinned hollow rings beneath the curve, so the curve's line style shows
+/// through them, and the legend says so (issue 19.17).
 #[test]
-fn sweep_markers_are_thinned_and_say_so() {
+fn sweep_markers_are_thinned_rings_under_the_curve_and_say_so() {
     use tlp_surge_plot::frc::{frc_figure, CurveSample, FrcData};
     let curve: Vec<CurveSample> = (0..=300)
         .map(|i| CurveSample {
@@ -673,12 +674,32 @@ fn sweep_markers_are_thinned_and_say_so() {
         ..Default::default()
     });
     let up = &fig.series[0];
-    assert_eq!(up.label, "up-sweep (points thinned)");
+    assert_eq!(up.label, "up-sweep (under the curve)");
+    assert_eq!(up.style, LineStyle::Rings);
+    // drawn first: every curve series comes after it
+    assert!(fig.series[1..]
+        .iter()
+        .any(|s| s.style == LineStyle::Solid || s.style == LineStyle::Dashed));
     assert!(
-        up.points.len() <= 41 && up.points.len() >= 39,
+        up.points.len() <= 25 && up.points.len() >= 23,
         "{}",
         up.points.len()
     );
+    // the rings are unfilled circles in the SVG, written before the curve's polylines
+    let svg = render_svg(&fig).unwrap();
+    let ring = svg.find("<circle").expect("a ring");
+    assert!(
+        svg[ring..]
+            .split('>')
+            .next()
+            .unwrap()
+            .contains("fill=\"none\""),
+        "{}",
+        &svg[ring..ring + 200]
+    );
+    let c = tlp_surge_plot::frc::CURVE_COLOR;
+    let curve = format!("stroke=\"#{:02X}{:02X}{:02X}\"", c.0, c.1, c.2);
+    assert!(ring < svg.find(&curve).unwrap());
 }
 
 /// With data in all four corners and a marker line, the legend goes to a free place inside
@@ -715,5 +736,75 @@ fn legend_avoids_corners_with_data_and_marker_lines() {
     assert!(
         legend_x > 260.0 && legend_x < 650.0,
         "legend at x = {legend_x} is in a corner or on the marker line"
+    );
+}
+
+/// x of the `<text>` holding `label` in an SVG.
+fn text_x(svg: &str, label: &str) -> f64 {
+    svg.split("<text")
+        .find(|t| t.contains(&format!("\n{label}\n")))
+        .and_then(|t| t.split("x=\"").nth(1))
+        .and_then(|t| t.split('"').next())
+        .and_then(|x| x.parse().ok())
+        .unwrap_or_else(|| panic!("no text {label:?}"))
+}
+
+/// `Legend::InsideOrRight` (the FRC figures, issue 19.16): where every place inside covers
+/// data or a marker line, the legend moves to a column right of the plot area, clear of all
+/// data; where a free place exists it stays inside, byte for byte as `Legend::Inside`.
+#[test]
+fn legend_inside_or_right_leaves_the_data_alone() {
+    // zigzags over the whole plot area and a marker line in every third: no free place
+    let zigzag: Vec<(f64, f64)> = (0..=200)
+        .map(|k| (k as f64 * 0.05, if k % 2 == 0 { 0.0 } else { 10.0 }))
+        .collect();
+    let full = Figure::new("full", "x [m]", "y [m]")
+        .with_series(Series::for_method("linear", LineStyle::Solid, zigzag))
+        .with_marker(Marker::new(3.0, "m1"))
+        .with_marker(Marker::new(6.0, "m2"));
+    let inside = render_svg(&full).unwrap();
+    let right = render_svg(&full.clone().with_legend(Legend::InsideOrRight)).unwrap();
+    // the data's right edge: the long polyline (the legend glyph is a two-point one)
+    let edge = |svg: &str| {
+        let stroke = format!("stroke=\"{}\"", method_color("linear").to_hex());
+        svg.split('<')
+            .filter(|e| e.starts_with("polyline") && e.contains(&stroke))
+            .filter(|e| e.matches(',').count() > 10)
+            .flat_map(|e| {
+                let start = e.find("points=\"").unwrap() + 8;
+                let end = start + e[start..].find('"').unwrap();
+                e[start..end]
+                    .split_whitespace()
+                    .map(|p| p.split_once(',').unwrap().0.parse::<f64>().unwrap())
+                    .collect::<Vec<_>>()
+            })
+            .fold(f64::NEG_INFINITY, f64::max)
+    };
+    let (data_right_edge, data_inside_edge) = (edge(&right), edge(&inside));
+    assert!(
+        text_x(&inside, "linear") < data_inside_edge,
+        "Inside keeps it inside"
+    );
+    assert!(
+        text_x(&right, "linear") > data_right_edge + 40.0,
+        "legend text at {} not right of the data (to {data_right_edge})",
+        text_x(&right, "linear")
+    );
+    // the plot narrowed to make room, and still takes more than half the figure
+    assert!(data_right_edge < data_inside_edge && data_right_edge > 0.5 * 900.0);
+    // with an empty upper half the legend stays inside: the same bytes as Legend::Inside
+    let low: Vec<(f64, f64)> = (0..=200)
+        .map(|k| (k as f64 * 0.05, if k % 2 == 0 { 0.0 } else { 2.0 }))
+        .collect();
+    let roomy = Figure::new("roomy", "x [m]", "y [m]")
+        .with_series(Series::for_method("linear", LineStyle::Solid, low))
+        .with_y_range(0.0, 10.0);
+    assert_eq!(
+        render_svg(&roomy).unwrap(),
+        render_svg(&roomy.clone().with_legend(Legend::InsideOrRight)).unwrap()
+    );
+    assert_eq!(
+        render_png(&roomy).unwrap(),
+        render_png(&roomy.with_legend(Legend::InsideOrRight)).unwrap()
     );
 }

@@ -88,7 +88,12 @@ fn zoom_figure(
 ) -> Figure {
     let mut f = figure(title, "frequency ω [rad/s]", y_label);
     f.markers = markers.to_vec();
-    f.x_range = Some((lo, hi));
+    // stems at the ends of the range keep a 2 % margin from the frame
+    f.x_range = Some(if stems {
+        (lo - 0.02 * (hi - lo), hi + 0.02 * (hi - lo))
+    } else {
+        (lo, hi)
+    });
     let mut top = 0.0f64;
     for &m in methods {
         let Some(s) = spectra.iter().find(|s| s.method == m) else {
