@@ -881,14 +881,22 @@ fn draw_figure<DB: DrawingBackend>(
         true,
     )?;
 
-    // Marker lines under the data.
-    for m in &visible_markers {
-        let x = map.map((m.x, 0.0)).0;
+    // Marker lines under the data: 2 px, or 1 px where another marker line is within
+    // MARKER_NEAR_PX (two 2 px lines that close would merge into one bar).
+    let marker_px: Vec<f64> = visible_markers
+        .iter()
+        .map(|m| map.map((m.x, 0.0)).0)
+        .collect();
+    for (i, &x) in marker_px.iter().enumerate() {
+        let crowded = marker_px
+            .iter()
+            .enumerate()
+            .any(|(j, &o)| j != i && (o - x).abs() >= 0.5 && (o - x).abs() < MARKER_NEAR_PX);
         root.draw(&DashedPathElement::new(
             vec![ipt((x, rect.y0)), ipt((x, rect.y1))],
             7,
             5,
-            MARKER_COLOR.stroke_width(2),
+            MARKER_COLOR.stroke_width(if crowded { 1 } else { 2 }),
         ))
         .map_err(backend_err)?;
     }
@@ -1036,6 +1044,9 @@ fn draw_figure<DB: DrawingBackend>(
 /// Height [px] of the band between the plot area and a spread row of marker labels, where the
 /// leaders run.
 const LEADER_HEIGHT: f64 = 16.0;
+
+/// Marker lines closer than this [px] (but not on the same pixel) are drawn 1 px wide.
+const MARKER_NEAR_PX: f64 = 6.0;
 
 /// Least space [px] between two marker labels in a row.
 const LABEL_GAP: f64 = 8.0;

@@ -808,3 +808,62 @@ fn legend_inside_or_right_leaves_the_data_alone() {
         render_png(&roomy.with_legend(Legend::InsideOrRight)).unwrap()
     );
 }
+
+/// Marker lines a few pixels apart are drawn 1 px wide, so they read as two lines rather than
+/// one bar (issue 19.15: 1.17 and 1.1708 in fig-bins-100s); lone ones keep 2 px.
+#[test]
+fn close_marker_lines_are_thin() {
+    let fig = Figure::new("markers", "x [m]", "y [m]")
+        .with_series(Series::for_method(
+            "linear",
+            LineStyle::Solid,
+            [(0.0, 0.0), (10.0, 1.0)],
+        ))
+        .with_x_range(0.0, 10.0)
+        .with_marker(Marker::new(5.0, "a"))
+        .with_marker(Marker::new(5.03, "b"))
+        .with_marker(Marker::new(8.0, "c"));
+    let svg = render_svg(&fig).unwrap();
+    let widths = |x: i64| -> Vec<String> {
+        svg.split('<')
+            .filter(|e| e.starts_with("polyline") && e.contains("stroke=\"#5A5A5A\""))
+            .filter(|e| {
+                let start = e.find("points=\"").unwrap() + 8;
+                let first = e[start..].split(',').next().unwrap();
+                first
+                    .parse::<f64>()
+                    .map(|v| v.round() as i64 == x)
+                    .unwrap_or(false)
+            })
+            .map(|e| {
+                e.split("stroke-width=\"")
+                    .nth(1)
+                    .unwrap()
+                    .split('"')
+                    .next()
+                    .unwrap()
+                    .to_string()
+            })
+            .collect()
+    };
+    // the plot maps 0..10 m onto about 80..870 px: 5 m and 5.03 m are 2 px apart
+    let xs: Vec<i64> = svg
+        .split('<')
+        .filter(|e| e.starts_with("polyline") && e.contains("stroke=\"#5A5A5A\""))
+        .filter_map(|e| {
+            let start = e.find("points=\"")? + 8;
+            e[start..]
+                .split(',')
+                .next()?
+                .parse::<f64>()
+                .ok()
+                .map(|v| v.round() as i64)
+        })
+        .collect::<std::collections::BTreeSet<_>>()
+        .into_iter()
+        .collect();
+    assert_eq!(xs.len(), 3, "{xs:?}");
+    assert!(widths(xs[0]).iter().all(|w| w == "1") && !widths(xs[0]).is_empty());
+    assert!(widths(xs[1]).iter().all(|w| w == "1") && !widths(xs[1]).is_empty());
+    assert!(widths(xs[2]).iter().all(|w| w == "2") && !widths(xs[2]).is_empty());
+}
