@@ -73,7 +73,9 @@ def dask_study(study: ex.Study, workers: int) -> tuple[float, float, object]:
         w0, s0 = cpu_workers(), cpu_self()
         startup = (s0 - t0) + w0
         result = ex.distributed_study(client, str(ex.CASE), study)
-        study_cpu = (cpu_workers() - w0) + (cpu_self() - s0)
+        workers_cpu, client_cpu = cpu_workers() - w0, cpu_self() - s0
+        print(f"  (workers {workers_cpu:.2f} s, client and scheduler {client_cpu:.2f} s)")
+        study_cpu = workers_cpu + client_cpu
     finally:
         client.close()
         cluster.close()
