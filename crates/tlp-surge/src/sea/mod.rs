@@ -34,7 +34,9 @@
 //! | [`kinematics`] | Airy kinematics in finite depth, dispersion to rounding, overflow-free forms |
 //! | [`morison`] | columns, inertia in closed form, relative drag by Gauss-Legendre, MacCamy-Fuchs Cm |
 //! | [`drift`] | Newman's slow drift in Standing's form (two complex inverse FFTs) |
-//! | [`response`] | the time-domain surge: static offset, start-up window, RK4, statistics, PSD |
+//! | [`restoring`] | the surge equation's restoring force: tendon models, the set-down force table, the static offset |
+//! | [`response`] | the time-domain surge simulator: start-up window, wave forcing on the fine grid, RK4 |
+//! | [`record`] | a record's samples, its statistics and summary, the one-sided PSD |
 //! | [`phases`] | reading `--phases` files (.npy float64 or one-column CSV) |
 //! | [`gauss`] | Gauss-Legendre rules: moved to [`crate::numeric::quadrature`], this path kept for one release |
 //! | [`bessel`] | J0, J1, Y0, Y1 and the MacCamy-Fuchs coefficient |
@@ -52,7 +54,9 @@ pub mod drift;
 pub mod kinematics;
 pub mod morison;
 pub mod phases;
+pub mod record;
 pub mod response;
+pub mod restoring;
 pub mod spectrum;
 pub mod synthesis;
 
@@ -69,10 +73,9 @@ pub use morison::{
 pub use phases::read_phases;
 /// Complex numbers of the transfer functions (re-exported from `realfft`).
 pub use realfft::num_complex::Complex64;
-pub use response::{
-    psd, static_offset, tabulated_state, Environment, ForceEvaluation, Sample, SeaRecord,
-    SeaSimulator, SeaState, Stats, Summary, SurgeRestoring, Transient,
-};
+pub use record::{psd, Sample, SeaRecord, Stats, Summary};
+pub use response::{Environment, SeaSimulator, SeaState, Transient};
+pub use restoring::{static_offset, tabulated_state, ForceEvaluation, SurgeRestoring};
 pub use spectrum::{Gamma, Renormalise, Spectrum, SpectrumKind, SpectrumSpec};
 pub use synthesis::{
     mix64, task_seed, Amplitudes, Components, Grid, Phases, Synthesizer, RNG_NAME,
