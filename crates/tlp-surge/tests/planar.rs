@@ -1136,3 +1136,39 @@ mod time_domain {
         assert!(rel(delta, want) < 0.03, "decrement {delta} vs {want}");
     }
 }
+
+#[test]
+fn strip_kinematics_are_the_pointwise_kinematics_bit_for_bit() {
+    // a column, a pontoon along x (one z, many x) and a brace (x and z vary): the per-frequency
+    // factors and the phase shared along a run of equal x must not change a bit
+    use tlp_surge::planar::members::{inertia_excitation, kinematics, strip_kinematics};
+    let case = simple_with(
+        1e9,
+        "[[hydro.members]]\nfrom_m = [-20.0, 0.0, -25.0]\nto_m = [20.0, 0.0, -25.0]\n\
+         diameter_m = 3.0\ncd = 1.0\nca = 1.0\n\
+         [[hydro.members]]\nfrom_m = [-20.0, 0.0, -25.0]\nto_m = [0.0, 0.0, -5.0]\n\
+         diameter_m = 1.0\ncd = 0.7\nca = 0.8\n",
+    );
+    let p = case.planar().unwrap();
+    assert_eq!(p.strips().len(), 60);
+    let airy = p.airy();
+    for omega in [0.05, 0.628, 1.7, 4.0] {
+        let k = airy.wavenumber(omega).unwrap();
+        let mut kin = Vec::new();
+        strip_kinematics(p.strips(), airy, omega, k, &mut kin);
+        assert_eq!(kin.len(), 60);
+        let f = p.frequency(omega).unwrap();
+        for (s, (a, b)) in p.strips().iter().zip(kin.iter().zip(&f.kinematics)) {
+            let e = kinematics(airy, omega, k, s.x_m, s.z_m);
+            for (x, y) in [(a[0], e.u), (a[1], e.w), (b[0], e.u), (b[1], e.w)] {
+                assert_eq!(x.re.to_bits(), y.re.to_bits(), "{omega} {s:?}");
+                assert_eq!(x.im.to_bits(), y.im.to_bits(), "{omega} {s:?}");
+            }
+        }
+        let x = inertia_excitation(p.strips(), p.caps(), airy, RHO, omega, k);
+        for d in 0..3 {
+            assert_eq!(x[d].re.to_bits(), f.inertia[d].re.to_bits());
+            assert_eq!(x[d].im.to_bits(), f.inertia[d].im.to_bits());
+        }
+    }
+}

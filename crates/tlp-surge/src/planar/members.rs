@@ -344,18 +344,84 @@ pub struct PointKinematics {
 
 /// Linear kinematics at (x, z) for frequency ω with wavenumber k (z clamped to ≤ 0).
 pub fn kinematics(airy: &Airy, omega: f64, k: f64, x: f64, z: f64) -> PointKinematics {
-    let h = airy.depth();
-    let z = z.min(0.0);
-    let den_s = -(-2.0 * k * h).exp_m1();
-    let ez = (k * z).exp();
-    let c = ez * (1.0 + (-2.0 * k * (z + h)).exp()) / den_s;
-    let s = ez * -(-2.0 * k * (z + h)).exp_m1() / den_s;
-    let kk = ez * (1.0 + (-2.0 * k * (z + h)).exp()) / (1.0 + (-2.0 * k * h).exp());
-    let ph = Complex64::from_polar(1.0, -k * x);
-    PointKinematics {
-        u: ph * (omega * c),
-        w: ph * Complex64::new(0.0, -omega * s),
-        p_over_rho_g: ph * kk,
+    let f = WaveFactors::new(airy, omega, k);
+    f.at(f.phase(x), z)
+}
+
+/// The depth factors of one frequency that [`kinematics`] shares between points: the RAO
+/// grids and the records' transfer functions evaluate every strip at every frequency, and a
+/// column's strips share one x (so one phase). The same operations as [`kinematics`], so the
+/// same bits.
+#[derive(Debug, Clone, Copy)]
+pub struct WaveFactors {
+    omega: f64,
+    k: f64,
+    h: f64,
+    /// 1 − e^{−2kh}.
+    den_s: f64,
+    /// 1 + e^{−2kh}.
+    den_k: f64,
+}
+
+impl WaveFactors {
+    /// The factors of ω [rad/s] with wavenumber k [rad/m] in `airy`'s depth.
+    #[inline]
+    pub fn new(airy: &Airy, omega: f64, k: f64) -> WaveFactors {
+        let h = airy.depth();
+        WaveFactors {
+            omega,
+            k,
+            h,
+            den_s: -(-2.0 * k * h).exp_m1(),
+            den_k: 1.0 + (-2.0 * k * h).exp(),
+        }
+    }
+    /// The phase e^{−ikx} of abscissa x [m].
+    #[inline]
+    pub fn phase(&self, x: f64) -> Complex64 {
+        Complex64::from_polar(1.0, -self.k * x)
+    }
+    /// The kinematics at depth z [m] (clamped to ≤ 0) of a point whose phase is
+    /// [`WaveFactors::phase`]`(x)`.
+    #[inline]
+    pub fn at(&self, ph: Complex64, z: f64) -> PointKinematics {
+        let (k, h, omega) = (self.k, self.h, self.omega);
+        let z = z.min(0.0);
+        let ez = (k * z).exp();
+        let c = ez * (1.0 + (-2.0 * k * (z + h)).exp()) / self.den_s;
+        let s = ez * -(-2.0 * k * (z + h)).exp_m1() / self.den_s;
+        let kk = ez * (1.0 + (-2.0 * k * (z + h)).exp()) / self.den_k;
+        PointKinematics {
+            u: ph * (omega * c),
+            w: ph * Complex64::new(0.0, -omega * s),
+            p_over_rho_g: ph * kk,
+        }
+    }
+}
+
+/// (u, w) per unit amplitude at every strip for frequency ω with wavenumber k, appended to
+/// `out` in the strips' order: [`kinematics`] at each strip's rest position, the phase
+/// evaluated once per run of strips with the same x (the same bits).
+pub fn strip_kinematics(
+    strips: &[Strip],
+    airy: &Airy,
+    omega: f64,
+    k: f64,
+    out: &mut Vec<[Complex64; 2]>,
+) {
+    let f = WaveFactors::new(airy, omega, k);
+    let mut last: Option<(u64, Complex64)> = None;
+    for s in strips {
+        let ph = match last {
+            Some((bits, ph)) if bits == s.x_m.to_bits() => ph,
+            _ => {
+                let ph = f.phase(s.x_m);
+                last = Some((s.x_m.to_bits(), ph));
+                ph
+            }
+        };
+        let p = f.at(ph, s.z_m);
+        out.push([p.u, p.w]);
     }
 }
 
@@ -390,15 +456,30 @@ pub fn inertia_excitation(
     omega: f64,
     k: f64,
 ) -> [Complex64; 3] {
+    let mut kin = Vec::with_capacity(strips.len());
+    strip_kinematics(strips, airy, omega, k, &mut kin);
+    inertia_excitation_from(strips, caps, airy, rho, omega, k, &kin)
+}
+
+/// [`inertia_excitation`] with the strips' (u, w) of [`strip_kinematics`] given (`kin[s]` for
+/// strip s).
+pub fn inertia_excitation_from(
+    strips: &[Strip],
+    caps: &[EndCap],
+    airy: &Airy,
+    rho: f64,
+    omega: f64,
+    k: f64,
+    kin: &[[Complex64; 2]],
+) -> [Complex64; 3] {
     let g = airy.gravity();
     let mut out = [Complex64::new(0.0, 0.0); 3];
     let iw = Complex64::new(0.0, omega);
     // The MacCamy-Fuchs coefficient depends on kR only: computed once per diameter (the
     // strips of a member share it; the Bessel functions are the costly part).
     let mut mf_cache: Option<(f64, Complex64)> = None;
-    for s in strips.iter().filter(|s| !s.potential_flow) {
-        let kin = kinematics(airy, omega, k, s.x_m, s.z_m);
-        let a = [iw * kin.u, iw * kin.w];
+    for (s, kin) in strips.iter().zip(kin).filter(|(s, _)| !s.potential_flow) {
+        let a = [iw * kin[0], iw * kin[1]];
         let n = s.normal();
         let area = 0.25 * PI * s.diameter_m * s.diameter_m;
         let base = rho * area * s.length_m;
@@ -425,8 +506,9 @@ pub fn inertia_excitation(
             out[i] += q[i];
         }
     }
+    let wf = WaveFactors::new(airy, omega, k);
     for c in caps.iter().filter(|c| !c.potential_flow) {
-        let p = kinematics(airy, omega, k, c.x_m, c.z_m).p_over_rho_g * (rho * g * c.area_m2);
+        let p = wf.at(wf.phase(c.x_m), c.z_m).p_over_rho_g * (rho * g * c.area_m2);
         let q = generalised([p * c.inward[0], p * c.inward[1]], c.x_m, c.z_m);
         for i in 0..3 {
             out[i] += q[i];

@@ -16,7 +16,7 @@
 //! [`FINE_POINTS`] uniform frequencies up to max(5 rad/s, 8 ω_p, 1.5 ω_n,max).
 
 use super::linalg::{add, solve_complex, Mat3};
-use super::members::{add_strip_matrix, inertia_excitation, kinematics};
+use super::members::{add_strip_matrix, inertia_excitation_from, strip_kinematics};
 use super::{Equilibrium, Planar, PlanarError};
 use crate::sea::{Complex64, Spectrum};
 use std::f64::consts::PI;
@@ -128,17 +128,37 @@ impl Planar {
     /// # Errors
     /// [`PlanarError::Invalid`] for ω not > 0.
     pub fn frequency(&self, omega: f64) -> Result<Frequency, PlanarError> {
+        let mut kinematics = Vec::with_capacity(self.strips().len());
+        let (inertia, potential) = self.frequency_into(omega, &mut kinematics)?;
+        Ok(Frequency {
+            omega,
+            inertia,
+            kinematics,
+            potential,
+        })
+    }
+
+    /// [`Planar::frequency`] with the strips' (u, w) appended to `kin` (the sea grid keeps
+    /// every frequency's in one array): (inertia, potential).
+    fn frequency_into(
+        &self,
+        omega: f64,
+        kin: &mut Vec<[Complex64; 2]>,
+    ) -> Result<FrequencyParts, PlanarError> {
         let k = self
             .airy()
             .wavenumber(omega)
             .map_err(|_| PlanarError::invalid("omega", omega, "a finite number > 0 rad/s"))?;
-        let mut inertia = inertia_excitation(
+        let start = kin.len();
+        strip_kinematics(self.strips(), self.airy(), omega, k, kin);
+        let mut inertia = inertia_excitation_from(
             self.strips(),
             self.caps(),
             self.airy(),
             self.rho(),
             omega,
             k,
+            &kin[start..],
         );
         let potential = self.potential().map(|pf| {
             let x = pf.wave_excitation(omega);
@@ -155,20 +175,7 @@ impl Planar {
             }
             (da, pf.damping(omega))
         });
-        let kinematics = self
-            .strips()
-            .iter()
-            .map(|s| {
-                let p = kinematics(self.airy(), omega, k, s.x_m, s.z_m);
-                [p.u, p.w]
-            })
-            .collect();
-        Ok(Frequency {
-            omega,
-            inertia,
-            kinematics,
-            potential,
-        })
+        Ok((inertia, potential))
     }
 
     /// The response at a prepared frequency.
@@ -208,10 +215,31 @@ impl Planar {
         c_lin: &[f64],
         f: &Frequency,
     ) -> Result<Response, PlanarError> {
+        self.response_of(
+            lin,
+            bd,
+            c_lin,
+            FrequencyRef {
+                omega: f.omega,
+                inertia: &f.inertia,
+                kinematics: &f.kinematics,
+                potential: f.potential.as_ref(),
+            },
+        )
+    }
+
+    /// [`Planar::response_prepared`] on a borrowed frequency.
+    fn response_of(
+        &self,
+        lin: &Linear,
+        bd: &Mat3,
+        c_lin: &[f64],
+        f: FrequencyRef<'_>,
+    ) -> Result<Response, PlanarError> {
         let omega = f.omega;
-        let mut x = f.inertia;
+        let mut x = *f.inertia;
         let bd = *bd;
-        for ((s, &c), kin) in self.strips().iter().zip(c_lin).zip(&f.kinematics) {
+        for ((s, &c), kin) in self.strips().iter().zip(c_lin).zip(f.kinematics) {
             if c != 0.0 {
                 let n = s.normal();
                 let fx = (kin[0] * n[0][0] + kin[1] * n[0][1]) * c;
@@ -230,7 +258,7 @@ impl Planar {
                 );
             }
         }
-        if let Some((da, b)) = &f.potential {
+        if let Some((da, b)) = f.potential {
             for i in 0..3 {
                 for j in 0..3 {
                     z[i][j] += Complex64::new(-omega * omega * da[i][j], omega * b[i][j]);
@@ -275,15 +303,26 @@ impl Planar {
     /// # Errors
     /// As [`Planar::frequency`].
     pub fn sea_grid(&self, lin: &Linear, spectrum: &Spectrum) -> Result<SeaGrid, PlanarError> {
-        let points = self
-            .fine_grid(lin, spectrum)
-            .into_iter()
-            .filter_map(|(w, dw)| {
-                let sw = spectrum.density(w) * dw;
-                (sw > 0.0).then(|| self.frequency(w).map(|f| (f, sw)))
-            })
-            .collect::<Result<_, _>>()?;
-        Ok(SeaGrid { points })
+        let fine = self.fine_grid(lin, spectrum);
+        let mut g = SeaGrid {
+            strips: self.strips().len(),
+            omega: Vec::with_capacity(fine.len()),
+            weight: Vec::with_capacity(fine.len()),
+            inertia: Vec::with_capacity(fine.len()),
+            kinematics: Vec::with_capacity(fine.len() * self.strips().len()),
+            potential: Vec::new(),
+        };
+        for (w, dw) in fine {
+            let sw = spectrum.density(w) * dw;
+            if sw > 0.0 {
+                let (inertia, potential) = self.frequency_into(w, &mut g.kinematics)?;
+                g.omega.push(w);
+                g.weight.push(sw);
+                g.inertia.push(inertia);
+                g.potential.extend(potential);
+            }
+        }
+        Ok(g)
     }
 
     /// Drag linearisation for `damping`.
@@ -319,7 +358,6 @@ impl Planar {
         lin: &Linear,
         grid: &SeaGrid,
     ) -> Result<DragLinearisation, PlanarError> {
-        let grid = &grid.points;
         let ns = self.strips().len();
         let base: Vec<f64> = self
             .strips()
@@ -334,12 +372,13 @@ impl Planar {
             iterations = it + 1;
             let mut var = vec![0.0; ns];
             let bd = self.damping_with_drag(lin, &c);
-            for (f, sw) in grid {
-                let (w, sw) = (f.omega, *sw);
+            for i in 0..grid.len() {
+                let f = grid.at(i);
+                let (w, sw) = (f.omega, grid.weight[i]);
                 let motion = if it == 0 {
                     [Complex64::new(0.0, 0.0); 3]
                 } else {
-                    self.response_prepared(lin, &bd, &c, f)?.motion
+                    self.response_of(lin, &bd, &c, f)?.motion
                 };
                 for (si, s) in self.strips().iter().enumerate() {
                     if base[si] == 0.0 {
@@ -427,9 +466,9 @@ impl Planar {
         let mut var = [0.0; 3];
         let mut tv = vec![0.0; self.tendons().len()];
         let bd = self.damping_with_drag(lin, c_lin);
-        for (f, sw) in &grid.points {
-            let (f, sw) = (f, *sw);
-            let r = self.response_prepared(lin, &bd, c_lin, f)?;
+        for i in 0..grid.len() {
+            let sw = grid.weight[i];
+            let r = self.response_of(lin, &bd, c_lin, grid.at(i))?;
             for i in 0..3 {
                 var[i] += sw * r.motion[i].norm_sqr();
             }
@@ -445,7 +484,49 @@ impl Planar {
 /// with their weights S(ω) dω.
 #[derive(Debug, Clone)]
 pub struct SeaGrid {
-    points: Vec<(Frequency, f64)>,
+    /// Strips per frequency in `kinematics`.
+    strips: usize,
+    /// ω [rad/s] per point.
+    omega: Vec<f64>,
+    /// S(ω) dω per point.
+    weight: Vec<f64>,
+    /// Inertia + end-pressure excitation per point.
+    inertia: Vec<[Complex64; 3]>,
+    /// (u, w) per strip, `strips` per point (one array: no allocation per frequency).
+    kinematics: Vec<[Complex64; 2]>,
+    /// With potential flow, per point: A(ω) − A(∞) and B(ω) (empty without).
+    potential: Vec<(Mat3, Mat3)>,
+}
+
+impl SeaGrid {
+    /// The number of frequencies.
+    pub fn len(&self) -> usize {
+        self.omega.len()
+    }
+    /// Whether the grid has no frequency (a spectrum with no energy on it).
+    pub fn is_empty(&self) -> bool {
+        self.omega.is_empty()
+    }
+    fn at(&self, i: usize) -> FrequencyRef<'_> {
+        FrequencyRef {
+            omega: self.omega[i],
+            inertia: &self.inertia[i],
+            kinematics: &self.kinematics[i * self.strips..(i + 1) * self.strips],
+            potential: self.potential.get(i),
+        }
+    }
+}
+
+/// (inertia, potential) of [`Planar::frequency_into`].
+type FrequencyParts = ([Complex64; 3], Option<(Mat3, Mat3)>);
+
+/// A [`Frequency`]'s quantities, borrowed (from a [`Frequency`] or a [`SeaGrid`]).
+#[derive(Clone, Copy)]
+struct FrequencyRef<'a> {
+    omega: f64,
+    inertia: &'a [Complex64; 3],
+    kinematics: &'a [[Complex64; 2]],
+    potential: Option<&'a (Mat3, Mat3)>,
 }
 
 /// A damping-ratio diagonal: B_ii = 2 ζ √(K_ii (M + A)_ii) for each DOF.
