@@ -35,7 +35,7 @@ use crate::sea::{Components, DriftSynthesizer, Grid, SeaState, Stats, Transient}
 use realfft::num_complex::Complex64;
 use realfft::{ComplexToReal, RealFftPlanner};
 use serde::Serialize;
-use std::sync::{Arc, OnceLock};
+use std::sync::{Arc, Mutex, OnceLock};
 
 /// The part of the (x, z) plane a strip's drag sees: its normal plane N = I − e eᵀ.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -236,6 +236,28 @@ pub struct PlanarSimulator {
     /// with the same set (the seeds of a sea state).
     transfer: OnceLock<Transfer>,
     memory: Option<Arc<Fit>>,
+    /// Record buffers returned by finished records, taken by the next (one set per thread
+    /// running at once): the synthesised series are tens of MB per record, and fresh pages
+    /// cost more than the work written into them.
+    buffers: Mutex<Vec<Buffers>>,
+}
+
+/// The per-record buffers of [`PlanarSimulator::stream`] (sized on first use).
+#[derive(Default)]
+struct Buffers {
+    /// A_k e^{iφ_k} per component.
+    phasors: Vec<Complex64>,
+    /// The inverse FFT's input (half spectrum) and scratch.
+    spec: Vec<Complex64>,
+    scratch: Vec<Complex64>,
+    /// η at x = 0 on the Δt/2 grid.
+    eta: Vec<f64>,
+    /// Inertia and end-pressure excitation (surge, heave, pitch) on the grid.
+    excitation: [Vec<f64>; 3],
+    /// Wave velocity channels of the drag strips, one series per channel.
+    channels: Vec<Vec<f64>>,
+    /// Slow drift force on the grid.
+    drift: Vec<f64>,
 }
 
 /// The seed-independent transfer functions of a record's components (ω_k = k dω, k = 1..K):
@@ -358,6 +380,7 @@ impl PlanarSimulator {
             plan,
             transfer: OnceLock::new(),
             memory,
+            buffers: Mutex::new(Vec::new()),
         }
     }
 
@@ -374,14 +397,26 @@ impl PlanarSimulator {
         &self.sea
     }
 
-    fn synth(&self, w: &WaveSet, h: &dyn Fn(usize) -> Complex64, out: &mut Vec<f64>) {
+    /// The series Σ_k Re(h(k) A_k e^{i(ω_k t + φ_k)}) on the Δt/2 grid into `out`, with
+    /// `phasors[k]` = A_k e^{iφ_k} (0 where A_k = 0) and the FFT's `spec` and `scratch` buffers.
+    fn synth(
+        &self,
+        w: &WaveSet,
+        phasors: &[Complex64],
+        h: impl Fn(usize) -> Complex64,
+        spec: &mut Vec<Complex64>,
+        scratch: &mut Vec<Complex64>,
+        out: &mut Vec<f64>,
+    ) {
         let n = self.fine.len();
-        let mut spec = self.plan.make_input_vec();
+        spec.clear();
+        spec.resize(n / 2 + 1, Complex64::new(0.0, 0.0));
+        scratch.resize(self.plan.get_scratch_len(), Complex64::new(0.0, 0.0));
         for i in 0..w.amplitudes.len().min(n / 2) {
             if w.amplitudes[i] == 0.0 {
                 continue;
             }
-            let z = h(i) * Complex64::from_polar(w.amplitudes[i], w.phases[i]);
+            let z = h(i) * phasors[i];
             let k = i + 1;
             spec[k] = if 2 * k == n {
                 Complex64::new(z.re, 0.0)
@@ -391,7 +426,7 @@ impl PlanarSimulator {
         }
         out.resize(n, 0.0);
         self.plan
-            .process(&mut spec, out)
+            .process_with_scratch(spec, out, scratch)
             .expect("buffer lengths come from the plan");
     }
 
@@ -518,8 +553,37 @@ impl PlanarSimulator {
         let n2 = self.fine.len();
         let n = n2 / 2;
         let dt = self.sea.grid.dt();
-        let mut eta = Vec::new();
-        self.synth(wave, &|_| Complex64::new(1.0, 0.0), &mut eta);
+        let mut bufs = self
+            .buffers
+            .lock()
+            .map(|mut b| b.pop())
+            .unwrap_or(None)
+            .unwrap_or_default();
+        let Buffers {
+            phasors,
+            spec,
+            scratch,
+            eta,
+            excitation: x_records,
+            channels: uw,
+            drift,
+        } = &mut bufs;
+        phasors.clear();
+        phasors.extend(wave.amplitudes.iter().zip(&wave.phases).map(|(&a, &ph)| {
+            if a == 0.0 {
+                Complex64::new(0.0, 0.0)
+            } else {
+                Complex64::from_polar(a, ph)
+            }
+        }));
+        self.synth(
+            wave,
+            phasors,
+            |_| Complex64::new(1.0, 0.0),
+            spec,
+            scratch,
+            eta,
+        );
         // seed-independent transfer functions: computed once for the simulator's component set
         let fresh;
         let tf: &Transfer = match self.transfer.get() {
@@ -538,52 +602,45 @@ impl PlanarSimulator {
                 }
             }
         };
-        let mut x_records = [Vec::new(), Vec::new(), Vec::new()];
         for (d, rec) in x_records.iter_mut().enumerate() {
-            self.synth(wave, &|i| tf.excitation[i][d], rec);
+            self.synth(wave, phasors, |i| tf.excitation[i][d], spec, scratch, rec);
         }
-        // drag strips: the wave velocity channels of each, interleaved by sample (a channel
+        // drag strips: the wave velocity channels of each, one series per channel (a channel
         // outside the strip's normal plane, w of a vertical strip or u of a strip along x, is
         // never read and not synthesised)
         let drag_strips = &tf.drag_strips;
         let planes = &tf.planes;
         let channels = &tf.channels;
-        let n_ch = tf.channel_count;
-        let mut uw = vec![0.0; n2 * n_ch];
-        let mut tmp = Vec::new();
+        uw.resize_with(tf.channel_count, Vec::new);
         for (qi, kin) in tf.kinematics.iter().enumerate() {
             for comp in 0..2 {
                 let Some(ch) = channels[qi][comp] else {
                     continue;
                 };
-                self.synth(
-                    wave,
-                    &|i| if comp == 0 { kin[i].0 } else { kin[i].1 },
-                    &mut tmp,
-                );
-                for j in 0..n2 {
-                    uw[j * n_ch + ch] = tmp[j];
-                }
+                let h = |i: usize| if comp == 0 { kin[i].0 } else { kin[i].1 };
+                self.synth(wave, phasors, h, spec, scratch, &mut uw[ch]);
             }
         }
-        let wave_velocity = |j: usize, qi: usize| -> [f64; 2] {
-            let c = channels[qi];
-            [
-                c[0].map_or(0.0, |ch| uw[j * n_ch + ch]),
-                c[1].map_or(0.0, |ch| uw[j * n_ch + ch]),
-            ]
-        };
-        let mut drift = vec![0.0; n2];
+        drift.clear();
+        drift.resize(n2, 0.0);
         let mut mean_drift = 0.0;
         if let (Some(table), Some(c)) = (p.drift(), components) {
             mean_drift = table.mean_force(c);
             if p.slow_drift().is_some() {
-                DriftSynthesizer::new(self.fine).force(table, c, &mut drift);
+                DriftSynthesizer::new(self.fine).force(table, c, drift);
             } else {
                 // the far-field estimate: the mean only
                 drift.fill(mean_drift);
             }
         }
+        let (eta, x_records, uw, drift) = (&*eta, &*x_records, &*uw, &*drift);
+        let wave_velocity = |j: usize, qi: usize| -> [f64; 2] {
+            let c = channels[qi];
+            [
+                c[0].map_or(0.0, |ch| uw[ch][j]),
+                c[1].map_or(0.0, |ch| uw[ch][j]),
+            ]
+        };
         let uc = p.current_m_s();
         let rho = p.rho();
         let drag = |j: usize, v: [f64; 3]| -> [f64; 3] {
@@ -800,7 +857,7 @@ impl PlanarSimulator {
             sink(&sample);
             advance(jj, &mut q, &mut v).ok_or_else(|| diverged(i as f64 * dt))?;
         }
-        Ok(PlanarSummary {
+        let summary = PlanarSummary {
             static_position: eq.q(),
             mean_drag,
             mean_drift_n: mean_drift,
@@ -824,6 +881,10 @@ impl PlanarSimulator {
                     }
                 })
                 .collect(),
-        })
+        };
+        if let Ok(mut pool) = self.buffers.lock() {
+            pool.push(bufs);
+        }
+        Ok(summary)
     }
 }
