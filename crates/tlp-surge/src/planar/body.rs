@@ -153,7 +153,13 @@ impl Body {
     /// `[[m, 0, m r_z], [0, m, −m r_x], [m r_z, −m r_x, I_G + m (r_x² + r_z²)]]` with
     /// (r_x, r_z) the rotated CG offset. At θ = 0, r = (x_G, z_G).
     pub fn mass_matrix(&self, theta: f64) -> [[f64; 3]; 3] {
-        let (rx, rz) = self.cg_offset(theta);
+        self.mass_matrix_rotated(Rotation::cached(theta))
+    }
+
+    /// [`Body::mass_matrix`] at the pitch of `rot`.
+    #[inline]
+    pub fn mass_matrix_rotated(&self, rot: Rotation) -> [[f64; 3]; 3] {
+        let (rx, rz) = self.cg_offset_rotated(rot);
         let m = self.mass_kg;
         [
             [m, 0.0, m * rz],
@@ -167,6 +173,12 @@ impl Body {
     pub fn cg_offset(&self, theta: f64) -> (f64, f64) {
         rotate(self.cg_x_m, self.cg_z_m, theta)
     }
+
+    /// [`Body::cg_offset`] at the pitch of `rot`.
+    #[inline]
+    pub fn cg_offset_rotated(&self, rot: Rotation) -> (f64, f64) {
+        rot.apply(self.cg_x_m, self.cg_z_m)
+    }
 }
 
 /// A body-frame offset (px, pz) [m] rotated by pitch θ [rad] (positive about +y: a point at +x
@@ -177,8 +189,36 @@ impl Body {
 /// `sin_cos` was a tenth of a planar record's time. The values are the same bits either way.
 #[inline]
 pub fn rotate(px: f64, pz: f64, theta: f64) -> (f64, f64) {
-    let (s, c) = sin_cos_cached(theta);
-    (px * c + pz * s, -px * s + pz * c)
+    Rotation::cached(theta).apply(px, pz)
+}
+
+/// sin θ and cos θ of one pitch θ, for rotating every body-frame offset of one evaluation of
+/// the equations of motion by the same θ ([`rotate`]'s arithmetic, so the same bits).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rotation {
+    s: f64,
+    c: f64,
+}
+
+impl Rotation {
+    /// The rotation by pitch `theta` [rad].
+    #[inline]
+    pub fn of(theta: f64) -> Rotation {
+        let (s, c) = theta.sin_cos();
+        Rotation { s, c }
+    }
+    /// [`Rotation::of`] through [`rotate`]'s per-thread cache of the last θ.
+    #[inline]
+    pub(crate) fn cached(theta: f64) -> Rotation {
+        let (s, c) = sin_cos_cached(theta);
+        Rotation { s, c }
+    }
+    /// The body-frame offset (px, pz) [m] rotated: (px cos θ + pz sin θ, −px sin θ + pz cos θ).
+    #[inline]
+    pub fn apply(&self, px: f64, pz: f64) -> (f64, f64) {
+        let (s, c) = (self.s, self.c);
+        (px * c + pz * s, -px * s + pz * c)
+    }
 }
 
 fn sin_cos_cached(theta: f64) -> (f64, f64) {

@@ -10,6 +10,7 @@
 //! A fully submerged member displaces A L at its mid-point. A cut through an end cap (extreme
 //! tilt) keeps the same formulas with the cap ignored (stated simplification).
 
+use super::body::Rotation;
 use super::members::Member;
 use std::f64::consts::PI;
 
@@ -17,10 +18,22 @@ use std::f64::consts::PI;
 /// (surge [N], heave [N], pitch [N m]), displaced volume [m³]). The force is ρ g V upwards at
 /// the centre of buoyancy; waves are not included (their pressure is in the wave loads).
 pub fn buoyancy(members: &[Member], rho: f64, g: f64, q: [f64; 3]) -> ([f64; 3], f64) {
+    buoyancy_rotated(members, rho, g, q, Rotation::cached(q[2]))
+}
+
+/// [`buoyancy`] with the pitch's rotation `rot` (of q[2]) given.
+#[inline]
+pub fn buoyancy_rotated(
+    members: &[Member],
+    rho: f64,
+    g: f64,
+    q: [f64; 3],
+    rot: Rotation,
+) -> ([f64; 3], f64) {
     let mut out = [0.0; 3];
     let mut vol = 0.0;
     for m in members {
-        let (v, c) = displaced(m, q);
+        let (v, c) = displaced_rotated(m, q, rot);
         if v > 0.0 {
             let f = rho * g * v;
             // moment of (0, f) at arm (c − origin): −f r_x
@@ -34,8 +47,14 @@ pub fn buoyancy(members: &[Member], rho: f64, g: f64, q: [f64; 3]) -> ([f64; 3],
 
 /// Displaced volume [m³] and centre of buoyancy (x, z) [m] of one member at q.
 pub fn displaced(m: &Member, q: [f64; 3]) -> (f64, [f64; 2]) {
-    let a = m.world_point(m.from_m, q);
-    let b = m.world_point(m.to_m, q);
+    displaced_rotated(m, q, Rotation::cached(q[2]))
+}
+
+/// [`displaced`] with the pitch's rotation `rot` (of q[2]) given.
+#[inline]
+pub fn displaced_rotated(m: &Member, q: [f64; 3], rot: Rotation) -> (f64, [f64; 2]) {
+    let a = m.world_point_rotated(m.from_m, q, rot);
+    let b = m.world_point_rotated(m.to_m, q, rot);
     let area = m.area_m2();
     let len = m.length_m;
     // lower end first

@@ -21,7 +21,7 @@
 //! area, pushing along the axis into the member (the bottom of a column lifts it); members that
 //! meet end to end are not detected (each submerged end counts as a free end cap).
 
-use super::body::rotate;
+use super::body::Rotation;
 use super::PlanarError;
 use crate::sea::gauss::GaussLegendre;
 use crate::sea::{Airy, Complex64};
@@ -182,7 +182,12 @@ impl Member {
     }
     /// World position of body-frame point `p` at body position q (x, y, z) [m].
     pub fn world_point(&self, p: [f64; 3], q: [f64; 3]) -> [f64; 3] {
-        let (rx, rz) = rotate(p[0], p[2], q[2]);
+        self.world_point_rotated(p, q, Rotation::cached(q[2]))
+    }
+    /// [`Member::world_point`] with the pitch's rotation `rot` (of q[2]) given.
+    #[inline]
+    pub fn world_point_rotated(&self, p: [f64; 3], q: [f64; 3], rot: Rotation) -> [f64; 3] {
+        let (rx, rz) = rot.apply(p[0], p[2]);
         [q[0] + rx, p[1], q[1] + rz]
     }
 }
@@ -558,8 +563,14 @@ pub fn normal_velocity(s: &Strip, v: [f64; 2]) -> ([f64; 2], f64) {
 /// Generalised quadratic drag of one strip for the relative velocity v (fluid − strip) [m/s].
 #[inline]
 pub fn strip_drag(s: &Strip, rho: f64, v: [f64; 2]) -> [f64; 3] {
+    strip_drag_with(s, s.drag_coefficient(rho), v)
+}
+
+/// [`strip_drag`] with the strip's ½ ρ Cd D dl ([`Strip::drag_coefficient`]) given.
+#[inline]
+pub fn strip_drag_with(s: &Strip, drag_coefficient: f64, v: [f64; 2]) -> [f64; 3] {
     let (vn, mag) = normal_velocity(s, v);
-    let c = s.drag_coefficient(rho) * mag;
+    let c = drag_coefficient * mag;
     let f = [c * vn[0], c * vn[1]];
     [f[0], f[1], f[0] * s.z_m - f[1] * s.x_m]
 }
@@ -644,7 +655,13 @@ impl Wind {
 
     /// Thrust as a generalised force at body position q (horizontal, at the displaced hub).
     pub fn load(&self, q: [f64; 3]) -> [f64; 3] {
-        let (_, rz) = rotate(0.0, self.hub_height_m, q[2]);
+        self.load_rotated(Rotation::cached(q[2]))
+    }
+
+    /// [`Wind::load`] at the pitch of `rot` (the thrust does not depend on the position).
+    #[inline]
+    pub fn load_rotated(&self, rot: Rotation) -> [f64; 3] {
+        let (_, rz) = rot.apply(0.0, self.hub_height_m);
         [self.thrust_n, 0.0, self.thrust_n * rz]
     }
 

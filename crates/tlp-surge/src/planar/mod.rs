@@ -471,17 +471,30 @@ impl Planar {
 
     /// Gravity plus buoyancy at q (generalised force).
     pub fn gravity_and_buoyancy(&self, q: [f64; 3]) -> [f64; 3] {
-        let (b, _) = hydrostatics::buoyancy(&self.members, self.rho, self.g, q);
-        let (rx, _) = self.body.cg_offset(q[2]);
+        self.gravity_and_buoyancy_rotated(q, body::Rotation::cached(q[2]))
+    }
+
+    /// [`Planar::gravity_and_buoyancy`] with the pitch's rotation `rot` (of q[2]) given.
+    #[inline]
+    pub fn gravity_and_buoyancy_rotated(&self, q: [f64; 3], rot: body::Rotation) -> [f64; 3] {
+        let (b, _) = hydrostatics::buoyancy_rotated(&self.members, self.rho, self.g, q, rot);
+        let (rx, _) = self.body.cg_offset_rotated(rot);
         let w = self.body.mass_kg * self.g;
         [b[0], b[1] - w, b[2] + w * rx]
     }
 
     /// The exact restoring generalised force at q: gravity + buoyancy + tendons.
     pub fn restoring(&self, q: [f64; 3]) -> [f64; 3] {
-        let mut r = self.gravity_and_buoyancy(q);
+        self.restoring_rotated(q, body::Rotation::cached(q[2]))
+    }
+
+    /// [`Planar::restoring`] with the pitch's rotation `rot` (of q[2]) given: one sin/cos for
+    /// the body, every fairlead and every member end.
+    #[inline]
+    pub fn restoring_rotated(&self, q: [f64; 3], rot: body::Rotation) -> [f64; 3] {
+        let mut r = self.gravity_and_buoyancy_rotated(q, rot);
         for t in &self.tendons {
-            let f = t.at(q);
+            let f = t.at_rotated(q, rot);
             for i in 0..3 {
                 r[i] += f.q[i];
             }

@@ -26,8 +26,9 @@
 //! are computed once per simulator; a velocity channel outside a strip's normal plane (w of a
 //! vertical strip, u of a strip along x) is not synthesised.
 
+use super::body::Rotation;
 use super::linalg::{add, solve_adjugate, Mat3};
-use super::members::{kinematics, strip_drag};
+use super::members::{kinematics, strip_drag_with};
 use super::potential::retardation::{Fit, State};
 use super::rao::{Damping, Linear};
 use super::{Planar, PlanarError};
@@ -68,20 +69,21 @@ impl NormalPlane {
             NormalPlane::Both => true,
         }
     }
-    /// [`strip_drag`] for the relative velocity `v` (x, z), with the projection written out
-    /// for the two axis-aligned planes (the same formula: N v and |N v| of one component).
+    /// [`strip_drag`] for the relative velocity `v` (x, z) with the strip's `coefficient`
+    /// ½ ρ Cd D dl, the projection written out for the two axis-aligned planes (the same
+    /// formula: N v and |N v| of one component).
     #[inline]
-    fn drag(self, s: &super::members::Strip, rho: f64, v: [f64; 2]) -> [f64; 3] {
+    fn drag(self, s: &super::members::Strip, coefficient: f64, v: [f64; 2]) -> [f64; 3] {
         match self {
             NormalPlane::Horizontal => {
-                let fx = s.drag_coefficient(rho) * v[0].abs() * v[0];
+                let fx = coefficient * v[0].abs() * v[0];
                 [fx, 0.0, fx * s.z_m]
             }
             NormalPlane::Vertical => {
-                let fz = s.drag_coefficient(rho) * v[1].abs() * v[1];
+                let fz = coefficient * v[1].abs() * v[1];
                 [0.0, fz, -fz * s.x_m]
             }
-            NormalPlane::Both => strip_drag(s, rho, v),
+            NormalPlane::Both => strip_drag_with(s, coefficient, v),
         }
     }
 }
@@ -643,6 +645,10 @@ impl PlanarSimulator {
         };
         let uc = p.current_m_s();
         let rho = p.rho();
+        let coefficients: Vec<f64> = drag_strips
+            .iter()
+            .map(|&si| p.strips()[si].drag_coefficient(rho))
+            .collect();
         let drag = |j: usize, v: [f64; 3]| -> [f64; 3] {
             let mut out = [0.0; 3];
             for (qi, &si) in drag_strips.iter().enumerate() {
@@ -652,7 +658,7 @@ impl PlanarSimulator {
                     wv[0] + uc - (v[0] + v[2] * s.z_m),
                     wv[1] - (v[1] - v[2] * s.x_m),
                 ];
-                let f = planes[qi].drag(s, rho, rel);
+                let f = planes[qi].drag(s, coefficients[qi], rel);
                 for d in 0..3 {
                     out[d] += f[d];
                 }
@@ -699,10 +705,12 @@ impl PlanarSimulator {
         let body = *p.body();
         let accel_with =
             |j: usize, q: [f64; 3], v: [f64; 3], rad: Option<&[f64; 3]>| -> Option<[f64; 3]> {
-                let r = p.restoring(q);
-                let w = p.wind().load(q);
+                // one sin/cos of the pitch for the body, the fairleads and the member ends
+                let rot = Rotation::of(q[2]);
+                let r = p.restoring_rotated(q, rot);
+                let w = p.wind().load_rotated(rot);
                 let dr = drag(j, v);
-                let (rx, rz) = body.cg_offset(q[2]);
+                let (rx, rz) = body.cg_offset_rotated(rot);
                 let cent = body.mass_kg * v[2] * v[2];
                 let mut f = [0.0; 3];
                 for d in 0..3 {
@@ -716,7 +724,7 @@ impl PlanarSimulator {
                 }
                 f[0] += drift[j] + cent * rx;
                 f[1] += cent * rz;
-                let m = add(&body.mass_matrix(q[2]), &a_mat);
+                let m = add(&body.mass_matrix_rotated(rot), &a_mat);
                 solve_adjugate(&m, f)
             };
         let accel = |j: usize, q: [f64; 3], v: [f64; 3]| accel_with(j, q, v, None);

@@ -1,6 +1,6 @@
 //! Elastic tendons with exact geometry: massless straight springs that go slack in compression.
 
-use super::body::rotate;
+use super::body::Rotation;
 use super::PlanarError;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -189,8 +189,14 @@ impl Tendon {
     /// T = EA/L0 (l − L0) when l > L0, else 0; the force T (A − P)/l acts at P, its moment
     /// about the reference point is F_x r_z − F_z r_x (r = P − (x, 0, z)).
     pub fn at(&self, q: [f64; 3]) -> TendonForce {
+        self.at_rotated(q, Rotation::cached(q[2]))
+    }
+
+    /// [`Tendon::at`] with the pitch's rotation `rot` (of q[2]) given.
+    #[inline]
+    pub fn at_rotated(&self, q: [f64; 3], rot: Rotation) -> TendonForce {
         let [px, py, pz] = self.fairlead_m;
-        let (rx, rz) = rotate(px, pz, q[2]);
+        let (rx, rz) = rot.apply(px, pz);
         let p = [q[0] + rx, py, q[1] + rz];
         let d = [
             self.anchor_m[0] - p[0],
