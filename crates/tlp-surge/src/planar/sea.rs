@@ -649,7 +649,33 @@ impl PlanarSimulator {
             .iter()
             .map(|&si| p.strips()[si].drag_coefficient(rho))
             .collect();
+        // every drag strip vertical (a column's): (½ ρ Cd D dl, z, its u series), summed in
+        // the same order with the same operations as the general loop below (whose
+        // contributions to heave are +0.0, so its heave sum is +0.0)
+        let vertical: Option<Vec<(f64, f64, &[f64])>> = planes
+            .iter()
+            .all(|pl| *pl == NormalPlane::Horizontal)
+            .then(|| {
+                drag_strips
+                    .iter()
+                    .enumerate()
+                    .map(|(qi, &si)| {
+                        let ch = channels[qi][0].expect("a vertical strip's u is synthesised");
+                        (coefficients[qi], p.strips()[si].z_m, uw[ch].as_slice())
+                    })
+                    .collect()
+            });
         let drag = |j: usize, v: [f64; 3]| -> [f64; 3] {
+            if let Some(vertical) = &vertical {
+                let (mut fx_sum, mut my_sum) = (0.0, 0.0);
+                for &(c, z, u) in vertical {
+                    let rel = u[j] + uc - (v[0] + v[2] * z);
+                    let fx = c * rel.abs() * rel;
+                    fx_sum += fx;
+                    my_sum += fx * z;
+                }
+                return [fx_sum, 0.0, my_sum];
+            }
             let mut out = [0.0; 3];
             for (qi, &si) in drag_strips.iter().enumerate() {
                 let s = &p.strips()[si];
