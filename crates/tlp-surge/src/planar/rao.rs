@@ -222,7 +222,7 @@ impl Planar {
             FrequencyRef {
                 omega: f.omega,
                 inertia: &f.inertia,
-                kinematics: &f.kinematics,
+                kinematics: Kinematics::Pairs(&f.kinematics),
                 potential: f.potential.as_ref(),
             },
         )
@@ -239,8 +239,9 @@ impl Planar {
         let omega = f.omega;
         let mut x = *f.inertia;
         let bd = *bd;
-        for ((s, &c), kin) in self.strips().iter().zip(c_lin).zip(f.kinematics) {
+        for (si, (s, &c)) in self.strips().iter().zip(c_lin).enumerate() {
             if c != 0.0 {
+                let kin = f.kinematics.get(si);
                 let n = s.normal();
                 let fx = (kin[0] * n[0][0] + kin[1] * n[0][1]) * c;
                 let fz = (kin[0] * n[1][0] + kin[1] * n[1][1]) * c;
@@ -309,13 +310,20 @@ impl Planar {
             omega: Vec::with_capacity(fine.len()),
             weight: Vec::with_capacity(fine.len()),
             inertia: Vec::with_capacity(fine.len()),
-            kinematics: Vec::with_capacity(fine.len() * self.strips().len()),
+            kinematics: Vec::with_capacity(4 * fine.len() * self.strips().len()),
             potential: Vec::new(),
         };
+        let mut kin = Vec::with_capacity(self.strips().len());
         for (w, dw) in fine {
             let sw = spectrum.density(w) * dw;
             if sw > 0.0 {
-                let (inertia, potential) = self.frequency_into(w, &mut g.kinematics)?;
+                kin.clear();
+                let (inertia, potential) = self.frequency_into(w, &mut kin)?;
+                let parts: [fn(&[Complex64; 2]) -> f64; 4] =
+                    [|k| k[0].re, |k| k[0].im, |k| k[1].re, |k| k[1].im];
+                for part in parts {
+                    g.kinematics.extend(kin.iter().map(part));
+                }
                 g.omega.push(w);
                 g.weight.push(sw);
                 g.inertia.push(inertia);
@@ -364,6 +372,12 @@ impl Planar {
             .iter()
             .map(|s| s.drag_coefficient(self.rho()) * (8.0 / PI).sqrt())
             .collect();
+        // the strips' positions and axes as arrays, for the loop over strips below
+        let sx: Vec<f64> = self.strips().iter().map(|s| s.x_m).collect();
+        let sz: Vec<f64> = self.strips().iter().map(|s| s.z_m).collect();
+        let ax: Vec<f64> = self.strips().iter().map(|s| s.axis[0]).collect();
+        let az: Vec<f64> = self.strips().iter().map(|s| s.axis[2]).collect();
+        let active: Vec<bool> = base.iter().map(|&b| b != 0.0).collect();
         let mut c = vec![0.0; ns];
         let mut sigma = vec![0.0; ns];
         let mut iterations = 0;
@@ -380,19 +394,29 @@ impl Planar {
                 } else {
                     self.response_of(lin, &bd, &c, f)?.motion
                 };
-                for (si, s) in self.strips().iter().enumerate() {
-                    if base[si] == 0.0 {
-                        continue;
-                    }
-                    let iw = Complex64::new(0.0, w);
-                    let vs = [
-                        iw * (motion[0] + motion[2] * s.z_m),
-                        iw * (motion[1] - motion[2] * s.x_m),
-                    ];
-                    let v = [f.kinematics[si][0] - vs[0], f.kinematics[si][1] - vs[1]];
-                    let dot = v[0] * s.axis[0] + v[1] * s.axis[2];
-                    let mag2 = v[0].norm_sqr() + v[1].norm_sqr() - dot.norm_sqr();
-                    var[si] += sw * mag2.max(0.0);
+                let Kinematics::Split { ur, ui, wr, wi } = f.kinematics else {
+                    unreachable!("a sea grid stores its kinematics split")
+                };
+                // per strip, with vs = iω J_s ξ the strip's velocity and v = (u, w) − vs:
+                // var += S dω max(|v|² − |v·e|², 0), complex arithmetic written out in real
+                // parts (num-complex's operations, in its order: the same bits) so that the
+                // loop over strips vectorises
+                let [m0, m1, m2] = motion;
+                for si in 0..ns {
+                    let (x, z) = (sx[si], sz[si]);
+                    // iω (ξ0 + ξ2 z) and iω (ξ1 − ξ2 x), iω = (0, w)
+                    let (a0r, a0i) = (m0.re + m2.re * z, m0.im + m2.im * z);
+                    let (a1r, a1i) = (m1.re - m2.re * x, m1.im - m2.im * x);
+                    let (vs0r, vs0i) = (0.0 * a0r - w * a0i, 0.0 * a0i + w * a0r);
+                    let (vs1r, vs1i) = (0.0 * a1r - w * a1i, 0.0 * a1i + w * a1r);
+                    let (v0r, v0i) = (ur[si] - vs0r, ui[si] - vs0i);
+                    let (v1r, v1i) = (wr[si] - vs1r, wi[si] - vs1i);
+                    let (dr, di) = (v0r * ax[si] + v1r * az[si], v0i * ax[si] + v1i * az[si]);
+                    let mag2 =
+                        (v0r * v0r + v0i * v0i) + (v1r * v1r + v1i * v1i) - (dr * dr + di * di);
+                    let add = sw * mag2.max(0.0);
+                    // a strip without drag keeps var = +0.0 (0.0 + 0.0 = +0.0)
+                    var[si] += if active[si] { add } else { 0.0 };
                 }
             }
             let mut change = 0.0f64;
@@ -492,8 +516,9 @@ pub struct SeaGrid {
     weight: Vec<f64>,
     /// Inertia + end-pressure excitation per point.
     inertia: Vec<[Complex64; 3]>,
-    /// (u, w) per strip, `strips` per point (one array: no allocation per frequency).
-    kinematics: Vec<[Complex64; 2]>,
+    /// Per point, the strips' Re u, Im u, Re w, Im w as four runs of `strips` values (one
+    /// array: no allocation per frequency).
+    kinematics: Vec<f64>,
     /// With potential flow, per point: A(ω) − A(∞) and B(ω) (empty without).
     potential: Vec<(Mat3, Mat3)>,
 }
@@ -511,8 +536,42 @@ impl SeaGrid {
         FrequencyRef {
             omega: self.omega[i],
             inertia: &self.inertia[i],
-            kinematics: &self.kinematics[i * self.strips..(i + 1) * self.strips],
+            kinematics: {
+                let ns = self.strips;
+                let k = &self.kinematics[4 * i * ns..4 * (i + 1) * ns];
+                let (ur, rest) = k.split_at(ns);
+                let (ui, rest) = rest.split_at(ns);
+                let (wr, wi) = rest.split_at(ns);
+                Kinematics::Split { ur, ui, wr, wi }
+            },
             potential: self.potential.get(i),
+        }
+    }
+}
+
+/// The strips' (u, w) of one frequency, borrowed.
+#[derive(Clone, Copy)]
+enum Kinematics<'a> {
+    /// As [`Frequency::kinematics`].
+    Pairs(&'a [[Complex64; 2]]),
+    /// Re u, Im u, Re w, Im w per strip (a [`SeaGrid`]'s).
+    Split {
+        ur: &'a [f64],
+        ui: &'a [f64],
+        wr: &'a [f64],
+        wi: &'a [f64],
+    },
+}
+
+impl Kinematics<'_> {
+    #[inline]
+    fn get(&self, si: usize) -> [Complex64; 2] {
+        match self {
+            Kinematics::Pairs(k) => k[si],
+            Kinematics::Split { ur, ui, wr, wi } => [
+                Complex64::new(ur[si], ui[si]),
+                Complex64::new(wr[si], wi[si]),
+            ],
         }
     }
 }
@@ -525,7 +584,7 @@ type FrequencyParts = ([Complex64; 3], Option<(Mat3, Mat3)>);
 struct FrequencyRef<'a> {
     omega: f64,
     inertia: &'a [Complex64; 3],
-    kinematics: &'a [[Complex64; 2]],
+    kinematics: Kinematics<'a>,
     potential: Option<&'a (Mat3, Mat3)>,
 }
 
