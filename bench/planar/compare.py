@@ -5,6 +5,7 @@ interleaved run (the machine is shared: absolute figures are noisy, the ratios a
 For each binary:
 - `modes` on the MIT/NREL planar case,
 - `rao --points 300 --hs 6 --tp 10 --json` on it (issue 20's "300-frequency rao"),
+- `fatigue --model planar --seeds 1` whole process (the sea state's set-up plus one record),
 - the planar record of `fatigue --model planar` (3-hour JONSWAP Hs 6 m, Tp 10 s at 0.1 s,
   one thread): the CPU time of a run of SEEDS_B seeds minus one of SEEDS_A seeds, divided by
   SEEDS_B - SEEDS_A (the sea state's set-up is paid once in both and cancels).
@@ -65,7 +66,9 @@ def main():
     rec = lambda b, s: [b, "fatigue", "--model", "planar", "--case", rcase, "--hs", "6",
                         "--tp", "10", "--duration", "10800", "--seeds", str(s),
                         "--threads", "1", "--json"]
-    times = {(name, what): [] for name, _ in bins for what in ["modes", "rao", "record"]}
+    times = {(name, what): [] for name, _ in bins
+             for what in ["modes", "rao", "one-seed", "record"]}
+    cmds["one-seed"] = lambda b: rec(b, 1)
     for r in range(a.rounds):
         order = bins if r % 2 == 0 else bins[::-1]
         for what, mk in cmds.items():
@@ -82,17 +85,17 @@ def main():
           f"{a.record_rounds} rounds (record: ({sb} - {sa} seeds) / {sb - sa}), CPU time "
           "user + system, whole process, interleaved")
     for what, unit, target in [("modes", "ms", 50.0), ("rao", "ms", 50.0),
-                               ("record", "ms", 100.0)]:
+                               ("one-seed", "ms", None), ("record", "ms", 100.0)]:
         if (bins[0][0], what) not in med:
             continue
         for name, _ in bins:
             t = med[(name, what)] * 1e3
             extra = f" = {60e3 / t:.0f} records per CPU-minute" if what == "record" else ""
-            print(f"  {what:6s} {name}: {t:7.1f} {unit}{extra} (target {target:.0f} ms: "
-                  f"{target / t:.2f}x of it)")
+            goal = f" (target {target:.0f} ms: {target / t:.2f}x of it)" if target else ""
+            print(f"  {what:8s} {name}: {t:7.1f} {unit}{extra}{goal}")
         if a.old:
             ratio = med[("old", what)] / med[("new", what)]
-            print(f"  {what:6s} old/new = {ratio:.3f}")
+            print(f"  {what:8s} old/new = {ratio:.3f}")
 
 
 if __name__ == "__main__":

@@ -28,7 +28,7 @@
 
 use super::body::Rotation;
 use super::linalg::{add, solve_adjugate, Mat3};
-use super::members::{kinematics, strip_drag_with};
+use super::members::{inertia_excitation_from, strip_drag_with, strip_kinematics};
 use super::potential::retardation::{Fit, State};
 use super::rao::{Damping, Linear};
 use super::{Planar, PlanarError};
@@ -288,25 +288,6 @@ impl Transfer {
         let ks: Vec<f64> = (0..len)
             .map(|i| airy.wavenumber(wave.omega(i)).unwrap_or(f64::NAN))
             .collect();
-        let excitation = (0..len)
-            .map(|i| {
-                let mut x = super::members::inertia_excitation(
-                    p.strips(),
-                    p.caps(),
-                    &airy,
-                    p.rho(),
-                    wave.omega(i),
-                    ks[i],
-                );
-                if let Some(pf) = p.potential() {
-                    let xp = pf.wave_excitation(wave.omega(i));
-                    for d in 0..3 {
-                        x[d] += xp[d];
-                    }
-                }
-                x
-            })
-            .collect();
         let drag_strips: Vec<usize> = (0..p.strips().len())
             .filter(|&s| p.strips()[s].cd > 0.0)
             .collect();
@@ -314,16 +295,34 @@ impl Transfer {
             .iter()
             .map(|&si| NormalPlane::of(&p.strips()[si]))
             .collect();
-        let kinematics = drag_strips
-            .iter()
-            .map(|&si| {
-                let s = p.strips()[si];
-                (0..len)
-                    .map(|i| {
-                        let k = kinematics(&airy, wave.omega(i), ks[i], s.x_m, s.z_m);
-                        (k.u, k.w)
-                    })
-                    .collect()
+        // each strip's kinematics once per component (strip_kinematics: the same bits as
+        // kinematics at each strip), shared by the inertia excitation and the drag strips
+        let mut kinematics: Vec<Vec<(Complex64, Complex64)>> =
+            vec![Vec::with_capacity(len); drag_strips.len()];
+        let mut kin = Vec::with_capacity(p.strips().len());
+        let excitation = (0..len)
+            .map(|i| {
+                kin.clear();
+                strip_kinematics(p.strips(), &airy, wave.omega(i), ks[i], &mut kin);
+                let mut x = inertia_excitation_from(
+                    p.strips(),
+                    p.caps(),
+                    &airy,
+                    p.rho(),
+                    wave.omega(i),
+                    ks[i],
+                    &kin,
+                );
+                if let Some(pf) = p.potential() {
+                    let xp = pf.wave_excitation(wave.omega(i));
+                    for d in 0..3 {
+                        x[d] += xp[d];
+                    }
+                }
+                for (series, &si) in kinematics.iter_mut().zip(&drag_strips) {
+                    series.push((kin[si][0], kin[si][1]));
+                }
+                x
             })
             .collect();
         let mut channel_count = 0;
