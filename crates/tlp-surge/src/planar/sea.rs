@@ -729,9 +729,9 @@ impl PlanarSimulator {
         let a_mat = lin.added_mass;
         let body = *p.body();
         let accel_with =
-            |j: usize, q: [f64; 3], v: [f64; 3], rad: Option<&[f64; 3]>| -> Option<[f64; 3]> {
-                // one sin/cos of the pitch for the body, the fairleads and the member ends
-                let rot = Rotation::of(q[2]);
+            |j: usize, q: [f64; 3], v: [f64; 3], rad: Option<&[f64; 3]>, rot: Rotation| {
+                // one sin/cos of the pitch (`rot`, of q[2]) for the body, the fairleads and the
+                // member ends
                 let r = p.restoring_rotated(q, rot);
                 let w = p.wind().load_rotated(rot);
                 let dr = drag(j, v);
@@ -752,7 +752,8 @@ impl PlanarSimulator {
                 let m = add(&body.mass_matrix_rotated(rot), &a_mat);
                 solve_adjugate(&m, f)
             };
-        let accel = |j: usize, q: [f64; 3], v: [f64; 3]| accel_with(j, q, v, None);
+        let accel =
+            |j: usize, q: [f64; 3], v: [f64; 3]| accel_with(j, q, v, None, Rotation::of(q[2]));
         // radiation memory (potential flow): complex states z, ż = p z + q̇_col (module doc of
         // super::potential::retardation), stepped by the same RK4 stages
         let states: Vec<State> = self
@@ -771,54 +772,60 @@ impl PlanarSimulator {
             }
             f
         };
-        let mut step_memory =
-            |j: usize, q: &mut [f64; 3], v: &mut [f64; 3], z: &mut [Complex64]| -> Option<()> {
-                let j1 = (j + 1) % n2;
-                let j2 = (j + 2) % n2;
-                let (q1, v1) = (*q, *v);
-                let lin = |x: [f64; 3], d: [f64; 3], h: f64| {
-                    [x[0] + h * d[0], x[1] + h * d[1], x[2] + h * d[2]]
-                };
-                let a1 = accel_with(j, q1, v1, Some(&rad_force(z)))?;
-                for r in 0..ns {
-                    let k = states[r].pole * z[r] + v1[states[r].col];
-                    kacc[r] = k;
-                    zs[r] = z[r] + k * (0.5 * dt);
-                }
-                let q2 = lin(q1, v1, 0.5 * dt);
-                let v2 = lin(v1, a1, 0.5 * dt);
-                let a2 = accel_with(j1, q2, v2, Some(&rad_force(&zs)))?;
-                for r in 0..ns {
-                    let k = states[r].pole * zs[r] + v2[states[r].col];
-                    kacc[r] += k * 2.0;
-                    zs[r] = z[r] + k * (0.5 * dt);
-                }
-                let q3 = lin(q1, v2, 0.5 * dt);
-                let v3 = lin(v1, a2, 0.5 * dt);
-                let a3 = accel_with(j1, q3, v3, Some(&rad_force(&zs)))?;
-                for r in 0..ns {
-                    let k = states[r].pole * zs[r] + v3[states[r].col];
-                    kacc[r] += k * 2.0;
-                    zs[r] = z[r] + k * dt;
-                }
-                let q4 = lin(q1, v3, dt);
-                let v4 = lin(v1, a3, dt);
-                let a4 = accel_with(j2, q4, v4, Some(&rad_force(&zs)))?;
-                for r in 0..ns {
-                    let k = states[r].pole * zs[r] + v4[states[r].col];
-                    z[r] += (kacc[r] + k) * (dt / 6.0);
-                }
-                for d in 0..3 {
-                    q[d] = q1[d] + dt / 6.0 * (v1[d] + 2.0 * v2[d] + 2.0 * v3[d] + v4[d]);
-                    v[d] = v1[d] + dt / 6.0 * (a1[d] + 2.0 * a2[d] + 2.0 * a3[d] + a4[d]);
-                }
-                Some(())
-            };
-        let step = |j: usize, q: &mut [f64; 3], v: &mut [f64; 3]| -> Option<()> {
+        let mut step_memory = |j: usize,
+                               q: &mut [f64; 3],
+                               v: &mut [f64; 3],
+                               z: &mut [Complex64],
+                               rot1: Rotation|
+         -> Option<()> {
             let j1 = (j + 1) % n2;
             let j2 = (j + 2) % n2;
             let (q1, v1) = (*q, *v);
-            let a1 = accel(j, q1, v1)?;
+            let lin = |x: [f64; 3], d: [f64; 3], h: f64| {
+                [x[0] + h * d[0], x[1] + h * d[1], x[2] + h * d[2]]
+            };
+            let a1 = accel_with(j, q1, v1, Some(&rad_force(z)), rot1)?;
+            for r in 0..ns {
+                let k = states[r].pole * z[r] + v1[states[r].col];
+                kacc[r] = k;
+                zs[r] = z[r] + k * (0.5 * dt);
+            }
+            let q2 = lin(q1, v1, 0.5 * dt);
+            let v2 = lin(v1, a1, 0.5 * dt);
+            let a2 = accel_with(j1, q2, v2, Some(&rad_force(&zs)), Rotation::of(q2[2]))?;
+            for r in 0..ns {
+                let k = states[r].pole * zs[r] + v2[states[r].col];
+                kacc[r] += k * 2.0;
+                zs[r] = z[r] + k * (0.5 * dt);
+            }
+            let q3 = lin(q1, v2, 0.5 * dt);
+            let v3 = lin(v1, a2, 0.5 * dt);
+            let a3 = accel_with(j1, q3, v3, Some(&rad_force(&zs)), Rotation::of(q3[2]))?;
+            for r in 0..ns {
+                let k = states[r].pole * zs[r] + v3[states[r].col];
+                kacc[r] += k * 2.0;
+                zs[r] = z[r] + k * dt;
+            }
+            let q4 = lin(q1, v3, dt);
+            let v4 = lin(v1, a3, dt);
+            let a4 = accel_with(j2, q4, v4, Some(&rad_force(&zs)), Rotation::of(q4[2]))?;
+            for r in 0..ns {
+                let k = states[r].pole * zs[r] + v4[states[r].col];
+                z[r] += (kacc[r] + k) * (dt / 6.0);
+            }
+            for d in 0..3 {
+                q[d] = q1[d] + dt / 6.0 * (v1[d] + 2.0 * v2[d] + 2.0 * v3[d] + v4[d]);
+                v[d] = v1[d] + dt / 6.0 * (a1[d] + 2.0 * a2[d] + 2.0 * a3[d] + a4[d]);
+            }
+            Some(())
+        };
+        // `rot1`: the rotation of the step's starting pitch q[2] (an output sample's tensions
+        // have it already)
+        let step = |j: usize, q: &mut [f64; 3], v: &mut [f64; 3], rot1: Rotation| -> Option<()> {
+            let j1 = (j + 1) % n2;
+            let j2 = (j + 2) % n2;
+            let (q1, v1) = (*q, *v);
+            let a1 = accel_with(j, q1, v1, None, rot1)?;
             let lin = |x: [f64; 3], d: [f64; 3], h: f64| {
                 [x[0] + h * d[0], x[1] + h * d[1], x[2] + h * d[2]]
             };
@@ -845,15 +852,16 @@ impl PlanarSimulator {
         let mut q = eq.q();
         let mut v = [0.0; 3];
         let mut j = (n2 - (2 * n_tr) % n2) % n2;
-        let mut advance = |j: usize, q: &mut [f64; 3], v: &mut [f64; 3]| -> Option<()> {
+        let mut advance = |j: usize, q: &mut [f64; 3], v: &mut [f64; 3], rot1: Rotation| {
             if ns == 0 {
-                step(j, q, v)
+                step(j, q, v, rot1)
             } else {
-                step_memory(j, q, v, &mut z)
+                step_memory(j, q, v, &mut z, rot1)
             }
         };
         for i in 0..n_tr {
-            advance(j, &mut q, &mut v).ok_or_else(|| diverged(-((n_tr - i) as f64) * dt))?;
+            let rot = Rotation::of(q[2]);
+            advance(j, &mut q, &mut v, rot).ok_or_else(|| diverged(-((n_tr - i) as f64) * dt))?;
             j = (j + 2) % n2;
         }
         let ng = p.tendons().len();
@@ -872,12 +880,13 @@ impl PlanarSimulator {
             if !(q.iter().chain(v.iter()).all(|x| x.is_finite())) {
                 return Err(diverged(i as f64 * dt));
             }
+            let rot = Rotation::of(q[2]);
             sample.t = i as f64 * dt;
             sample.eta = eta[jj];
             sample.q = q;
             sample.v = v;
             for (g, t) in p.tendons().iter().enumerate() {
-                let f = t.at(q);
+                let f = t.at_rotated(q, rot);
                 sample.tension[g] = f.tension_n;
                 tacc[g].push(f.tension_n);
                 if f.slack {
@@ -888,7 +897,7 @@ impl PlanarSimulator {
                 acc[d].push(q[d]);
             }
             sink(&sample);
-            advance(jj, &mut q, &mut v).ok_or_else(|| diverged(i as f64 * dt))?;
+            advance(jj, &mut q, &mut v, rot).ok_or_else(|| diverged(i as f64 * dt))?;
         }
         let summary = PlanarSummary {
             static_position: eq.q(),
