@@ -21,10 +21,13 @@
 //! linearised on the record's mean |u + U_c|, clamped to 5..40 surge periods. Statistics are
 //! over the record only.
 //!
-//! Speed (`bench/planar/records-per-minute.sh`): a 3-hour record at 0.1 s on the MIT/NREL case
-//! takes about 0.1 s of CPU. The wave transfer functions depend on the component set only and
-//! are computed once per simulator; a velocity channel outside a strip's normal plane (w of a
-//! vertical strip, u of a strip along x) is not synthesised.
+//! Speed (`bench/planar/records-per-minute.sh`, `bench/planar/compare.sh` against an older
+//! binary): a 3-hour record at 0.1 s on the MIT/NREL case takes about 60 ms of CPU on a quiet
+//! machine (~1,000 records per CPU-minute). The wave transfer functions depend on the component
+//! set only and are computed once per simulator; a velocity channel outside a strip's normal
+//! plane (w of a vertical strip, u of a strip along x) is not synthesised; the record's buffers
+//! are reused by the next record; one sin/cos of the pitch per RK4 stage serves the body, the
+//! fairleads and the member ends. Every one of these keeps the results' bits.
 
 use super::body::Rotation;
 use super::linalg::{add, solve_adjugate, Mat3};
