@@ -16,7 +16,7 @@
 //! [`FINE_POINTS`] uniform frequencies up to max(5 rad/s, 8 ω_p, 1.5 ω_n,max).
 
 use super::linalg::{add, solve_complex, Mat3};
-use super::members::{add_strip_matrix, inertia_excitation, kinematics};
+use super::members::{add_strip_matrix, inertia_excitation_from, strip_kinematics};
 use super::{Equilibrium, Planar, PlanarError};
 use crate::sea::{Complex64, Spectrum};
 use std::f64::consts::PI;
@@ -128,17 +128,37 @@ impl Planar {
     /// # Errors
     /// [`PlanarError::Invalid`] for ω not > 0.
     pub fn frequency(&self, omega: f64) -> Result<Frequency, PlanarError> {
+        let mut kinematics = Vec::with_capacity(self.strips().len());
+        let (inertia, potential) = self.frequency_into(omega, &mut kinematics)?;
+        Ok(Frequency {
+            omega,
+            inertia,
+            kinematics,
+            potential,
+        })
+    }
+
+    /// [`Planar::frequency`] with the strips' (u, w) appended to `kin` (the sea grid keeps
+    /// every frequency's in one array): (inertia, potential).
+    fn frequency_into(
+        &self,
+        omega: f64,
+        kin: &mut Vec<[Complex64; 2]>,
+    ) -> Result<FrequencyParts, PlanarError> {
         let k = self
             .airy()
             .wavenumber(omega)
             .map_err(|_| PlanarError::invalid("omega", omega, "a finite number > 0 rad/s"))?;
-        let mut inertia = inertia_excitation(
+        let start = kin.len();
+        strip_kinematics(self.strips(), self.airy(), omega, k, kin);
+        let mut inertia = inertia_excitation_from(
             self.strips(),
             self.caps(),
             self.airy(),
             self.rho(),
             omega,
             k,
+            &kin[start..],
         );
         let potential = self.potential().map(|pf| {
             let x = pf.wave_excitation(omega);
@@ -155,20 +175,7 @@ impl Planar {
             }
             (da, pf.damping(omega))
         });
-        let kinematics = self
-            .strips()
-            .iter()
-            .map(|s| {
-                let p = kinematics(self.airy(), omega, k, s.x_m, s.z_m);
-                [p.u, p.w]
-            })
-            .collect();
-        Ok(Frequency {
-            omega,
-            inertia,
-            kinematics,
-            potential,
-        })
+        Ok((inertia, potential))
     }
 
     /// The response at a prepared frequency.
@@ -208,11 +215,33 @@ impl Planar {
         c_lin: &[f64],
         f: &Frequency,
     ) -> Result<Response, PlanarError> {
+        self.response_of(
+            lin,
+            bd,
+            c_lin,
+            FrequencyRef {
+                omega: f.omega,
+                inertia: &f.inertia,
+                kinematics: Kinematics::Pairs(&f.kinematics),
+                potential: f.potential.as_ref(),
+            },
+        )
+    }
+
+    /// [`Planar::response_prepared`] on a borrowed frequency.
+    fn response_of(
+        &self,
+        lin: &Linear,
+        bd: &Mat3,
+        c_lin: &[f64],
+        f: FrequencyRef<'_>,
+    ) -> Result<Response, PlanarError> {
         let omega = f.omega;
-        let mut x = f.inertia;
+        let mut x = *f.inertia;
         let bd = *bd;
-        for ((s, &c), kin) in self.strips().iter().zip(c_lin).zip(&f.kinematics) {
+        for (si, (s, &c)) in self.strips().iter().zip(c_lin).enumerate() {
             if c != 0.0 {
+                let kin = f.kinematics.get(si);
                 let n = s.normal();
                 let fx = (kin[0] * n[0][0] + kin[1] * n[0][1]) * c;
                 let fz = (kin[0] * n[1][0] + kin[1] * n[1][1]) * c;
@@ -230,7 +259,7 @@ impl Planar {
                 );
             }
         }
-        if let Some((da, b)) = &f.potential {
+        if let Some((da, b)) = f.potential {
             for i in 0..3 {
                 for j in 0..3 {
                     z[i][j] += Complex64::new(-omega * omega * da[i][j], omega * b[i][j]);
@@ -275,15 +304,33 @@ impl Planar {
     /// # Errors
     /// As [`Planar::frequency`].
     pub fn sea_grid(&self, lin: &Linear, spectrum: &Spectrum) -> Result<SeaGrid, PlanarError> {
-        let points = self
-            .fine_grid(lin, spectrum)
-            .into_iter()
-            .filter_map(|(w, dw)| {
-                let sw = spectrum.density(w) * dw;
-                (sw > 0.0).then(|| self.frequency(w).map(|f| (f, sw)))
-            })
-            .collect::<Result<_, _>>()?;
-        Ok(SeaGrid { points })
+        let fine = self.fine_grid(lin, spectrum);
+        let mut g = SeaGrid {
+            strips: self.strips().len(),
+            omega: Vec::with_capacity(fine.len()),
+            weight: Vec::with_capacity(fine.len()),
+            inertia: Vec::with_capacity(fine.len()),
+            kinematics: Vec::with_capacity(4 * fine.len() * self.strips().len()),
+            potential: Vec::new(),
+        };
+        let mut kin = Vec::with_capacity(self.strips().len());
+        for (w, dw) in fine {
+            let sw = spectrum.density(w) * dw;
+            if sw > 0.0 {
+                kin.clear();
+                let (inertia, potential) = self.frequency_into(w, &mut kin)?;
+                let parts: [fn(&[Complex64; 2]) -> f64; 4] =
+                    [|k| k[0].re, |k| k[0].im, |k| k[1].re, |k| k[1].im];
+                for part in parts {
+                    g.kinematics.extend(kin.iter().map(part));
+                }
+                g.omega.push(w);
+                g.weight.push(sw);
+                g.inertia.push(inertia);
+                g.potential.extend(potential);
+            }
+        }
+        Ok(g)
     }
 
     /// Drag linearisation for `damping`.
@@ -319,13 +366,18 @@ impl Planar {
         lin: &Linear,
         grid: &SeaGrid,
     ) -> Result<DragLinearisation, PlanarError> {
-        let grid = &grid.points;
         let ns = self.strips().len();
         let base: Vec<f64> = self
             .strips()
             .iter()
             .map(|s| s.drag_coefficient(self.rho()) * (8.0 / PI).sqrt())
             .collect();
+        // the strips' positions and axes as arrays, for the loop over strips below
+        let sx: Vec<f64> = self.strips().iter().map(|s| s.x_m).collect();
+        let sz: Vec<f64> = self.strips().iter().map(|s| s.z_m).collect();
+        let ax: Vec<f64> = self.strips().iter().map(|s| s.axis[0]).collect();
+        let az: Vec<f64> = self.strips().iter().map(|s| s.axis[2]).collect();
+        let active: Vec<bool> = base.iter().map(|&b| b != 0.0).collect();
         let mut c = vec![0.0; ns];
         let mut sigma = vec![0.0; ns];
         let mut iterations = 0;
@@ -334,26 +386,37 @@ impl Planar {
             iterations = it + 1;
             let mut var = vec![0.0; ns];
             let bd = self.damping_with_drag(lin, &c);
-            for (f, sw) in grid {
-                let (w, sw) = (f.omega, *sw);
+            for i in 0..grid.len() {
+                let f = grid.at(i);
+                let (w, sw) = (f.omega, grid.weight[i]);
                 let motion = if it == 0 {
                     [Complex64::new(0.0, 0.0); 3]
                 } else {
-                    self.response_prepared(lin, &bd, &c, f)?.motion
+                    self.response_of(lin, &bd, &c, f)?.motion
                 };
-                for (si, s) in self.strips().iter().enumerate() {
-                    if base[si] == 0.0 {
-                        continue;
-                    }
-                    let iw = Complex64::new(0.0, w);
-                    let vs = [
-                        iw * (motion[0] + motion[2] * s.z_m),
-                        iw * (motion[1] - motion[2] * s.x_m),
-                    ];
-                    let v = [f.kinematics[si][0] - vs[0], f.kinematics[si][1] - vs[1]];
-                    let dot = v[0] * s.axis[0] + v[1] * s.axis[2];
-                    let mag2 = v[0].norm_sqr() + v[1].norm_sqr() - dot.norm_sqr();
-                    var[si] += sw * mag2.max(0.0);
+                let Kinematics::Split { ur, ui, wr, wi } = f.kinematics else {
+                    unreachable!("a sea grid stores its kinematics split")
+                };
+                // per strip, with vs = iω J_s ξ the strip's velocity and v = (u, w) − vs:
+                // var += S dω max(|v|² − |v·e|², 0), complex arithmetic written out in real
+                // parts (num-complex's operations, in its order: the same bits) so that the
+                // loop over strips vectorises
+                let [m0, m1, m2] = motion;
+                for si in 0..ns {
+                    let (x, z) = (sx[si], sz[si]);
+                    // iω (ξ0 + ξ2 z) and iω (ξ1 − ξ2 x), iω = (0, w)
+                    let (a0r, a0i) = (m0.re + m2.re * z, m0.im + m2.im * z);
+                    let (a1r, a1i) = (m1.re - m2.re * x, m1.im - m2.im * x);
+                    let (vs0r, vs0i) = (0.0 * a0r - w * a0i, 0.0 * a0i + w * a0r);
+                    let (vs1r, vs1i) = (0.0 * a1r - w * a1i, 0.0 * a1i + w * a1r);
+                    let (v0r, v0i) = (ur[si] - vs0r, ui[si] - vs0i);
+                    let (v1r, v1i) = (wr[si] - vs1r, wi[si] - vs1i);
+                    let (dr, di) = (v0r * ax[si] + v1r * az[si], v0i * ax[si] + v1i * az[si]);
+                    let mag2 =
+                        (v0r * v0r + v0i * v0i) + (v1r * v1r + v1i * v1i) - (dr * dr + di * di);
+                    let add = sw * mag2.max(0.0);
+                    // a strip without drag keeps var = +0.0 (0.0 + 0.0 = +0.0)
+                    var[si] += if active[si] { add } else { 0.0 };
                 }
             }
             let mut change = 0.0f64;
@@ -427,9 +490,9 @@ impl Planar {
         let mut var = [0.0; 3];
         let mut tv = vec![0.0; self.tendons().len()];
         let bd = self.damping_with_drag(lin, c_lin);
-        for (f, sw) in &grid.points {
-            let (f, sw) = (f, *sw);
-            let r = self.response_prepared(lin, &bd, c_lin, f)?;
+        for i in 0..grid.len() {
+            let sw = grid.weight[i];
+            let r = self.response_of(lin, &bd, c_lin, grid.at(i))?;
             for i in 0..3 {
                 var[i] += sw * r.motion[i].norm_sqr();
             }
@@ -445,7 +508,84 @@ impl Planar {
 /// with their weights S(ω) dω.
 #[derive(Debug, Clone)]
 pub struct SeaGrid {
-    points: Vec<(Frequency, f64)>,
+    /// Strips per frequency in `kinematics`.
+    strips: usize,
+    /// ω [rad/s] per point.
+    omega: Vec<f64>,
+    /// S(ω) dω per point.
+    weight: Vec<f64>,
+    /// Inertia + end-pressure excitation per point.
+    inertia: Vec<[Complex64; 3]>,
+    /// Per point, the strips' Re u, Im u, Re w, Im w as four runs of `strips` values (one
+    /// array: no allocation per frequency).
+    kinematics: Vec<f64>,
+    /// With potential flow, per point: A(ω) − A(∞) and B(ω) (empty without).
+    potential: Vec<(Mat3, Mat3)>,
+}
+
+impl SeaGrid {
+    /// The number of frequencies.
+    pub fn len(&self) -> usize {
+        self.omega.len()
+    }
+    /// Whether the grid has no frequency (a spectrum with no energy on it).
+    pub fn is_empty(&self) -> bool {
+        self.omega.is_empty()
+    }
+    fn at(&self, i: usize) -> FrequencyRef<'_> {
+        FrequencyRef {
+            omega: self.omega[i],
+            inertia: &self.inertia[i],
+            kinematics: {
+                let ns = self.strips;
+                let k = &self.kinematics[4 * i * ns..4 * (i + 1) * ns];
+                let (ur, rest) = k.split_at(ns);
+                let (ui, rest) = rest.split_at(ns);
+                let (wr, wi) = rest.split_at(ns);
+                Kinematics::Split { ur, ui, wr, wi }
+            },
+            potential: self.potential.get(i),
+        }
+    }
+}
+
+/// The strips' (u, w) of one frequency, borrowed.
+#[derive(Clone, Copy)]
+enum Kinematics<'a> {
+    /// As [`Frequency::kinematics`].
+    Pairs(&'a [[Complex64; 2]]),
+    /// Re u, Im u, Re w, Im w per strip (a [`SeaGrid`]'s).
+    Split {
+        ur: &'a [f64],
+        ui: &'a [f64],
+        wr: &'a [f64],
+        wi: &'a [f64],
+    },
+}
+
+impl Kinematics<'_> {
+    #[inline]
+    fn get(&self, si: usize) -> [Complex64; 2] {
+        match self {
+            Kinematics::Pairs(k) => k[si],
+            Kinematics::Split { ur, ui, wr, wi } => [
+                Complex64::new(ur[si], ui[si]),
+                Complex64::new(wr[si], wi[si]),
+            ],
+        }
+    }
+}
+
+/// (inertia, potential) of [`Planar::frequency_into`].
+type FrequencyParts = ([Complex64; 3], Option<(Mat3, Mat3)>);
+
+/// A [`Frequency`]'s quantities, borrowed (from a [`Frequency`] or a [`SeaGrid`]).
+#[derive(Clone, Copy)]
+struct FrequencyRef<'a> {
+    omega: f64,
+    inertia: &'a [Complex64; 3],
+    kinematics: Kinematics<'a>,
+    potential: Option<&'a (Mat3, Mat3)>,
 }
 
 /// A damping-ratio diagonal: B_ii = 2 ζ √(K_ii (M + A)_ii) for each DOF.

@@ -21,13 +21,17 @@
 //! linearised on the record's mean |u + U_c|, clamped to 5..40 surge periods. Statistics are
 //! over the record only.
 //!
-//! Speed (`bench/planar/records-per-minute.sh`): a 3-hour record at 0.1 s on the MIT/NREL case
-//! takes about 0.1 s of CPU. The wave transfer functions depend on the component set only and
-//! are computed once per simulator; a velocity channel outside a strip's normal plane (w of a
-//! vertical strip, u of a strip along x) is not synthesised.
+//! Speed (`bench/planar/records-per-minute.sh`, `bench/planar/compare.sh` against an older
+//! binary): a 3-hour record at 0.1 s on the MIT/NREL case takes about 60 ms of CPU on a quiet
+//! machine (~1,000 records per CPU-minute). The wave transfer functions depend on the component
+//! set only and are computed once per simulator; a velocity channel outside a strip's normal
+//! plane (w of a vertical strip, u of a strip along x) is not synthesised; the record's buffers
+//! are reused by the next record; one sin/cos of the pitch per RK4 stage serves the body, the
+//! fairleads and the member ends. Every one of these keeps the results' bits.
 
+use super::body::Rotation;
 use super::linalg::{add, solve_adjugate, Mat3};
-use super::members::{kinematics, strip_drag};
+use super::members::{inertia_excitation_from, strip_drag_with, strip_kinematics};
 use super::potential::retardation::{Fit, State};
 use super::rao::{Damping, Linear};
 use super::{Planar, PlanarError};
@@ -35,7 +39,7 @@ use crate::sea::{Components, DriftSynthesizer, Grid, SeaState, Stats, Transient}
 use realfft::num_complex::Complex64;
 use realfft::{ComplexToReal, RealFftPlanner};
 use serde::Serialize;
-use std::sync::{Arc, OnceLock};
+use std::sync::{Arc, Mutex, OnceLock};
 
 /// The part of the (x, z) plane a strip's drag sees: its normal plane N = I − e eᵀ.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -68,20 +72,21 @@ impl NormalPlane {
             NormalPlane::Both => true,
         }
     }
-    /// [`strip_drag`] for the relative velocity `v` (x, z), with the projection written out
-    /// for the two axis-aligned planes (the same formula: N v and |N v| of one component).
+    /// [`strip_drag`] for the relative velocity `v` (x, z) with the strip's `coefficient`
+    /// ½ ρ Cd D dl, the projection written out for the two axis-aligned planes (the same
+    /// formula: N v and |N v| of one component).
     #[inline]
-    fn drag(self, s: &super::members::Strip, rho: f64, v: [f64; 2]) -> [f64; 3] {
+    fn drag(self, s: &super::members::Strip, coefficient: f64, v: [f64; 2]) -> [f64; 3] {
         match self {
             NormalPlane::Horizontal => {
-                let fx = s.drag_coefficient(rho) * v[0].abs() * v[0];
+                let fx = coefficient * v[0].abs() * v[0];
                 [fx, 0.0, fx * s.z_m]
             }
             NormalPlane::Vertical => {
-                let fz = s.drag_coefficient(rho) * v[1].abs() * v[1];
+                let fz = coefficient * v[1].abs() * v[1];
                 [0.0, fz, -fz * s.x_m]
             }
-            NormalPlane::Both => strip_drag(s, rho, v),
+            NormalPlane::Both => strip_drag_with(s, coefficient, v),
         }
     }
 }
@@ -236,6 +241,28 @@ pub struct PlanarSimulator {
     /// with the same set (the seeds of a sea state).
     transfer: OnceLock<Transfer>,
     memory: Option<Arc<Fit>>,
+    /// Record buffers returned by finished records, taken by the next (one set per thread
+    /// running at once): the synthesised series are tens of MB per record, and fresh pages
+    /// cost more than the work written into them.
+    buffers: Mutex<Vec<Buffers>>,
+}
+
+/// The per-record buffers of [`PlanarSimulator::stream`] (sized on first use).
+#[derive(Default)]
+struct Buffers {
+    /// A_k e^{iφ_k} per component.
+    phasors: Vec<Complex64>,
+    /// The inverse FFT's input (half spectrum) and scratch.
+    spec: Vec<Complex64>,
+    scratch: Vec<Complex64>,
+    /// η at x = 0 on the Δt/2 grid.
+    eta: Vec<f64>,
+    /// Inertia and end-pressure excitation (surge, heave, pitch) on the grid.
+    excitation: [Vec<f64>; 3],
+    /// Wave velocity channels of the drag strips, one series per channel.
+    channels: Vec<Vec<f64>>,
+    /// Slow drift force on the grid.
+    drift: Vec<f64>,
 }
 
 /// The seed-independent transfer functions of a record's components (ω_k = k dω, k = 1..K):
@@ -264,25 +291,6 @@ impl Transfer {
         let ks: Vec<f64> = (0..len)
             .map(|i| airy.wavenumber(wave.omega(i)).unwrap_or(f64::NAN))
             .collect();
-        let excitation = (0..len)
-            .map(|i| {
-                let mut x = super::members::inertia_excitation(
-                    p.strips(),
-                    p.caps(),
-                    &airy,
-                    p.rho(),
-                    wave.omega(i),
-                    ks[i],
-                );
-                if let Some(pf) = p.potential() {
-                    let xp = pf.wave_excitation(wave.omega(i));
-                    for d in 0..3 {
-                        x[d] += xp[d];
-                    }
-                }
-                x
-            })
-            .collect();
         let drag_strips: Vec<usize> = (0..p.strips().len())
             .filter(|&s| p.strips()[s].cd > 0.0)
             .collect();
@@ -290,16 +298,34 @@ impl Transfer {
             .iter()
             .map(|&si| NormalPlane::of(&p.strips()[si]))
             .collect();
-        let kinematics = drag_strips
-            .iter()
-            .map(|&si| {
-                let s = p.strips()[si];
-                (0..len)
-                    .map(|i| {
-                        let k = kinematics(&airy, wave.omega(i), ks[i], s.x_m, s.z_m);
-                        (k.u, k.w)
-                    })
-                    .collect()
+        // each strip's kinematics once per component (strip_kinematics: the same bits as
+        // kinematics at each strip), shared by the inertia excitation and the drag strips
+        let mut kinematics: Vec<Vec<(Complex64, Complex64)>> =
+            vec![Vec::with_capacity(len); drag_strips.len()];
+        let mut kin = Vec::with_capacity(p.strips().len());
+        let excitation = (0..len)
+            .map(|i| {
+                kin.clear();
+                strip_kinematics(p.strips(), &airy, wave.omega(i), ks[i], &mut kin);
+                let mut x = inertia_excitation_from(
+                    p.strips(),
+                    p.caps(),
+                    &airy,
+                    p.rho(),
+                    wave.omega(i),
+                    ks[i],
+                    &kin,
+                );
+                if let Some(pf) = p.potential() {
+                    let xp = pf.wave_excitation(wave.omega(i));
+                    for d in 0..3 {
+                        x[d] += xp[d];
+                    }
+                }
+                for (series, &si) in kinematics.iter_mut().zip(&drag_strips) {
+                    series.push((kin[si][0], kin[si][1]));
+                }
+                x
             })
             .collect();
         let mut channel_count = 0;
@@ -358,6 +384,7 @@ impl PlanarSimulator {
             plan,
             transfer: OnceLock::new(),
             memory,
+            buffers: Mutex::new(Vec::new()),
         }
     }
 
@@ -374,14 +401,26 @@ impl PlanarSimulator {
         &self.sea
     }
 
-    fn synth(&self, w: &WaveSet, h: &dyn Fn(usize) -> Complex64, out: &mut Vec<f64>) {
+    /// The series Σ_k Re(h(k) A_k e^{i(ω_k t + φ_k)}) on the Δt/2 grid into `out`, with
+    /// `phasors[k]` = A_k e^{iφ_k} (0 where A_k = 0) and the FFT's `spec` and `scratch` buffers.
+    fn synth(
+        &self,
+        w: &WaveSet,
+        phasors: &[Complex64],
+        h: impl Fn(usize) -> Complex64,
+        spec: &mut Vec<Complex64>,
+        scratch: &mut Vec<Complex64>,
+        out: &mut Vec<f64>,
+    ) {
         let n = self.fine.len();
-        let mut spec = self.plan.make_input_vec();
+        spec.clear();
+        spec.resize(n / 2 + 1, Complex64::new(0.0, 0.0));
+        scratch.resize(self.plan.get_scratch_len(), Complex64::new(0.0, 0.0));
         for i in 0..w.amplitudes.len().min(n / 2) {
             if w.amplitudes[i] == 0.0 {
                 continue;
             }
-            let z = h(i) * Complex64::from_polar(w.amplitudes[i], w.phases[i]);
+            let z = h(i) * phasors[i];
             let k = i + 1;
             spec[k] = if 2 * k == n {
                 Complex64::new(z.re, 0.0)
@@ -391,7 +430,7 @@ impl PlanarSimulator {
         }
         out.resize(n, 0.0);
         self.plan
-            .process(&mut spec, out)
+            .process_with_scratch(spec, out, scratch)
             .expect("buffer lengths come from the plan");
     }
 
@@ -518,8 +557,37 @@ impl PlanarSimulator {
         let n2 = self.fine.len();
         let n = n2 / 2;
         let dt = self.sea.grid.dt();
-        let mut eta = Vec::new();
-        self.synth(wave, &|_| Complex64::new(1.0, 0.0), &mut eta);
+        let mut bufs = self
+            .buffers
+            .lock()
+            .map(|mut b| b.pop())
+            .unwrap_or(None)
+            .unwrap_or_default();
+        let Buffers {
+            phasors,
+            spec,
+            scratch,
+            eta,
+            excitation: x_records,
+            channels: uw,
+            drift,
+        } = &mut bufs;
+        phasors.clear();
+        phasors.extend(wave.amplitudes.iter().zip(&wave.phases).map(|(&a, &ph)| {
+            if a == 0.0 {
+                Complex64::new(0.0, 0.0)
+            } else {
+                Complex64::from_polar(a, ph)
+            }
+        }));
+        self.synth(
+            wave,
+            phasors,
+            |_| Complex64::new(1.0, 0.0),
+            spec,
+            scratch,
+            eta,
+        );
         // seed-independent transfer functions: computed once for the simulator's component set
         let fresh;
         let tf: &Transfer = match self.transfer.get() {
@@ -538,55 +606,78 @@ impl PlanarSimulator {
                 }
             }
         };
-        let mut x_records = [Vec::new(), Vec::new(), Vec::new()];
         for (d, rec) in x_records.iter_mut().enumerate() {
-            self.synth(wave, &|i| tf.excitation[i][d], rec);
+            self.synth(wave, phasors, |i| tf.excitation[i][d], spec, scratch, rec);
         }
-        // drag strips: the wave velocity channels of each, interleaved by sample (a channel
+        // drag strips: the wave velocity channels of each, one series per channel (a channel
         // outside the strip's normal plane, w of a vertical strip or u of a strip along x, is
         // never read and not synthesised)
         let drag_strips = &tf.drag_strips;
         let planes = &tf.planes;
         let channels = &tf.channels;
-        let n_ch = tf.channel_count;
-        let mut uw = vec![0.0; n2 * n_ch];
-        let mut tmp = Vec::new();
+        uw.resize_with(tf.channel_count, Vec::new);
         for (qi, kin) in tf.kinematics.iter().enumerate() {
             for comp in 0..2 {
                 let Some(ch) = channels[qi][comp] else {
                     continue;
                 };
-                self.synth(
-                    wave,
-                    &|i| if comp == 0 { kin[i].0 } else { kin[i].1 },
-                    &mut tmp,
-                );
-                for j in 0..n2 {
-                    uw[j * n_ch + ch] = tmp[j];
-                }
+                let h = |i: usize| if comp == 0 { kin[i].0 } else { kin[i].1 };
+                self.synth(wave, phasors, h, spec, scratch, &mut uw[ch]);
             }
         }
-        let wave_velocity = |j: usize, qi: usize| -> [f64; 2] {
-            let c = channels[qi];
-            [
-                c[0].map_or(0.0, |ch| uw[j * n_ch + ch]),
-                c[1].map_or(0.0, |ch| uw[j * n_ch + ch]),
-            ]
-        };
-        let mut drift = vec![0.0; n2];
+        drift.clear();
+        drift.resize(n2, 0.0);
         let mut mean_drift = 0.0;
         if let (Some(table), Some(c)) = (p.drift(), components) {
             mean_drift = table.mean_force(c);
             if p.slow_drift().is_some() {
-                DriftSynthesizer::new(self.fine).force(table, c, &mut drift);
+                DriftSynthesizer::new(self.fine).force(table, c, drift);
             } else {
                 // the far-field estimate: the mean only
                 drift.fill(mean_drift);
             }
         }
+        let (eta, x_records, uw, drift) = (&*eta, &*x_records, &*uw, &*drift);
+        let wave_velocity = |j: usize, qi: usize| -> [f64; 2] {
+            let c = channels[qi];
+            [
+                c[0].map_or(0.0, |ch| uw[ch][j]),
+                c[1].map_or(0.0, |ch| uw[ch][j]),
+            ]
+        };
         let uc = p.current_m_s();
         let rho = p.rho();
+        let coefficients: Vec<f64> = drag_strips
+            .iter()
+            .map(|&si| p.strips()[si].drag_coefficient(rho))
+            .collect();
+        // every drag strip vertical (a column's): (½ ρ Cd D dl, z, its u series), summed in
+        // the same order with the same operations as the general loop below (whose
+        // contributions to heave are +0.0, so its heave sum is +0.0)
+        let vertical: Option<Vec<(f64, f64, &[f64])>> = planes
+            .iter()
+            .all(|pl| *pl == NormalPlane::Horizontal)
+            .then(|| {
+                drag_strips
+                    .iter()
+                    .enumerate()
+                    .map(|(qi, &si)| {
+                        let ch = channels[qi][0].expect("a vertical strip's u is synthesised");
+                        (coefficients[qi], p.strips()[si].z_m, uw[ch].as_slice())
+                    })
+                    .collect()
+            });
         let drag = |j: usize, v: [f64; 3]| -> [f64; 3] {
+            if let Some(vertical) = &vertical {
+                let (mut fx_sum, mut my_sum) = (0.0, 0.0);
+                for &(c, z, u) in vertical {
+                    let rel = u[j] + uc - (v[0] + v[2] * z);
+                    let fx = c * rel.abs() * rel;
+                    fx_sum += fx;
+                    my_sum += fx * z;
+                }
+                return [fx_sum, 0.0, my_sum];
+            }
             let mut out = [0.0; 3];
             for (qi, &si) in drag_strips.iter().enumerate() {
                 let s = &p.strips()[si];
@@ -595,7 +686,7 @@ impl PlanarSimulator {
                     wv[0] + uc - (v[0] + v[2] * s.z_m),
                     wv[1] - (v[1] - v[2] * s.x_m),
                 ];
-                let f = planes[qi].drag(s, rho, rel);
+                let f = planes[qi].drag(s, coefficients[qi], rel);
                 for d in 0..3 {
                     out[d] += f[d];
                 }
@@ -641,11 +732,13 @@ impl PlanarSimulator {
         let a_mat = lin.added_mass;
         let body = *p.body();
         let accel_with =
-            |j: usize, q: [f64; 3], v: [f64; 3], rad: Option<&[f64; 3]>| -> Option<[f64; 3]> {
-                let r = p.restoring(q);
-                let w = p.wind().load(q);
+            |j: usize, q: [f64; 3], v: [f64; 3], rad: Option<&[f64; 3]>, rot: Rotation| {
+                // one sin/cos of the pitch (`rot`, of q[2]) for the body, the fairleads and the
+                // member ends
+                let r = p.restoring_rotated(q, rot);
+                let w = p.wind().load_rotated(rot);
                 let dr = drag(j, v);
-                let (rx, rz) = body.cg_offset(q[2]);
+                let (rx, rz) = body.cg_offset_rotated(rot);
                 let cent = body.mass_kg * v[2] * v[2];
                 let mut f = [0.0; 3];
                 for d in 0..3 {
@@ -659,10 +752,11 @@ impl PlanarSimulator {
                 }
                 f[0] += drift[j] + cent * rx;
                 f[1] += cent * rz;
-                let m = add(&body.mass_matrix(q[2]), &a_mat);
+                let m = add(&body.mass_matrix_rotated(rot), &a_mat);
                 solve_adjugate(&m, f)
             };
-        let accel = |j: usize, q: [f64; 3], v: [f64; 3]| accel_with(j, q, v, None);
+        let accel =
+            |j: usize, q: [f64; 3], v: [f64; 3]| accel_with(j, q, v, None, Rotation::of(q[2]));
         // radiation memory (potential flow): complex states z, ż = p z + q̇_col (module doc of
         // super::potential::retardation), stepped by the same RK4 stages
         let states: Vec<State> = self
@@ -681,54 +775,60 @@ impl PlanarSimulator {
             }
             f
         };
-        let mut step_memory =
-            |j: usize, q: &mut [f64; 3], v: &mut [f64; 3], z: &mut [Complex64]| -> Option<()> {
-                let j1 = (j + 1) % n2;
-                let j2 = (j + 2) % n2;
-                let (q1, v1) = (*q, *v);
-                let lin = |x: [f64; 3], d: [f64; 3], h: f64| {
-                    [x[0] + h * d[0], x[1] + h * d[1], x[2] + h * d[2]]
-                };
-                let a1 = accel_with(j, q1, v1, Some(&rad_force(z)))?;
-                for r in 0..ns {
-                    let k = states[r].pole * z[r] + v1[states[r].col];
-                    kacc[r] = k;
-                    zs[r] = z[r] + k * (0.5 * dt);
-                }
-                let q2 = lin(q1, v1, 0.5 * dt);
-                let v2 = lin(v1, a1, 0.5 * dt);
-                let a2 = accel_with(j1, q2, v2, Some(&rad_force(&zs)))?;
-                for r in 0..ns {
-                    let k = states[r].pole * zs[r] + v2[states[r].col];
-                    kacc[r] += k * 2.0;
-                    zs[r] = z[r] + k * (0.5 * dt);
-                }
-                let q3 = lin(q1, v2, 0.5 * dt);
-                let v3 = lin(v1, a2, 0.5 * dt);
-                let a3 = accel_with(j1, q3, v3, Some(&rad_force(&zs)))?;
-                for r in 0..ns {
-                    let k = states[r].pole * zs[r] + v3[states[r].col];
-                    kacc[r] += k * 2.0;
-                    zs[r] = z[r] + k * dt;
-                }
-                let q4 = lin(q1, v3, dt);
-                let v4 = lin(v1, a3, dt);
-                let a4 = accel_with(j2, q4, v4, Some(&rad_force(&zs)))?;
-                for r in 0..ns {
-                    let k = states[r].pole * zs[r] + v4[states[r].col];
-                    z[r] += (kacc[r] + k) * (dt / 6.0);
-                }
-                for d in 0..3 {
-                    q[d] = q1[d] + dt / 6.0 * (v1[d] + 2.0 * v2[d] + 2.0 * v3[d] + v4[d]);
-                    v[d] = v1[d] + dt / 6.0 * (a1[d] + 2.0 * a2[d] + 2.0 * a3[d] + a4[d]);
-                }
-                Some(())
-            };
-        let step = |j: usize, q: &mut [f64; 3], v: &mut [f64; 3]| -> Option<()> {
+        let mut step_memory = |j: usize,
+                               q: &mut [f64; 3],
+                               v: &mut [f64; 3],
+                               z: &mut [Complex64],
+                               rot1: Rotation|
+         -> Option<()> {
             let j1 = (j + 1) % n2;
             let j2 = (j + 2) % n2;
             let (q1, v1) = (*q, *v);
-            let a1 = accel(j, q1, v1)?;
+            let lin = |x: [f64; 3], d: [f64; 3], h: f64| {
+                [x[0] + h * d[0], x[1] + h * d[1], x[2] + h * d[2]]
+            };
+            let a1 = accel_with(j, q1, v1, Some(&rad_force(z)), rot1)?;
+            for r in 0..ns {
+                let k = states[r].pole * z[r] + v1[states[r].col];
+                kacc[r] = k;
+                zs[r] = z[r] + k * (0.5 * dt);
+            }
+            let q2 = lin(q1, v1, 0.5 * dt);
+            let v2 = lin(v1, a1, 0.5 * dt);
+            let a2 = accel_with(j1, q2, v2, Some(&rad_force(&zs)), Rotation::of(q2[2]))?;
+            for r in 0..ns {
+                let k = states[r].pole * zs[r] + v2[states[r].col];
+                kacc[r] += k * 2.0;
+                zs[r] = z[r] + k * (0.5 * dt);
+            }
+            let q3 = lin(q1, v2, 0.5 * dt);
+            let v3 = lin(v1, a2, 0.5 * dt);
+            let a3 = accel_with(j1, q3, v3, Some(&rad_force(&zs)), Rotation::of(q3[2]))?;
+            for r in 0..ns {
+                let k = states[r].pole * zs[r] + v3[states[r].col];
+                kacc[r] += k * 2.0;
+                zs[r] = z[r] + k * dt;
+            }
+            let q4 = lin(q1, v3, dt);
+            let v4 = lin(v1, a3, dt);
+            let a4 = accel_with(j2, q4, v4, Some(&rad_force(&zs)), Rotation::of(q4[2]))?;
+            for r in 0..ns {
+                let k = states[r].pole * zs[r] + v4[states[r].col];
+                z[r] += (kacc[r] + k) * (dt / 6.0);
+            }
+            for d in 0..3 {
+                q[d] = q1[d] + dt / 6.0 * (v1[d] + 2.0 * v2[d] + 2.0 * v3[d] + v4[d]);
+                v[d] = v1[d] + dt / 6.0 * (a1[d] + 2.0 * a2[d] + 2.0 * a3[d] + a4[d]);
+            }
+            Some(())
+        };
+        // `rot1`: the rotation of the step's starting pitch q[2] (an output sample's tensions
+        // have it already)
+        let step = |j: usize, q: &mut [f64; 3], v: &mut [f64; 3], rot1: Rotation| -> Option<()> {
+            let j1 = (j + 1) % n2;
+            let j2 = (j + 2) % n2;
+            let (q1, v1) = (*q, *v);
+            let a1 = accel_with(j, q1, v1, None, rot1)?;
             let lin = |x: [f64; 3], d: [f64; 3], h: f64| {
                 [x[0] + h * d[0], x[1] + h * d[1], x[2] + h * d[2]]
             };
@@ -755,15 +855,16 @@ impl PlanarSimulator {
         let mut q = eq.q();
         let mut v = [0.0; 3];
         let mut j = (n2 - (2 * n_tr) % n2) % n2;
-        let mut advance = |j: usize, q: &mut [f64; 3], v: &mut [f64; 3]| -> Option<()> {
+        let mut advance = |j: usize, q: &mut [f64; 3], v: &mut [f64; 3], rot1: Rotation| {
             if ns == 0 {
-                step(j, q, v)
+                step(j, q, v, rot1)
             } else {
-                step_memory(j, q, v, &mut z)
+                step_memory(j, q, v, &mut z, rot1)
             }
         };
         for i in 0..n_tr {
-            advance(j, &mut q, &mut v).ok_or_else(|| diverged(-((n_tr - i) as f64) * dt))?;
+            let rot = Rotation::of(q[2]);
+            advance(j, &mut q, &mut v, rot).ok_or_else(|| diverged(-((n_tr - i) as f64) * dt))?;
             j = (j + 2) % n2;
         }
         let ng = p.tendons().len();
@@ -782,12 +883,13 @@ impl PlanarSimulator {
             if !(q.iter().chain(v.iter()).all(|x| x.is_finite())) {
                 return Err(diverged(i as f64 * dt));
             }
+            let rot = Rotation::of(q[2]);
             sample.t = i as f64 * dt;
             sample.eta = eta[jj];
             sample.q = q;
             sample.v = v;
             for (g, t) in p.tendons().iter().enumerate() {
-                let f = t.at(q);
+                let f = t.at_rotated(q, rot);
                 sample.tension[g] = f.tension_n;
                 tacc[g].push(f.tension_n);
                 if f.slack {
@@ -798,9 +900,9 @@ impl PlanarSimulator {
                 acc[d].push(q[d]);
             }
             sink(&sample);
-            advance(jj, &mut q, &mut v).ok_or_else(|| diverged(i as f64 * dt))?;
+            advance(jj, &mut q, &mut v, rot).ok_or_else(|| diverged(i as f64 * dt))?;
         }
-        Ok(PlanarSummary {
+        let summary = PlanarSummary {
             static_position: eq.q(),
             mean_drag,
             mean_drift_n: mean_drift,
@@ -824,6 +926,10 @@ impl PlanarSimulator {
                     }
                 })
                 .collect(),
-        })
+        };
+        if let Ok(mut pool) = self.buffers.lock() {
+            pool.push(bufs);
+        }
+        Ok(summary)
     }
 }
