@@ -402,36 +402,18 @@ impl PlanarSimulator {
     }
 
     /// The series Σ_k Re(h(k) A_k e^{i(ω_k t + φ_k)}) on the Δt/2 grid into `out`, with
-    /// `phasors[k]` = A_k e^{iφ_k} (0 where A_k = 0) and the FFT's `spec` and `scratch` buffers.
+    /// `phasors[k]` = A_k e^{iφ_k} (0 where A_k = 0) and the FFT's `spec` and `scratch` buffers:
+    /// the crate's one synthesiser ([`crate::sea::synthesis::synthesise`]).
     fn synth(
         &self,
-        w: &WaveSet,
         phasors: &[Complex64],
         h: impl Fn(usize) -> Complex64,
         spec: &mut Vec<Complex64>,
         scratch: &mut Vec<Complex64>,
         out: &mut Vec<f64>,
     ) {
-        let n = self.fine.len();
-        spec.clear();
-        spec.resize(n / 2 + 1, Complex64::new(0.0, 0.0));
-        scratch.resize(self.plan.get_scratch_len(), Complex64::new(0.0, 0.0));
-        for i in 0..w.amplitudes.len().min(n / 2) {
-            if w.amplitudes[i] == 0.0 {
-                continue;
-            }
-            let z = h(i) * phasors[i];
-            let k = i + 1;
-            spec[k] = if 2 * k == n {
-                Complex64::new(z.re, 0.0)
-            } else {
-                0.5 * z
-            };
-        }
-        out.resize(n, 0.0);
-        self.plan
-            .process_with_scratch(spec, out, scratch)
-            .expect("buffer lengths come from the plan");
+        out.resize(self.fine.len(), 0.0);
+        crate::sea::synthesis::synthesise(self.plan.as_ref(), phasors, h, spec, scratch, out);
     }
 
     /// The linear prediction of the standard deviations for these components, with the drag
@@ -580,14 +562,7 @@ impl PlanarSimulator {
                 Complex64::from_polar(a, ph)
             }
         }));
-        self.synth(
-            wave,
-            phasors,
-            |_| Complex64::new(1.0, 0.0),
-            spec,
-            scratch,
-            eta,
-        );
+        self.synth(phasors, |_| Complex64::new(1.0, 0.0), spec, scratch, eta);
         // seed-independent transfer functions: computed once for the simulator's component set
         let fresh;
         let tf: &Transfer = match self.transfer.get() {
@@ -607,7 +582,7 @@ impl PlanarSimulator {
             }
         };
         for (d, rec) in x_records.iter_mut().enumerate() {
-            self.synth(wave, phasors, |i| tf.excitation[i][d], spec, scratch, rec);
+            self.synth(phasors, |i| tf.excitation[i][d], spec, scratch, rec);
         }
         // drag strips: the wave velocity channels of each, one series per channel (a channel
         // outside the strip's normal plane, w of a vertical strip or u of a strip along x, is
@@ -622,7 +597,7 @@ impl PlanarSimulator {
                     continue;
                 };
                 let h = |i: usize| if comp == 0 { kin[i].0 } else { kin[i].1 };
-                self.synth(wave, phasors, h, spec, scratch, &mut uw[ch]);
+                self.synth(phasors, h, spec, scratch, &mut uw[ch]);
             }
         }
         drift.clear();

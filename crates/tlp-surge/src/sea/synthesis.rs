@@ -517,19 +517,14 @@ impl Synthesizer {
         assert_eq!(out.len(), n, "output length must be the grid's N");
         assert_eq!(z.len(), h.len(), "one transfer value per component");
         assert!(z.len() <= n / 2, "more components than N/2");
-        self.spectrum.fill(Complex64::new(0.0, 0.0));
-        for i in 0..z.len() {
-            let k = i + 1;
-            let v = h[i] * z[i];
-            if 2 * k == n {
-                self.spectrum[k] = Complex64::new(v.re, 0.0);
-            } else {
-                self.spectrum[k] = 0.5 * v;
-            }
-        }
-        self.plan
-            .process_with_scratch(&mut self.spectrum, out, &mut self.scratch)
-            .expect("buffer lengths come from the plan");
+        synthesise(
+            self.plan.as_ref(),
+            z,
+            |i| h[i],
+            &mut self.spectrum,
+            &mut self.scratch,
+            out,
+        );
     }
 
     /// Re Σ_k A_k H_k e^{i(ω_k t_j + φ_k)} into `out` for a transfer function `h(i, ω_k)`.
@@ -545,18 +540,49 @@ impl Synthesizer {
         let n = self.grid.len();
         assert_eq!(out.len(), n, "output length must be the grid's N");
         assert!(c.len() <= n / 2, "more components than N/2");
-        self.spectrum.fill(Complex64::new(0.0, 0.0));
-        for i in 0..c.len() {
-            let k = i + 1;
-            let z = h(i, c.omega(i)) * Complex64::from_polar(c.amplitudes[i], c.phases[i]);
-            if 2 * k == n {
-                self.spectrum[k] = Complex64::new(z.re, 0.0);
-            } else {
-                self.spectrum[k] = 0.5 * z;
-            }
-        }
-        self.plan
-            .process_with_scratch(&mut self.spectrum, out, &mut self.scratch)
-            .expect("buffer lengths come from the plan");
+        let z = Self::phasors(c);
+        synthesise(
+            self.plan.as_ref(),
+            &z,
+            |i| h(i, c.omega(i)),
+            &mut self.spectrum,
+            &mut self.scratch,
+            out,
+        );
     }
+}
+
+/// The one inverse-FFT evaluation of a component sum, shared by [`Synthesizer`] and the planar
+/// simulator ([`crate::planar`]): Re Σ_k h(i) z_i e^{iω_k t_j} (k = i + 1, ω_k t_j = 2π k j / n)
+/// into `out` (n = the plan's length, `out` resized to n) for phasors z_i = A_k e^{iφ_k}.
+/// Components with a zero phasor are skipped (h is not evaluated for them), components past
+/// n/2 ignored; the Nyquist component (2k = n) contributes its real part. `spectrum` and
+/// `scratch` are the FFT's buffers, sized here.
+pub fn synthesise(
+    plan: &dyn ComplexToReal<f64>,
+    z: &[Complex64],
+    h: impl Fn(usize) -> Complex64,
+    spectrum: &mut Vec<Complex64>,
+    scratch: &mut Vec<Complex64>,
+    out: &mut [f64],
+) {
+    let n = plan.len();
+    spectrum.clear();
+    spectrum.resize(n / 2 + 1, Complex64::new(0.0, 0.0));
+    scratch.resize(plan.get_scratch_len(), Complex64::new(0.0, 0.0));
+    let zero = Complex64::new(0.0, 0.0);
+    for i in 0..z.len().min(n / 2) {
+        if z[i] == zero {
+            continue;
+        }
+        let v = h(i) * z[i];
+        let k = i + 1;
+        spectrum[k] = if 2 * k == n {
+            Complex64::new(v.re, 0.0)
+        } else {
+            0.5 * v
+        };
+    }
+    plan.process_with_scratch(spectrum, out, scratch)
+        .expect("buffer lengths come from the plan");
 }
