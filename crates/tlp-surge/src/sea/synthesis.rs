@@ -571,11 +571,11 @@ pub fn synthesise(
     spectrum.resize(n / 2 + 1, Complex64::new(0.0, 0.0));
     scratch.resize(plan.get_scratch_len(), Complex64::new(0.0, 0.0));
     let zero = Complex64::new(0.0, 0.0);
-    for i in 0..z.len().min(n / 2) {
-        if z[i] == zero {
+    for (i, &zi) in z.iter().enumerate().take(n / 2) {
+        if zi == zero {
             continue;
         }
-        let v = h(i) * z[i];
+        let v = h(i) * zi;
         let k = i + 1;
         spectrum[k] = if 2 * k == n {
             Complex64::new(v.re, 0.0)
