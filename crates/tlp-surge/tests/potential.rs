@@ -594,8 +594,8 @@ fn state_space_fit_against_the_convolution() {
             p.error
         );
     }
-    // passivity enforced to a penalty's accuracy: -1.6e-6 measured, -6.4e-4 without it
-    assert!(fit.passivity > -1e-5, "{}", fit.passivity);
+    // passivity proven by the fit (the independent check: the next test)
+    assert!(fit.passivity >= 0.0, "{}", fit.passivity);
     // the radiation force of a velocity history: the states stepped by RK4 against the
     // trapezoidal convolution with the exact kernel (dt = 0.02 s over 80 s)
     let states = fit.state_list();
@@ -645,6 +645,102 @@ fn state_space_fit_against_the_convolution() {
             worst[d],
             peak[d]
         );
+    }
+}
+
+/// B̂(ω) of one DOF's states, from their poles and coefficients alone: a state
+/// ż = p z + cos ωt has the steady state z = (α e^{iωt} + β e^{−iωt})/2 with α = 1/(iω − p),
+/// β = 1/(−iω − p), and the in-phase part of its force −(b Re z + c Im z) is −B̂ cos ωt.
+fn damping_of_states(states: &[tlp_surge::planar::potential::retardation::State], w: f64) -> f64 {
+    states
+        .iter()
+        .map(|s| {
+            let iw = Complex64::new(0.0, w);
+            let sum = (iw - s.pole).inv() + (-iw - s.pole).inv();
+            0.5 * (s.b * sum.re + s.c * sum.im)
+        })
+        .sum()
+}
+
+/// Smallest of f on [a, b] by golden section (to the resolution of f64).
+fn golden_min(f: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64) -> (f64, f64) {
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    for _ in 0..200 {
+        let (c, d) = (b - g * (b - a), a + g * (b - a));
+        if f(c) < f(d) {
+            b = d;
+        } else {
+            a = c;
+        }
+    }
+    let m = 0.5 * (a + b);
+    (f(m), m)
+}
+
+/// Exact passivity of the MIT/NREL fit, checked independently of the fit's own grids and
+/// formulas: B̂_ii(ω) from the time domain's states (poles and coefficients), on 200 001
+/// frequencies to 6 ω_N and 2 000 log-spaced ones from there to 6e6 ω_N, every local minimum
+/// refined by golden section; the smallest over max B_ii of the data must be ≥ −1e-14
+/// (rounding), and the high-frequency limit ω² B̂ → Σ (−Re p b − Im p c) must be > 0 (so
+/// B̂ > 0 beyond the scan). Without the constraints the fit's smallest is −6.4e-4.
+#[test]
+fn state_space_fit_is_passive_on_the_whole_axis() {
+    use tlp_surge::planar::potential::retardation::{damping_nodes, Fit};
+    let pf = mit_pf();
+    let fit = Fit::new(&pf, 1e-3);
+    let states = fit.state_list();
+    let wn = pf.radiation().omega.last().copied().unwrap();
+    for d in 0..3 {
+        let own: Vec<_> = states
+            .iter()
+            .filter(|s| s.row == d && s.col == d)
+            .copied()
+            .collect();
+        let bmax = damping_nodes(&pf, d, d)
+            .iter()
+            .fold(0.0f64, |m, n| m.max(n.1));
+        let f = |w: f64| damping_of_states(&own, w);
+        let mut grid: Vec<f64> = (0..=200_000).map(|k| 6.0 * wn * k as f64 / 2e5).collect();
+        grid.extend((1..=2000).map(|k| 6.0 * wn * 1e6f64.powf(k as f64 / 2000.0)));
+        let v: Vec<f64> = grid.iter().map(|&w| f(w)).collect();
+        let mut worst = (f64::INFINITY, 0.0);
+        let mut band = f64::INFINITY;
+        for k in 0..grid.len() {
+            let left = k == 0 || v[k] <= v[k - 1];
+            let right = k + 1 == grid.len() || v[k] <= v[k + 1];
+            if left && right {
+                let (a, b) = (grid[k.saturating_sub(1)], grid[(k + 1).min(grid.len() - 1)]);
+                let m = golden_min(&f, a, b);
+                let m = if v[k] < m.0 { (v[k], grid[k]) } else { m };
+                if m.0 < worst.0 {
+                    worst = m;
+                }
+                if k <= 200_000 {
+                    band = band.min(m.0);
+                }
+            }
+        }
+        let limit: f64 = own.iter().map(|s| -s.pole.re * s.b - s.pole.im * s.c).sum();
+        println!(
+            "dof {d}: smallest B/max B {:.3e} on [0, 6 omega_N], {:.3e} at {:.4e} rad/s on the \
+             whole scan; omega^2 B -> {limit:.4e}",
+            band / bmax,
+            worst.0 / bmax,
+            worst.1
+        );
+        assert!(
+            worst.0 >= -1e-14 * bmax,
+            "dof {d}: {:e} at {}",
+            worst.0 / bmax,
+            worst.1
+        );
+        assert!(limit > 0.0, "dof {d}: {limit}");
+        // the two formulas of B̂ agree
+        let pair = fit.pairs.iter().find(|p| p.i == d && p.j == d).unwrap();
+        for w in [0.0, 0.3, 1.7, 4.9, 50.0] {
+            let (a, b) = (pair.transforms(w).0, f(w));
+            assert!((a - b).abs() <= 1e-9 * bmax, "dof {d} at {w}: {a} vs {b}");
+        }
     }
 }
 

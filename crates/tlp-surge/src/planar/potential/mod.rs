@@ -42,6 +42,7 @@
 
 pub mod hst;
 pub mod lines;
+mod passivity;
 pub mod retardation;
 pub mod wamit1;
 pub mod wamit3;

@@ -15,20 +15,38 @@
 //! until the kernel's largest error on that window is at most the tolerance times its peak (R
 //! at most 1024; the best fit and its error are kept otherwise). Each pole is one complex
 //! state, ż_r = (−σ + iω_r) z_r + q̇_j, with the force −(b_r Re z_r + c_r Im z_r) on DOF i:
-//! **stable** by construction (every pole has real part −σ < 0); **passivity** (B̂(ω) ≥ 0 on
-//! the diagonal) is pushed towards it on a grid of 2001 frequencies to 3 ω_N: where the plain
-//! fit is negative, weighted equations B̂ = 1e-6 max B join the least squares (an active set,
-//! `passive_solve`). The weights are a penalty, so the result is not exactly ≥ 0: on the
-//! shipped MIT/NREL data the smallest B̂_ii / max B_ii is −1.6e-6 (−6.4e-4 without the
-//! enforcement), reported as [`Fit::passivity`]. Stronger weights or a positive floor cost the
-//! kernel its 1e-3 accuracy (the heave kernel, tiny and near zero, stops converging).
+//! **stable** by construction (every pole has real part −σ < 0) and, on the diagonal,
+//! **exactly passive**: B̂_ii(ω) ≥ 0 for every ω ≥ 0, proven, not sampled. For fixed poles B̂
+//! is linear in the coefficients, so the diagonal fits are the kernel least squares subject
+//! to the linear constraints B̂(ωⱼ) ≥ 1e-8 max B on a set of frequencies that grows by
+//! exchange (the grid's local minima, then every point where the proof finds B̂ < 0), plus
+//! ω² B̂ → Σ (σ b_r − ω_r c_r) ≥ 0 at ω → ∞; each finite problem is solved exactly by an
+//! active-set method on its dual, and the proof is a branch and bound with a rigorous bound
+//! of B̂'' between points, on ω ∈ [0, 2 ω_max] and on u = 1/ω ∈ [0, 1/(2 ω_max)] (u = 0
+//! included), so that the whole axis is covered (the `passivity` module; why it is done so:
+//! there). The order is the smallest R of the doubling with the kernel error within the
+//! tolerance and the diagonal proven passive. The constrained least squares instead of
+//! perturbing the residues after an unconstrained fit (Gustavsen & Semlyen's enforcement):
+//! the kernel misfit stays the objective, so the order is still chosen by the kernel's
+//! error, and no iteration between passivity and accuracy is needed. On the shipped MIT/NREL
+//! data the smallest B̂_ii / max B_ii on [0, 3 ω_N] is 5.3e-9 ([`Fit::passivity`]); the
+//! unconstrained fits' are −4.0e-4 (surge), −6.4e-4 (heave), −1.6e-5 (pitch), and all three
+//! have ω² B̂ → Σ (σ b_r − ω_r c_r) < 0 (negative at every high frequency). The floor 1e-8
+//! max B leaves the proof room between constraint points (a floor of 0 would leave the
+//! minimum at 0 ± rounding). The price is in heave: the data's own heave damping is slightly
+//! negative (down to −5.1e-4 of its peak near 2.1 rad/s, the boundary-element solution's
+//! noise), which a passive fit cannot follow, so its kernel error at R = 64 is 9.7e-4 of the
+//! peak instead of 4.2e-7 unconstrained (within the 1e-3); surge (R = 16: 4.8e-4 instead of
+//! 4.3e-4) and pitch (R = 32: 4.7e-5 either way) hardly change. Only the diagonal is
+//! constrained: B̂ as a matrix is not made positive semi-definite (the off-diagonal fits are
+//! the plain least squares).
 //! The off-diagonal pairs use the symmetric part
 //! (B_ij + B_ji)/2.
 //! The fitted model's own added mass follows from the Kramers-Kronig relation,
 //! Â(ω) − A(∞) = −(1/ω) ∫ K̂ sin ωt dt ([`Fit::transfer`]), which the time domain reproduces
 //! exactly; the convolution with the exact kernel ([`convolution`]) is the reference.
 
-use super::PotentialFlow;
+use super::{passivity, PotentialFlow};
 use crate::planar::linalg::Mat3;
 use std::f64::consts::PI;
 
@@ -120,8 +138,12 @@ pub struct PairFit {
     pub error: f64,
     /// Peak |K| on the window.
     pub peak: f64,
-    /// Whether the error met the tolerance (R ≤ 1024).
+    /// Whether the error met the tolerance (R ≤ 1024) and, on the diagonal, B̂ ≥ 0 is proven.
     pub converged: bool,
+    /// Diagonal pairs: when B̂(ω) ≥ 0 for every ω ≥ 0 is proven, the smallest B̂ / max B found
+    /// on [0, 2 ω_max] (≥ 0); otherwise the most negative value or bound found over max B
+    /// (< 0). `None` for the off-diagonal pairs and a zero damping.
+    pub passivity: Option<f64>,
 }
 
 impl PairFit {
@@ -156,11 +178,13 @@ pub struct Fit {
     pub pairs: Vec<PairFit>,
     /// The tolerance asked for (relative to each kernel's peak).
     pub tolerance: f64,
-    /// Smallest B̂_ii(ω) / max_ω B_ii over the fit grid and the diagonal pairs (≥ 0: passive).
+    /// The smallest [`PairFit::passivity`] of the diagonal pairs: ≥ 0 when B̂_ii(ω) ≥ 0 is
+    /// proven for every ω ≥ 0 and every i (the smallest B̂_ii / max B_ii found on
+    /// [0, 3 ω_N]), < 0 otherwise.
     pub passivity: f64,
 }
 
-fn solve_dense(mut a: Vec<Vec<f64>>, mut b: Vec<f64>) -> Option<Vec<f64>> {
+pub(super) fn solve_dense(mut a: Vec<Vec<f64>>, mut b: Vec<f64>) -> Option<Vec<f64>> {
     let n = b.len();
     for c in 0..n {
         let p = (c..n).max_by(|&x, &y| a[x][c].abs().total_cmp(&a[y][c].abs()))?;
@@ -188,80 +212,6 @@ fn solve_dense(mut a: Vec<Vec<f64>>, mut b: Vec<f64>) -> Option<Vec<f64>> {
         x[i] = s / a[i][i];
     }
     x.iter().all(|v| v.is_finite()).then_some(x)
-}
-
-/// The passivity grid: 2001 frequencies on [0, 2 `top`] [rad/s] (where [`Fit::passivity`] is
-/// checked).
-fn passivity_grid(top: f64) -> impl Iterator<Item = f64> {
-    (0..=2000).map(move |k| 2.0 * top * k as f64 / 2000.0)
-}
-
-/// The row a(ω) with B̂(ω) = a(ω) · (b, c) for the poles (`omega`, σ) ([`PairFit::transforms`]).
-fn damping_row(omega: &[f64], sigma: f64, w: f64) -> Vec<f64> {
-    let s2 = sigma * sigma;
-    let r = omega.len();
-    let mut a = vec![0.0; 2 * r];
-    for (k, wr) in omega.iter().enumerate() {
-        let (m, p) = (w - wr, w + wr);
-        let (lm, lp) = (1.0 / (s2 + m * m), 1.0 / (s2 + p * p));
-        a[k] = 0.5 * sigma * (lm + lp);
-        a[r + k] = 0.5 * (p * lp - m * lm);
-    }
-    a
-}
-
-/// The kernel least squares of a diagonal pair with passivity enforced: while the fitted B̂ is
-/// negative somewhere on the passivity grid, the frequencies where it is are added as heavily
-/// weighted equations B̂(ω) = 1e-6 max B (an active set that only grows), and the system is
-/// solved again (at most 40 rounds; the last solution otherwise). A diagonal damping that is
-/// positive keeps the memory from putting energy into the motion.
-fn passive_solve(
-    g: Vec<Vec<f64>>,
-    h: Vec<f64>,
-    omega: &[f64],
-    sigma: f64,
-    top: f64,
-    nodes: &[(f64, f64)],
-) -> Option<Vec<f64>> {
-    let bmax = nodes.iter().fold(0.0f64, |m, n| m.max(n.1));
-    let mut coef = solve_dense(g.clone(), h.clone())?;
-    if bmax <= 0.0 {
-        return Some(coef);
-    }
-    let n2 = h.len();
-    let trace: f64 = (0..n2).map(|a| g[a][a]).sum::<f64>() / n2 as f64;
-    let rows: Vec<(f64, Vec<f64>)> = passivity_grid(top)
-        .map(|w| (w, damping_row(omega, sigma, w)))
-        .collect();
-    let mut active = vec![false; rows.len()];
-    let (mut ga, mut ha) = (g, h);
-    for _ in 0..40 {
-        let mut added = false;
-        for (k, (_, a)) in rows.iter().enumerate() {
-            let b: f64 = a.iter().zip(&coef).map(|(x, y)| x * y).sum();
-            if b < 0.0 && !active[k] {
-                active[k] = true;
-                added = true;
-                let norm2: f64 = a.iter().map(|x| x * x).sum();
-                let weight = 1e4 * trace / norm2.max(f64::MIN_POSITIVE);
-                let target = 1e-6 * bmax;
-                for p in 0..n2 {
-                    if a[p] == 0.0 {
-                        continue;
-                    }
-                    ha[p] += weight * a[p] * target;
-                    for q in 0..n2 {
-                        ga[p][q] += weight * a[p] * a[q];
-                    }
-                }
-            }
-        }
-        if !added {
-            break;
-        }
-        coef = solve_dense(ga.clone(), ha.clone())?;
-    }
-    Some(coef)
 }
 
 fn fit_pair(pf: &PotentialFlow, i: usize, j: usize, tol: f64) -> PairFit {
@@ -306,12 +256,17 @@ fn fit_pair(pf: &PotentialFlow, i: usize, j: usize, tol: f64) -> PairFit {
             }
             g[a][a] += 1e-13 * trace / n2 as f64;
         }
-        let solved = if i == j {
-            passive_solve(g, h, &omega, sigma, top, &nodes)
+        let bmax = nodes.iter().fold(0.0f64, |m, n| m.max(n.1));
+        let solved = if i == j && bmax > 0.0 {
+            let poles = passivity::Poles {
+                omega: &omega,
+                sigma,
+            };
+            passivity::solve(&g, &h, poles, bmax, top).map(|p| (p.coef, Some(p.passivity)))
         } else {
-            solve_dense(g, h)
+            solve_dense(g, h).map(|c| (c, None))
         };
-        if let Some(mut coef) = solved {
+        if let Some((mut coef, passivity)) = solved {
             let coef_sin = coef.split_off(r);
             let fit = PairFit {
                 i,
@@ -323,6 +278,7 @@ fn fit_pair(pf: &PotentialFlow, i: usize, j: usize, tol: f64) -> PairFit {
                 error: 0.0,
                 peak,
                 converged: false,
+                passivity,
             };
             let err = ts
                 .iter()
@@ -332,7 +288,7 @@ fn fit_pair(pf: &PotentialFlow, i: usize, j: usize, tol: f64) -> PairFit {
             let rel = if peak > 0.0 { err / peak } else { 0.0 };
             let fit = PairFit {
                 error: rel,
-                converged: rel <= tol,
+                converged: rel <= tol && passivity.map_or(true, |p| p >= 0.0),
                 ..fit
             };
             let better = match &best {
@@ -359,6 +315,7 @@ fn fit_pair(pf: &PotentialFlow, i: usize, j: usize, tol: f64) -> PairFit {
         error: 1.0,
         peak,
         converged: false,
+        passivity: (i == j).then_some(-1.0),
     })
 }
 
@@ -369,18 +326,10 @@ impl Fit {
             .iter()
             .map(|&(i, j)| fit_pair(pf, i, j, tol))
             .collect();
-        let mut passivity = f64::INFINITY;
-        for p in pairs.iter().filter(|p| p.i == p.j) {
-            let nodes = damping_nodes(pf, p.i, p.j);
-            let bmax = nodes.iter().fold(0.0f64, |m, n| m.max(n.1));
-            if bmax <= 0.0 {
-                continue;
-            }
-            let top = nodes[nodes.len() - 1].0;
-            for w in passivity_grid(top) {
-                passivity = passivity.min(p.transforms(w).0 / bmax);
-            }
-        }
+        let passivity = pairs
+            .iter()
+            .filter_map(|p| p.passivity)
+            .fold(f64::INFINITY, f64::min);
         Fit {
             pairs,
             tolerance: tol,
