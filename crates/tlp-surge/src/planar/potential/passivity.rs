@@ -70,35 +70,43 @@ impl Poles<'_> {
     /// The row a with f = a·x (B̂(ω) or h(u)).
     fn row(&self, var: Var, s: f64) -> Vec<f64> {
         let r = self.omega.len();
-        let sg = self.sigma;
-        let s2 = sg * sg;
         let mut a = vec![0.0; 2 * r];
         for (k, &wr) in self.omega.iter().enumerate() {
-            match var {
-                Var::W => {
-                    let (m, p) = (s - wr, s + wr);
-                    let (lm, lp) = (1.0 / (s2 + m * m), 1.0 / (s2 + p * p));
-                    a[k] = 0.5 * sg * (lm + lp);
-                    a[r + k] = 0.5 * (p * lp - m * lm);
-                }
-                Var::U => {
-                    let (dm, dp) = d_pair(s2, wr, s);
-                    let (fm, fp) = (1.0 / dm, 1.0 / dp);
-                    a[k] = 0.5 * sg * (fm + fp);
-                    a[r + k] = 0.5 * (wr * (fm + fp) - 4.0 * wr * fm * fp);
-                }
-            }
+            (a[k], a[r + k]) = self.basis(var, s, wr);
         }
         a
     }
 
+    /// The row's entries (cosine, sine) of the pole at ω_r.
+    fn basis(&self, var: Var, s: f64, wr: f64) -> (f64, f64) {
+        let sg = self.sigma;
+        let s2 = sg * sg;
+        match var {
+            Var::W => {
+                let (m, p) = (s - wr, s + wr);
+                let (lm, lp) = (1.0 / (s2 + m * m), 1.0 / (s2 + p * p));
+                (0.5 * sg * (lm + lp), 0.5 * (p * lp - m * lm))
+            }
+            Var::U => {
+                let (dm, dp) = d_pair(s2, wr, s);
+                let (fm, fp) = (1.0 / dm, 1.0 / dp);
+                (
+                    0.5 * sg * (fm + fp),
+                    0.5 * (wr * (fm + fp) - 4.0 * wr * fm * fp),
+                )
+            }
+        }
+    }
+
     /// (f, bound of its rounding error).
     fn eval(&self, x: &[f64], var: Var, s: f64) -> (f64, f64) {
-        let a = self.row(var, s);
+        let r = self.omega.len();
         let (mut v, mut abs) = (0.0, 0.0);
-        for (p, q) in a.iter().zip(x) {
-            v += p * q;
-            abs += (p * q).abs();
+        for (k, &wr) in self.omega.iter().enumerate() {
+            let (p, q) = self.basis(var, s, wr);
+            let (tp, tq) = (p * x[k], q * x[r + k]);
+            v += tp + tq;
+            abs += tp.abs() + tq.abs();
         }
         (v, 2.0 * (self.n() as f64 + 10.0) * f64::EPSILON * abs)
     }
@@ -121,8 +129,11 @@ impl Poles<'_> {
                         0.0
                     };
                     let dp = a + wr;
-                    let e1 = |d: f64| 6.0 / (s2 + d * d).powi(2);
-                    let e2 = |d: f64| 6.0 / (s2 + d * d).powf(1.5);
+                    let e1 = |d: f64| 6.0 / ((s2 + d * d) * (s2 + d * d));
+                    let e2 = |d: f64| {
+                        let t = s2 + d * d;
+                        6.0 / (t * t.sqrt())
+                    };
                     m += 0.5 * (bk * sg * (e1(dm) + e1(dp)) + ck * (e2(dm) + e2(dp)));
                 }
                 Var::U => {
@@ -336,20 +347,28 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 /// every free gradient component q − Wλ is at most `tol` (per row), or when the only ones
 /// above it are rows that rounding keeps from entering (a row that leaves at once is set
 /// aside until another row has entered).
-fn bounded_qp(w: &[Vec<f64>], q: &[f64], tol: &[f64]) -> Option<Vec<f64>> {
+fn bounded_qp(w: &[Vec<f64>], q: &[f64], tol: &[f64], start: &[f64]) -> Option<Vec<f64>> {
     let k = q.len();
-    let mut lam = vec![0.0; k];
-    let mut set = vec![false; k];
+    let mut lam: Vec<f64> = (0..k)
+        .map(|j| start.get(j).copied().unwrap_or(0.0))
+        .collect();
+    let mut set: Vec<bool> = lam.iter().map(|v| *v > 0.0).collect();
     let mut aside = vec![false; k];
+    let mut warm = set.iter().any(|v| *v);
     for _ in 0..(4 * k + 10) {
-        let grad: Vec<f64> = (0..k).map(|j| q[j] - dot(&w[j], &lam)).collect();
-        let pick = (0..k)
-            .filter(|&j| !set[j] && !aside[j] && grad[j] > tol[j])
-            .max_by(|&a, &b| (grad[a] / tol[a]).total_cmp(&(grad[b] / tol[b])));
-        let Some(j) = pick else {
-            return Some(lam);
-        };
-        set[j] = true;
+        let mut j = usize::MAX;
+        if !warm {
+            let grad: Vec<f64> = (0..k).map(|j| q[j] - dot(&w[j], &lam)).collect();
+            let pick = (0..k)
+                .filter(|&j| !set[j] && !aside[j] && grad[j] > tol[j])
+                .max_by(|&a, &b| (grad[a] / tol[a]).total_cmp(&(grad[b] / tol[b])));
+            let Some(p) = pick else {
+                return Some(lam);
+            };
+            j = p;
+            set[j] = true;
+        }
+        warm = false;
         let mut first = true;
         loop {
             let idx: Vec<usize> = (0..k).filter(|&j| set[j]).collect();
@@ -418,6 +437,7 @@ pub(super) fn solve(g: &[Vec<f64>], h: &[f64], p: Poles, bmax: f64, wmax: f64) -
     // constraint rows: (var, point, L⁻¹a normalised to unit length, 1/|L⁻¹a|)
     let mut rows: Vec<(Var, f64, Vec<f64>, f64)> = Vec::new();
     let mut coef = backward(&l, &z0);
+    let mut lam: Vec<f64> = Vec::new();
     for _ in 0..ROUNDS {
         // the grid pass: local minima below half the floor
         let mut new: Vec<(Var, f64)> = Vec::new();
@@ -473,7 +493,7 @@ pub(super) fn solve(g: &[Vec<f64>], h: &[f64], p: Poles, bmax: f64, wmax: f64) -
             .map(|r| floor(r.0) * r.3 - dot(&r.2, &z0))
             .collect();
         let tol: Vec<f64> = rows.iter().map(|r| 1e-3 * floor(r.0) * r.3).collect();
-        let lam = bounded_qp(&w, &q, &tol)?;
+        lam = bounded_qp(&w, &q, &tol, &lam)?;
         let mut z = z0.clone();
         for (r, lj) in rows.iter().zip(&lam) {
             if *lj > 0.0 {
