@@ -190,7 +190,9 @@ fn sea_and_fatigue_run_the_cummins_time_domain() {
     let m = &r["radiation_memory"];
     assert!(m["kernel_error"].as_f64().unwrap() <= 1e-3);
     assert!(m["states"].as_u64().unwrap() > 0);
-    assert!(m["passivity"].as_f64().unwrap() > -1e-3);
+    // >= 0: B(omega) >= 0 proven on the whole axis (the library's independent check:
+    // tests/potential.rs state_space_fit_is_passive_on_the_whole_axis)
+    assert!(m["passivity"].as_f64().unwrap() >= 0.0);
     for (k, fd) in [
         ("surge", "surge_std"),
         ("heave", "heave_std"),

@@ -604,8 +604,9 @@ pub fn memory_json(fit: &crate::planar::potential::retardation::Fit) -> Value {
     const DOF: [&str; 3] = ["surge", "heave", "pitch"];
     json!({
         "method": "state-space fit of K(t) = (2/pi) int B(omega) cos(omega t) domega: fixed \
-                   poles -sigma + i omega_r, linear least squares on the kernel, order doubled \
-                   until the kernel error is below the tolerance",
+                   poles -sigma + i omega_r, linear least squares on the kernel (the diagonal \
+                   pairs subject to B(omega) >= 0, proven for every omega: passivity >= 0), \
+                   order doubled until the kernel error is below the tolerance",
         "tolerance": fit.tolerance,
         "kernel_error": fit.error(),
         "states": fit.states(),
