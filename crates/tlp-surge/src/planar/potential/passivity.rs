@@ -425,9 +425,17 @@ pub(super) struct Passive {
 }
 
 /// The constrained least squares with its proof (module doc) for the normal equations
-/// (`g`, `h`) of poles `p`; `bmax` = max B > 0, `wmax` ≥ every ω_r, > 0. `None` when G is
-/// not positive definite.
-pub(super) fn solve(g: &[Vec<f64>], h: &[f64], p: Poles, bmax: f64, wmax: f64) -> Option<Passive> {
+/// (`g`, `h`) of poles `p`; `bmax` = max B > 0, `wmax` ≥ every ω_r, > 0. A solution clean
+/// on the grids that `accept` refuses (its kernel error) is returned unproven, without the
+/// proof's cost. `None` when G is not positive definite.
+pub(super) fn solve(
+    g: &[Vec<f64>],
+    h: &[f64],
+    p: Poles,
+    bmax: f64,
+    wmax: f64,
+    accept: &dyn Fn(&[f64]) -> bool,
+) -> Option<Passive> {
     let l = cholesky(g)?;
     // z = Lᵀx: the objective is ½|z − z0|², a row a·x ≥ f is (L⁻¹a)·z ≥ f
     let z0 = forward(&l, h);
@@ -456,6 +464,13 @@ pub(super) fn solve(g: &[Vec<f64>], h: &[f64], p: Poles, bmax: f64, wmax: f64) -
             }
         }
         if new.is_empty() {
+            if !accept(&coef) {
+                // the fit is rejected anyway (its kernel error): not worth a proof
+                return Some(Passive {
+                    coef,
+                    passivity: -f64::MIN_POSITIVE,
+                });
+            }
             let proof = certify(p, &coef, wmax);
             if proof.proven {
                 return Some(Passive {

@@ -141,8 +141,9 @@ pub struct PairFit {
     /// Whether the error met the tolerance (R ≤ 1024) and, on the diagonal, B̂ ≥ 0 is proven.
     pub converged: bool,
     /// Diagonal pairs: when B̂(ω) ≥ 0 for every ω ≥ 0 is proven, the smallest B̂ / max B found
-    /// on [0, 2 ω_max] (≥ 0); otherwise the most negative value or bound found over max B
-    /// (< 0). `None` for the off-diagonal pairs and a zero damping.
+    /// on [0, 2 ω_max] (≥ 0); otherwise < 0: the most negative value or bound found over
+    /// max B, or −`f64::MIN_POSITIVE` for an order whose kernel error rejected it before the
+    /// proof. `None` for the off-diagonal pairs and a zero damping.
     pub passivity: Option<f64>,
 }
 
@@ -262,7 +263,27 @@ fn fit_pair(pf: &PotentialFlow, i: usize, j: usize, tol: f64) -> PairFit {
                 omega: &omega,
                 sigma,
             };
-            passivity::solve(&g, &h, poles, bmax, top).map(|p| (p.coef, Some(p.passivity)))
+            let accept = |x: &[f64]| {
+                let trial = PairFit {
+                    i,
+                    j,
+                    sigma,
+                    omega: omega.clone(),
+                    coef: x[..r].to_vec(),
+                    coef_sin: x[r..].to_vec(),
+                    error: 0.0,
+                    peak,
+                    converged: false,
+                    passivity: None,
+                };
+                let err = ts
+                    .iter()
+                    .zip(&exact)
+                    .map(|(&t, &k)| (trial.kernel(t) - k).abs())
+                    .fold(0.0f64, f64::max);
+                peak <= 0.0 || err / peak <= tol
+            };
+            passivity::solve(&g, &h, poles, bmax, top, &accept).map(|p| (p.coef, Some(p.passivity)))
         } else {
             solve_dense(g, h).map(|c| (c, None))
         };
