@@ -35,6 +35,7 @@ use super::members::{inertia_excitation_from, strip_drag_with, strip_kinematics}
 use super::potential::retardation::{Fit, State};
 use super::rao::{Damping, Linear};
 use super::{Planar, PlanarError};
+use crate::sea::stepping::{rk4_step, startup_index};
 use crate::sea::{Components, DriftSynthesizer, Grid, SeaState, Stats, Transient};
 use realfft::num_complex::Complex64;
 use realfft::{ComplexToReal, RealFftPlanner};
@@ -756,71 +757,56 @@ impl PlanarSimulator {
                                z: &mut [Complex64],
                                rot1: Rotation|
          -> Option<()> {
-            let j1 = (j + 1) % n2;
-            let j2 = (j + 2) % n2;
-            let (q1, v1) = (*q, *v);
-            let lin = |x: [f64; 3], d: [f64; 3], h: f64| {
-                [x[0] + h * d[0], x[1] + h * d[1], x[2] + h * d[2]]
-            };
-            let a1 = accel_with(j, q1, v1, Some(&rad_force(z)), rot1)?;
+            // the shared RK4 step (crate::sea::stepping), the memory states stepped by the same
+            // stages: stage 1 reads z (its part is done before the step: it needs only the
+            // starting z and v), the later stages their zs; each leaves the next stage's zs
+            // (the last, z itself)
+            let rad1 = rad_force(z);
+            let v1 = *v;
             for r in 0..ns {
                 let k = states[r].pole * z[r] + v1[states[r].col];
                 kacc[r] = k;
                 zs[r] = z[r] + k * (0.5 * dt);
             }
-            let q2 = lin(q1, v1, 0.5 * dt);
-            let v2 = lin(v1, a1, 0.5 * dt);
-            let a2 = accel_with(j1, q2, v2, Some(&rad_force(&zs)), Rotation::of(q2[2]))?;
-            for r in 0..ns {
-                let k = states[r].pole * zs[r] + v2[states[r].col];
-                kacc[r] += k * 2.0;
-                zs[r] = z[r] + k * (0.5 * dt);
-            }
-            let q3 = lin(q1, v2, 0.5 * dt);
-            let v3 = lin(v1, a2, 0.5 * dt);
-            let a3 = accel_with(j1, q3, v3, Some(&rad_force(&zs)), Rotation::of(q3[2]))?;
-            for r in 0..ns {
-                let k = states[r].pole * zs[r] + v3[states[r].col];
-                kacc[r] += k * 2.0;
-                zs[r] = z[r] + k * dt;
-            }
-            let q4 = lin(q1, v3, dt);
-            let v4 = lin(v1, a3, dt);
-            let a4 = accel_with(j2, q4, v4, Some(&rad_force(&zs)), Rotation::of(q4[2]))?;
-            for r in 0..ns {
-                let k = states[r].pole * zs[r] + v4[states[r].col];
-                z[r] += (kacc[r] + k) * (dt / 6.0);
-            }
-            for d in 0..3 {
-                q[d] = q1[d] + dt / 6.0 * (v1[d] + 2.0 * v2[d] + 2.0 * v3[d] + v4[d]);
-                v[d] = v1[d] + dt / 6.0 * (a1[d] + 2.0 * a2[d] + 2.0 * a3[d] + a4[d]);
-            }
-            Some(())
+            rk4_step(
+                j,
+                n2,
+                dt,
+                q,
+                v,
+                |i, qs, vs| accel_with(i, *qs, *vs, Some(&rad1), rot1),
+                |stage, i, qs, vs| {
+                    let a = accel_with(i, *qs, *vs, Some(&rad_force(&zs)), Rotation::of(qs[2]))?;
+                    for r in 0..ns {
+                        let k = states[r].pole * zs[r] + vs[states[r].col];
+                        match stage {
+                            1 => {
+                                kacc[r] += k * 2.0;
+                                zs[r] = z[r] + k * (0.5 * dt);
+                            }
+                            2 => {
+                                kacc[r] += k * 2.0;
+                                zs[r] = z[r] + k * dt;
+                            }
+                            _ => z[r] += (kacc[r] + k) * (dt / 6.0),
+                        }
+                    }
+                    Some(a)
+                },
+            )
         };
         // `rot1`: the rotation of the step's starting pitch q[2] (an output sample's tensions
         // have it already)
         let step = |j: usize, q: &mut [f64; 3], v: &mut [f64; 3], rot1: Rotation| -> Option<()> {
-            let j1 = (j + 1) % n2;
-            let j2 = (j + 2) % n2;
-            let (q1, v1) = (*q, *v);
-            let a1 = accel_with(j, q1, v1, None, rot1)?;
-            let lin = |x: [f64; 3], d: [f64; 3], h: f64| {
-                [x[0] + h * d[0], x[1] + h * d[1], x[2] + h * d[2]]
-            };
-            let q2 = lin(q1, v1, 0.5 * dt);
-            let v2 = lin(v1, a1, 0.5 * dt);
-            let a2 = accel(j1, q2, v2)?;
-            let q3 = lin(q1, v2, 0.5 * dt);
-            let v3 = lin(v1, a2, 0.5 * dt);
-            let a3 = accel(j1, q3, v3)?;
-            let q4 = lin(q1, v3, dt);
-            let v4 = lin(v1, a3, dt);
-            let a4 = accel(j2, q4, v4)?;
-            for d in 0..3 {
-                q[d] = q1[d] + dt / 6.0 * (v1[d] + 2.0 * v2[d] + 2.0 * v3[d] + v4[d]);
-                v[d] = v1[d] + dt / 6.0 * (a1[d] + 2.0 * a2[d] + 2.0 * a3[d] + a4[d]);
-            }
-            Some(())
+            rk4_step(
+                j,
+                n2,
+                dt,
+                q,
+                v,
+                |i, qs, vs| accel_with(i, *qs, *vs, None, rot1),
+                |_, i, qs, vs| accel(i, *qs, *vs),
+            )
         };
         let diverged = |t: f64| {
             PlanarError::NoEquilibrium(format!(
@@ -829,7 +815,7 @@ impl PlanarSimulator {
         };
         let mut q = eq.q();
         let mut v = [0.0; 3];
-        let mut j = (n2 - (2 * n_tr) % n2) % n2;
+        let mut j = startup_index(n_tr, n2);
         let mut advance = |j: usize, q: &mut [f64; 3], v: &mut [f64; 3], rot1: Rotation| {
             if ns == 0 {
                 step(j, q, v, rot1)

@@ -37,6 +37,7 @@
 //! | [`restoring`] | the surge equation's restoring force: tendon models, the set-down force table, the static offset |
 //! | [`response`] | the time-domain surge simulator: start-up window, wave forcing on the fine grid, RK4 |
 //! | [`record`] | a record's samples, its statistics and summary, the one-sided PSD |
+//! | [`stepping`] | the RK4 step on the Δt/2 forcing grid and the start-up index, shared by the surge and planar simulators |
 //! | [`phases`] | reading `--phases` files (.npy float64 or one-column CSV) |
 //! | [`gauss`] | Gauss-Legendre rules: moved to [`crate::numeric::quadrature`], this path kept for one release |
 //! | [`bessel`] | J0, J1, Y0, Y1 and the MacCamy-Fuchs coefficient |
@@ -58,6 +59,7 @@ pub mod record;
 pub mod response;
 pub mod restoring;
 pub mod spectrum;
+pub mod stepping;
 pub mod synthesis;
 
 /// The Gauss-Legendre rules under their 0.1 path (`sea::gauss`); kept for one release, then

@@ -20,7 +20,8 @@
 //!
 //! All wave quantities are synthesised once per record by inverse FFT on a grid of Δt/2
 //! (so every RK4 stage falls on a grid point: exact forcing, no interpolation); the equation is
-//! then stepped by the classical fixed-step RK4 with step Δt (the output step). The RK4 error
+//! then stepped by the classical fixed-step RK4 with step Δt (the output step; the step of
+//! [`super::stepping`], shared with the planar model). The RK4 error
 //! falls as Δt⁴ (Δt^4.2 measured from 1 to 0.5 s, Δt^3.5 from 0.5 to 0.1 s, where the drag's r|r|, only once
 //! differentiable, limits it); on the MIT/NREL case (set-down tendons, JONSWAP Hs 6 m, 2.6 m of
 //! surge motion) the surge differs from DOP853 at rtol 1e-12 by at most 7e-7 m at Δt = 0.1 s and
@@ -47,6 +48,7 @@ use super::morison::Hydro;
 use super::record::{empty_summary, Sample, SeaRecord, StatsAcc, Summary};
 use super::restoring::{static_offset, ForceEvaluation, ForceTable, SurgeRestoring};
 use super::spectrum::Spectrum;
+use super::stepping::{rk4_step, startup_index};
 use super::synthesis::{Amplitudes, Components, Grid, Phases, Synthesizer};
 use super::SeaError;
 use crate::model::Platform;
@@ -526,23 +528,21 @@ impl SeaSimulator {
             (self.inertia[j] + self.drift[j] + wind + self.drag(j, v) - c * v - fx) / m
         };
         let (mut x, mut v) = (x0, 0.0);
-        let mut j = (n2 - (2 * n_tr) % n2) % n2;
+        let mut j = startup_index(n_tr, n2);
+        // the shared RK4 step (super::stepping); stage 1's tendon force `fx` is the output
+        // sample's, already evaluated
         let step = |j: usize, x: &mut f64, v: &mut f64, fx: f64| {
-            let j1 = (j + 1) % n2;
-            let j2 = (j + 2) % n2;
-            let (x1, v1) = (*x, *v);
-            let a1 = accel(j, v1, fx);
-            let x2 = x1 + 0.5 * dt * v1;
-            let v2 = v1 + 0.5 * dt * a1;
-            let a2 = accel(j1, v2, force(x2));
-            let x3 = x1 + 0.5 * dt * v2;
-            let v3 = v1 + 0.5 * dt * a2;
-            let a3 = accel(j1, v3, force(x3));
-            let x4 = x1 + dt * v3;
-            let v4 = v1 + dt * a3;
-            let a4 = accel(j2, v4, force(x4));
-            *x = x1 + dt / 6.0 * (v1 + 2.0 * v2 + 2.0 * v3 + v4);
-            *v = v1 + dt / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
+            let (mut q, mut u) = ([*x], [*v]);
+            rk4_step(
+                j,
+                n2,
+                dt,
+                &mut q,
+                &mut u,
+                |i, _, u| Some([accel(i, u[0], fx)]),
+                |_, i, q, u| Some([accel(i, u[0], force(q[0]))]),
+            );
+            (*x, *v) = (q[0], u[0]);
         };
         for _ in 0..n_tr {
             let fx = r.force(x);
