@@ -470,30 +470,63 @@ fn series_bins(
 }
 
 /// Rectangular-window DFT bins k0..k0+3 of sampled x, v and a: samples `first`,
-/// `first + stride`, ... (n of them), direct sums with shared phasors (fixed-size arrays so
-/// that the loop over the four bins vectorises).
+/// `first + stride`, ... (n of them), direct sums with phasor recursions.
+///
+/// Each bin's phasor recursion and accumulators are independent of the other bins', so the
+/// bins are summed two at a time ([`sampled_pair`]): the state of two bins fits in the
+/// registers, that of four does not (it spilled to the stack). Every accumulator sees the same
+/// IEEE operations in the same order as a four-bin loop, so the sums are bit for bit the same.
 fn sampled_bins(xva: [&[f64]; 3], first: usize, stride: usize, n: usize, k0: usize) -> [Vec<C>; 3] {
-    let angle = |b: usize, j: usize| -TAU * ((k0 + b) as f64) * (j as f64) / n as f64;
-    let mut zr = [1.0f64; 4];
-    let mut zi = [0.0f64; 4];
-    let mut rr = [0.0f64; 4];
-    let mut ri = [0.0f64; 4];
-    for b in 0..4 {
+    let lo = sampled_pair(xva, first, stride, n, k0);
+    let hi = sampled_pair(xva, first, stride, n, k0 + 2);
+    let col = |q: usize| {
+        let (re, im) = (2 * q, 2 * q + 1);
+        vec![
+            (lo[re][0], lo[im][0]),
+            (lo[re][1], lo[im][1]),
+            (hi[re][0], hi[im][0]),
+            (hi[re][1], hi[im][1]),
+        ]
+    };
+    [col(0), col(1), col(2)]
+}
+
+/// Rectangular-window DFT sums of bins k and k + 1 of sampled x, v and a (see
+/// [`sampled_bins`]): `[x re, x im, v re, v im, a re, a im][bin]`.
+fn sampled_pair(
+    xva: [&[f64]; 3],
+    first: usize,
+    stride: usize,
+    n: usize,
+    k: usize,
+) -> [[f64; 2]; 6] {
+    let angle = |b: usize, j: usize| -TAU * ((k + b) as f64) * (j as f64) / n as f64;
+    let mut zr = [1.0f64; 2];
+    let mut zi = [0.0f64; 2];
+    let mut rr = [0.0f64; 2];
+    let mut ri = [0.0f64; 2];
+    for b in 0..2 {
         (ri[b], rr[b]) = angle(b, 1).sin_cos();
     }
-    let mut acc = [[0.0f64; 4]; 6];
-    let (xs, vs, as_) = (xva[0], xva[1], xva[2]);
+    debug_assert!(xva.iter().all(|s| first + (n - 1) * stride < s.len()));
+    let mut acc = [[0.0f64; 2]; 6];
     let mut j = 0;
     while j < n {
         // Blocks of 4096 samples; the phasors are re-derived exactly at each block start so
         // that the recursion's rounding cannot accumulate.
         let end = (j + 4096).min(n);
-        for b in 0..4 {
+        for b in 0..2 {
             (zi[b], zr[b]) = angle(b, j).sin_cos();
         }
-        for idx in (first + j * stride..).step_by(stride).take(end - j) {
-            let (x, v, a) = (xs[idx], vs[idx], as_[idx]);
-            for b in 0..4 {
+        let at = first + j * stride;
+        let samples = xva[0][at..]
+            .iter()
+            .step_by(stride)
+            .zip(xva[1][at..].iter().step_by(stride))
+            .zip(xva[2][at..].iter().step_by(stride))
+            .take(end - j);
+        for ((&x, &v), &a) in samples {
+            for b in 0..2 {
                 acc[0][b] += x * zr[b];
                 acc[1][b] += x * zi[b];
                 acc[2][b] += v * zr[b];
@@ -507,8 +540,7 @@ fn sampled_bins(xva: [&[f64]; 3], first: usize, stride: usize, n: usize, k0: usi
         }
         j = end;
     }
-    let col = |q: usize| (0..4).map(|b| (acc[2 * q][b], acc[2 * q + 1][b])).collect();
-    [col(0), col(1), col(2)]
+    acc
 }
 
 /// A peak reading: frequency [rad/s] and amplitude [m, m/s or m/s²].
@@ -1001,6 +1033,91 @@ impl Context<'_> {
             settings,
             best,
             outcomes,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The four-bin loop the two-bin passes replaced (the search's readings before issue 23).
+    fn reference_bins(
+        xva: [&[f64]; 3],
+        first: usize,
+        stride: usize,
+        n: usize,
+        k0: usize,
+    ) -> [Vec<C>; 3] {
+        let angle = |b: usize, j: usize| -TAU * ((k0 + b) as f64) * (j as f64) / n as f64;
+        let mut zr = [1.0f64; 4];
+        let mut zi = [0.0f64; 4];
+        let mut rr = [0.0f64; 4];
+        let mut ri = [0.0f64; 4];
+        for b in 0..4 {
+            (ri[b], rr[b]) = angle(b, 1).sin_cos();
+        }
+        let mut acc = [[0.0f64; 4]; 6];
+        let (xs, vs, as_) = (xva[0], xva[1], xva[2]);
+        let mut j = 0;
+        while j < n {
+            let end = (j + 4096).min(n);
+            for b in 0..4 {
+                (zi[b], zr[b]) = angle(b, j).sin_cos();
+            }
+            for idx in (first + j * stride..).step_by(stride).take(end - j) {
+                let (x, v, a) = (xs[idx], vs[idx], as_[idx]);
+                for b in 0..4 {
+                    acc[0][b] += x * zr[b];
+                    acc[1][b] += x * zi[b];
+                    acc[2][b] += v * zr[b];
+                    acc[3][b] += v * zi[b];
+                    acc[4][b] += a * zr[b];
+                    acc[5][b] += a * zi[b];
+                    let r = zr[b] * rr[b] - zi[b] * ri[b];
+                    zi[b] = zr[b] * ri[b] + zi[b] * rr[b];
+                    zr[b] = r;
+                }
+            }
+            j = end;
+        }
+        let col = |q: usize| (0..4).map(|b| (acc[2 * q][b], acc[2 * q + 1][b])).collect();
+        [col(0), col(1), col(2)]
+    }
+
+    #[test]
+    fn sampled_bins_are_bit_identical_to_the_four_bin_loop() {
+        let len = 30_000;
+        let series = |w: f64, p: f64| -> Vec<f64> {
+            (0..len)
+                .map(|i| (w * i as f64 * 0.01 + p).sin() + 0.3 * (3.1 * w * i as f64 * 0.01).cos())
+                .collect()
+        };
+        let (x, v, a) = (series(1.07, 0.1), series(1.3, 0.7), series(2.0, -0.4));
+        for (first, stride, n, k0) in [
+            (0, 1, 20_001, 30),
+            (5_000, 1, 9_000, 3),
+            (100, 5, 5_001, 17),
+            (0, 10, 2_991, 0),
+            (2_000, 2, 4_096, 8),
+            (7, 3, 4_097, 40),
+        ] {
+            let got = sampled_bins([&x, &v, &a], first, stride, n, k0);
+            let want = reference_bins([&x, &v, &a], first, stride, n, k0);
+            for q in 0..3 {
+                for (g, w) in got[q].iter().zip(&want[q]) {
+                    assert_eq!(
+                        g.0.to_bits(),
+                        w.0.to_bits(),
+                        "{first} {stride} {n} {k0} {q}"
+                    );
+                    assert_eq!(
+                        g.1.to_bits(),
+                        w.1.to_bits(),
+                        "{first} {stride} {n} {k0} {q}"
+                    );
+                }
+            }
         }
     }
 }
