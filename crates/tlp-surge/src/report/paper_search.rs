@@ -447,11 +447,15 @@ fn series_bins(
 ) -> [Vec<C>; 3] {
     let d = TAU / (n as f64 * ds);
     let mut out: [Vec<C>; 3] = Default::default();
+    // e^{i ω start} of each tone, the same for every bin.
+    let starts: Vec<C> = tones
+        .iter()
+        .map(|(w, _)| ((w * start).cos(), (w * start).sin()))
+        .collect();
     for k in k0..=k1 {
         let wk = k as f64 * d;
         let mut acc = [(0.0, 0.0); 3];
-        for (w, c) in tones {
-            let e = ((w * start).cos(), (w * start).sin());
+        for ((w, c), &e) in tones.iter().zip(&starts) {
             let gp = cmul(e, geometric(w - wk, n, ds));
             let gm = cmul((e.0, -e.1), geometric(-w - wk, n, ds));
             for q in 0..3 {
@@ -508,7 +512,6 @@ fn sampled_pair(
     for b in 0..2 {
         (ri[b], rr[b]) = angle(b, 1).sin_cos();
     }
-    debug_assert!(xva.iter().all(|s| first + (n - 1) * stride < s.len()));
     let mut acc = [[0.0f64; 2]; 6];
     let mut j = 0;
     while j < n {
@@ -518,14 +521,19 @@ fn sampled_pair(
         for b in 0..2 {
             (zi[b], zr[b]) = angle(b, j).sin_cos();
         }
+        // The block's samples as three slices of one length, indexed below that length, so
+        // that the loop carries no bounds checks.
         let at = first + j * stride;
-        let samples = xva[0][at..]
-            .iter()
-            .step_by(stride)
-            .zip(xva[1][at..].iter().step_by(stride))
-            .zip(xva[2][at..].iter().step_by(stride))
-            .take(end - j);
-        for ((&x, &v), &a) in samples {
+        let span = (end - j - 1) * stride + 1;
+        let (xs, vs, as_) = (
+            &xva[0][at..at + span],
+            &xva[1][at..at + span],
+            &xva[2][at..at + span],
+        );
+        let mut i = 0;
+        while i < span {
+            let (x, v, a) = (xs[i], vs[i], as_[i]);
+            i += stride;
             for b in 0..2 {
                 acc[0][b] += x * zr[b];
                 acc[1][b] += x * zi[b];
