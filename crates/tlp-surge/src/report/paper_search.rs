@@ -473,82 +473,122 @@ fn series_bins(
     out
 }
 
-/// Rectangular-window DFT bins k0..k0+3 of sampled x, v and a: samples `first`,
-/// `first + stride`, ... (n of them), direct sums with phasor recursions.
-///
-/// Each bin's phasor recursion and accumulators are independent of the other bins', so the
-/// bins are summed two at a time ([`sampled_pair`]): the state of two bins fits in the
-/// registers, that of four does not (it spilled to the stack). Every accumulator sees the same
-/// IEEE operations in the same order as a four-bin loop, so the sums are bit for bit the same.
-fn sampled_bins(xva: [&[f64]; 3], first: usize, stride: usize, n: usize, k0: usize) -> [Vec<C>; 3] {
-    let lo = sampled_pair(xva, first, stride, n, k0);
-    let hi = sampled_pair(xva, first, stride, n, k0 + 2);
-    let col = |q: usize| {
-        let (re, im) = (2 * q, 2 * q + 1);
-        vec![
-            (lo[re][0], lo[im][0]),
-            (lo[re][1], lo[im][1]),
-            (hi[re][0], hi[im][0]),
-            (hi[re][1], hi[im][1]),
-        ]
-    };
-    [col(0), col(1), col(2)]
-}
+/// Samples per block of the sampled DFT sums: the phasors are re-derived exactly (sin_cos) at
+/// each block start so that the recursion's rounding cannot accumulate.
+const BLOCK: usize = 4096;
 
-/// Rectangular-window DFT sums of bins k and k + 1 of sampled x, v and a (see
-/// [`sampled_bins`]): `[x re, x im, v re, v im, a re, a im][bin]`.
-fn sampled_pair(
-    xva: [&[f64]; 3],
+/// One reading of a Heun run: x, v and a at samples `first`, `first + stride`, ..., their
+/// rectangular-window DFT bins k0..k0+3.
+struct Job<'a> {
+    xva: [&'a [f64]; 3],
     first: usize,
     stride: usize,
-    n: usize,
-    k: usize,
-) -> [[f64; 2]; 6] {
-    let angle = |b: usize, j: usize| -TAU * ((k + b) as f64) * (j as f64) / n as f64;
-    let mut zr = [1.0f64; 2];
-    let mut zi = [0.0f64; 2];
-    let mut rr = [0.0f64; 2];
-    let mut ri = [0.0f64; 2];
-    for b in 0..2 {
-        (ri[b], rr[b]) = angle(b, 1).sin_cos();
-    }
-    let mut acc = [[0.0f64; 2]; 6];
-    let mut j = 0;
-    while j < n {
-        // Blocks of 4096 samples; the phasors are re-derived exactly at each block start so
-        // that the recursion's rounding cannot accumulate.
-        let end = (j + 4096).min(n);
-        for b in 0..2 {
-            (zi[b], zr[b]) = angle(b, j).sin_cos();
+    k0: usize,
+}
+
+/// Rectangular-window DFT bins k0..k0+3 of each job's n samples (`[x, v, a][bin]`), direct
+/// sums with phasors from a recursion.
+///
+/// The phasors of bin k at sample j depend on (n, k, j) only, so jobs with the same k0 share
+/// one recursion: per block its phasors are written to a buffer once, then every job of that
+/// k0 adds its samples times the buffered phasors. Each accumulator sees the same IEEE
+/// operations in the same order as a loop doing one job alone (a unit test compares bit for
+/// bit); the accumulation runs two bins at a time so that its state stays in registers.
+fn sampled_bins(jobs: &[Job<'_>], n: usize) -> Vec<[Vec<C>; 3]> {
+    let mut acc = vec![[[0.0f64; 4]; 6]; jobs.len()];
+    let mut k0s: Vec<usize> = jobs.iter().map(|j| j.k0).collect();
+    k0s.sort_unstable();
+    k0s.dedup();
+    let mut phasors = vec![[0.0f64; 8]; BLOCK.min(n)];
+    for k0 in k0s {
+        let members: Vec<usize> = (0..jobs.len()).filter(|&i| jobs[i].k0 == k0).collect();
+        let angle = |b: usize, j: usize| -TAU * ((k0 + b) as f64) * (j as f64) / n as f64;
+        let mut zr = [1.0f64; 4];
+        let mut zi = [0.0f64; 4];
+        let mut rr = [0.0f64; 4];
+        let mut ri = [0.0f64; 4];
+        for b in 0..4 {
+            (ri[b], rr[b]) = angle(b, 1).sin_cos();
         }
-        // The block's samples as three slices of one length, indexed below that length, so
-        // that the loop carries no bounds checks.
-        let at = first + j * stride;
-        let span = (end - j - 1) * stride + 1;
-        let (xs, vs, as_) = (
-            &xva[0][at..at + span],
-            &xva[1][at..at + span],
-            &xva[2][at..at + span],
-        );
+        let mut j = 0;
+        while j < n {
+            let end = (j + BLOCK).min(n);
+            for b in 0..4 {
+                (zi[b], zr[b]) = angle(b, j).sin_cos();
+            }
+            // [re of bins 0..4, im of bins 0..4] at each sample of the block.
+            let block = &mut phasors[..end - j];
+            for z in block.iter_mut() {
+                for b in 0..4 {
+                    z[b] = zr[b];
+                    z[4 + b] = zi[b];
+                    let r = zr[b] * rr[b] - zi[b] * ri[b];
+                    zi[b] = zr[b] * ri[b] + zi[b] * rr[b];
+                    zr[b] = r;
+                }
+            }
+            for &i in &members {
+                let job = &jobs[i];
+                accumulate(
+                    &mut acc[i],
+                    job.xva,
+                    job.first + j * job.stride,
+                    job.stride,
+                    block,
+                );
+            }
+            j = end;
+        }
+    }
+    acc.iter()
+        .map(|a| {
+            let col = |q: usize| (0..4).map(|b| (a[2 * q][b], a[2 * q + 1][b])).collect();
+            [col(0), col(1), col(2)]
+        })
+        .collect()
+}
+
+/// Adds samples `at`, `at + stride`, ... (one per phasor) of x, v and a times the phasors to
+/// `acc` (`[x re, x im, v re, v im, a re, a im][bin]`), two bins at a time.
+fn accumulate(
+    acc: &mut [[f64; 4]; 6],
+    xva: [&[f64]; 3],
+    at: usize,
+    stride: usize,
+    phasors: &[[f64; 8]],
+) {
+    // The block's samples as three slices of one length, indexed below that length, so that
+    // the loop carries no bounds checks on them.
+    let span = (phasors.len() - 1) * stride + 1;
+    let (xs, vs, as_) = (
+        &xva[0][at..at + span],
+        &xva[1][at..at + span],
+        &xva[2][at..at + span],
+    );
+    for pair in [0, 2] {
+        let mut s = [[0.0f64; 2]; 6];
+        for (q, sq) in s.iter_mut().enumerate() {
+            *sq = [acc[q][pair], acc[q][pair + 1]];
+        }
         let mut i = 0;
-        while i < span {
+        for z in phasors {
             let (x, v, a) = (xs[i], vs[i], as_[i]);
             i += stride;
             for b in 0..2 {
-                acc[0][b] += x * zr[b];
-                acc[1][b] += x * zi[b];
-                acc[2][b] += v * zr[b];
-                acc[3][b] += v * zi[b];
-                acc[4][b] += a * zr[b];
-                acc[5][b] += a * zi[b];
-                let r = zr[b] * rr[b] - zi[b] * ri[b];
-                zi[b] = zr[b] * ri[b] + zi[b] * rr[b];
-                zr[b] = r;
+                let (zr, zi) = (z[pair + b], z[4 + pair + b]);
+                s[0][b] += x * zr;
+                s[1][b] += x * zi;
+                s[2][b] += v * zr;
+                s[3][b] += v * zi;
+                s[4][b] += a * zr;
+                s[5][b] += a * zi;
             }
         }
-        j = end;
+        for (q, sq) in s.iter().enumerate() {
+            acc[q][pair] = sq[0];
+            acc[q][pair + 1] = sq[1];
+        }
     }
-    acc
 }
 
 /// A peak reading: frequency [rad/s] and amplitude [m, m/s or m/s²].
@@ -613,25 +653,84 @@ fn read_series(tones: &[(f64, [C; 3])], peaks: &[f64], start: f64, ds: f64, n: u
     out
 }
 
-fn read_sampled(
-    xva: [&[f64]; 3],
-    h: f64,
-    peaks: &[f64],
-    start: f64,
+/// The Heun readings of one setting's (start, sampling, record): the free and the forced run
+/// of one step.
+struct HeunReading {
+    dt: f64,
+    free: Readings,
+    forced: Readings,
+}
+
+/// The free and forced runs of equal step, in the order of `free_runs`, whose step divides
+/// `ds`.
+fn run_pairs<'a>(
+    free_runs: &'a [HeunRun],
+    forced_runs: &'a [HeunRun],
+    ds: f64,
+) -> impl Iterator<Item = (&'a HeunRun, &'a HeunRun)> {
+    free_runs.iter().filter_map(move |fr| {
+        let pr = forced_runs.iter().find(|r| (r.dt - fr.dt).abs() < 1e-12)?;
+        is_multiple(ds, fr.dt).then_some((fr, pr))
+    })
+}
+
+/// The Heun readings of every start (index of [`STARTS`]) under one sampling `ds` and record
+/// of `n` samples, in the order of [`run_pairs`]: the free run at its zero-crossing frequency,
+/// the forced run at its perturbed tone and at the excitation `omega`. All of them read in one
+/// [`sampled_bins`] call, so that readings of equal bins share their phasors.
+fn heun_readings(
+    free_runs: &[HeunRun],
+    forced_runs: &[HeunRun],
+    omega: f64,
     ds: f64,
     n: usize,
-) -> Readings {
+) -> Vec<Vec<HeunReading>> {
     let d = TAU / (n as f64 * ds);
-    let first = (start / h).round() as usize;
-    let stride = (ds / h).round() as usize;
-    let mut out: Readings = Default::default();
-    for (p, &f) in peaks.iter().enumerate() {
-        let k0 = first_bin(f, d);
-        let bins = sampled_bins(xva, first, stride, n, k0);
-        let r = largest(&bins, k0, n, ds);
-        for w in 0..2 {
-            out[w][p] = r[w];
+    let mut jobs = Vec::new();
+    // (start index, step, first job: free, forced perturbed, forced excitation).
+    let mut slots = Vec::new();
+    for (si, &start) in STARTS.iter().enumerate() {
+        for (fr, pr) in run_pairs(free_runs, forced_runs, ds) {
+            let first = (start / fr.dt).round() as usize;
+            let stride = (ds / fr.dt).round() as usize;
+            let f = crossing_frequency(&fr.x, first, stride, n, ds);
+            slots.push((si, fr.dt, jobs.len()));
+            jobs.push(Job {
+                xva: [&fr.x, &fr.v, &fr.a],
+                first,
+                stride,
+                k0: first_bin(f, d),
+            });
+            let first = (start / pr.dt).round() as usize;
+            let stride = (ds / pr.dt).round() as usize;
+            for f in [pr.frequency, omega] {
+                jobs.push(Job {
+                    xva: [&pr.x, &pr.v, &pr.a],
+                    first,
+                    stride,
+                    k0: first_bin(f, d),
+                });
+            }
         }
+    }
+    let bins = sampled_bins(&jobs, n);
+    let reading = |peaks: std::ops::Range<usize>| -> Readings {
+        let mut out: Readings = Default::default();
+        for (p, i) in peaks.enumerate() {
+            let r = largest(&bins[i], jobs[i].k0, n, ds);
+            for w in 0..2 {
+                out[w][p] = r[w];
+            }
+        }
+        out
+    };
+    let mut out: Vec<Vec<HeunReading>> = STARTS.iter().map(|_| Vec::new()).collect();
+    for (si, dt, i) in slots {
+        out[si].push(HeunReading {
+            dt,
+            free: reading(i..i + 1),
+            forced: reading(i + 1..i + 3),
+        });
     }
     out
 }
@@ -834,13 +933,49 @@ pub fn search() -> Result<SearchResults, Error> {
             None => diverged.push((h, "forced")),
         }
     }
+    // The Heun readings of every setting, by (sampling, record); items dealt to the workers
+    // in turn and stored by index, so the outcome does not depend on the number of threads.
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .max(1);
+    let items: Vec<(f64, usize)> = SAMPLING
+        .iter()
+        .flat_map(|&ds| {
+            records
+                .iter()
+                .map(move |&r| (ds, (r / ds).round() as usize + 1))
+        })
+        .collect();
+    let mut heun: Vec<Vec<Vec<HeunReading>>> = items.iter().map(|_| Vec::new()).collect();
+    let done: Vec<Vec<(usize, Vec<Vec<HeunReading>>)>> = std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..threads)
+            .map(|t| {
+                let (items, free_runs, forced_runs) = (&items, &free_runs, &forced_runs);
+                scope.spawn(move || {
+                    (t..items.len())
+                        .step_by(threads)
+                        .map(|i| {
+                            let (ds, n) = items[i];
+                            (i, heun_readings(free_runs, forced_runs, w, ds, n))
+                        })
+                        .collect()
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| h.join().expect("search worker panicked"))
+            .collect()
+    });
+    for (i, r) in done.into_iter().flatten() {
+        heun[i] = r;
+    }
     let ctx = Context {
+        heun: &heun,
         records: &records,
         targets: targets(),
         t_free: &t_free,
         t_forced: &t_forced,
-        free_runs: &free_runs,
-        forced_runs: &forced_runs,
         alpha_free: hpm_free.alpha(),
         alpha_forced: hpm_forced.alpha(),
         wn: free_case.wn(),
@@ -849,15 +984,15 @@ pub fn search() -> Result<SearchResults, Error> {
     };
     // One worker per record start (at most the available cores); merged in start order, so the
     // outcome does not depend on the number of threads.
-    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     let mut parts: Vec<Partial> = Vec::with_capacity(STARTS.len());
-    for chunk in STARTS.chunks(threads.max(1)) {
+    let indices: Vec<usize> = (0..STARTS.len()).collect();
+    for chunk in indices.chunks(threads) {
         let done: Vec<Partial> = std::thread::scope(|scope| {
             let handles: Vec<_> = chunk
                 .iter()
-                .map(|&start| {
+                .map(|&si| {
                     let ctx = &ctx;
-                    scope.spawn(move || ctx.run(start))
+                    scope.spawn(move || ctx.run(si))
                 })
                 .collect();
             handles
@@ -909,8 +1044,8 @@ struct Context<'a> {
     targets: Vec<Target>,
     t_free: &'a [Vec<(f64, [C; 3])>; 2],
     t_forced: &'a [Vec<(f64, [C; 3])>; 2],
-    free_runs: &'a [HeunRun],
-    forced_runs: &'a [HeunRun],
+    /// Heun readings by (sampling, record) index, then start index (see [`heun_readings`]).
+    heun: &'a [Vec<Vec<HeunReading>>],
     alpha_free: f64,
     alpha_forced: f64,
     wn: f64,
@@ -927,7 +1062,8 @@ struct Partial {
 
 impl Context<'_> {
     /// Every setting with this record start.
-    fn run(&self, start: f64) -> Partial {
+    fn run(&self, si: usize) -> Partial {
+        let start = STARTS[si];
         let targets = &self.targets;
         let w = self.omega;
         let mut best: Vec<ScoredSetting> = Vec::new();
@@ -935,8 +1071,8 @@ impl Context<'_> {
         let mut settings = 0usize;
         let free_band = |f: f64| [f];
         let forced_bands = |f: f64| [f, w];
-        for &ds in &SAMPLING {
-            for &record in self.records {
+        for (di, &ds) in SAMPLING.iter().enumerate() {
+            for (ri, &record) in self.records.iter().enumerate() {
                 let n = (record / ds).round() as usize + 1;
                 let resolution = TAU / (n as f64 * ds);
                 let hpm_f = read_series(&self.t_free[0], &free_band(self.alpha_free), start, ds, n);
@@ -955,30 +1091,9 @@ impl Context<'_> {
                     ds,
                     n,
                 );
-                for fr in self.free_runs {
-                    let Some(pr) = self
-                        .forced_runs
-                        .iter()
-                        .find(|r| (r.dt - fr.dt).abs() < 1e-12)
-                    else {
-                        continue;
-                    };
-                    if !is_multiple(ds, fr.dt) {
-                        continue;
-                    }
-                    let first = (start / fr.dt).round() as usize;
-                    let stride = (ds / fr.dt).round() as usize;
-                    let f = crossing_frequency(&fr.x, first, stride, n, ds);
-                    let heun_f =
-                        read_sampled([&fr.x, &fr.v, &fr.a], fr.dt, &free_band(f), start, ds, n);
-                    let heun_p = read_sampled(
-                        [&pr.x, &pr.v, &pr.a],
-                        pr.dt,
-                        &forced_bands(pr.frequency),
-                        start,
-                        ds,
-                        n,
-                    );
+                let heun = &self.heun[di * self.records.len() + ri][si];
+                for h in heun {
+                    let (heun_f, heun_p) = (&h.free, &h.forced);
                     for (wi, window) in [Window::Rectangular, Window::Hann].into_iter().enumerate()
                     {
                         for derivatives in [Derivatives::FromDisplacement, Derivatives::OwnSpectrum]
@@ -995,7 +1110,7 @@ impl Context<'_> {
                                 sampling: ds,
                                 samples: n,
                                 resolution,
-                                heun_dt: fr.dt,
+                                heun_dt: h.dt,
                                 window,
                                 derivatives,
                             };
@@ -1049,7 +1164,7 @@ impl Context<'_> {
 mod tests {
     use super::*;
 
-    /// The four-bin loop the two-bin passes replaced (the search's readings before issue 23).
+    /// The four-bin loop of one reading alone (the search's readings before issue 23).
     fn reference_bins(
         xva: [&[f64]; 3],
         first: usize,
@@ -1094,7 +1209,7 @@ mod tests {
     }
 
     #[test]
-    fn sampled_bins_are_bit_identical_to_the_four_bin_loop() {
+    fn shared_phasor_bins_are_bit_identical_to_one_reading_alone() {
         let len = 30_000;
         let series = |w: f64, p: f64| -> Vec<f64> {
             (0..len)
@@ -1102,28 +1217,40 @@ mod tests {
                 .collect()
         };
         let (x, v, a) = (series(1.07, 0.1), series(1.3, 0.7), series(2.0, -0.4));
-        for (first, stride, n, k0) in [
-            (0, 1, 20_001, 30),
-            (5_000, 1, 9_000, 3),
-            (100, 5, 5_001, 17),
-            (0, 10, 2_991, 0),
-            (2_000, 2, 4_096, 8),
-            (7, 3, 4_097, 40),
+        let (x2, v2, a2) = (series(0.9, 0.2), series(1.1, 0.3), series(2.2, 0.4));
+        // (n, [(first, stride, k0)]): blocks of exactly BLOCK, one more, shorter; k0 shared
+        // between jobs on the same and on other series, and not.
+        for (n, specs) in [
+            (
+                20_001,
+                vec![(0, 1, 30), (5_000, 1, 30), (100, 1, 31), (7, 1, 0)],
+            ),
+            (4_096, vec![(2_000, 2, 8), (0, 5, 8), (3, 3, 9)]),
+            (4_097, vec![(7, 3, 40), (0, 7, 40)]),
+            (2_991, vec![(0, 10, 0), (50, 9, 17), (1, 1, 17)]),
         ] {
-            let got = sampled_bins([&x, &v, &a], first, stride, n, k0);
-            let want = reference_bins([&x, &v, &a], first, stride, n, k0);
-            for q in 0..3 {
-                for (g, w) in got[q].iter().zip(&want[q]) {
-                    assert_eq!(
-                        g.0.to_bits(),
-                        w.0.to_bits(),
-                        "{first} {stride} {n} {k0} {q}"
-                    );
-                    assert_eq!(
-                        g.1.to_bits(),
-                        w.1.to_bits(),
-                        "{first} {stride} {n} {k0} {q}"
-                    );
+            let jobs: Vec<Job<'_>> = specs
+                .iter()
+                .enumerate()
+                .map(|(i, &(first, stride, k0))| Job {
+                    xva: if i % 2 == 0 {
+                        [&x, &v, &a]
+                    } else {
+                        [&x2, &v2, &a2]
+                    },
+                    first,
+                    stride,
+                    k0,
+                })
+                .collect();
+            let got = sampled_bins(&jobs, n);
+            for (job, got) in jobs.iter().zip(&got) {
+                let want = reference_bins(job.xva, job.first, job.stride, n, job.k0);
+                for q in 0..3 {
+                    for (g, w) in got[q].iter().zip(&want[q]) {
+                        assert_eq!(g.0.to_bits(), w.0.to_bits(), "{n} {} {q}", job.first);
+                        assert_eq!(g.1.to_bits(), w.1.to_bits(), "{n} {} {q}", job.first);
+                    }
                 }
             }
         }
