@@ -135,6 +135,20 @@ fn paper_writes_a_complete_deterministic_report() {
     assert!(md.contains("## Findings") && md.contains("Table 1"));
 
     let text = std::fs::read_to_string(dir.join("results.json")).unwrap();
+    // Issue 23 item 5: the speed-ups of the reading search must leave the report unchanged, so
+    // results.json (every number at full precision) is pinned byte for byte: length and
+    // FNV-1a 64 of the file as written before them. The numbers go through libm's sin and
+    // cos, so the pin holds for the platform it was taken on (x86-64 Linux, glibc).
+    if cfg!(all(target_arch = "x86_64", target_os = "linux")) {
+        let fnv = text.bytes().fold(0xcbf2_9ce4_8422_2325_u64, |h, b| {
+            (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+        });
+        assert_eq!(
+            (text.len(), fnv),
+            (227_126, 0xa42a_a021_b69f_53c0),
+            "results.json changed"
+        );
+    }
     let v: Value = serde_json::from_str(&text).unwrap();
     for key in [
         "table1",
