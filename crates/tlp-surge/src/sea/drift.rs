@@ -51,21 +51,7 @@ impl DriftTable {
                 coefficients: spec.coefficient_n_m2.len(),
             });
         }
-        for (i, &w) in spec.omega_rad_s.iter().enumerate() {
-            if !(w.is_finite() && w >= 0.0) {
-                return Err(
-                    InvalidParameter::new("omega_rad_s", w, "finite numbers >= 0 rad/s").into(),
-                );
-            }
-            if i > 0 && w <= spec.omega_rad_s[i - 1] {
-                return Err(InvalidParameter::new(
-                    "omega_rad_s",
-                    w,
-                    "strictly increasing (each entry above the one before it)",
-                )
-                .into());
-            }
-        }
+        super::synthesis::check_frequencies("omega_rad_s", &spec.omega_rad_s)?;
         if let Some(c) = spec.coefficient_n_m2.iter().find(|c| !c.is_finite()) {
             return Err(
                 InvalidParameter::new("coefficient_n_m2", *c, "finite numbers N/m²").into(),

@@ -462,12 +462,22 @@ impl SeaCase {
         model: TendonModel,
         edit: impl FnOnce(&mut SeaSettings),
     ) -> Result<SeaState, SeaError> {
+        let (sea, _, transient) = self.resolve(model, edit)?;
+        SeaSimulator::check(&self.platform, &self.env, &sea, transient)?;
+        Ok(sea)
+    }
+
+    /// The sea state, tendons and start-up window of the case's settings changed by `edit`.
+    fn resolve(
+        &self,
+        model: TendonModel,
+        edit: impl FnOnce(&mut SeaSettings),
+    ) -> Result<(SeaState, crate::model::Tendons, Transient), SeaError> {
         let mut s = self.settings.clone();
         edit(&mut s);
         let sea = s.sea_state()?;
-        self.platform.tendons(model)?;
-        SeaSimulator::check(&self.platform, &self.env, &sea, s.transient)?;
-        Ok(sea)
+        let tendons = self.platform.tendons(model)?;
+        Ok((sea, tendons, s.transient))
     }
 
     /// A simulator for tendon model `model`, with the case's settings changed by `edit`.
@@ -479,16 +489,13 @@ impl SeaCase {
         model: TendonModel,
         edit: impl FnOnce(&mut SeaSettings),
     ) -> Result<SeaSimulator, SeaError> {
-        let mut s = self.settings.clone();
-        edit(&mut s);
-        let sea = s.sea_state()?;
-        let tendons = self.platform.tendons(model)?;
+        let (sea, tendons, transient) = self.resolve(model, edit)?;
         SeaSimulator::new(
             &self.platform,
             SurgeRestoring::Tendons(tendons),
             self.env.clone(),
             sea,
-            s.transient,
+            transient,
         )
     }
 }

@@ -272,19 +272,7 @@ impl Components {
                 values: density.len(),
             });
         }
-        for (i, &w) in omega.iter().enumerate() {
-            if !(w.is_finite() && w >= 0.0) {
-                return Err(InvalidParameter::new("omega", w, "finite numbers >= 0 rad/s").into());
-            }
-            if i > 0 && w <= omega[i - 1] {
-                return Err(InvalidParameter::new(
-                    "omega",
-                    w,
-                    "strictly increasing (each entry above the one before it)",
-                )
-                .into());
-            }
-        }
+        check_frequencies("omega", omega)?;
         if let Some(v) = density.iter().find(|v| !(v.is_finite() && **v >= 0.0)) {
             return Err(InvalidParameter::new("density", *v, "finite numbers >= 0").into());
         }
@@ -463,6 +451,8 @@ pub struct Synthesizer {
     plan: Arc<dyn ComplexToReal<f64>>,
     spectrum: Vec<Complex64>,
     scratch: Vec<Complex64>,
+    /// The phasors of [`Synthesizer::transfer`]'s components (reused).
+    phasors: Vec<Complex64>,
 }
 
 impl std::fmt::Debug for Synthesizer {
@@ -484,6 +474,7 @@ impl Synthesizer {
             plan,
             spectrum,
             scratch,
+            phasors: Vec::new(),
         }
     }
     /// The grid.
@@ -502,9 +493,7 @@ impl Synthesizer {
 
     /// The phasors A_k e^{iφ_k} of the components, as [`Synthesizer::transfer`] forms them.
     pub fn phasors(c: &Components) -> Vec<Complex64> {
-        (0..c.len())
-            .map(|i| Complex64::from_polar(c.amplitudes[i], c.phases[i]))
-            .collect()
+        phasor_iter(c).collect()
     }
 
     /// [`Synthesizer::transfer`] for transfer values `h[i]` and phasors `z` of
@@ -540,16 +529,25 @@ impl Synthesizer {
         let n = self.grid.len();
         assert_eq!(out.len(), n, "output length must be the grid's N");
         assert!(c.len() <= n / 2, "more components than N/2");
-        let z = Self::phasors(c);
+        self.phasors.clear();
+        self.phasors.extend(phasor_iter(c));
         synthesise(
             self.plan.as_ref(),
-            &z,
+            &self.phasors,
             |i| h(i, c.omega(i)),
             &mut self.spectrum,
             &mut self.scratch,
             out,
         );
     }
+}
+
+/// A_k e^{iφ_k} of every component, in order.
+fn phasor_iter(c: &Components) -> impl Iterator<Item = Complex64> + '_ {
+    c.amplitudes
+        .iter()
+        .zip(&c.phases)
+        .map(|(&a, &p)| Complex64::from_polar(a, p))
 }
 
 /// The one inverse-FFT evaluation of a component sum, shared by [`Synthesizer`] and the planar
@@ -585,4 +583,26 @@ pub fn synthesise(
     }
     plan.process_with_scratch(spectrum, out, scratch)
         .expect("buffer lengths come from the plan");
+}
+
+/// The frequency column of a table ([`Components::from_table`], the `[drift]` table): finite,
+/// >= 0 rad/s and strictly increasing.
+///
+/// # Errors
+/// [`SeaError::Invalid`] naming `name` and the first entry that is not.
+pub(super) fn check_frequencies(name: &'static str, omega: &[f64]) -> Result<(), SeaError> {
+    for (i, &w) in omega.iter().enumerate() {
+        if !(w.is_finite() && w >= 0.0) {
+            return Err(InvalidParameter::new(name, w, "finite numbers >= 0 rad/s").into());
+        }
+        if i > 0 && w <= omega[i - 1] {
+            return Err(InvalidParameter::new(
+                name,
+                w,
+                "strictly increasing (each entry above the one before it)",
+            )
+            .into());
+        }
+    }
+    Ok(())
 }
