@@ -1508,12 +1508,29 @@ pub fn merged_tasks(
 pub struct SeaTensionSource {
     case: crate::sea::SeaCase,
     model: crate::model::TendonModel,
+    stepping: crate::sea::stepping::Stepping,
 }
 
 impl SeaTensionSource {
-    /// A source for a validated sea case and tendon model.
+    /// A source for a validated sea case and tendon model, stepping its records by
+    /// [`crate::sea::stepping::Stepping::DoubleStep`] (see [`SeaTensionSource::with_stepping`]).
     pub fn new(case: crate::sea::SeaCase, model: crate::model::TendonModel) -> Self {
-        Self { case, model }
+        Self {
+            case,
+            model,
+            stepping: crate::sea::stepping::Stepping::DoubleStep,
+        }
+    }
+
+    /// The source stepping its records as `stepping` says.
+    pub fn with_stepping(mut self, stepping: crate::sea::stepping::Stepping) -> Self {
+        self.stepping = stepping;
+        self
+    }
+
+    /// The records' stepping.
+    pub fn stepping(&self) -> crate::sea::stepping::Stepping {
+        self.stepping
     }
 
     /// The validated sea case the records are simulated from.
@@ -1532,8 +1549,7 @@ struct SeaSim(crate::sea::SeaSimulator);
 impl TensionSimulator for SeaSim {
     fn stream(&mut self, seed: u64, sink: &mut dyn FnMut(f64)) -> Result<(), String> {
         self.0
-            .stream(&crate::sea::Phases::Seed(seed), &mut |s| sink(s.tension))
-            .map(|_| ())
+            .stream_tension(&crate::sea::Phases::Seed(seed), sink)
             .map_err(|e| e.to_string())
     }
 }
@@ -1551,7 +1567,8 @@ impl RecordSource for SeaTensionSource {
                 s.tp_s = Some(state.tp);
                 s.duration_s = duration_s;
             })
-            .map_err(|e| e.to_string())?;
+            .map_err(|e| e.to_string())?
+            .with_stepping(self.stepping);
         Ok(Box::new(SeaSim(sim)))
     }
 }

@@ -48,7 +48,7 @@ use super::morison::Hydro;
 use super::record::{empty_summary, Sample, SeaRecord, StatsAcc, Summary};
 use super::restoring::{static_offset, ForceEvaluation, ForceTable, SurgeRestoring};
 use super::spectrum::Spectrum;
-use super::stepping::{rk4_step, startup_index};
+use super::stepping::{hermite_midpoint, rk4_step, startup_index, Stepping};
 use super::synthesis::{Amplitudes, Components, Grid, Phases, Synthesizer};
 use super::SeaError;
 use crate::model::Platform;
@@ -139,10 +139,15 @@ pub struct SeaSimulator {
     transient: Transient,
     table: Option<ForceTable>,
     half_range: f64,
+    stepping: Stepping,
+    /// The forcing grid's synthesiser: Δt/2 ([`Stepping::OutputStep`]) or Δt
+    /// ([`Stepping::DoubleStep`]).
     fine: Synthesizer,
     drift_syn: Option<DriftSynthesizer>,
-    // per-record buffers on the fine grid (2N)
+    // per-record buffers on the forcing grid
     eta: Vec<f64>,
+    /// (F_I + F_drift + F_wind) / M [m/s²] on the forcing grid ([`Stepping::DoubleStep`]).
+    ext: Vec<f64>,
     inertia: Vec<f64>,
     drift: Vec<f64>,
     /// The wave velocity [m/s] at each drag point, one column per point.
@@ -162,6 +167,104 @@ struct SurgeTransfer {
     ones: Vec<Complex64>,
     inertia: Vec<Complex64>,
     velocity: Vec<Vec<Complex64>>,
+}
+
+/// (Σ_j r_j |r_j|, Σ_j |r_j|) over a column, r_j = u_j + U_c, in eight partial sums.
+fn drag_moments(col: &[f64], uc: f64) -> (f64, f64) {
+    let (mut d, mut a) = ([0.0; 8], [0.0; 8]);
+    let mut chunks = col.chunks_exact(8);
+    for c in &mut chunks {
+        for l in 0..8 {
+            let r = c[l] + uc;
+            d[l] += r * r.abs();
+            a[l] += r.abs();
+        }
+    }
+    for (l, u) in chunks.remainder().iter().enumerate() {
+        let r = u + uc;
+        d[l] += r * r.abs();
+        a[l] += r.abs();
+    }
+    let sum = |s: [f64; 8]| ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]));
+    (sum(d), sum(a))
+}
+
+/// The start of a record (see [`SeaSimulator::stream`]).
+struct Startup {
+    x0: f64,
+    mean_load: f64,
+    mean_drift: f64,
+    mean_drag: f64,
+    zeta: f64,
+    /// Start-up steps.
+    n_tr: usize,
+    /// Steps over the record.
+    record_steps: usize,
+}
+
+/// The acceleration of [`Stepping::DoubleStep`]'s stages: x'' = (F_I + F_drift + F_wind)/M
+/// + Σ (w_q/M) r_q|r_q| − (c/M) x' − F_tendon(x)/M, everything divided by M once.
+struct DoubleStepKernel<'a> {
+    ext: &'a [f64],
+    drag: DragSum<'a>,
+    cm: f64,
+    inv_m: f64,
+    table: Option<&'a ForceTable>,
+    restoring: &'a SurgeRestoring,
+}
+
+impl DoubleStepKernel<'_> {
+    #[inline(always)]
+    fn accel(&self, j: usize, x: f64, v: f64) -> f64 {
+        let fx = match self.table.and_then(|t| t.eval_unit(x)) {
+            Some(f) => f,
+            None => self.exact_force(x),
+        };
+        (self.ext[j] - self.cm * v) + (self.drag.at(j, v) - fx * self.inv_m)
+    }
+    /// Outside the table (or without one): the exact force.
+    #[cold]
+    #[inline(never)]
+    fn exact_force(&self, x: f64) -> f64 {
+        self.restoring.force(x)
+    }
+}
+
+/// Σ_q (w_q / M) r_q |r_q|, r_q = u_q + U_c − x' (the drag acceleration of
+/// [`Stepping::DoubleStep`]), summed in four interleaved partial sums.
+struct DragSum<'a> {
+    w: Vec<f64>,
+    cols: &'a [Vec<f64>],
+    uc: f64,
+}
+
+impl<'a> DragSum<'a> {
+    fn new(weights: &[f64], cols: &'a [Vec<f64>], inv_m: f64, uc: f64) -> Self {
+        Self {
+            w: weights.iter().map(|w| w * inv_m).collect(),
+            cols,
+            uc,
+        }
+    }
+    #[inline(always)]
+    fn at(&self, j: usize, v: f64) -> f64 {
+        let u = self.uc - v;
+        let mut s = [0.0; 4];
+        let mut wc = self.w.chunks_exact(4).zip(self.cols.chunks_exact(4));
+        for (w, c) in &mut wc {
+            for l in 0..4 {
+                let r = c[l][j] + u;
+                s[l] += w[l] * r * r.abs();
+            }
+        }
+        let rest = self.w.len() % 4;
+        let base = self.w.len() - rest;
+        for l in 0..rest {
+            let r = self.cols[base + l][j] + u;
+            s[l] += self.w[base + l] * r * r.abs();
+        }
+        (s[0] + s[1]) + (s[2] + s[3])
+    }
 }
 
 impl std::fmt::Debug for SeaSimulator {
@@ -260,12 +363,14 @@ impl SeaSimulator {
             mass,
             damping: platform.damping_n_s_m(),
             transient,
+            stepping: Stepping::OutputStep,
             fine: Synthesizer::new(fine_grid),
             drift_syn: env.drift.as_ref().map(|_| DriftSynthesizer::new(fine_grid)),
             // The record buffers are allocated by the first record (`prepare`): a simulator
             // built only to check a sea state (as `fatigue` does for each one before its
             // workers start) costs no memory traffic.
             eta: Vec::new(),
+            ext: Vec::new(),
             inertia: Vec::new(),
             drift: Vec::new(),
             vel: Vec::new(),
@@ -287,6 +392,27 @@ impl SeaSimulator {
             }
         }
         self
+    }
+
+    /// The simulator stepping as `stepping` says (default [`Stepping::OutputStep`]).
+    pub fn with_stepping(mut self, stepping: Stepping) -> Self {
+        if stepping != self.stepping {
+            let grid = self.sea.grid.refined(stepping.refinement());
+            self.fine = Synthesizer::new(grid);
+            self.drift_syn = self.env.drift.as_ref().map(|_| DriftSynthesizer::new(grid));
+            self.stepping = stepping;
+            self.eta = Vec::new();
+            self.ext = Vec::new();
+            self.inertia = Vec::new();
+            self.drift = Vec::new();
+            self.vel = Vec::new();
+        }
+        self
+    }
+
+    /// The stepping.
+    pub fn stepping(&self) -> Stepping {
+        self.stepping
     }
 
     /// Total surge mass M + Σ Ca ρ A d [kg].
@@ -372,23 +498,27 @@ impl SeaSimulator {
         })
     }
 
-    /// Synthesises every wave quantity of a record on the fine grid.
-    fn prepare(&mut self, comps: &Components) -> Result<(), SeaError> {
+    /// Synthesises every wave quantity of a record on the forcing grid (η only if `eta`).
+    fn prepare(&mut self, comps: &Components, eta: bool) -> Result<(), SeaError> {
         #[allow(clippy::float_cmp)] // the same grid gives the same dω bit for bit
         let fits = |t: &SurgeTransfer| t.d_omega == comps.d_omega() && t.len == comps.len();
         if !self.transfer.as_ref().is_some_and(fits) {
             self.transfer = Some(self.surge_transfer(comps)?);
         }
         let n2 = self.fine.grid().len();
-        if self.eta.len() != n2 {
+        if eta && self.eta.len() != n2 {
             self.eta = vec![0.0; n2];
+        }
+        if self.inertia.len() != n2 {
             self.inertia = vec![0.0; n2];
             self.drift = vec![0.0; n2];
             self.vel = (0..self.weights.len()).map(|_| vec![0.0; n2]).collect();
         }
         let tf = self.transfer.as_ref().expect("set above");
         let z = Synthesizer::phasors(comps);
-        self.fine.transfer_values(&z, &tf.ones, &mut self.eta);
+        if eta {
+            self.fine.transfer_values(&z, &tf.ones, &mut self.eta);
+        }
         self.fine
             .transfer_values(&z, &tf.inertia, &mut self.inertia);
         for (col, h) in self.vel.iter_mut().zip(&tf.velocity) {
@@ -397,6 +527,13 @@ impl SeaSimulator {
         match (&self.env.drift, &mut self.drift_syn) {
             (Some(table), Some(syn)) => syn.force(table, comps, &mut self.drift),
             _ => self.drift.fill(0.0),
+        }
+        if self.stepping == Stepping::DoubleStep {
+            let (wind, inv_m) = (self.env.wind_thrust_n, 1.0 / self.mass);
+            self.ext.resize(n2, 0.0);
+            for ((e, fi), fd) in self.ext.iter_mut().zip(&self.inertia).zip(&self.drift) {
+                *e = (fi + fd + wind) * inv_m;
+            }
         }
         Ok(())
     }
@@ -419,10 +556,11 @@ impl SeaSimulator {
     /// As [`SeaSimulator::components`].
     pub fn fixed_hull_force(&mut self, phases: &Phases) -> Result<Vec<f64>, SeaError> {
         let comps = self.components(phases)?;
-        self.prepare(&comps)?;
+        self.prepare(&comps, false)?;
         let n = self.sea.grid.len();
+        let r = self.stepping.refinement();
         Ok((0..n)
-            .map(|j| self.inertia[2 * j] + self.drag(2 * j, 0.0))
+            .map(|j| self.inertia[r * j] + self.drag(r * j, 0.0))
             .collect())
     }
 
@@ -493,23 +631,125 @@ impl SeaSimulator {
         sink: &mut dyn FnMut(&Sample),
     ) -> Result<Summary, SeaError> {
         let comps = self.components(phases)?;
-        self.prepare(&comps)?;
-        let n2 = self.eta.len();
-        let n = n2 / 2;
+        self.prepare(&comps, true)?;
+        let st = self.startup(&comps)?;
+        let mut acc = [StatsAcc::default(); 5];
         let dt = self.sea.grid.dt();
+        let r = &self.restoring;
+        let table = self.table.as_ref();
+        let mut emit = |i: usize, jj: usize, x: f64, v: f64| {
+            let (_, setdown, tension) = match table.and_then(|t| t.eval_state(x)) {
+                Some(v) => v,
+                None => {
+                    let st = r.state(x);
+                    (st.force_n, st.setdown_m, st.tension_n)
+                }
+            };
+            let force = self.inertia[jj] + self.drag(jj, v);
+            let s = Sample {
+                t: i as f64 * dt,
+                eta: self.eta[jj],
+                surge: x,
+                velocity: v,
+                setdown,
+                tension,
+                force,
+            };
+            for (a, val) in acc.iter_mut().zip([x, v, setdown, tension, force]) {
+                a.push(val);
+            }
+            sink(&s);
+        };
+        match self.stepping {
+            Stepping::OutputStep => self.output_step(&st, &mut emit)?,
+            Stepping::DoubleStep => self.double_step(&st, &mut emit)?,
+        }
+        Ok(Summary {
+            static_offset_m: st.x0,
+            mean_load_n: st.mean_load,
+            mean_drift_n: st.mean_drift,
+            mean_drag_n: st.mean_drag,
+            transient_s: st.n_tr as f64 * self.step_s(),
+            zeta_effective: st.zeta,
+            steps: st.n_tr + st.record_steps,
+            surge: acc[0].finish(),
+            velocity: acc[1].finish(),
+            setdown: acc[2].finish(),
+            tension_per_tendon: acc[3].finish(),
+            force: acc[4].finish(),
+        })
+    }
+
+    /// Simulates one record and calls `sink` with the tension per tendon [N] of each of its N
+    /// output samples in time order: [`SeaSimulator::stream`]'s tensions, without the other
+    /// outputs (η is not synthesised, no statistics are kept). What `fatigue` runs.
+    ///
+    /// # Errors
+    /// As [`SeaSimulator::stream`].
+    pub fn stream_tension(
+        &mut self,
+        phases: &Phases,
+        sink: &mut dyn FnMut(f64),
+    ) -> Result<(), SeaError> {
+        let comps = self.components(phases)?;
+        self.prepare(&comps, false)?;
+        let st = self.startup(&comps)?;
+        let r = &self.restoring;
+        let table = self.table.as_ref();
+        let fast = self.stepping == Stepping::DoubleStep;
+        let mut emit = |_: usize, _: usize, x: f64, _: f64| {
+            // OutputStep: stream's tensions bit for bit
+            let tabulated = match table {
+                Some(t) if fast => t.eval_tension(x),
+                Some(t) => t.eval_state(x).map(|s| s.2),
+                None => None,
+            };
+            let tension = match tabulated {
+                Some(t) => t,
+                None => r.state(x).tension_n,
+            };
+            sink(tension);
+        };
+        match self.stepping {
+            Stepping::OutputStep => self.output_step(&st, &mut emit),
+            Stepping::DoubleStep => self.double_step(&st, &mut emit),
+        }
+    }
+
+    /// The RK4 step [s]: Δt or 2Δt.
+    fn step_s(&self) -> f64 {
+        self.sea.grid.dt() * (2 / self.stepping.refinement()) as f64
+    }
+
+    /// The start of a record whose forcing [`SeaSimulator::prepare`] synthesised: the mean
+    /// loads at rest, the static offset, the effective damping and the start-up steps.
+    fn startup(&self, comps: &Components) -> Result<Startup, SeaError> {
+        let n2 = self.inertia.len();
         let m = self.mass;
         let c = self.damping;
         let wind = self.env.wind_thrust_n;
         let mean_drift = match &self.env.drift {
-            Some(t) => t.mean_force(&comps),
+            Some(t) => t.mean_force(comps),
             None => 0.0,
         };
         // mean drag and linearised drag damping on the resting hull over the record
         let (mut mean_drag, mut lin) = (0.0, 0.0);
-        for j in 0..n2 {
-            mean_drag += self.drag(j, 0.0);
-            for (w, col) in self.weights.iter().zip(&self.vel) {
-                lin += 2.0 * w * (col[j] + self.env.current_m_s).abs();
+        match self.stepping {
+            Stepping::OutputStep => {
+                for j in 0..n2 {
+                    mean_drag += self.drag(j, 0.0);
+                    for (w, col) in self.weights.iter().zip(&self.vel) {
+                        lin += 2.0 * w * (col[j] + self.env.current_m_s).abs();
+                    }
+                }
+            }
+            Stepping::DoubleStep => {
+                // the same sums column by column, in vector-friendly partial sums
+                for (w, col) in self.weights.iter().zip(&self.vel) {
+                    let (d, a) = drag_moments(col, self.env.current_m_s);
+                    mean_drag += w * d;
+                    lin += 2.0 * w * a;
+                }
             }
         }
         mean_drag /= n2 as f64;
@@ -520,14 +760,43 @@ impl SeaSimulator {
         let wn = (k0 / m).sqrt();
         let zeta = (c + lin) / (2.0 * m * wn);
         let transient = self.transient.seconds(zeta, wn);
-        let n_tr = (transient / dt - 1e-9).ceil().max(0.0) as usize;
+        let n_tr = (transient / self.step_s() - 1e-9).ceil().max(0.0) as usize;
+        let n = self.sea.grid.len();
+        Ok(Startup {
+            x0,
+            mean_load,
+            mean_drift,
+            mean_drag,
+            zeta,
+            n_tr,
+            record_steps: match self.stepping {
+                Stepping::OutputStep => n,
+                Stepping::DoubleStep => n / 2,
+            },
+        })
+    }
+
+    /// [`Stepping::OutputStep`]: `emit(i, j, x, v)` for every output sample i (forcing index
+    /// j = 2i).
+    fn output_step(
+        &self,
+        st: &Startup,
+        emit: &mut dyn FnMut(usize, usize, f64, f64),
+    ) -> Result<(), SeaError> {
+        let n2 = self.inertia.len();
+        let n = n2 / 2;
+        let dt = self.sea.grid.dt();
+        let m = self.mass;
+        let c = self.damping;
+        let wind = self.env.wind_thrust_n;
+        let n_tr = st.n_tr;
         let r = &self.restoring;
         let table = self.table.as_ref();
         let force = |x: f64| table.and_then(|t| t.eval(x)).unwrap_or_else(|| r.force(x));
         let accel = |j: usize, v: f64, fx: f64| -> f64 {
             (self.inertia[j] + self.drift[j] + wind + self.drag(j, v) - c * v - fx) / m
         };
-        let (mut x, mut v) = (x0, 0.0);
+        let (mut x, mut v) = (st.x0, 0.0);
         let mut j = startup_index(n_tr, n2);
         // the shared RK4 step (super::stepping); stage 1's tendon force `fx` is the output
         // sample's, already evaluated
@@ -552,48 +821,89 @@ impl SeaSimulator {
         if !x.is_finite() {
             return Err(SeaError::Diverged { t_s: 0.0 });
         }
-        let mut acc = [StatsAcc::default(); 5];
         for i in 0..n {
             let jj = 2 * i;
-            let (fx, setdown, tension) = match table.and_then(|t| t.eval_state(x)) {
-                Some(v) => v,
-                None => {
-                    let st = r.state(x);
-                    (st.force_n, st.setdown_m, st.tension_n)
-                }
-            };
-            let force = self.inertia[jj] + self.drag(jj, v);
-            let s = Sample {
-                t: i as f64 * dt,
-                eta: self.eta[jj],
-                surge: x,
-                velocity: v,
-                setdown,
-                tension,
-                force,
-            };
             if !(x.is_finite() && v.is_finite()) {
-                return Err(SeaError::Diverged { t_s: s.t });
+                return Err(SeaError::Diverged { t_s: i as f64 * dt });
             }
-            for (a, val) in acc.iter_mut().zip([x, v, setdown, tension, force]) {
-                a.push(val);
-            }
-            sink(&s);
+            // the output sample's force (as the state's, bit for bit)
+            let fx = table
+                .and_then(|t| t.eval(x))
+                .unwrap_or_else(|| r.state(x).force_n);
+            emit(i, jj, x, v);
             step(jj, &mut x, &mut v, fx);
         }
-        Ok(Summary {
-            static_offset_m: x0,
-            mean_load_n: mean_load,
-            mean_drift_n: mean_drift,
-            mean_drag_n: mean_drag,
-            transient_s: n_tr as f64 * dt,
-            zeta_effective: zeta,
-            steps: n_tr + n,
-            surge: acc[0].finish(),
-            velocity: acc[1].finish(),
-            setdown: acc[2].finish(),
-            tension_per_tendon: acc[3].finish(),
-            force: acc[4].finish(),
-        })
+        Ok(())
+    }
+
+    /// [`Stepping::DoubleStep`]: RK4 steps of 2Δt on the forcing grid of Δt, `emit(i, i, x, v)`
+    /// for every output sample i (odd i by cubic Hermite interpolation).
+    fn double_step(
+        &self,
+        st: &Startup,
+        emit: &mut dyn FnMut(usize, usize, f64, f64),
+    ) -> Result<(), SeaError> {
+        let n = self.inertia.len();
+        let dt = self.sea.grid.dt();
+        let h = 2.0 * dt;
+        let inv_m = 1.0 / self.mass;
+        let kernel = DoubleStepKernel {
+            ext: &self.ext,
+            drag: DragSum::new(&self.weights, &self.vel, inv_m, self.env.current_m_s),
+            cm: self.damping * inv_m,
+            inv_m,
+            table: self.table.as_ref(),
+            restoring: &self.restoring,
+        };
+        let accel = |j: usize, x: f64, v: f64| kernel.accel(j, x, v);
+        let step = |j: usize, x: &mut f64, v: &mut f64, a1: f64| {
+            let (mut q, mut u) = ([*x], [*v]);
+            rk4_step(
+                j,
+                n,
+                h,
+                &mut q,
+                &mut u,
+                |_, _, _| Some([a1]),
+                |_, i, q, u| Some([kernel.accel(i, q[0], u[0])]),
+            );
+            (*x, *v) = (q[0], u[0]);
+        };
+        let (mut x, mut v) = (st.x0, 0.0);
+        let mut j = startup_index(st.n_tr, n);
+        for _ in 0..st.n_tr {
+            let a = accel(j, x, v);
+            step(j, &mut x, &mut v, a);
+            j = (j + 2) % n;
+        }
+        if !x.is_finite() {
+            return Err(SeaError::Diverged { t_s: 0.0 });
+        }
+        // states at the step ends 0, 2, ..., 2m (2m = n or n − 1); sample 2k − 1 is the
+        // midpoint of the step ending at 2k
+        let last = n / 2;
+        let (mut x0, mut v0, mut a0) = (x, v, 0.0);
+        for k in 0..=last {
+            if !(x.is_finite() && v.is_finite()) {
+                return Err(SeaError::Diverged {
+                    t_s: (2 * k) as f64 * dt,
+                });
+            }
+            let jj = (2 * k) % n;
+            let a = accel(jj, x, v);
+            if k > 0 {
+                let xm = hermite_midpoint(x0, x, v0, v, h);
+                let vm = hermite_midpoint(v0, v, a0, a, h);
+                emit(2 * k - 1, 2 * k - 1, xm, vm);
+            }
+            if 2 * k < n {
+                emit(2 * k, jj, x, v);
+            }
+            if k < last {
+                (x0, v0, a0) = (x, v, a);
+                step(jj, &mut x, &mut v, a);
+            }
+        }
+        Ok(())
     }
 }

@@ -70,6 +70,10 @@ pub enum ForceEvaluation {
 pub(super) struct ForceTable {
     x0: f64,
     h: f64,
+    /// 1 / h.
+    inv_h: f64,
+    /// (F_i, h k_i) per node, interleaved (one cache line per interval).
+    fk: Vec<[f64; 2]>,
     f: Vec<f64>,
     k: Vec<f64>,
     s: Vec<f64>,
@@ -112,6 +116,8 @@ impl ForceTable {
         Self {
             x0,
             h,
+            inv_h: 1.0 / h,
+            fk: f.iter().zip(&k).map(|(f, k)| [*f, h * k]).collect(),
             ds: derivative(&s, h),
             dt: derivative(&tn, h),
             f,
@@ -146,6 +152,63 @@ impl ForceTable {
     pub(super) fn eval(&self, x: f64) -> Option<f64> {
         let (i, w) = self.locate(x)?;
         Some(w[0] * self.f[i] + w[2] * self.f[i + 1] + w[1] * self.k[i] + w[3] * self.k[i + 1])
+    }
+
+    /// The interval and the Hermite basis at `x` with the slopes' factor h left out (the
+    /// basis of [`ForceTable::fk`]), by a multiplication with 1/h: for the stepping of
+    /// [`super::stepping::Stepping::DoubleStep`] (within an ulp of [`ForceTable::locate`]).
+    #[inline(always)]
+    fn locate_unit(&self, x: f64) -> Option<(usize, [f64; 4])> {
+        let u = (x - self.x0) * self.inv_h;
+        if !(u >= 0.0 && u < Self::INTERVALS as f64) {
+            return None;
+        }
+        let i = u as usize;
+        let s = u - i as f64;
+        let s2 = s * s;
+        let s3 = s2 * s;
+        Some((
+            i,
+            [
+                2.0 * s3 - 3.0 * s2 + 1.0,
+                s3 - 2.0 * s2 + s,
+                -2.0 * s3 + 3.0 * s2,
+                s3 - s2,
+            ],
+        ))
+    }
+
+    /// The force [N] at `x` from the interleaved table (within rounding of
+    /// [`ForceTable::eval`]).
+    #[inline(always)]
+    pub(super) fn eval_unit(&self, x: f64) -> Option<f64> {
+        let (i, w) = self.locate_unit(x)?;
+        let (a, b) = (self.fk[i], self.fk[i + 1]);
+        Some((w[0] * a[0] + w[2] * b[0]) + (w[1] * a[1] + w[3] * b[1]))
+    }
+
+    /// The force [N] and the tension [N] at `x` (within rounding of
+    /// [`ForceTable::eval_state`]).
+    #[inline(always)]
+    pub(super) fn eval_force_tension(&self, x: f64) -> Option<(f64, f64)> {
+        let (i, w) = self.locate_unit(x)?;
+        let (a, b) = (self.fk[i], self.fk[i + 1]);
+        let h = self.h;
+        Some((
+            (w[0] * a[0] + w[2] * b[0]) + (w[1] * a[1] + w[3] * b[1]),
+            (w[0] * self.t[i] + w[2] * self.t[i + 1])
+                + h * (w[1] * self.dt[i] + w[3] * self.dt[i + 1]),
+        ))
+    }
+
+    /// The tension [N] at `x` (within rounding of [`ForceTable::eval_state`]).
+    #[inline(always)]
+    pub(super) fn eval_tension(&self, x: f64) -> Option<f64> {
+        let (i, w) = self.locate_unit(x)?;
+        Some(
+            (w[0] * self.t[i] + w[2] * self.t[i + 1])
+                + self.h * (w[1] * self.dt[i] + w[3] * self.dt[i + 1]),
+        )
     }
 
     /// (force [N], set-down [m], tension [N]) at `x`.

@@ -13,6 +13,71 @@
 //! every model: q_{s+1} = q_1 + h_s v_s, v_{s+1} = v_1 + h_s a_s with h = Δt/2, Δt/2, Δt, then
 //! q ← q_1 + Δt/6 (v_1 + 2 v_2 + 2 v_3 + v_4), v ← v_1 + Δt/6 (a_1 + 2 a_2 + 2 a_3 + a_4).
 
+/// How a record simulator steps its equation of motion and where its output samples come from.
+///
+/// Both are the classical RK4 on forcing synthesised exactly (by inverse FFT) at every stage's
+/// time; they differ in the step and in how the samples between step ends are formed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[non_exhaustive]
+pub enum Stepping {
+    /// RK4 steps of the output step Δt on forcing synthesised at Δt/2: every output sample is a
+    /// step end. The reference; the default of the single-record commands (`sea`, `extremes`).
+    #[default]
+    OutputStep,
+    /// RK4 steps of 2Δt on forcing synthesised at the output step Δt (half the steps, half the
+    /// FFT length): even output samples are step ends, odd ones the cubic Hermite interpolant
+    /// of the step's end states at its midpoint, q_m = (q₀ + q₁)/2 + 2Δt (q₀' − q₁')/8 and
+    /// q'_m = (q₀' + q₁')/2 + 2Δt (q₀'' − q₁'')/8 (q'' at a step end is the next step's
+    /// stage-1 acceleration, already evaluated). The default of `fatigue`; its accuracy
+    /// against [`Stepping::OutputStep`] at half the step is in the surge module's doc.
+    DoubleStep,
+}
+
+impl Stepping {
+    /// The names the CLI and case files use: `output-step`, `double-step`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Stepping::OutputStep => "output-step",
+            Stepping::DoubleStep => "double-step",
+        }
+    }
+    /// The forcing grid's refinement of the output grid (2 or 1).
+    pub fn refinement(self) -> usize {
+        match self {
+            Stepping::OutputStep => 2,
+            Stepping::DoubleStep => 1,
+        }
+    }
+}
+
+impl std::str::FromStr for Stepping {
+    type Err = super::SeaError;
+    fn from_str(s: &str) -> Result<Self, super::SeaError> {
+        match s.trim() {
+            "output-step" => Ok(Stepping::OutputStep),
+            "double-step" => Ok(Stepping::DoubleStep),
+            other => Err(super::SeaError::UnknownName {
+                what: "stepping",
+                given: other.to_string(),
+                expected: "output-step or double-step",
+            }),
+        }
+    }
+}
+
+/// The midpoint of the cubic Hermite interpolant on an interval of length `h` between values
+/// `p0`, `p1` with slopes `d0`, `d1`: (p0 + p1)/2 + h (d0 − d1)/8.
+///
+/// ```
+/// use tlp_surge::sea::stepping::hermite_midpoint;
+/// // exact for cubics: p(t) = t³ on [0, 2] → p(1) = 1
+/// assert_eq!(hermite_midpoint(0.0, 8.0, 0.0, 12.0, 2.0), 1.0);
+/// ```
+#[inline(always)]
+pub fn hermite_midpoint(p0: f64, p1: f64, d0: f64, d1: f64, h: f64) -> f64 {
+    0.5 * (p0 + p1) + 0.125 * h * (d0 - d1)
+}
+
 /// The fine-grid index at which a start-up window of `n_tr` steps (2 fine samples each) must
 /// start for it to end at index 0 of a periodic grid of `n2` samples.
 ///
