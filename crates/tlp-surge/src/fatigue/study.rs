@@ -846,24 +846,6 @@ pub trait TensionSimulator: Send {
     /// # Errors
     /// A message when the simulation fails.
     fn stream(&mut self, seed: u64, sink: &mut dyn FnMut(f64)) -> Result<(), String>;
-
-    /// Streams the records of `seeds` (at most the source's [`RecordSource::lanes`]) together:
-    /// `sink(lane, tension)` gets record `lane`'s tensions in time order. Each record must be
-    /// bit for bit the one [`TensionSimulator::stream`] gives. The default runs them one after
-    /// the other.
-    ///
-    /// # Errors
-    /// A message when a simulation fails (the study then runs the records one by one).
-    fn stream_lanes(
-        &mut self,
-        seeds: &[u64],
-        sink: &mut dyn FnMut(usize, f64),
-    ) -> Result<(), String> {
-        for (l, &seed) in seeds.iter().enumerate() {
-            self.stream(seed, &mut |x| sink(l, x))?;
-        }
-        Ok(())
-    }
 }
 
 /// Makes [`TensionSimulator`]s: implement it to run a study on any record model (the CLI uses
@@ -878,12 +860,6 @@ pub trait RecordSource: Sync {
         state: &SeaStateEntry,
         duration_s: f64,
     ) -> Result<Box<dyn TensionSimulator>, String>;
-
-    /// How many records of one sea state a simulator streams together
-    /// ([`TensionSimulator::stream_lanes`]); 1 (the default) runs them one by one.
-    fn lanes(&self) -> usize {
-        1
-    }
 }
 
 /// The result of one task.
@@ -1017,151 +993,71 @@ pub fn run_task_list(
     let workers: Vec<Mutex<Cache>> = (0..rayon::current_num_threads() + 1)
         .map(|_| Mutex::new(HashMap::new()))
         .collect();
-    // Consecutive tasks of one sea state run as one batch of up to `lanes` records streamed
-    // together (TensionSimulator::stream_lanes); a record does not depend on its batch, so the
-    // batches (which depend on the list and the thread count) do not change any result.
-    let threads = rayon::current_num_threads().max(1);
-    let lanes = source.lanes().clamp(1, owned.div_ceil(threads).max(1));
-    let mut batches: Vec<std::ops::Range<usize>> = Vec::new();
-    let mut k = 0;
-    while k < owned {
-        let i = tasks[k] / config.seeds;
-        let mut e = k + 1;
-        while e < owned && e - k < lanes && tasks[e] / config.seeds == i {
-            e += 1;
-        }
-        batches.push(k..e);
-        k = e;
-    }
-    let results: Vec<Result<TaskResult, FatigueError>> = batches
+    let results: Vec<Result<TaskResult, FatigueError>> = (0..owned)
         .into_par_iter()
-        .flat_map_iter(|range| {
+        .map(|k| {
+            let t = tasks[k];
             let slot = rayon::current_thread_index().map_or(workers.len() - 1, |i| i);
             let mut cache = workers[slot.min(workers.len() - 1)]
                 .lock()
                 .unwrap_or_else(|poisoned| poisoned.into_inner());
-            let i = tasks[range.start] / config.seeds;
-            let state = config.sea_states[i];
-            let batch: Vec<(usize, usize, u64)> = range
-                .map(|k| {
-                    let (t, j) = (tasks[k], tasks[k] % config.seeds);
-                    (t, j, task_seed(config.study_seed, i, j))
-                })
-                .collect();
-            let err = |j: usize, message: String| FatigueError::Record {
-                sea_state: i,
-                hs: state.hs,
-                tp: state.tp,
-                seed: j,
-                message,
-            };
-            if let std::collections::hash_map::Entry::Vacant(e) = cache.entry(i) {
-                // A sea state the simulator refuses is an input error (exit 2 in the CLI,
-                // as in `sea`), not a failed record.
-                match source.simulator(&state, config.duration_s) {
-                    Ok(sim) => {
-                        e.insert(sim);
-                    }
-                    Err(message) => {
-                        let refused = FatigueError::SeaState {
-                            sea_state: i,
-                            hs: state.hs,
-                            tp: state.tp,
-                            message,
-                        };
-                        return vec![Err(refused)];
-                    }
+            {
+                let (i, j) = (t / config.seeds, t % config.seeds);
+                let state = config.sea_states[i];
+                let err = |message: String| FatigueError::Record {
+                    sea_state: i,
+                    hs: state.hs,
+                    tp: state.tp,
+                    seed: j,
+                    message,
+                };
+                if let std::collections::hash_map::Entry::Vacant(e) = cache.entry(i) {
+                    // A sea state the simulator refuses is an input error (exit 2 in the CLI,
+                    // as in `sea`), not a failed record.
+                    let refused = |message: String| FatigueError::SeaState {
+                        sea_state: i,
+                        hs: state.hs,
+                        tp: state.tp,
+                        message,
+                    };
+                    e.insert(
+                        source
+                            .simulator(&state, config.duration_s)
+                            .map_err(refused)?,
+                    );
                 }
-            }
-            let sim = cache.get_mut(&i).expect("inserted above");
-            let fresh = || {
-                batch
-                    .iter()
-                    .map(|_| RecordDamage::new(stress, scale))
-                    .collect::<Vec<_>>()
-            };
-            let mut acc = fresh();
-            let mut failed: Vec<Option<String>> = vec![None; batch.len()];
-            let seeds: Vec<u64> = batch.iter().map(|b| b.2).collect();
-            let together = batch.len() > 1
-                && sim
-                    .stream_lanes(&seeds, &mut |l, x| acc[l].push(x))
-                    .is_ok();
-            if !together {
-                // one by one (also after a failed batch: every record again from the start)
-                acc = fresh();
-                for (l, &seed) in seeds.iter().enumerate() {
-                    if let Err(m) = sim.stream(seed, &mut |x| acc[l].push(x)) {
-                        failed[l] = Some(m);
+                let sim = cache.get_mut(&i).expect("inserted above");
+                let seed = task_seed(config.study_seed, i, j);
+                let mut counter = RainflowCounter::new(Residue::Half);
+                let mut miner = MinerSum::with_scale(&stress.curve, scale);
+                let mut tmax = f64::NEG_INFINITY;
+                let mut bad: Option<f64> = None;
+                sim.stream(seed, &mut |x| {
+                    if x > tmax {
+                        tmax = x;
                     }
-                }
-            }
-            let out: Vec<Result<TaskResult, FatigueError>> = batch
-                .iter()
-                .zip(acc)
-                .zip(failed)
-                .map(|((&(t, j, seed), a), f)| {
-                    if let Some(m) = f {
-                        return Err(err(j, m));
+                    if counter.push(x, &mut miner).is_err() && bad.is_none() {
+                        bad = Some(x);
                     }
-                    a.finish(t, i, j, seed).map_err(|m| err(j, m))
                 })
-                .collect();
-            for _ in 0..out.len() {
+                .map_err(err)?;
+                if let Some(x) = bad {
+                    return Err(err(format!("the tension record holds {x}")));
+                }
+                counter.finish(&mut miner);
                 progress();
+                Ok(TaskResult {
+                    task: t,
+                    sea_state: i,
+                    seed_index: j,
+                    seed,
+                    damage: miner.damage(),
+                    tension_max: tmax,
+                })
             }
-            out
         })
         .collect();
     results.into_iter().collect()
-}
-
-/// The rainflow count, Miner sum and largest tension of one record as its samples arrive.
-struct RecordDamage {
-    counter: RainflowCounter,
-    miner: MinerSum,
-    tmax: f64,
-    bad: Option<f64>,
-}
-
-impl RecordDamage {
-    fn new(stress: &TendonStress, scale: f64) -> Self {
-        Self {
-            counter: RainflowCounter::new(Residue::Half),
-            miner: MinerSum::with_scale(&stress.curve, scale),
-            tmax: f64::NEG_INFINITY,
-            bad: None,
-        }
-    }
-    #[inline]
-    fn push(&mut self, x: f64) {
-        if x > self.tmax {
-            self.tmax = x;
-        }
-        if self.counter.push(x, &mut self.miner).is_err() && self.bad.is_none() {
-            self.bad = Some(x);
-        }
-    }
-    fn finish(
-        mut self,
-        task: usize,
-        sea_state: usize,
-        seed_index: usize,
-        seed: u64,
-    ) -> Result<TaskResult, String> {
-        if let Some(x) = self.bad {
-            return Err(format!("the tension record holds {x}"));
-        }
-        self.counter.finish(&mut self.miner);
-        Ok(TaskResult {
-            task,
-            sea_state,
-            seed_index,
-            seed,
-            damage: self.miner.damage(),
-            tension_max: self.tmax,
-        })
-    }
 }
 
 /// Aggregates the results of every task (any order) into the study result, in the fixed
@@ -1656,17 +1552,6 @@ impl TensionSimulator for SeaSim {
             .stream_tension(&crate::sea::Phases::Seed(seed), sink)
             .map_err(|e| e.to_string())
     }
-    fn stream_lanes(
-        &mut self,
-        seeds: &[u64],
-        sink: &mut dyn FnMut(usize, f64),
-    ) -> Result<(), String> {
-        let phases: Vec<crate::sea::Phases> =
-            seeds.iter().map(|&s| crate::sea::Phases::Seed(s)).collect();
-        self.0
-            .stream_tension_lanes(&phases, sink)
-            .map_err(|e| e.to_string())
-    }
 }
 
 impl RecordSource for SeaTensionSource {
@@ -1685,11 +1570,5 @@ impl RecordSource for SeaTensionSource {
             .map_err(|e| e.to_string())?
             .with_stepping(self.stepping);
         Ok(Box::new(SeaSim(sim)))
-    }
-    fn lanes(&self) -> usize {
-        match self.stepping {
-            crate::sea::stepping::Stepping::DoubleStep => crate::sea::SeaSimulator::LANES,
-            _ => 1,
-        }
     }
 }

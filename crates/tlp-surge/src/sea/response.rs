@@ -144,9 +144,14 @@ pub struct SeaSimulator {
     /// ([`Stepping::DoubleStep`]).
     fine: Synthesizer,
     drift_syn: Option<DriftSynthesizer>,
-    /// Per-record buffers on the forcing grid: one per record simulated together (lane 0 for a
-    /// single record).
-    lanes: Vec<Forcing>,
+    // per-record buffers on the forcing grid
+    eta: Vec<f64>,
+    /// (F_I + F_drift + F_wind) / M [m/s²] on the forcing grid ([`Stepping::DoubleStep`]).
+    ext: Vec<f64>,
+    inertia: Vec<f64>,
+    drift: Vec<f64>,
+    /// The wave velocity [m/s] at each drag point, one column per point.
+    vel: Vec<Vec<f64>>,
     weights: Vec<f64>,
     points: Vec<(usize, f64)>,
     /// The seed-independent transfer functions of the last component set.
@@ -184,23 +189,7 @@ fn drag_moments(col: &[f64], uc: f64) -> (f64, f64) {
     (sum(d), sum(a))
 }
 
-/// One record's forcing on the forcing grid.
-#[derive(Debug, Clone, Default)]
-struct Forcing {
-    /// Wave elevation η [m] at x = 0.
-    eta: Vec<f64>,
-    /// Morison inertia force [N].
-    inertia: Vec<f64>,
-    /// Slow-drift force [N] (zeros without a table).
-    drift: Vec<f64>,
-    /// (F_I + F_drift + F_wind) / M [m/s²] ([`Stepping::DoubleStep`]).
-    ext: Vec<f64>,
-    /// The wave velocity [m/s] at each drag point, one column per point.
-    vel: Vec<Vec<f64>>,
-}
-
 /// The start of a record (see [`SeaSimulator::stream`]).
-#[derive(Debug, Clone, Copy)]
 struct Startup {
     x0: f64,
     mean_load: f64,
@@ -380,7 +369,11 @@ impl SeaSimulator {
             // The record buffers are allocated by the first record (`prepare`): a simulator
             // built only to check a sea state (as `fatigue` does for each one before its
             // workers start) costs no memory traffic.
-            lanes: vec![Forcing::default()],
+            eta: Vec::new(),
+            ext: Vec::new(),
+            inertia: Vec::new(),
+            drift: Vec::new(),
+            vel: Vec::new(),
             weights,
             points,
             transfer: None,
@@ -408,7 +401,11 @@ impl SeaSimulator {
             self.fine = Synthesizer::new(grid);
             self.drift_syn = self.env.drift.as_ref().map(|_| DriftSynthesizer::new(grid));
             self.stepping = stepping;
-            self.lanes = vec![Forcing::default()];
+            self.eta = Vec::new();
+            self.ext = Vec::new();
+            self.inertia = Vec::new();
+            self.drift = Vec::new();
+            self.vel = Vec::new();
         }
         self
     }
@@ -501,56 +498,51 @@ impl SeaSimulator {
         })
     }
 
-    /// Synthesises every wave quantity of a record on the forcing grid (η only if `eta`) into
-    /// the buffers of lane `lane`.
-    fn prepare(&mut self, comps: &Components, eta: bool, lane: usize) -> Result<(), SeaError> {
+    /// Synthesises every wave quantity of a record on the forcing grid (η only if `eta`).
+    fn prepare(&mut self, comps: &Components, eta: bool) -> Result<(), SeaError> {
         #[allow(clippy::float_cmp)] // the same grid gives the same dω bit for bit
         let fits = |t: &SurgeTransfer| t.d_omega == comps.d_omega() && t.len == comps.len();
         if !self.transfer.as_ref().is_some_and(fits) {
             self.transfer = Some(self.surge_transfer(comps)?);
         }
         let n2 = self.fine.grid().len();
-        if self.lanes.len() <= lane {
-            self.lanes.resize_with(lane + 1, Forcing::default);
+        if eta && self.eta.len() != n2 {
+            self.eta = vec![0.0; n2];
         }
-        let f = &mut self.lanes[lane];
-        if eta && f.eta.len() != n2 {
-            f.eta = vec![0.0; n2];
-        }
-        if f.inertia.len() != n2 {
-            f.inertia = vec![0.0; n2];
-            f.drift = vec![0.0; n2];
-            f.vel = (0..self.weights.len()).map(|_| vec![0.0; n2]).collect();
+        if self.inertia.len() != n2 {
+            self.inertia = vec![0.0; n2];
+            self.drift = vec![0.0; n2];
+            self.vel = (0..self.weights.len()).map(|_| vec![0.0; n2]).collect();
         }
         let tf = self.transfer.as_ref().expect("set above");
         let z = Synthesizer::phasors(comps);
         if eta {
-            self.fine.transfer_values(&z, &tf.ones, &mut f.eta);
+            self.fine.transfer_values(&z, &tf.ones, &mut self.eta);
         }
-        self.fine.transfer_values(&z, &tf.inertia, &mut f.inertia);
-        for (col, h) in f.vel.iter_mut().zip(&tf.velocity) {
+        self.fine
+            .transfer_values(&z, &tf.inertia, &mut self.inertia);
+        for (col, h) in self.vel.iter_mut().zip(&tf.velocity) {
             self.fine.transfer_values(&z, h, col);
         }
         match (&self.env.drift, &mut self.drift_syn) {
-            (Some(table), Some(syn)) => syn.force(table, comps, &mut f.drift),
-            _ => f.drift.fill(0.0),
+            (Some(table), Some(syn)) => syn.force(table, comps, &mut self.drift),
+            _ => self.drift.fill(0.0),
         }
         if self.stepping == Stepping::DoubleStep {
             let (wind, inv_m) = (self.env.wind_thrust_n, 1.0 / self.mass);
-            f.ext.resize(n2, 0.0);
-            for ((e, fi), fd) in f.ext.iter_mut().zip(&f.inertia).zip(&f.drift) {
+            self.ext.resize(n2, 0.0);
+            for ((e, fi), fd) in self.ext.iter_mut().zip(&self.inertia).zip(&self.drift) {
                 *e = (fi + fd + wind) * inv_m;
             }
         }
         Ok(())
     }
 
-    /// The drag Σ_q w_q r_q|r_q| [N] (r_q = u_q + U_c − v) at forcing index `j` of lane 0.
     #[inline]
     fn drag(&self, j: usize, v: f64) -> f64 {
         let uc = self.env.current_m_s - v;
         let mut s = 0.0;
-        for (w, col) in self.weights.iter().zip(&self.lanes[0].vel) {
+        for (w, col) in self.weights.iter().zip(&self.vel) {
             let r = col[j] + uc;
             s += w * r * r.abs();
         }
@@ -564,11 +556,11 @@ impl SeaSimulator {
     /// As [`SeaSimulator::components`].
     pub fn fixed_hull_force(&mut self, phases: &Phases) -> Result<Vec<f64>, SeaError> {
         let comps = self.components(phases)?;
-        self.prepare(&comps, false, 0)?;
+        self.prepare(&comps, false)?;
         let n = self.sea.grid.len();
         let r = self.stepping.refinement();
         Ok((0..n)
-            .map(|j| self.lanes[0].inertia[r * j] + self.drag(r * j, 0.0))
+            .map(|j| self.inertia[r * j] + self.drag(r * j, 0.0))
             .collect())
     }
 
@@ -639,8 +631,8 @@ impl SeaSimulator {
         sink: &mut dyn FnMut(&Sample),
     ) -> Result<Summary, SeaError> {
         let comps = self.components(phases)?;
-        self.prepare(&comps, true, 0)?;
-        let st = self.startup(&comps, 0)?;
+        self.prepare(&comps, true)?;
+        let st = self.startup(&comps)?;
         let mut acc = [StatsAcc::default(); 5];
         let dt = self.sea.grid.dt();
         let r = &self.restoring;
@@ -653,10 +645,10 @@ impl SeaSimulator {
                     (st.force_n, st.setdown_m, st.tension_n)
                 }
             };
-            let force = self.lanes[0].inertia[jj] + self.drag(jj, v);
+            let force = self.inertia[jj] + self.drag(jj, v);
             let s = Sample {
                 t: i as f64 * dt,
-                eta: self.lanes[0].eta[jj],
+                eta: self.eta[jj],
                 surge: x,
                 velocity: v,
                 setdown,
@@ -670,9 +662,7 @@ impl SeaSimulator {
         };
         match self.stepping {
             Stepping::OutputStep => self.output_step(&st, &mut emit)?,
-            Stepping::DoubleStep => self
-                .double_step(&[st], &mut |_, i, x, v| emit(i, i, x, v))
-                .map_err(|e| e.1)?,
+            Stepping::DoubleStep => self.double_step(&st, &mut emit)?,
         }
         Ok(Summary {
             static_offset_m: st.x0,
@@ -702,8 +692,8 @@ impl SeaSimulator {
         sink: &mut dyn FnMut(f64),
     ) -> Result<(), SeaError> {
         let comps = self.components(phases)?;
-        self.prepare(&comps, false, 0)?;
-        let st = self.startup(&comps, 0)?;
+        self.prepare(&comps, false)?;
+        let st = self.startup(&comps)?;
         let r = &self.restoring;
         let table = self.table.as_ref();
         let fast = self.stepping == Stepping::DoubleStep;
@@ -722,68 +712,8 @@ impl SeaSimulator {
         };
         match self.stepping {
             Stepping::OutputStep => self.output_step(&st, &mut emit),
-            Stepping::DoubleStep => self
-                .double_step(&[st], &mut |_, i, x, v| emit(i, i, x, v))
-                .map_err(|e| e.1),
+            Stepping::DoubleStep => self.double_step(&st, &mut emit),
         }
-    }
-
-    /// The most records [`SeaSimulator::stream_tension_lanes`] simulates together.
-    pub const LANES: usize = 4;
-
-    /// [`SeaSimulator::stream_tension`] for the records of several phase sets at once (at most
-    /// [`SeaSimulator::LANES`]): `sink(lane, tension)` gets record `lane`'s tensions in time
-    /// order (the records' samples interleaved). With [`Stepping::DoubleStep`] the records are
-    /// stepped together, each by the one-record arithmetic: every record is bit for bit the one
-    /// [`SeaSimulator::stream_tension`] gives, whatever it runs with; the processor overlaps
-    /// their independent work (1.5 to 2 times the records per CPU-second of one at a time).
-    /// With [`Stepping::OutputStep`] they run one after the other.
-    ///
-    /// # Errors
-    /// [`SeaError::Invalid`] naming `lanes` for more than [`SeaSimulator::LANES`] phase sets;
-    /// otherwise as [`SeaSimulator::stream`], for the first record that fails (the samples
-    /// already given are then incomplete: run the records one by one to keep the others).
-    pub fn stream_tension_lanes(
-        &mut self,
-        phases: &[Phases],
-        sink: &mut dyn FnMut(usize, f64),
-    ) -> Result<(), SeaError> {
-        if phases.len() > Self::LANES {
-            return Err(crate::InvalidParameter::new(
-                "lanes",
-                phases.len() as f64,
-                "at most SeaSimulator::LANES (4) records at once",
-            )
-            .into());
-        }
-        if self.stepping == Stepping::OutputStep || phases.len() == 1 {
-            for (l, p) in phases.iter().enumerate() {
-                self.stream_tension(p, &mut |t| sink(l, t))?;
-            }
-            return Ok(());
-        }
-        let mut starts = Vec::with_capacity(phases.len());
-        for (l, p) in phases.iter().enumerate() {
-            let comps = self.components(p)?;
-            self.prepare(&comps, false, l)?;
-            starts.push(self.startup(&comps, l)?);
-        }
-        let r = &self.restoring;
-        let table = self.table.as_ref();
-        let mut emit = |l: usize, _: usize, x: f64, _: f64| {
-            let tension = match table.and_then(|t| t.eval_tension(x)) {
-                Some(t) => t,
-                None => r.state(x).tension_n,
-            };
-            sink(l, tension);
-        };
-        let run = match starts.len() {
-            2 => self.double_step::<2>(&[starts[0], starts[1]], &mut emit),
-            3 => self.double_step::<3>(&std::array::from_fn(|l| starts[l]), &mut emit),
-            4 => self.double_step::<4>(&std::array::from_fn(|l| starts[l]), &mut emit),
-            _ => Ok(()),
-        };
-        run.map_err(|e| e.1)
     }
 
     /// The RK4 step [s]: Δt or 2Δt.
@@ -793,9 +723,8 @@ impl SeaSimulator {
 
     /// The start of a record whose forcing [`SeaSimulator::prepare`] synthesised: the mean
     /// loads at rest, the static offset, the effective damping and the start-up steps.
-    fn startup(&self, comps: &Components, lane: usize) -> Result<Startup, SeaError> {
-        let vel = &self.lanes[lane].vel;
-        let n2 = self.lanes[lane].inertia.len();
+    fn startup(&self, comps: &Components) -> Result<Startup, SeaError> {
+        let n2 = self.inertia.len();
         let m = self.mass;
         let c = self.damping;
         let wind = self.env.wind_thrust_n;
@@ -809,14 +738,14 @@ impl SeaSimulator {
             Stepping::OutputStep => {
                 for j in 0..n2 {
                     mean_drag += self.drag(j, 0.0);
-                    for (w, col) in self.weights.iter().zip(vel) {
+                    for (w, col) in self.weights.iter().zip(&self.vel) {
                         lin += 2.0 * w * (col[j] + self.env.current_m_s).abs();
                     }
                 }
             }
             Stepping::DoubleStep => {
                 // the same sums column by column, in vector-friendly partial sums
-                for (w, col) in self.weights.iter().zip(vel) {
+                for (w, col) in self.weights.iter().zip(&self.vel) {
                     let (d, a) = drag_moments(col, self.env.current_m_s);
                     mean_drag += w * d;
                     lin += 2.0 * w * a;
@@ -854,8 +783,7 @@ impl SeaSimulator {
         st: &Startup,
         emit: &mut dyn FnMut(usize, usize, f64, f64),
     ) -> Result<(), SeaError> {
-        let f = &self.lanes[0];
-        let n2 = f.inertia.len();
+        let n2 = self.inertia.len();
         let n = n2 / 2;
         let dt = self.sea.grid.dt();
         let m = self.mass;
@@ -866,7 +794,7 @@ impl SeaSimulator {
         let table = self.table.as_ref();
         let force = |x: f64| table.and_then(|t| t.eval(x)).unwrap_or_else(|| r.force(x));
         let accel = |j: usize, v: f64, fx: f64| -> f64 {
-            (f.inertia[j] + f.drift[j] + wind + self.drag(j, v) - c * v - fx) / m
+            (self.inertia[j] + self.drift[j] + wind + self.drag(j, v) - c * v - fx) / m
         };
         let (mut x, mut v) = (st.x0, 0.0);
         let mut j = startup_index(n_tr, n2);
@@ -908,98 +836,72 @@ impl SeaSimulator {
         Ok(())
     }
 
-    /// [`Stepping::DoubleStep`]: RK4 steps of 2Δt on the forcing grid of Δt of the records of
-    /// lanes 0..L together, `emit(lane, i, x, v)` for every output sample i of each (odd i by
-    /// cubic Hermite interpolation), in time order. Every lane's arithmetic is the one-lane
-    /// kernel's, operation for operation: a record does not depend on the records it runs
-    /// with (the lanes only give the processor independent work to overlap).
-    ///
-    /// # Errors
-    /// [`SeaError::Diverged`] (lane, time) when a lane's state becomes non-finite; the other
-    /// lanes' samples emitted so far are valid.
-    fn double_step<const L: usize>(
+    /// [`Stepping::DoubleStep`]: RK4 steps of 2Δt on the forcing grid of Δt, `emit(i, i, x, v)`
+    /// for every output sample i (odd i by cubic Hermite interpolation).
+    fn double_step(
         &self,
-        st: &[Startup; L],
+        st: &Startup,
         emit: &mut dyn FnMut(usize, usize, f64, f64),
-    ) -> Result<(), (usize, SeaError)> {
-        let n = self.lanes[0].inertia.len();
+    ) -> Result<(), SeaError> {
+        let n = self.inertia.len();
         let dt = self.sea.grid.dt();
         let h = 2.0 * dt;
         let inv_m = 1.0 / self.mass;
-        let kernels: [DoubleStepKernel; L] = std::array::from_fn(|l| DoubleStepKernel {
-            ext: &self.lanes[l].ext,
-            drag: DragSum::new(&self.weights, &self.lanes[l].vel, inv_m, self.env.current_m_s),
+        let kernel = DoubleStepKernel {
+            ext: &self.ext,
+            drag: DragSum::new(&self.weights, &self.vel, inv_m, self.env.current_m_s),
             cm: self.damping * inv_m,
             inv_m,
             table: self.table.as_ref(),
             restoring: &self.restoring,
-        });
-        let wrap = |j: usize| if j >= n { j - n } else { j };
-        // stages 1 and 2 of a step from index j read j + 1, stage 3 reads j + 2 (modulo n)
-        let step = |j: &[usize; L], x: &mut [f64; L], v: &mut [f64; L], a1: [f64; L]| {
-            let mid: [usize; L] = std::array::from_fn(|l| wrap(j[l] + 1));
-            let end: [usize; L] = std::array::from_fn(|l| wrap(j[l] + 2));
+        };
+        let accel = |j: usize, x: f64, v: f64| kernel.accel(j, x, v);
+        let step = |j: usize, x: &mut f64, v: &mut f64, a1: f64| {
+            let (mut q, mut u) = ([*x], [*v]);
             rk4_step(
-                j[0],
+                j,
                 n,
                 h,
-                x,
-                v,
-                |_, _, _| Some(a1),
-                |stage, _, q, u| {
-                    let at = if stage < 3 { &mid } else { &end };
-                    Some(std::array::from_fn(|l| kernels[l].accel(at[l], q[l], u[l])))
-                },
+                &mut q,
+                &mut u,
+                |_, _, _| Some([a1]),
+                |_, i, q, u| Some([kernel.accel(i, q[0], u[0])]),
             );
+            (*x, *v) = (q[0], u[0]);
         };
-        let diverged = |x: &[f64; L], v: &[f64; L], t_s: f64| {
-            (0..L)
-                .find(|&l| !(x[l].is_finite() && v[l].is_finite()))
-                .map(|l| (l, SeaError::Diverged { t_s }))
-        };
-        let mut x: [f64; L] = std::array::from_fn(|l| st[l].x0);
-        let mut v = [0.0; L];
-        // start-up: lane l takes its n_tr steps last, so that every lane ends at index 0
-        let longest = st.iter().map(|s| s.n_tr).max().unwrap_or(0);
-        let mut j: [usize; L] = std::array::from_fn(|l| startup_index(st[l].n_tr, n));
-        for s in 0..longest {
-            let a: [f64; L] = std::array::from_fn(|l| kernels[l].accel(j[l], x[l], v[l]));
-            let (x1, v1) = (x, v);
-            step(&j, &mut x, &mut v, a);
-            for l in 0..L {
-                if s + st[l].n_tr < longest {
-                    (x[l], v[l]) = (x1[l], v1[l]);
-                } else {
-                    j[l] = wrap(j[l] + 2);
-                }
-            }
+        let (mut x, mut v) = (st.x0, 0.0);
+        let mut j = startup_index(st.n_tr, n);
+        for _ in 0..st.n_tr {
+            let a = accel(j, x, v);
+            step(j, &mut x, &mut v, a);
+            j = (j + 2) % n;
         }
-        if let Some(e) = diverged(&x, &v, 0.0) {
-            return Err(e);
+        if !x.is_finite() {
+            return Err(SeaError::Diverged { t_s: 0.0 });
         }
         // states at the step ends 0, 2, ..., 2m (2m = n or n − 1); sample 2k − 1 is the
         // midpoint of the step ending at 2k
         let last = n / 2;
-        let (mut x0, mut v0, mut a0) = (x, v, [0.0; L]);
+        let (mut x0, mut v0, mut a0) = (x, v, 0.0);
         for k in 0..=last {
-            if let Some(e) = diverged(&x, &v, (2 * k) as f64 * dt) {
-                return Err(e);
+            if !(x.is_finite() && v.is_finite()) {
+                return Err(SeaError::Diverged {
+                    t_s: (2 * k) as f64 * dt,
+                });
             }
             let jj = (2 * k) % n;
-            let a: [f64; L] = std::array::from_fn(|l| kernels[l].accel(jj, x[l], v[l]));
-            for l in 0..L {
-                if k > 0 {
-                    let xm = hermite_midpoint(x0[l], x[l], v0[l], v[l], h);
-                    let vm = hermite_midpoint(v0[l], v[l], a0[l], a[l], h);
-                    emit(l, 2 * k - 1, xm, vm);
-                }
-                if 2 * k < n {
-                    emit(l, 2 * k, x[l], v[l]);
-                }
+            let a = accel(jj, x, v);
+            if k > 0 {
+                let xm = hermite_midpoint(x0, x, v0, v, h);
+                let vm = hermite_midpoint(v0, v, a0, a, h);
+                emit(2 * k - 1, 2 * k - 1, xm, vm);
+            }
+            if 2 * k < n {
+                emit(2 * k, jj, x, v);
             }
             if k < last {
                 (x0, v0, a0) = (x, v, a);
-                step(&[jj; L], &mut x, &mut v, a);
+                step(jj, &mut x, &mut v, a);
             }
         }
         Ok(())
