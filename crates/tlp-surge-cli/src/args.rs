@@ -363,6 +363,11 @@ pub struct SeaArgs {
     /// Skip the platform response (spectrum, record and loads only).
     #[arg(long)]
     pub no_response: bool,
+    /// Time stepping of the surge record: output-step (RK4 steps of the output dt on forcing
+    /// at dt/2) or double-step (RK4 steps of 2 dt on forcing at dt, odd samples by cubic
+    /// Hermite interpolation; what `fatigue` runs) [default: output-step].
+    #[arg(long, value_name = "STEPPING")]
+    pub stepping: Option<String>,
     /// Times [s] at which to report eta and the fixed-hull wave force, comma-separated.
     #[arg(
         long,

@@ -94,6 +94,7 @@ fn config(states: Vec<SeaStateEntry>, seeds: usize, duration_s: f64) -> StudyCon
         dff: s.dff,
         design_life_years: s.design_life_years,
         planar: None,
+        stepping: None,
     }
 }
 

@@ -85,6 +85,12 @@ pub struct FatigueArgs {
     /// Print one JSON document on stdout instead of tables.
     #[arg(long)]
     pub json: bool,
+    /// Time stepping of the surge records: double-step (RK4 steps of 2 dt on forcing at the
+    /// output dt, odd samples by cubic Hermite interpolation: half the work; damage within
+    /// 1e-4 of output-step) or output-step (RK4 steps of dt on forcing at dt/2, as `sea`)
+    /// [default: double-step]. The surge model only.
+    #[arg(long, value_name = "STEPPING")]
+    pub stepping: Option<String>,
 }
 
 /// Subcommands of `fatigue`.
@@ -183,6 +189,19 @@ pub fn run(a: FatigueArgs) -> Result<()> {
         },
     )
     .map_err(study_error)?;
+    let study = match &a.stepping {
+        Some(_) if planar => {
+            return Err(usage(
+                "--stepping applies to the surge model; the planar model steps its own way"
+                    .to_string(),
+            ))
+        }
+        Some(s) => study.with_stepping(
+            s.parse()
+                .map_err(|e| usage(format!("invalid --stepping = {s:?}: {e}")))?,
+        ),
+        None => study,
+    };
     let config = &study.config;
     let shard_target = if a.shard.is_some() {
         Some(prepare_shard_file(a.out.as_deref(), shard, a.overwrite)?)
@@ -490,6 +509,9 @@ fn result_json(r: &StudyResult, core_seconds: f64, threads: Option<usize>) -> Va
     doc.insert("source".into(), json!(r.config.source));
     doc.insert("fingerprint".into(), json!(r.config.fingerprint()));
     doc.insert("tendon_model".into(), json!(r.config.tendon_model));
+    if let Some(s) = &r.config.stepping {
+        doc.insert("stepping".into(), json!(s));
+    }
     doc.insert("sn_curve".into(), json!(r.config.sn_curve));
     doc.insert("scf".into(), json!(r.config.scf));
     doc.insert("thickness_factor".into(), json!(r.config.thickness_factor));

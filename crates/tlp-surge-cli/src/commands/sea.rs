@@ -9,6 +9,7 @@ use serde_json::{json, Map, Value};
 use std::path::Path;
 use tlp_surge::case::Case;
 use tlp_surge::model::TendonModel;
+use tlp_surge::sea::stepping::Stepping;
 use tlp_surge::sea::{
     parse_gamma, psd, read_phases, Phases, Renormalise, SeaCase, SeaSimulator, Stats,
     SurgeRestoring, Synthesizer, Transient, RNG_NAME,
@@ -117,6 +118,18 @@ pub fn run(a: SeaArgs) -> Result<()> {
         .map_err(tlp_surge::Error::from)
         .with_context(|| a.case.display().to_string())?;
     let env = sc.environment().clone();
+    let stepping: Stepping = match &a.stepping {
+        Some(_) if planar => {
+            return Err(usage(
+                "--stepping applies to the surge model; the planar model steps its own way"
+                    .to_string(),
+            ))
+        }
+        Some(st) => st
+            .parse()
+            .map_err(|e| usage(format!("invalid --stepping = {st:?}: {e}")))?,
+        None => Stepping::OutputStep,
+    };
     let mut sim = SeaSimulator::new(
         &platform,
         SurgeRestoring::Tendons(tendons),
@@ -124,7 +137,8 @@ pub fn run(a: SeaArgs) -> Result<()> {
         sea.clone(),
         s.transient,
     )
-    .map_err(tlp_surge::Error::from)?;
+    .map_err(tlp_surge::Error::from)?
+    .with_stepping(stepping);
     let comps = sim
         .components(&phases)
         .map_err(tlp_surge::Error::from)
@@ -280,6 +294,7 @@ pub fn run(a: SeaArgs) -> Result<()> {
             "zeta_effective": sm.zeta_effective,
             "mass_kg": sim.mass_kg(),
             "steps": sm.steps,
+            "stepping": stepping.name(),
         });
     }
 

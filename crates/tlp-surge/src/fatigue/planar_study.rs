@@ -165,6 +165,8 @@ pub fn planar_config(config: &StudyConfig, planar: &Planar) -> StudyConfig {
                 .collect(),
             model,
         }),
+        // the planar records have their own time stepping
+        stepping: None,
         ..config.clone()
     }
 }

@@ -465,6 +465,11 @@ pub struct StudyConfig {
     /// canonical JSON, so surge fingerprints do not change) for a surge study.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub planar: Option<PlanarStudySpec>,
+    /// The surge records' stepping ([`crate::sea::stepping::Stepping::name`]: `double-step`
+    /// by default, `output-step`); absent for a planar study and in files written before
+    /// it existed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stepping: Option<String>,
 }
 
 /// The planar model a planar study runs on: its tendon groups (what a merge of planar shards
@@ -791,6 +796,7 @@ impl Study {
             dff: stress.dff,
             design_life_years: stress.design_life_years,
             planar: None,
+            stepping: Some(crate::sea::stepping::Stepping::DoubleStep.name().to_string()),
         };
         // Every sea state's settings once, before the workers start (a refusal, not a failure
         // of a record).
@@ -823,6 +829,15 @@ impl Study {
             stress,
             source: SeaTensionSource::new(sea, model),
         })
+    }
+
+    /// The study with its surge records stepped as `stepping` says (default
+    /// [`crate::sea::stepping::Stepping::DoubleStep`]; part of the configuration and its
+    /// fingerprint).
+    pub fn with_stepping(mut self, stepping: crate::sea::stepping::Stepping) -> Study {
+        self.source = self.source.with_stepping(stepping);
+        self.config.stepping = Some(stepping.name().to_string());
+        self
     }
 
     /// Runs the tasks of `shard` on the current rayon pool; `progress` after each task.

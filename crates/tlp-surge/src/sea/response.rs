@@ -196,10 +196,10 @@ struct Startup {
     mean_drift: f64,
     mean_drag: f64,
     zeta: f64,
-    /// Start-up steps.
+    /// Start-up window in output steps Δt (the same for both steppings).
     n_tr: usize,
-    /// Steps over the record.
-    record_steps: usize,
+    /// Steps taken (window + record).
+    steps: usize,
 }
 
 /// The acceleration of [`Stepping::DoubleStep`]'s stages: x'' = (F_I + F_drift + F_wind)/M
@@ -669,9 +669,9 @@ impl SeaSimulator {
             mean_load_n: st.mean_load,
             mean_drift_n: st.mean_drift,
             mean_drag_n: st.mean_drag,
-            transient_s: st.n_tr as f64 * self.step_s(),
+            transient_s: st.n_tr as f64 * self.sea.grid.dt(),
             zeta_effective: st.zeta,
-            steps: st.n_tr + st.record_steps,
+            steps: st.steps,
             surge: acc[0].finish(),
             velocity: acc[1].finish(),
             setdown: acc[2].finish(),
@@ -716,11 +716,6 @@ impl SeaSimulator {
         }
     }
 
-    /// The RK4 step [s]: Δt or 2Δt.
-    fn step_s(&self) -> f64 {
-        self.sea.grid.dt() * (2 / self.stepping.refinement()) as f64
-    }
-
     /// The start of a record whose forcing [`SeaSimulator::prepare`] synthesised: the mean
     /// loads at rest, the static offset, the effective damping and the start-up steps.
     fn startup(&self, comps: &Components) -> Result<Startup, SeaError> {
@@ -760,7 +755,7 @@ impl SeaSimulator {
         let wn = (k0 / m).sqrt();
         let zeta = (c + lin) / (2.0 * m * wn);
         let transient = self.transient.seconds(zeta, wn);
-        let n_tr = (transient / self.step_s() - 1e-9).ceil().max(0.0) as usize;
+        let n_tr = (transient / self.sea.grid.dt() - 1e-9).ceil().max(0.0) as usize;
         let n = self.sea.grid.len();
         Ok(Startup {
             x0,
@@ -769,9 +764,9 @@ impl SeaSimulator {
             mean_drag,
             zeta,
             n_tr,
-            record_steps: match self.stepping {
-                Stepping::OutputStep => n,
-                Stepping::DoubleStep => n / 2,
+            steps: match self.stepping {
+                Stepping::OutputStep => n_tr + n,
+                Stepping::DoubleStep => n_tr / 2 + n_tr % 2 + n / 2,
             },
         })
     }
@@ -870,8 +865,20 @@ impl SeaSimulator {
             (*x, *v) = (q[0], u[0]);
         };
         let (mut x, mut v) = (st.x0, 0.0);
-        let mut j = startup_index(st.n_tr, n);
-        for _ in 0..st.n_tr {
+        // The window starts n_tr Δt before the record, as with Stepping::OutputStep (the same
+        // start, whatever the step: the start-up transient is the same); an odd n_tr begins
+        // with one Heun step of Δt (second order, on the forcing at its two ends: a local
+        // error of O(Δt³), 1 % of which survives the window).
+        let mut j = (n - st.n_tr % n) % n;
+        if st.n_tr % 2 == 1 {
+            let j1 = (j + 1) % n;
+            let a1 = accel(j, x, v);
+            let (xp, vp) = (x + dt * v, v + dt * a1);
+            let a2 = accel(j1, xp, vp);
+            (x, v) = (x + 0.5 * dt * (v + vp), v + 0.5 * dt * (a1 + a2));
+            j = j1;
+        }
+        for _ in 0..st.n_tr / 2 {
             let a = accel(j, x, v);
             step(j, &mut x, &mut v, a);
             j = (j + 2) % n;

@@ -187,20 +187,6 @@ impl ForceTable {
         Some((w[0] * a[0] + w[2] * b[0]) + (w[1] * a[1] + w[3] * b[1]))
     }
 
-    /// The force [N] and the tension [N] at `x` (within rounding of
-    /// [`ForceTable::eval_state`]).
-    #[inline(always)]
-    pub(super) fn eval_force_tension(&self, x: f64) -> Option<(f64, f64)> {
-        let (i, w) = self.locate_unit(x)?;
-        let (a, b) = (self.fk[i], self.fk[i + 1]);
-        let h = self.h;
-        Some((
-            (w[0] * a[0] + w[2] * b[0]) + (w[1] * a[1] + w[3] * b[1]),
-            (w[0] * self.t[i] + w[2] * self.t[i + 1])
-                + h * (w[1] * self.dt[i] + w[3] * self.dt[i + 1]),
-        ))
-    }
-
     /// The tension [N] at `x` (within rounding of [`ForceTable::eval_state`]).
     #[inline(always)]
     pub(super) fn eval_tension(&self, x: f64) -> Option<f64> {
