@@ -637,14 +637,21 @@ impl SeaSimulator {
         let dt = self.sea.grid.dt();
         let r = &self.restoring;
         let table = self.table.as_ref();
+        let fast = self.stepping == Stepping::DoubleStep;
         let mut emit = |i: usize, jj: usize, x: f64, v: f64| {
-            let (_, setdown, tension) = match table.and_then(|t| t.eval_state(x)) {
+            let (_, setdown, mut tension) = match table.and_then(|t| t.eval_state(x)) {
                 Some(v) => v,
                 None => {
                     let st = r.state(x);
                     (st.force_n, st.setdown_m, st.tension_n)
                 }
             };
+            if fast {
+                // the tension of stream_tension, bit for bit
+                if let Some(t) = table.and_then(|t| t.eval_tension(x)) {
+                    tension = t;
+                }
+            }
             let force = self.inertia[jj] + self.drag(jj, v);
             let s = Sample {
                 t: i as f64 * dt,
