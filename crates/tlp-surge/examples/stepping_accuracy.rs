@@ -63,7 +63,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         sums[0] += d_ref;
         for (k, (name, s)) in methods.iter_mut().enumerate() {
             let rec = s.simulate(&p)?;
-            let dx = rec.surge.iter().zip(&rx).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+            let dx = rec
+                .surge
+                .iter()
+                .zip(&rx)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
             let dtn = rec
                 .tension_n
                 .iter()

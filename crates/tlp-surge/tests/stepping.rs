@@ -57,7 +57,10 @@ fn double_step_damage_is_output_steps_within_1e_4() {
         let p = Phases::Seed(seed);
         let a = fine.simulate(&p).unwrap();
         let b = fast.simulate(&p).unwrap();
-        assert_eq!(a.summary.transient_s, b.summary.transient_s);
+        assert_eq!(
+            a.summary.transient_s.to_bits(),
+            b.summary.transient_s.to_bits()
+        );
         assert_eq!(a.t, b.t);
         let (da, db) = (damage(&a.tension_n), damage(&b.tension_n));
         worst = worst.max((db / da - 1.0).abs());
@@ -122,13 +125,20 @@ fn double_step_converges_at_fourth_order_ends_and_midpoints() {
                 mids = mids.max(e);
             }
         }
-        assert!(mids < 2.0 * ends, "dt {dt}: midpoints {mids:e}, ends {ends:e}");
+        assert!(
+            mids < 2.0 * ends,
+            "dt {dt}: midpoints {mids:e}, ends {ends:e}"
+        );
         errs.push((dt, ends.max(mids)));
     }
     let (x, y): (Vec<f64>, Vec<f64>) = errs.iter().map(|(h, e)| (h.ln(), e.ln())).unzip();
     let mx = x.iter().sum::<f64>() / 3.0;
     let my = y.iter().sum::<f64>() / 3.0;
-    let slope = x.iter().zip(&y).map(|(a, b)| (a - mx) * (b - my)).sum::<f64>()
+    let slope = x
+        .iter()
+        .zip(&y)
+        .map(|(a, b)| (a - mx) * (b - my))
+        .sum::<f64>()
         / x.iter().map(|a| (a - mx).powi(2)).sum::<f64>();
     assert!(slope > 3.3 && slope < 4.7, "order {slope}: {errs:?}");
 }

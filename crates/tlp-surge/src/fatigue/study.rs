@@ -796,7 +796,11 @@ impl Study {
             dff: stress.dff,
             design_life_years: stress.design_life_years,
             planar: None,
-            stepping: Some(crate::sea::stepping::Stepping::DoubleStep.name().to_string()),
+            stepping: Some(
+                crate::sea::stepping::Stepping::DoubleStep
+                    .name()
+                    .to_string(),
+            ),
         };
         // Every sea state's settings once, before the workers start (a refusal, not a failure
         // of a record).

@@ -18,14 +18,31 @@
 //!
 //! # Method
 //!
-//! All wave quantities are synthesised once per record by inverse FFT on a grid of Δt/2
-//! (so every RK4 stage falls on a grid point: exact forcing, no interpolation); the equation is
-//! then stepped by the classical fixed-step RK4 with step Δt (the output step; the step of
-//! [`super::stepping`], shared with the planar model). The RK4 error
-//! falls as Δt⁴ (Δt^4.2 measured from 1 to 0.5 s, Δt^3.5 from 0.5 to 0.1 s, where the drag's r|r|, only once
-//! differentiable, limits it); on the MIT/NREL case (set-down tendons, JONSWAP Hs 6 m, 2.6 m of
-//! surge motion) the surge differs from DOP853 at rtol 1e-12 by at most 7e-7 m at Δt = 0.1 s and
-//! 2e-5 m at Δt = 0.25 s (test `rk4_matches_dop853_and_converges_at_fourth_order`).
+//! All wave quantities are synthesised once per record by inverse FFT on the forcing grid, and
+//! the equation is stepped by the classical fixed-step RK4 of [`super::stepping`] (shared with
+//! the planar model), in one of two ways ([`Stepping`]):
+//!
+//! - [`Stepping::OutputStep`] (the default of `sea` and `extremes`): forcing on a grid of Δt/2,
+//!   so every RK4 stage falls on a grid point (exact forcing, no interpolation), and steps of
+//!   Δt (the output step). The RK4 error falls as Δt⁴ (Δt^4.2 measured from 1 to 0.5 s,
+//!   Δt^3.5 from 0.5 to 0.1 s, where the drag's r|r|, only once differentiable, limits it); on
+//!   the MIT/NREL case (set-down tendons, JONSWAP Hs 6 m, 2.6 m of surge motion) the surge
+//!   differs from DOP853 at rtol 1e-12 by at most 7e-7 m at Δt = 0.1 s and 2e-5 m at
+//!   Δt = 0.25 s (test `rk4_matches_dop853_and_converges_at_fourth_order`).
+//! - [`Stepping::DoubleStep`] (the default of `fatigue`): forcing on the output grid Δt (half
+//!   the FFT length) and steps of 2Δt (half the steps); the odd output samples are the cubic
+//!   Hermite interpolant of the step's ends (surge from x, x'; velocity from x', x''). Against
+//!   output-step at Δt/4 read at the same times, on 3-hour records at Δt = 0.1 s of the same
+//!   case (8 seeds, `examples/stepping_accuracy.rs`, tests in `tests/stepping.rs`): surge
+//!   within 2.5e-5 m, tension within 0.11 N (of 3.8 MN), Miner damage within 1.1e-5
+//!   (output-step: 2.6e-6 m, 0.01 N, 2.7e-7); fourth order at the step ends and the midpoints
+//!   alike. Against output-step at Δt, the damage `fatigue` prints moves by at most 1.3e-5 per
+//!   record (16 seeds), 8.6e-6 on their sum. The start-up window is the same length
+//!   (n_tr Δt) for both: an odd n_tr begins with one Heun step of Δt.
+//!
+//! `fatigue` streams the tension alone ([`SeaSimulator::stream_tension`]: no η, no
+//! statistics); with double-step a 3-hour record at 0.1 s costs about 12 ms of CPU against
+//! 36 ms with output-step (`bench/fatigue/records-per-minute.sh`).
 //!
 //! # Start-up
 //!
@@ -259,9 +276,9 @@ impl<'a> DragSum<'a> {
         }
         let rest = self.w.len() % 4;
         let base = self.w.len() - rest;
-        for l in 0..rest {
-            let r = self.cols[base + l][j] + u;
-            s[l] += self.w[base + l] * r * r.abs();
+        for ((acc, w), c) in s.iter_mut().zip(&self.w[base..]).zip(&self.cols[base..]) {
+            let r = c[j] + u;
+            *acc += w * r * r.abs();
         }
         (s[0] + s[1]) + (s[2] + s[3])
     }
