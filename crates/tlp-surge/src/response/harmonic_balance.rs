@@ -212,8 +212,14 @@ impl<'a, R: RestoringForce> HarmonicBalance<'a, R> {
     }
 
     /// P diag(q) E into `out` for the weights q in `self.time` (overwritten): the Jacobian of
-    /// the projection of q(theta) y(theta) with respect to the coefficients of y.
+    /// the projection of q(theta) y(theta) with respect to the coefficients of y. Every entry
+    /// of `out` is written.
     fn weighted_projection(&mut self, out: &mut Mat) {
+        let len = self.basis.len();
+        assert!(
+            out.rows() == len && out.cols() == len,
+            "the Jacobian must be {len} x {len}"
+        );
         self.analyse_time();
         let inv_n = 1.0 / self.n as f64;
         let h2 = 2 * self.basis.max_harmonic();
@@ -221,38 +227,40 @@ impl<'a, R: RestoringForce> HarmonicBalance<'a, R> {
             self.c[p] = self.spec[p].re * inv_n;
             self.s[p] = -self.spec[p].im * inv_n;
         }
-        let cc = |p: isize| self.c[p.unsigned_abs()];
-        let ss = |p: isize| {
-            if p >= 0 {
-                self.s[p as usize]
-            } else {
-                -self.s[(-p) as usize]
-            }
-        };
-        out.fill_zero();
+        let (c, s) = (&self.c, &self.s);
+        // S_{k-m} with S_{-p} = -S_p
+        let s_diff = |k: usize, m: usize| if k >= m { s[k - m] } else { -s[m - k] };
         let hs = self.basis.harmonics();
+        let cols = out.cols();
+        let data = out.as_mut_slice();
         for (si, &k) in hs.iter().enumerate() {
             let ri = self.basis.offset(si);
-            let k = k as isize;
+            if k == 0 {
+                let row = &mut data[ri * cols..(ri + 1) * cols];
+                for (sj, &m) in hs.iter().enumerate() {
+                    let cj = self.basis.offset(sj);
+                    if m == 0 {
+                        row[cj] = c[0];
+                    } else {
+                        row[cj] = c[m];
+                        row[cj + 1] = s[m];
+                    }
+                }
+                continue;
+            }
+            let (row0, row1) = data[ri * cols..(ri + 2) * cols].split_at_mut(cols);
             for (sj, &m) in hs.iter().enumerate() {
                 let cj = self.basis.offset(sj);
-                let m = m as isize;
-                match (k, m) {
-                    (0, 0) => out.set(ri, cj, cc(0)),
-                    (0, _) => {
-                        out.set(ri, cj, cc(m));
-                        out.set(ri, cj + 1, ss(m));
-                    }
-                    (_, 0) => {
-                        out.set(ri, cj, 2.0 * cc(k));
-                        out.set(ri + 1, cj, 2.0 * ss(k));
-                    }
-                    _ => {
-                        out.set(ri, cj, cc(k - m) + cc(k + m));
-                        out.set(ri, cj + 1, ss(k + m) - ss(k - m));
-                        out.set(ri + 1, cj, ss(k + m) + ss(k - m));
-                        out.set(ri + 1, cj + 1, cc(k - m) - cc(k + m));
-                    }
+                if m == 0 {
+                    row0[cj] = 2.0 * c[k];
+                    row1[cj] = 2.0 * s[k];
+                } else {
+                    let (cm, cp) = (c[k.abs_diff(m)], c[k + m]);
+                    let (sm, sp) = (s_diff(k, m), s[k + m]);
+                    row0[cj] = cm + cp;
+                    row0[cj + 1] = sp - sm;
+                    row1[cj] = sp + sm;
+                    row1[cj + 1] = cm - cp;
                 }
             }
         }
@@ -357,34 +365,16 @@ pub fn max_abs(basis: &Basis, coeffs: &[f64]) -> (f64, f64) {
     } else {
         m
     };
-    let mut xs = vec![0.0; scan];
-    for (slot, &k) in basis.harmonics().iter().enumerate() {
-        let off = basis.offset(slot);
-        if k == 0 {
-            xs.iter_mut().for_each(|x| *x += coeffs[off]);
-            continue;
-        }
-        let (a, b) = (coeffs[off], coeffs[off + 1]);
-        let (sk, ck) = (k as f64 * h).sin_cos();
-        let (mut c, mut s) = (1.0, 0.0);
-        for x in xs.iter_mut() {
-            *x += a * c + b * s;
-            let cn = c * ck - s * sk;
-            s = s * ck + c * sk;
-            c = cn;
-        }
-    }
-    let mut j = 0;
-    for (i, x) in xs.iter().enumerate() {
-        if x.abs() > xs[j].abs() {
-            j = i;
-        }
-    }
+    let j = coarse_peak(basis, coeffs, h, scan);
     let th0 = std::f64::consts::TAU * j as f64 / m as f64;
-    let best = (series_at(basis, coeffs, th0).0.abs(), th0);
+    // the first Newton step uses the derivatives at the start, evaluated with its value
+    let (x0, mut d1, mut d2) = series_at(basis, coeffs, th0);
+    let best = (x0.abs(), th0);
     let mut th = best.1;
-    for _ in 0..20 {
-        let (_, d1, d2) = series_at(basis, coeffs, th);
+    for it in 0..20 {
+        if it > 0 {
+            (_, d1, d2) = series_at(basis, coeffs, th);
+        }
         if d2 == 0.0 {
             break;
         }
@@ -399,5 +389,104 @@ pub fn max_abs(basis: &Basis, coeffs: &[f64]) -> (f64, f64) {
         (x.abs(), th)
     } else {
         best
+    }
+}
+
+/// The index i < `scan` of the largest |x(i h)| (the first of equals), x summed over the
+/// harmonics in the basis order.
+fn coarse_peak(basis: &Basis, coeffs: &[f64], h: f64, scan: usize) -> usize {
+    // One rotation state per harmonic, advanced phase by phase: the harmonics' recurrences are
+    // independent chains (their latencies overlap), and x(theta_i) sums the harmonics in the
+    // basis order, as a harmonic-by-harmonic pass would.
+    let mut mean = None;
+    let mut rot: Vec<[f64; 6]> = Vec::with_capacity(basis.harmonics().len());
+    for (slot, &k) in basis.harmonics().iter().enumerate() {
+        let off = basis.offset(slot);
+        if k == 0 {
+            mean = Some(coeffs[off]);
+            continue;
+        }
+        let (sk, ck) = (k as f64 * h).sin_cos();
+        rot.push([coeffs[off], coeffs[off + 1], ck, sk, 1.0, 0.0]);
+    }
+    let mut j = 0;
+    let mut best_abs = 0.0;
+    for i in 0..scan {
+        // the mean comes first in the basis order
+        let mut x = 0.0;
+        if let Some(a0) = mean {
+            x += a0;
+        }
+        for r in rot.iter_mut() {
+            let [a, b, ck, sk, c, s] = *r;
+            x += a * c + b * s;
+            r[4] = c * ck - s * sk;
+            r[5] = s * ck + c * sk;
+        }
+        if i == 0 || x.abs() > best_abs {
+            j = i;
+            best_abs = x.abs();
+        }
+    }
+    j
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The coarse scan of [`max_abs`] as first written (one harmonic at a time over all
+    /// phases): the phase-by-phase scan must pick the same phase from the same sums.
+    fn reference_scan(basis: &Basis, coeffs: &[f64]) -> Vec<f64> {
+        let m = 16 * (basis.max_harmonic() + 1);
+        let h = std::f64::consts::TAU / m as f64;
+        let scan = if basis.parity() == super::super::Parity::Odd {
+            m / 2
+        } else {
+            m
+        };
+        let mut xs = vec![0.0; scan];
+        for (slot, &k) in basis.harmonics().iter().enumerate() {
+            let off = basis.offset(slot);
+            if k == 0 {
+                xs.iter_mut().for_each(|x| *x += coeffs[off]);
+                continue;
+            }
+            let (a, b) = (coeffs[off], coeffs[off + 1]);
+            let (sk, ck) = (k as f64 * h).sin_cos();
+            let (mut c, mut s) = (1.0, 0.0);
+            for x in xs.iter_mut() {
+                *x += a * c + b * s;
+                let cn = c * ck - s * sk;
+                s = s * ck + c * sk;
+                c = cn;
+            }
+        }
+        xs
+    }
+
+    #[test]
+    fn max_abs_scan_matches_the_harmonic_by_harmonic_scan() {
+        for basis in [
+            Basis::odd(13).unwrap(),
+            Basis::all(9).unwrap(),
+            Basis::odd(1).unwrap(),
+        ] {
+            for seed in 0..50u32 {
+                let coeffs: Vec<f64> = (0..basis.len())
+                    .map(|i| (f64::from(seed) * 0.37 + i as f64 * 1.91).sin() / (1 + i) as f64)
+                    .collect();
+                let xs = reference_scan(&basis, &coeffs);
+                let mut j = 0;
+                for (i, x) in xs.iter().enumerate() {
+                    if x.abs() > xs[j].abs() {
+                        j = i;
+                    }
+                }
+                let m = 16 * (basis.max_harmonic() + 1);
+                let h = std::f64::consts::TAU / m as f64;
+                assert_eq!(coarse_peak(&basis, &coeffs, h, xs.len()), j, "seed {seed}");
+            }
+        }
     }
 }

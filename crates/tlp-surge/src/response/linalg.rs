@@ -49,6 +49,10 @@ impl Mat {
     pub fn add(&mut self, i: usize, j: usize, v: f64) {
         self.data[i * self.cols + j] += v;
     }
+    /// The entries, row by row.
+    pub fn as_mut_slice(&mut self) -> &mut [f64] {
+        &mut self.data
+    }
     /// Sets every entry to zero, keeping the shape.
     pub fn fill_zero(&mut self) {
         self.data.iter_mut().for_each(|v| *v = 0.0);
@@ -185,10 +189,17 @@ pub fn log_det(a: &mut Mat) -> (f64, f64) {
 /// lu.solve(&mut b);
 /// assert!((b[0] - C::new(1.0, 0.0)).norm() < 1e-15 && (b[1] - C::new(1.0, 0.0)).norm() < 1e-15);
 /// ```
+///
+/// The factors are stored as separate real and imaginary arrays, so the elimination's row
+/// updates run as plain real vector loops; every entry is computed with the same operations,
+/// in the same order, as `Complex64` arithmetic would (the product (a c - b d, a d + b c), then
+/// the subtraction), so the factors and solutions are those of complex row operations bit for
+/// bit.
 #[derive(Debug, Clone)]
 pub struct ComplexLu {
     n: usize,
-    lu: Vec<Complex64>,
+    re: Vec<f64>,
+    im: Vec<f64>,
     piv: Vec<usize>,
 }
 
@@ -197,7 +208,8 @@ impl ComplexLu {
     pub fn new(n: usize) -> Self {
         Self {
             n,
-            lu: vec![Complex64::new(0.0, 0.0); n * n],
+            re: vec![0.0; n * n],
+            im: vec![0.0; n * n],
             piv: vec![0; n],
         }
     }
@@ -218,13 +230,16 @@ impl ComplexLu {
         if n != self.n {
             *self = Self::new(n);
         }
-        self.lu.copy_from_slice(a);
-        let lu = &mut self.lu;
+        for ((r, i), z) in self.re.iter_mut().zip(self.im.iter_mut()).zip(a) {
+            *r = z.re;
+            *i = z.im;
+        }
+        let (re, im) = (&mut self.re, &mut self.im);
         for k in 0..n {
             let mut p = k;
-            let mut best = lu[k * n + k].norm_sqr();
+            let mut best = Complex64::new(re[k * n + k], im[k * n + k]).norm_sqr();
             for i in k + 1..n {
-                let v = lu[i * n + k].norm_sqr();
+                let v = Complex64::new(re[i * n + k], im[i * n + k]).norm_sqr();
                 if v > best {
                     best = v;
                     p = i;
@@ -236,17 +251,29 @@ impl ComplexLu {
             self.piv[k] = p;
             if p != k {
                 for j in 0..n {
-                    lu.swap(k * n + j, p * n + j);
+                    re.swap(k * n + j, p * n + j);
+                    im.swap(k * n + j, p * n + j);
                 }
             }
-            let inv = lu[k * n + k].inv();
-            let (top, rest) = lu.split_at_mut((k + 1) * n);
-            let rk = &top[k * n + k + 1..k * n + n];
-            for row in rest.chunks_exact_mut(n) {
-                let m = row[k] * inv;
-                row[k] = m;
-                for (u, v) in row[k + 1..].iter_mut().zip(rk) {
-                    *u -= m * v;
+            let inv = Complex64::new(re[k * n + k], im[k * n + k]).inv();
+            let (top_re, rest_re) = re.split_at_mut((k + 1) * n);
+            let (top_im, rest_im) = im.split_at_mut((k + 1) * n);
+            let rk_re = &top_re[k * n + k + 1..k * n + n];
+            let rk_im = &top_im[k * n + k + 1..k * n + n];
+            for (row_re, row_im) in rest_re.chunks_exact_mut(n).zip(rest_im.chunks_exact_mut(n)) {
+                let m = Complex64::new(row_re[k], row_im[k]) * inv;
+                row_re[k] = m.re;
+                row_im[k] = m.im;
+                let (mr, mi) = (m.re, m.im);
+                for (((ur, ui), &vr), &vi) in row_re[k + 1..]
+                    .iter_mut()
+                    .zip(row_im[k + 1..].iter_mut())
+                    .zip(rk_re)
+                    .zip(rk_im)
+                {
+                    // u -= m v, as Complex64's Mul and SubAssign
+                    *ur -= mr * vr - mi * vi;
+                    *ui -= mr * vi + mi * vr;
                 }
             }
         }
@@ -256,17 +283,27 @@ impl ComplexLu {
     /// Solves A x = b in place with the factors of the last [`ComplexLu::factor`].
     pub fn solve(&self, b: &mut [Complex64]) {
         let n = self.n;
-        let lu = &self.lu;
+        let (re, im) = (&self.re, &self.im);
         for k in 0..n {
             b.swap(k, self.piv[k]);
         }
+        // sum_j L_ij b_j over `cols`, from zero in index order as `Sum` of Complex64 adds
+        let dot = |i: usize, cols: std::ops::Range<usize>, b: &[Complex64]| {
+            let (lr, li) = (&re[i * n..i * n + n], &im[i * n..i * n + n]);
+            let (mut sr, mut si) = (0.0, 0.0);
+            for ((&ar, &ai), z) in lr[cols.clone()].iter().zip(&li[cols.clone()]).zip(&b[cols]) {
+                sr += ar * z.re - ai * z.im;
+                si += ar * z.im + ai * z.re;
+            }
+            Complex64::new(sr, si)
+        };
         for i in 1..n {
-            let s: Complex64 = (0..i).map(|j| lu[i * n + j] * b[j]).sum();
+            let s = dot(i, 0..i, b);
             b[i] -= s;
         }
         for i in (0..n).rev() {
-            let s: Complex64 = (i + 1..n).map(|j| lu[i * n + j] * b[j]).sum();
-            b[i] = (b[i] - s) / lu[i * n + i];
+            let s = dot(i, i + 1..n, b);
+            b[i] = (b[i] - s) / Complex64::new(re[i * n + i], im[i * n + i]);
         }
     }
 }
@@ -734,6 +771,74 @@ mod tests {
         }
         let singular = vec![Complex64::new(1.0, 1.0); 4];
         assert!(!lu.factor(&singular));
+    }
+
+    /// The textbook complex LU (Complex64 arithmetic throughout, as `ComplexLu` was first
+    /// written): the oracle `ComplexLu`'s split real/imaginary storage must match bit for bit.
+    fn reference_lu_solve(a: &[Complex64], b: &mut [Complex64]) {
+        let n = b.len();
+        let mut lu = a.to_vec();
+        let mut piv = vec![0; n];
+        for k in 0..n {
+            let mut p = k;
+            let mut best = lu[k * n + k].norm_sqr();
+            for i in k + 1..n {
+                if lu[i * n + k].norm_sqr() > best {
+                    best = lu[i * n + k].norm_sqr();
+                    p = i;
+                }
+            }
+            piv[k] = p;
+            for j in 0..n {
+                lu.swap(k * n + j, p * n + j);
+            }
+            let inv = lu[k * n + k].inv();
+            for i in k + 1..n {
+                let m = lu[i * n + k] * inv;
+                lu[i * n + k] = m;
+                for j in k + 1..n {
+                    let v = lu[k * n + j];
+                    lu[i * n + j] -= m * v;
+                }
+            }
+        }
+        for k in 0..n {
+            b.swap(k, piv[k]);
+        }
+        for i in 1..n {
+            let s: Complex64 = (0..i).map(|j| lu[i * n + j] * b[j]).sum();
+            b[i] -= s;
+        }
+        for i in (0..n).rev() {
+            let s: Complex64 = (i + 1..n).map(|j| lu[i * n + j] * b[j]).sum();
+            b[i] = (b[i] - s) / lu[i * n + i];
+        }
+    }
+
+    #[test]
+    fn complex_lu_matches_complex_arithmetic_bit_for_bit() {
+        for n in [1, 2, 5, 13, 14, 27] {
+            // deterministic pseudo-random entries (a 64-bit LCG), with pivoting needed
+            let mut state = 0x2545_f491_4f6c_dd1du64 ^ n as u64;
+            let mut next = || {
+                state = state
+                    .wrapping_mul(6_364_136_223_846_793_005)
+                    .wrapping_add(1_442_695_040_888_963_407);
+                (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+            };
+            let a: Vec<Complex64> = (0..n * n).map(|_| Complex64::new(next(), next())).collect();
+            let b: Vec<Complex64> = (0..n).map(|_| Complex64::new(next(), next())).collect();
+            let mut want = b.clone();
+            reference_lu_solve(&a, &mut want);
+            let mut lu = ComplexLu::new(1);
+            assert!(lu.factor(&a));
+            let mut got = b.clone();
+            lu.solve(&mut got);
+            for (g, w) in got.iter().zip(&want) {
+                assert_eq!(g.re.to_bits(), w.re.to_bits(), "n = {n}");
+                assert_eq!(g.im.to_bits(), w.im.to_bits(), "n = {n}");
+            }
+        }
     }
 
     /// Companion matrix of prod (z - r_k) with roots 1..=6 and the pair -1 ± 2i: the QR
