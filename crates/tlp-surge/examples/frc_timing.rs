@@ -1,7 +1,8 @@
 //! Timing of the frequency-response analysis for `bench/compare-response-numpy.sh`: NLvib's
 //! Duffing curve at H = 13 with folds, peaks and Hill stability at every point, and a
 //! quasi-static up-sweep on a fixed grid. Prints `key value` lines: the whole analysis
-//! (`frc_seconds`, the mean of 10 runs), the numbers both sides must agree on, a
+//! (`frc_seconds`, the mean wall time of 10 runs, and `frc_cpu_seconds`, their mean CPU time,
+//! which a busy machine does not inflate by descheduling), the numbers both sides must agree on, a
 //! per-phase breakdown (`phase_*`: the continuation, the folds, the peaks, Hill at every point
 //! by each [`HillMethod`], max|x| at every point; best of 10) and the sweep kernel.
 
@@ -17,6 +18,14 @@ use tlp_surge::response::{
 use tlp_surge::samples;
 use tlp_surge::solve::integrate::{integrate, IntegratorConfig, Method};
 use tlp_surge::solve::OutputGrid;
+
+/// CPU time of this thread so far [s], from /proc/self/schedstat (nanoseconds on the CPU;
+/// the example is single-threaded); None where the file is missing.
+fn cpu_seconds() -> Option<f64> {
+    let s = std::fs::read_to_string("/proc/self/schedstat").ok()?;
+    let ns: f64 = s.split_whitespace().next()?.parse().ok()?;
+    Some(ns * 1e-9)
+}
 
 /// Best over `rounds` of the mean time of `reps` calls [s].
 fn best_of(rounds: usize, reps: usize, mut f: impl FnMut()) -> f64 {
@@ -38,11 +47,16 @@ fn main() {
     config.harmonics = Harmonics::Fixed(13);
     config.backbone_points = 0;
     config.floquet_check = false;
+    let cpu0 = cpu_seconds();
     let per = best_of(1, 10, || {
         frequency_response(&osc, &config).expect("curve");
     });
+    let cpu = cpu_seconds().zip(cpu0).map(|(b, a)| (b - a) / 10.0);
     let frc = frequency_response(&osc, &config).expect("curve");
     println!("frc_seconds {per:e}");
+    if let Some(cpu) = cpu {
+        println!("frc_cpu_seconds {cpu:e}");
+    }
     println!("frc_points {}", frc.curve.len());
     for (k, f) in frc.folds.iter().enumerate() {
         println!("fold{k}_omega {:.15}", f.omega);

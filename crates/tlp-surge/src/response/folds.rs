@@ -135,6 +135,17 @@ pub enum PeakOf {
 }
 
 fn value_and_slope(basis: &Basis, coeffs: &[f64], tangent: &[f64], of: PeakOf) -> (f64, f64) {
+    value_and_slope_with(basis, coeffs, tangent, of, None)
+}
+
+/// As [`value_and_slope`], with max|x| and its phase given when already known.
+fn value_and_slope_with(
+    basis: &Basis,
+    coeffs: &[f64],
+    tangent: &[f64],
+    of: PeakOf,
+    known_max_abs: Option<(f64, f64)>,
+) -> (f64, f64) {
     match of {
         PeakOf::Amp1 => {
             let o = basis.offset_of(1).expect("basis has harmonic 1");
@@ -147,7 +158,7 @@ fn value_and_slope(basis: &Basis, coeffs: &[f64], tangent: &[f64], of: PeakOf) -
             (a, g)
         }
         PeakOf::MaxAbsX => {
-            let (m, th) = max_abs(basis, coeffs);
+            let (m, th) = known_max_abs.unwrap_or_else(|| max_abs(basis, coeffs));
             let (x, _, _) = series_at(basis, coeffs, th);
             // d max|x| / d tangent = sign(x) * x_tangent(theta*)
             let (xt, _, _) = series_at(basis, tangent, th);
@@ -166,13 +177,28 @@ pub fn peak<R: RestoringForce>(
     curve: &Curve,
     of: PeakOf,
 ) -> Result<(f64, Vec<f64>), ResponseError> {
+    peak_with(corr, curve, of, None)
+}
+
+/// As [`peak`], with [`max_abs`] of every curve point given (`known_max_abs[i]` for
+/// `curve.points[i]`) when the caller has it.
+pub(crate) fn peak_with<R: RestoringForce>(
+    corr: &mut Corrector<'_, '_, R>,
+    curve: &Curve,
+    of: PeakOf,
+    known_max_abs: Option<&[(f64, f64)]>,
+) -> Result<(f64, Vec<f64>), ResponseError> {
     let basis = corr.hb().basis().clone();
     let n = basis.len();
     let (xs, ws) = (curve.x_scale, curve.w_scale);
     let vals: Vec<(f64, f64)> = curve
         .points
         .iter()
-        .map(|p| value_and_slope(&basis, &p.coeffs, &p.tangent, of))
+        .enumerate()
+        .map(|(i, p)| {
+            let known = known_max_abs.map(|m| m[i]);
+            value_and_slope_with(&basis, &p.coeffs, &p.tangent, of, known)
+        })
         .collect();
     let imax = (0..vals.len())
         .max_by(|&a, &b| vals[a].0.total_cmp(&vals[b].0))

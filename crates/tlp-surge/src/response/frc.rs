@@ -3,7 +3,7 @@
 
 use super::backbone::{free_frequency, hb_backbone_prefix, BackbonePoint};
 use super::continuation::{continue_curve, crossings, ContinuationConfig, Corrector, Curve};
-use super::folds::{fold_brackets, moore_spence, peak, PeakOf};
+use super::folds::{fold_brackets, moore_spence, peak_with, PeakOf};
 use super::harmonic_balance::{max_abs, series_at, HarmonicBalance};
 use super::stability::{floquet, Hill, HillMethod, Multipliers};
 use super::{Basis, Oscillator, Parity, ResponseError};
@@ -292,6 +292,8 @@ struct Core {
     folds: Vec<(usize, super::folds::FoldSolution)>,
     peak: (f64, Vec<f64>),
     peak_amp1: (f64, Vec<f64>),
+    /// [`max_abs`] of every curve point.
+    max_abs: Vec<(f64, f64)>,
 }
 
 fn core<R: RestoringForce + Clone>(
@@ -320,14 +322,20 @@ fn core<R: RestoringForce + Clone>(
         folds.push((i, moore_spence(&mut hb, start, xs)?));
     }
     let mut corr = Corrector::new(&mut hb, curve.x_scale, curve.w_scale);
-    let pk = peak(&mut corr, &curve, PeakOf::MaxAbsX)?;
-    let pk1 = peak(&mut corr, &curve, PeakOf::Amp1)?;
+    let maxima: Vec<(f64, f64)> = curve
+        .points
+        .iter()
+        .map(|p| max_abs(basis, &p.coeffs))
+        .collect();
+    let pk = peak_with(&mut corr, &curve, PeakOf::MaxAbsX, Some(&maxima))?;
+    let pk1 = peak_with(&mut corr, &curve, PeakOf::Amp1, Some(&maxima))?;
     Ok(Core {
         basis: basis.clone(),
         curve,
         folds,
         peak: pk,
         peak_amp1: pk1,
+        max_abs: maxima,
     })
 }
 
@@ -472,7 +480,7 @@ pub fn frequency_response<R: RestoringForce + Clone>(
     let mut curve = Vec::with_capacity(c.curve.points.len());
     let mut max_diff: Option<f64> = None;
     let mut stabilities = Vec::with_capacity(c.curve.points.len());
-    for p in &c.curve.points {
+    for (p, &(max_abs_x, _)) in c.curve.points.iter().zip(&c.max_abs) {
         let m = hill.multipliers(&basis, &p.coeffs, p.omega)?;
         let floquet_difference = if config.floquet_check {
             let f = floquet(osc, &basis, &p.coeffs, p.omega)?;
@@ -487,7 +495,7 @@ pub fn frequency_response<R: RestoringForce + Clone>(
         curve.push(CurvePoint {
             omega: p.omega,
             amp1: basis.amp1(&p.coeffs),
-            max_abs_x: max_abs(&basis, &p.coeffs).0,
+            max_abs_x,
             stable: m.is_stable(),
             multipliers: mult_array(&m),
             x0,

@@ -348,6 +348,54 @@ pub fn series_at(basis: &Basis, coeffs: &[f64], theta: f64) -> (f64, f64, f64) {
     (x, d1, d2)
 }
 
+/// A Fourier series x(theta) prepared for many evaluations of its value alone (the variational
+/// equation's right-hand side): the same operations, in the same order, as the value of
+/// [`series_at`], without the derivatives and without the basis' offsets.
+#[derive(Debug, Clone)]
+pub struct SeriesValue {
+    mean: Option<f64>,
+    /// (k, a_k, b_k) in the basis order.
+    terms: Vec<(usize, f64, f64)>,
+}
+
+impl SeriesValue {
+    /// The series `coeffs` [m] in `basis`.
+    pub fn new(basis: &Basis, coeffs: &[f64]) -> Self {
+        let mut mean = None;
+        let mut terms = Vec::with_capacity(basis.harmonics().len());
+        for (slot, &k) in basis.harmonics().iter().enumerate() {
+            let off = basis.offset(slot);
+            if k == 0 {
+                mean = Some(coeffs[off]);
+            } else {
+                terms.push((k, coeffs[off], coeffs[off + 1]));
+            }
+        }
+        Self { mean, terms }
+    }
+
+    /// x(theta) [m], bit for bit the first value of [`series_at`].
+    pub fn at(&self, theta: f64) -> f64 {
+        let mut x = 0.0;
+        if let Some(a0) = self.mean {
+            x += a0;
+        }
+        let (s1, c1) = theta.sin_cos();
+        let (mut ck, mut sk) = (1.0, 0.0);
+        let mut k_now = 0;
+        for &(k, a, b) in &self.terms {
+            while k_now < k {
+                let c = ck * c1 - sk * s1;
+                sk = sk * c1 + ck * s1;
+                ck = c;
+                k_now += 1;
+            }
+            x += a * ck + b * sk;
+        }
+        x
+    }
+}
+
 /// max over t of |x(t)| [m] and the phase theta* [rad] where it is reached: the best of
 /// 16 (H + 1) equally spaced phases (the first half of them for odd harmonics only, as
 /// x(theta + pi) = -x(theta)), refined by Newton's method on dx/dtheta = 0 to rounding.
@@ -486,6 +534,21 @@ mod tests {
                 let m = 16 * (basis.max_harmonic() + 1);
                 let h = std::f64::consts::TAU / m as f64;
                 assert_eq!(coarse_peak(&basis, &coeffs, h, xs.len()), j, "seed {seed}");
+            }
+        }
+    }
+
+    #[test]
+    fn series_value_matches_series_at_bit_for_bit() {
+        for basis in [Basis::odd(13).unwrap(), Basis::all(9).unwrap()] {
+            let coeffs: Vec<f64> = (0..basis.len())
+                .map(|i| (i as f64 * 0.77).cos() / (1 + i * i) as f64)
+                .collect();
+            let series = SeriesValue::new(&basis, &coeffs);
+            for j in 0..500 {
+                let theta = -3.0 + 0.0371 * f64::from(j);
+                let want = series_at(&basis, &coeffs, theta).0;
+                assert_eq!(series.at(theta).to_bits(), want.to_bits(), "theta {theta}");
             }
         }
     }

@@ -73,7 +73,7 @@
 //! example and 1.1e-9 on the paper's forced case (at W = 0.5 rad/s, where the superharmonics
 //! are strongest); `tests/response.rs` asserts 1e-10 and 5e-9 (a margin of about 5x).
 
-use super::harmonic_balance::{series_at, HarmonicBalance};
+use super::harmonic_balance::{HarmonicBalance, SeriesValue};
 use super::linalg::{eigenvalues, log_det, ComplexLu, Mat};
 use super::{Basis, Oscillator, ResponseError};
 use crate::eom::{EquationOfMotion, RestoringForce, State};
@@ -663,14 +663,13 @@ pub fn quadratic_roots(tr: f64, det: f64) -> [Complex; 2] {
 struct Variational<'b, R> {
     restoring: &'b R,
     damping: f64,
-    basis: &'b Basis,
-    coeffs: &'b [f64],
+    orbit: SeriesValue,
     omega: f64,
 }
 
 impl<R: RestoringForce> EquationOfMotion for Variational<'_, R> {
     fn acceleration(&self, t: f64, y: f64, v: f64) -> f64 {
-        let (x, _, _) = series_at(self.basis, self.coeffs, self.omega * t);
+        let x = self.orbit.at(self.omega * t);
         -self.damping * v - self.restoring.tangent(x) * y
     }
     fn is_velocity_independent(&self) -> bool {
@@ -693,8 +692,7 @@ pub fn monodromy<R: RestoringForce>(
     let eq = Variational {
         restoring: &osc.restoring,
         damping: osc.damping,
-        basis,
-        coeffs,
+        orbit: SeriesValue::new(basis, coeffs),
         omega,
     };
     let period = TAU / omega;
