@@ -14,8 +14,10 @@ scipy.linalg.lu_factor / lu_solve corrects the dominant exponent, numpy.linalg.e
 fallback), the reported numbers of every point (amp1, max|x|, x(0), v(0)), of the folds and the
 peaks, and the jump targets. Then the sweep kernel with scipy's solve_ivp (DOP853, rtol 1e-10,
 atol 1e-13), one call per period until steady to 1e-9 m. Prints the same keys as the Rust
-example.
+example (frc_seconds: mean wall time of 3 analyses; frc_cpu_seconds: their mean CPU time).
+With --frc-once: one analysis and nothing printed (the whole-process comparison).
 """
+import sys
 import time
 
 import numpy as np
@@ -511,12 +513,19 @@ def sweep():
 
 
 def main():
+    if "--frc-once" in sys.argv[1:]:
+        # the whole-process comparison: start-up, imports and one analysis, nothing printed
+        frc()
+        return
     reps = 3
     t0 = time.perf_counter()
+    c0 = time.process_time()
     for _ in range(reps):
         pts, folds, peaks, curve, fold_rows = frc()
     per = (time.perf_counter() - t0) / reps
+    cpu = (time.process_time() - c0) / reps
     print(f"frc_seconds {per:e}")
+    print(f"frc_cpu_seconds {cpu:e}")
     print(f"frc_points {len(pts)}")
     for k, (_, (_, w)) in enumerate(folds):
         print(f"fold{k}_omega {w:.15f}")
