@@ -10,7 +10,10 @@
 # sample per method kept, with one method too. The process baseline (binary, stack, a few
 # MB) is included, so short records read high.
 #
-# Usage: bench/memory-per-sample.sh [BINARY]   (default target/release/tlp-surge, built here)
+# With LONG=1 it also runs 10,000,000 samples (the issue's figure, where the baseline weighs
+# less) with one method, analysis only and writing (about a minute).
+#
+# Usage: [LONG=1] bench/memory-per-sample.sh [BINARY]   (default target/release/tlp-surge, built here)
 # A second binary (e.g. one built from an older commit) can be given to compare before/after.
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
@@ -23,11 +26,14 @@ fi
 OUT="$(mktemp -d)"
 trap 'rm -rf "$OUT"' EXIT
 printf '%-10s %-8s %-6s %12s %14s %18s %9s\n' samples methods mode "peak RSS" "B/sample" "B/sample/method" "wall [s]"
-for spec in "1000000 9999.99" "1000001 10000"; do
+SPECS=("1000000 9999.99 1 8" "1000001 10000 1 8")
+if [ "${LONG:-0}" = 1 ]; then SPECS+=("10000000 99999.99 1"); fi
+for spec in "${SPECS[@]}"; do
   set -- $spec
   samples=$1
   duration=$2
-  for methods in 1 8; do
+  shift 2
+  for methods in "$@"; do
     if [ "$methods" = 1 ]; then sel=(--method rk4); else sel=(); fi
     for mode in json out; do
       if [ "$mode" = json ]; then io=(--json); else io=(--json --out "$OUT/run" --overwrite); fi
