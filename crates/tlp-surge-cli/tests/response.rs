@@ -470,3 +470,55 @@ fn undamped_curve_that_stalls_suggests_a_damping_ratio() {
         String::from_utf8_lossy(&out.stderr)
     );
 }
+
+/// Issue 23 item 6: the speed-ups of harmonic balance, Hill's method and max|x| must leave the
+/// analysis unchanged, so the JSON of NLvib's example at H = 13 (every number at full
+/// precision: the curve, multipliers, Floquet differences, folds, jumps, peaks, backbone) and
+/// of the paper's damped case (automatic H) is pinned byte for byte: length and FNV-1a 64 of
+/// the documents printed before them. The numbers go through libm's sin, cos and log, so the
+/// pin holds for the platform it was taken on (x86-64 Linux, glibc).
+#[test]
+fn response_json_is_pinned_byte_for_byte() {
+    if !cfg!(all(target_arch = "x86_64", target_os = "linux")) {
+        return;
+    }
+    let nlvib = [
+        "response",
+        "--wn",
+        "1",
+        "--eps",
+        "0.1",
+        "--zeta",
+        "0.025",
+        "--force",
+        "0.18",
+        "--omega-from",
+        "0.5",
+        "--omega-to",
+        "1.6",
+        "--harmonics",
+        "13",
+        "--json",
+    ];
+    let paper = [
+        "response",
+        "--zeta",
+        "0.05",
+        "--omega-from",
+        "0.5",
+        "--omega-to",
+        "3.5",
+        "--json",
+    ];
+    for (args, want) in [
+        (&nlvib[..], (41_635, 0x849a_9c06_a025_1cee_u64)),
+        (&paper[..], (88_336, 0x10a1_019c_880b_cf25)),
+    ] {
+        let out = cmd().args(args).output().unwrap();
+        assert!(out.status.success());
+        let fnv = out.stdout.iter().fold(0xcbf2_9ce4_8422_2325_u64, |h, &b| {
+            (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+        });
+        assert_eq!((out.stdout.len(), fnv), want, "{args:?}: the JSON changed");
+    }
+}
