@@ -1,0 +1,101 @@
+//! The planar record's results that a speed-up must not change (issue 23 item 2): each tendon
+//! group's fatigue damage and largest tension of a short study at the issue's 0.1 s output step,
+//! on the strip-theory case and on the potential-flow case (radiation memory), against the
+//! values of commit 2f5a7bc (before the issue's planar speed-ups). The speed-ups keep the
+//! results' bits on the machine that made these numbers; the bound of 1e-12 relative leaves room
+//! for another libm's last bit only (the issue's rule allows 1e-4).
+
+use std::path::Path;
+use tlp_surge::case::Case;
+use tlp_surge::fatigue::planar_study::run_planar;
+use tlp_surge::fatigue::study::{Study, StudySettings};
+use tlp_surge::model::TendonModel;
+
+/// The case `file` of `cases/` with its record's output step set to 0.1 s.
+fn case_at_0_1(file: &str) -> Case {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../cases");
+    let text = std::fs::read_to_string(dir.join(file)).unwrap();
+    let (old, new) = ("dt_s = 0.25 ", "dt_s = 0.1 ");
+    assert_eq!(text.matches(old).count(), 1, "{file}: one {old:?}");
+    Case::from_toml_in(&text.replace(old, new), file, Some(&dir)).unwrap()
+}
+
+/// Per group (downwave, port, upwave, starboard): annual damage and largest tension [N] of a
+/// study of `seeds` records of `duration` [s] at Hs 6 m, Tp 10 s, study seed 3.
+fn study(file: &str, seeds: usize, duration: f64) -> Vec<(String, f64, f64)> {
+    let case = case_at_0_1(file);
+    let settings = StudySettings {
+        origin: file.into(),
+        tendon: TendonModel::SetDown,
+        hs: Some(6.0),
+        tp: Some(10.0),
+        scatter: None,
+        seeds,
+        duration_s: Some(duration),
+        sn_curve: None,
+        dff: None,
+        study_seed: 3,
+    };
+    let study = Study::new(case.study_input(), settings).unwrap();
+    let result = run_planar(&study, case.planar().unwrap(), &|| {}).unwrap();
+    assert_eq!(result.records, seeds);
+    result
+        .tendons
+        .iter()
+        .map(|t| (t.name.clone(), t.result.check.annual_damage, t.tension_max))
+        .collect()
+}
+
+fn check(got: &[(String, f64, f64)], pinned: &[(&str, f64, f64)]) {
+    assert_eq!(got.len(), pinned.len());
+    for (g, p) in got.iter().zip(pinned) {
+        assert_eq!(g.0, p.0);
+        let rel_d = (g.1 - p.1).abs() / p.1;
+        let rel_t = (g.2 - p.2).abs() / p.2;
+        assert!(
+            rel_d <= 1e-12,
+            "{}: damage {:e} vs {:e} ({rel_d:e})",
+            p.0,
+            g.1,
+            p.1
+        );
+        assert!(
+            rel_t <= 1e-12,
+            "{}: tension max {:e} vs {:e} ({rel_t:e})",
+            p.0,
+            g.2,
+            p.2
+        );
+    }
+}
+
+/// Strip theory (`cases/mit-nrel-5mw-tlp-planar.toml`), two records of 30 min at 0.1 s.
+#[test]
+fn strip_theory_damage_per_tendon_is_pinned() {
+    let got = study("mit-nrel-5mw-tlp-planar.toml", 2, 1800.0);
+    check(
+        &got,
+        &[
+            ("downwave", 1.3010678840299042e3, 7.125654175286749e6),
+            ("port", 1.1419784314895618e2, 5.110831847548029e6),
+            ("upwave", 1.4272426228480815e3, 9.285977761254603e6),
+            ("starboard", 1.1419784314895618e2, 5.110831847548029e6),
+        ],
+    );
+}
+
+/// Potential flow with the radiation memory (`cases/mit-nrel-5mw-tlp-planar-potential.toml`),
+/// one record of 30 min at 0.1 s.
+#[test]
+fn potential_flow_damage_per_tendon_is_pinned() {
+    let got = study("mit-nrel-5mw-tlp-planar-potential.toml", 1, 1800.0);
+    check(
+        &got,
+        &[
+            ("downwave", 6.600682743171357e2, 6.034196601373629e6),
+            ("port", 1.7428467030461018e1, 4.46911926571237e6),
+            ("upwave", 6.804534980840222e2, 8.081467442819743e6),
+            ("starboard", 1.7428467030461018e1, 4.46911926571237e6),
+        ],
+    );
+}
