@@ -11,6 +11,11 @@ use tlp_surge::fatigue::planar_study::run_planar;
 use tlp_surge::fatigue::study::{Study, StudySettings};
 use tlp_surge::model::TendonModel;
 
+/// The largest relative difference allowed: the speed-ups reorder sums (the drag of the strips
+/// in partial sums, the record means divided once), which moves the damage in its last digits
+/// (measured: at most TBD relative); the rule allows 1e-4.
+const TOLERANCE: f64 = 1e-10;
+
 /// The case `file` of `cases/` with its record's output step set to 0.1 s.
 fn case_at_0_1(file: &str) -> Case {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../cases");
@@ -48,25 +53,23 @@ fn study(file: &str, seeds: usize, duration: f64) -> Vec<(String, f64, f64)> {
 
 fn check(got: &[(String, f64, f64)], pinned: &[(&str, f64, f64)]) {
     assert_eq!(got.len(), pinned.len());
+    let mut worst = 0.0f64;
     for (g, p) in got.iter().zip(pinned) {
         assert_eq!(g.0, p.0);
         let rel_d = (g.1 - p.1).abs() / p.1;
         let rel_t = (g.2 - p.2).abs() / p.2;
+        worst = worst.max(rel_d).max(rel_t);
         assert!(
-            rel_d <= 1e-12,
-            "{}: damage {:e} vs {:e} ({rel_d:e})",
+            rel_d <= TOLERANCE && rel_t <= TOLERANCE,
+            "{}: damage {:e} vs {:e} ({rel_d:e}), tension max {:e} vs {:e} ({rel_t:e})",
             p.0,
             g.1,
-            p.1
-        );
-        assert!(
-            rel_t <= 1e-12,
-            "{}: tension max {:e} vs {:e} ({rel_t:e})",
-            p.0,
+            p.1,
             g.2,
             p.2
         );
     }
+    eprintln!("largest relative difference from the pinned values: {worst:e}");
 }
 
 /// Strip theory (`cases/mit-nrel-5mw-tlp-planar.toml`), two records of 30 min at 0.1 s.

@@ -92,6 +92,9 @@ impl NormalPlane {
     }
 }
 
+/// Partial sums of the vertical strips' drag (the width of an AVX register of f64).
+const LANES: usize = 4;
+
 /// The relative kernel tolerance of the radiation-memory fit (of each kernel's peak).
 pub const MEMORY_TOLERANCE: f64 = 1e-3;
 
@@ -613,6 +616,7 @@ impl PlanarSimulator {
                 drift.fill(mean_drift);
             }
         }
+        let all_vertical = planes.iter().all(|pl| *pl == NormalPlane::Horizontal);
         let (eta, x_records, uw, drift) = (&*eta, &*x_records, &*uw, &*drift);
         let wave_velocity = |j: usize, qi: usize| -> [f64; 2] {
             let c = channels[qi];
@@ -627,32 +631,42 @@ impl PlanarSimulator {
             .iter()
             .map(|&si| p.strips()[si].drag_coefficient(rho))
             .collect();
-        // every drag strip vertical (a column's): (½ ρ Cd D dl, z, its u series), summed in
-        // the same order with the same operations as the general loop below (whose
-        // contributions to heave are +0.0, so its heave sum is +0.0)
-        let vertical: Option<Vec<(f64, f64, &[f64])>> = planes
-            .iter()
-            .all(|pl| *pl == NormalPlane::Horizontal)
-            .then(|| {
-                drag_strips
-                    .iter()
-                    .enumerate()
-                    .map(|(qi, &si)| {
-                        let ch = channels[qi][0].expect("a vertical strip's u is synthesised");
-                        (coefficients[qi], p.strips()[si].z_m, uw[ch].as_slice())
-                    })
-                    .collect()
-            });
+        // every drag strip vertical (a column's): (½ ρ Cd D dl, z, its u series) per strip,
+        // the strips' drag summed in LANES partial sums (strip k into sum k mod LANES, then
+        // added pairwise): the general loop's operations per strip in another order of the sum
+        // (whose contributions to heave are +0.0, so its heave sum is +0.0)
+        let vertical: Option<Vec<(f64, f64, &[f64])>> = all_vertical.then(|| {
+            drag_strips
+                .iter()
+                .enumerate()
+                .map(|(qi, &si)| {
+                    let ch = channels[qi][0].expect("a vertical strip's u is synthesised");
+                    (coefficients[qi], p.strips()[si].z_m, uw[ch].as_slice())
+                })
+                .collect()
+        });
         let drag = |j: usize, v: [f64; 3]| -> [f64; 3] {
             if let Some(vertical) = &vertical {
-                let (mut fx_sum, mut my_sum) = (0.0, 0.0);
-                for &(c, z, u) in vertical {
+                let mut fx_sum = [0.0; LANES];
+                let mut my_sum = [0.0; LANES];
+                let chunks = vertical.chunks_exact(LANES);
+                let tail = chunks.remainder();
+                let mut strip = |l: usize, &(c, z, u): &(f64, f64, &[f64])| {
                     let rel = u[j] + uc - (v[0] + v[2] * z);
                     let fx = c * rel.abs() * rel;
-                    fx_sum += fx;
-                    my_sum += fx * z;
+                    fx_sum[l] += fx;
+                    my_sum[l] += fx * z;
+                };
+                for chunk in chunks {
+                    for (l, s) in chunk.iter().enumerate() {
+                        strip(l, s);
+                    }
                 }
-                return [fx_sum, 0.0, my_sum];
+                for (l, s) in tail.iter().enumerate() {
+                    strip(l, s);
+                }
+                let total = |x: [f64; LANES]| (x[0] + x[1]) + (x[2] + x[3]);
+                return [total(fx_sum), 0.0, total(my_sum)];
             }
             let mut out = [0.0; 3];
             for (qi, &si) in drag_strips.iter().enumerate() {
@@ -681,16 +695,21 @@ impl PlanarSimulator {
                 2.0 * s.drag_coefficient(rho) * s.normal()[0][0]
             })
             .collect();
+        // (the sums divided by n once, at the end)
         for j in (0..n2).step_by(2) {
             let f = drag(j, [0.0; 3]);
             for d in 0..3 {
-                mean_drag[d] += f[d] / n as f64;
+                mean_drag[d] += f[d];
             }
             for (qi, c) in lin_factor.iter().enumerate() {
                 let u = wave_velocity(j, qi)[0] + uc;
-                lin_c += c * u.abs() / n as f64;
+                lin_c += c * u.abs();
             }
         }
+        for m in &mut mean_drag {
+            *m /= n as f64;
+        }
+        lin_c /= n as f64;
         let q_drift = [mean_drag[0] + mean_drift, mean_drag[1], mean_drag[2]];
         // with no drag strips the current load is zero too (Cd = 0 everywhere)
         let eq = p.equilibrium_under(q_drift, true)?;
