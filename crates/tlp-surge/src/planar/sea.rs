@@ -95,6 +95,134 @@ impl NormalPlane {
 /// Partial sums of the vertical strips' drag (the width of an AVX register of f64).
 const LANES: usize = 4;
 
+/// The most distinct tendon groups [`TendonTable`] evaluates on the stack (more: the model's
+/// own [`Planar::restoring_rotated`]).
+const MAX_DISTINCT_TENDONS: usize = 8;
+
+/// One distinct tendon group's geometry and stiffness, for [`Tendon::at_rotated`]'s arithmetic
+/// (its operations in its order, so the same bits) with the constants computed once.
+///
+/// [`Tendon::at_rotated`]: super::tendon::Tendon::at_rotated
+#[derive(Debug, Clone, Copy)]
+struct TendonGeometry {
+    /// Fairlead (x, z) in the body frame [m].
+    fairlead: [f64; 2],
+    /// Anchor (x, z) [m].
+    anchor: [f64; 2],
+    /// Anchor y − fairlead y [m].
+    dy: f64,
+    /// Unstretched length L0 [m].
+    l0: f64,
+    /// EA / L0 [N/m].
+    k: f64,
+    /// Lines in the group.
+    lines: f64,
+}
+
+/// A tendon group's state at a body position: tension per line [N], slack, generalised force
+/// of the group [N, N, N m].
+#[derive(Debug, Clone, Copy, Default)]
+struct TendonState {
+    tension: f64,
+    slack: bool,
+    q: [f64; 3],
+}
+
+impl TendonGeometry {
+    fn of(t: &super::tendon::Tendon) -> TendonGeometry {
+        TendonGeometry {
+            fairlead: [t.fairlead_m[0], t.fairlead_m[2]],
+            anchor: [t.anchor_m[0], t.anchor_m[2]],
+            dy: t.anchor_m[1] - t.fairlead_m[1],
+            l0: t.unstretched_length_m,
+            k: t.axial_stiffness_n_per_m(),
+            lines: f64::from(t.count),
+        }
+    }
+    #[allow(clippy::float_cmp)] // the same bits give the same arithmetic
+    fn same(&self, o: &TendonGeometry) -> bool {
+        self.fairlead == o.fairlead
+            && self.anchor == o.anchor
+            && self.dy == o.dy
+            && self.l0 == o.l0
+            && self.k == o.k
+            && self.lines == o.lines
+    }
+    #[inline]
+    fn at(&self, q: [f64; 3], rot: Rotation) -> TendonState {
+        let (rx, rz) = rot.apply(self.fairlead[0], self.fairlead[1]);
+        let d = [
+            self.anchor[0] - (q[0] + rx),
+            self.dy,
+            self.anchor[1] - (q[1] + rz),
+        ];
+        let l = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+        let slack = l <= self.l0;
+        let t = if slack { 0.0 } else { self.k * (l - self.l0) };
+        let (fx, fz) = (self.lines * t * d[0] / l, self.lines * t * d[2] / l);
+        TendonState {
+            tension: t,
+            slack,
+            q: [fx, fz, fx * rz - fz * rx],
+        }
+    }
+}
+
+/// The tendon groups of a model, each distinct geometry evaluated once: in the planar model
+/// the groups at x = 0 (port and starboard, y = ±27 m) have the same tension bit for bit.
+#[derive(Debug, Clone)]
+struct TendonTable {
+    distinct: Vec<TendonGeometry>,
+    /// Per group, its index in `distinct`.
+    group: Vec<usize>,
+}
+
+impl TendonTable {
+    /// The table of `p`'s groups (None with more than [`MAX_DISTINCT_TENDONS`] distinct).
+    fn new(p: &Planar) -> Option<TendonTable> {
+        let mut distinct: Vec<TendonGeometry> = Vec::new();
+        let group = p
+            .tendons()
+            .iter()
+            .map(|t| {
+                let g = TendonGeometry::of(t);
+                distinct.iter().position(|d| d.same(&g)).unwrap_or_else(|| {
+                    distinct.push(g);
+                    distinct.len() - 1
+                })
+            })
+            .collect();
+        (distinct.len() <= MAX_DISTINCT_TENDONS).then_some(TendonTable { distinct, group })
+    }
+    /// Every distinct group's state at (q, rot).
+    #[inline]
+    fn states(&self, q: [f64; 3], rot: Rotation) -> [TendonState; MAX_DISTINCT_TENDONS] {
+        let mut out = [TendonState::default(); MAX_DISTINCT_TENDONS];
+        for (o, d) in out.iter_mut().zip(&self.distinct) {
+            *o = d.at(q, rot);
+        }
+        out
+    }
+    /// [`Planar::restoring_rotated`] from the groups' `states` at (q, rot): gravity and
+    /// buoyancy plus every group's force, added in the groups' order (the same bits).
+    #[inline]
+    fn restoring(
+        &self,
+        p: &Planar,
+        q: [f64; 3],
+        rot: Rotation,
+        states: &[TendonState; MAX_DISTINCT_TENDONS],
+    ) -> [f64; 3] {
+        let mut r = p.gravity_and_buoyancy_rotated(q, rot);
+        for &g in &self.group {
+            for i in 0..3 {
+                r[i] += states[g].q[i];
+            }
+        }
+        r
+    }
+}
+
 /// The relative kernel tolerance of the radiation-memory fit (of each kernel's peak).
 pub const MEMORY_TOLERANCE: f64 = 1e-3;
 
@@ -726,11 +854,23 @@ impl PlanarSimulator {
         let n_tr = (transient / dt - 1e-9).ceil().max(0.0) as usize;
         let a_mat = lin.added_mass;
         let body = *p.body();
+        let table = TendonTable::new(p);
+        // `tendons`: the groups' states at (q, rot) when the caller has them (an output
+        // sample's, for the next step's stage 1)
         let accel_with =
-            |j: usize, q: [f64; 3], v: [f64; 3], rad: Option<&[f64; 3]>, rot: Rotation| {
+            |j: usize,
+             q: [f64; 3],
+             v: [f64; 3],
+             rad: Option<&[f64; 3]>,
+             rot: Rotation,
+             tendons: Option<&[TendonState; MAX_DISTINCT_TENDONS]>| {
                 // one sin/cos of the pitch (`rot`, of q[2]) for the body, the fairleads and the
                 // member ends
-                let r = p.restoring_rotated(q, rot);
+                let r = match (&table, tendons) {
+                    (Some(tb), Some(st)) => tb.restoring(p, q, rot, st),
+                    (Some(tb), None) => tb.restoring(p, q, rot, &tb.states(q, rot)),
+                    (None, _) => p.restoring_rotated(q, rot),
+                };
                 let w = p.wind().load_rotated(rot);
                 let dr = drag(j, v);
                 let (rx, rz) = body.cg_offset_rotated(rot);
@@ -750,8 +890,9 @@ impl PlanarSimulator {
                 let m = add(&body.mass_matrix_rotated(rot), &a_mat);
                 solve_adjugate(&m, f)
             };
-        let accel =
-            |j: usize, q: [f64; 3], v: [f64; 3]| accel_with(j, q, v, None, Rotation::of(q[2]));
+        let accel = |j: usize, q: [f64; 3], v: [f64; 3]| {
+            accel_with(j, q, v, None, Rotation::of(q[2]), None)
+        };
         // radiation memory (potential flow): complex states z, ż = p z + q̇_col (module doc of
         // super::potential::retardation), stepped by the same RK4 stages
         let states: Vec<State> = self
@@ -774,7 +915,8 @@ impl PlanarSimulator {
                                q: &mut [f64; 3],
                                v: &mut [f64; 3],
                                z: &mut [Complex64],
-                               rot1: Rotation|
+                               rot1: Rotation,
+                               tendons1: Option<&[TendonState; MAX_DISTINCT_TENDONS]>|
          -> Option<()> {
             // the shared RK4 step (crate::sea::stepping), the memory states stepped by the same
             // stages: stage 1 reads z (its part is done before the step: it needs only the
@@ -793,9 +935,10 @@ impl PlanarSimulator {
                 dt,
                 q,
                 v,
-                |i, qs, vs| accel_with(i, *qs, *vs, Some(&rad1), rot1),
+                |i, qs, vs| accel_with(i, *qs, *vs, Some(&rad1), rot1, tendons1),
                 |stage, i, qs, vs| {
-                    let a = accel_with(i, *qs, *vs, Some(&rad_force(&zs)), Rotation::of(qs[2]))?;
+                    let rot = Rotation::of(qs[2]);
+                    let a = accel_with(i, *qs, *vs, Some(&rad_force(&zs)), rot, None)?;
                     for r in 0..ns {
                         let k = states[r].pole * zs[r] + vs[states[r].col];
                         match stage {
@@ -814,16 +957,21 @@ impl PlanarSimulator {
                 },
             )
         };
-        // `rot1`: the rotation of the step's starting pitch q[2] (an output sample's tensions
-        // have it already)
-        let step = |j: usize, q: &mut [f64; 3], v: &mut [f64; 3], rot1: Rotation| -> Option<()> {
+        // `rot1`: the rotation of the step's starting pitch q[2] and `tendons1` the groups'
+        // states there (an output sample's tensions have them already)
+        let step = |j: usize,
+                    q: &mut [f64; 3],
+                    v: &mut [f64; 3],
+                    rot1: Rotation,
+                    tendons1: Option<&[TendonState; MAX_DISTINCT_TENDONS]>|
+         -> Option<()> {
             rk4_step(
                 j,
                 n2,
                 dt,
                 q,
                 v,
-                |i, qs, vs| accel_with(i, *qs, *vs, None, rot1),
+                |i, qs, vs| accel_with(i, *qs, *vs, None, rot1, tendons1),
                 |_, i, qs, vs| accel(i, *qs, *vs),
             )
         };
@@ -835,16 +983,21 @@ impl PlanarSimulator {
         let mut q = eq.q();
         let mut v = [0.0; 3];
         let mut j = startup_index(n_tr, n2);
-        let mut advance = |j: usize, q: &mut [f64; 3], v: &mut [f64; 3], rot1: Rotation| {
+        let mut advance = |j: usize,
+                           q: &mut [f64; 3],
+                           v: &mut [f64; 3],
+                           rot1: Rotation,
+                           tendons1: Option<&[TendonState; MAX_DISTINCT_TENDONS]>| {
             if ns == 0 {
-                step(j, q, v, rot1)
+                step(j, q, v, rot1, tendons1)
             } else {
-                step_memory(j, q, v, &mut z, rot1)
+                step_memory(j, q, v, &mut z, rot1, tendons1)
             }
         };
         for i in 0..n_tr {
             let rot = Rotation::of(q[2]);
-            advance(j, &mut q, &mut v, rot).ok_or_else(|| diverged(-((n_tr - i) as f64) * dt))?;
+            advance(j, &mut q, &mut v, rot, None)
+                .ok_or_else(|| diverged(-((n_tr - i) as f64) * dt))?;
             j = (j + 2) % n2;
         }
         let ng = p.tendons().len();
@@ -868,11 +1021,19 @@ impl PlanarSimulator {
             sample.eta = eta[jj];
             sample.q = q;
             sample.v = v;
+            // the groups' states here serve the sample and the next step's stage 1
+            let states = table.as_ref().map(|tb| tb.states(q, rot));
             for (g, t) in p.tendons().iter().enumerate() {
-                let f = t.at_rotated(q, rot);
-                sample.tension[g] = f.tension_n;
-                tacc[g].push(f.tension_n);
-                if f.slack {
+                let (tension, is_slack) = match (&table, &states) {
+                    (Some(tb), Some(st)) => (st[tb.group[g]].tension, st[tb.group[g]].slack),
+                    _ => {
+                        let f = t.at_rotated(q, rot);
+                        (f.tension_n, f.slack)
+                    }
+                };
+                sample.tension[g] = tension;
+                tacc[g].push(tension);
+                if is_slack {
                     slack[g] += 1;
                 }
             }
@@ -880,7 +1041,8 @@ impl PlanarSimulator {
                 acc[d].push(q[d]);
             }
             sink(&sample);
-            advance(jj, &mut q, &mut v, rot).ok_or_else(|| diverged(i as f64 * dt))?;
+            advance(jj, &mut q, &mut v, rot, states.as_ref())
+                .ok_or_else(|| diverged(i as f64 * dt))?;
         }
         let summary = PlanarSummary {
             static_position: eq.q(),
