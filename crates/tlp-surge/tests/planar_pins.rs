@@ -16,19 +16,27 @@ use tlp_surge::model::TendonModel;
 /// (measured: at most TBD relative); the rule allows 1e-4.
 const TOLERANCE: f64 = 1e-10;
 
-/// The case `file` of `cases/` with its record's output step set to 0.1 s.
-fn case_at_0_1(file: &str) -> Case {
+/// The case `file` of `cases/` with its record's output step set to `dt` [s] (the components
+/// stay those of the case's `omega_max_rad_s`, 4 rad/s: the same seas at every step).
+fn case_at(file: &str, dt: &str) -> Case {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../cases");
     let text = std::fs::read_to_string(dir.join(file)).unwrap();
-    let (old, new) = ("dt_s = 0.25 ", "dt_s = 0.1 ");
+    let old = "dt_s = 0.25 ";
     assert_eq!(text.matches(old).count(), 1, "{file}: one {old:?}");
-    Case::from_toml_in(&text.replace(old, new), file, Some(&dir)).unwrap()
+    assert!(text.contains("omega_max_rad_s = 4.0 "), "{file}");
+    let new = format!("dt_s = {dt} ");
+    Case::from_toml_in(&text.replace(old, &new), file, Some(&dir)).unwrap()
 }
 
 /// Per group (downwave, port, upwave, starboard): annual damage and largest tension [N] of a
 /// study of `seeds` records of `duration` [s] at Hs 6 m, Tp 10 s, study seed 3.
 fn study(file: &str, seeds: usize, duration: f64) -> Vec<(String, f64, f64)> {
-    let case = case_at_0_1(file);
+    study_at(file, "0.1", seeds, duration)
+}
+
+/// [`study`] at output step `dt` [s].
+fn study_at(file: &str, dt: &str, seeds: usize, duration: f64) -> Vec<(String, f64, f64)> {
+    let case = case_at(file, dt);
     let settings = StudySettings {
         origin: file.into(),
         tendon: TendonModel::SetDown,
@@ -101,4 +109,47 @@ fn potential_flow_damage_per_tendon_is_pinned() {
             ("starboard", 1.7428467030461018e1, 4.46911926571237e6),
         ],
     );
+}
+
+/// The accuracy of the record's numerics at the 0.1 s step against a fine reference
+/// (0.025 s, the same seas: two 3-hour records at Hs 6 m, Tp 10 s, study seed 3), and why a
+/// coarser RK4 step (the 2Δt stepping that halves the surge model's cost) is no option here:
+/// the heave mode (2.1 s) is all but undamped (Haskind heave damping 7e-6 % of critical, no
+/// drag across a vertical column), so the heave ringing that the tendons' snaps excite builds
+/// up over hours, and its size rests on RK4's phase and amplitude errors at the heave period.
+///
+/// | step | up/down-wave damage | port/starboard damage |
+/// |------|---------------------|-----------------------|
+/// | 0.2 s | −47 % | −87 % |
+/// | 0.1 s (the record) | +9 % | +22 % |
+/// | 0.05 s | within 6e-4 | +5.7e-4 |
+///
+/// (The sign at 0.1 s depends on the seas: `fatigue --seeds 4 --study-seed 1` gives −9 % and
+/// −23 %; 30-minute records, where the ringing has not built up, within about 1 %.)
+#[test]
+fn record_step_error_against_a_fine_reference() {
+    let file = "mit-nrel-5mw-tlp-planar.toml";
+    let fine = study_at(file, "0.025", 2, 10800.0);
+    // per step: the band of the up/down-wave and of the port/starboard damage error
+    let bands = [
+        ("0.2", (-0.48, -0.46), (-0.87, -0.86)),
+        ("0.1", (0.08, 0.10), (0.21, 0.23)),
+        ("0.05", (-1e-3, 1e-3), (-1e-3, 1e-3)),
+    ];
+    for (dt, updown, side) in bands {
+        let got = study_at(file, dt, 2, 10800.0);
+        for (g, f) in got.iter().zip(&fine) {
+            let err = g.1 / f.1 - 1.0;
+            let (lo, hi) = if g.0 == "port" || g.0 == "starboard" {
+                side
+            } else {
+                updown
+            };
+            assert!(
+                (lo..=hi).contains(&err),
+                "dt {dt} s, {}: damage error {err:+.4e} outside [{lo}, {hi}]",
+                g.0
+            );
+        }
+    }
 }

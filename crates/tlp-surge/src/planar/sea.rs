@@ -983,17 +983,18 @@ impl PlanarSimulator {
         let mut q = eq.q();
         let mut v = [0.0; 3];
         let mut j = startup_index(n_tr, n2);
-        let mut advance = |j: usize,
-                           q: &mut [f64; 3],
-                           v: &mut [f64; 3],
-                           rot1: Rotation,
-                           tendons1: Option<&[TendonState; MAX_DISTINCT_TENDONS]>| {
-            if ns == 0 {
-                step(j, q, v, rot1, tendons1)
-            } else {
-                step_memory(j, q, v, &mut z, rot1, tendons1)
-            }
-        };
+        let mut advance =
+            |j: usize,
+             q: &mut [f64; 3],
+             v: &mut [f64; 3],
+             rot1: Rotation,
+             tendons1: Option<&[TendonState; MAX_DISTINCT_TENDONS]>| {
+                if ns == 0 {
+                    step(j, q, v, rot1, tendons1)
+                } else {
+                    step_memory(j, q, v, &mut z, rot1, tendons1)
+                }
+            };
         for i in 0..n_tr {
             let rot = Rotation::of(q[2]);
             advance(j, &mut q, &mut v, rot, None)
