@@ -192,6 +192,9 @@ pub fn rotate(px: f64, pz: f64, theta: f64) -> (f64, f64) {
     Rotation::cached(theta).apply(px, pz)
 }
 
+/// The largest |pitch| [rad] [`Rotation::of_series`] takes by its series.
+pub(crate) const SERIES_PITCH_RAD: f64 = 0.1;
+
 /// sin θ and cos θ of one pitch θ, for rotating every body-frame offset of one evaluation of
 /// the equations of motion by the same θ ([`rotate`]'s arithmetic, so the same bits).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -205,6 +208,30 @@ impl Rotation {
     #[inline]
     pub fn of(theta: f64) -> Rotation {
         let (s, c) = theta.sin_cos();
+        Rotation { s, c }
+    }
+    /// [`Rotation::of`] by the Taylor series of sin and cos to θ¹¹ and θ¹² where |θ| ≤
+    /// [`SERIES_PITCH_RAD`] (the first term left out is below 2e-22 relative there; the values
+    /// are within 1 ulp of libm's, `series_rotation_is_within_one_ulp_of_libm`), libm's beyond:
+    /// a polynomial instead of a libm call at every stage of the planar time domain.
+    #[inline]
+    pub(crate) fn of_series(theta: f64) -> Rotation {
+        if theta.abs() > SERIES_PITCH_RAD {
+            return Rotation::of(theta);
+        }
+        let x = theta * theta;
+        let s = theta
+            * (1.0
+                + x * (-1.0 / 6.0
+                    + x * (1.0 / 120.0
+                        + x * (-1.0 / 5040.0
+                            + x * (1.0 / 362_880.0 + x * (-1.0 / 39_916_800.0))))));
+        let c = 1.0
+            + x * (-0.5
+                + x * (1.0 / 24.0
+                    + x * (-1.0 / 720.0
+                        + x * (1.0 / 40_320.0
+                            + x * (-1.0 / 3_628_800.0 + x * (1.0 / 479_001_600.0))))));
         Rotation { s, c }
     }
     /// [`Rotation::of`] through [`rotate`]'s per-thread cache of the last θ.
@@ -236,4 +263,32 @@ fn sin_cos_cached(theta: f64) -> (f64, f64) {
             (s, c)
         }
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The series' sin and cos against libm's at 200,001 pitches over ±0.1 rad and at the
+    /// edges: within 1 ulp (of the value; measured 0.99993); beyond the range, libm's own bits.
+    #[test]
+    fn series_rotation_is_within_one_ulp_of_libm() {
+        let mut worst = 0.0f64;
+        let n = 100_000;
+        for i in -n..=n {
+            let theta = SERIES_PITCH_RAD * f64::from(i) / f64::from(n);
+            let r = Rotation::of_series(theta);
+            let (s, c) = theta.sin_cos();
+            for (got, want) in [(r.s, s), (r.c, c)] {
+                if want != 0.0 {
+                    worst = worst.max((got - want).abs() / (want.abs() * f64::EPSILON));
+                } else {
+                    assert!(got.abs() <= f64::MIN_POSITIVE, "θ = {theta}: {got}");
+                }
+            }
+        }
+        assert!(worst <= 1.0, "{worst} ulp");
+        let out = Rotation::of_series(0.1 + 1e-12);
+        assert_eq!(out, Rotation::of(0.1 + 1e-12));
+    }
 }

@@ -891,7 +891,7 @@ impl PlanarSimulator {
                 solve_adjugate(&m, f)
             };
         let accel = |j: usize, q: [f64; 3], v: [f64; 3]| {
-            accel_with(j, q, v, None, Rotation::of(q[2]), None)
+            accel_with(j, q, v, None, Rotation::of_series(q[2]), None)
         };
         // radiation memory (potential flow): complex states z, ż = p z + q̇_col (module doc of
         // super::potential::retardation), stepped by the same RK4 stages
@@ -937,7 +937,7 @@ impl PlanarSimulator {
                 v,
                 |i, qs, vs| accel_with(i, *qs, *vs, Some(&rad1), rot1, tendons1),
                 |stage, i, qs, vs| {
-                    let rot = Rotation::of(qs[2]);
+                    let rot = Rotation::of_series(qs[2]);
                     let a = accel_with(i, *qs, *vs, Some(&rad_force(&zs)), rot, None)?;
                     for r in 0..ns {
                         let k = states[r].pole * zs[r] + vs[states[r].col];
@@ -996,7 +996,7 @@ impl PlanarSimulator {
                 }
             };
         for i in 0..n_tr {
-            let rot = Rotation::of(q[2]);
+            let rot = Rotation::of_series(q[2]);
             advance(j, &mut q, &mut v, rot, None)
                 .ok_or_else(|| diverged(-((n_tr - i) as f64) * dt))?;
             j = (j + 2) % n2;
@@ -1017,7 +1017,7 @@ impl PlanarSimulator {
             if !(q.iter().chain(v.iter()).all(|x| x.is_finite())) {
                 return Err(diverged(i as f64 * dt));
             }
-            let rot = Rotation::of(q[2]);
+            let rot = Rotation::of_series(q[2]);
             sample.t = i as f64 * dt;
             sample.eta = eta[jj];
             sample.q = q;
