@@ -11,9 +11,10 @@ use tlp_surge::fatigue::planar_study::run_planar;
 use tlp_surge::fatigue::study::{Study, StudySettings};
 use tlp_surge::model::TendonModel;
 
-/// The largest relative difference allowed: the speed-ups reorder sums (the drag of the strips
-/// in partial sums, the record means divided once), which moves the damage in its last digits
-/// (measured: at most TBD relative); the rule allows 1e-4.
+/// The largest relative difference allowed: three of the speed-ups change last bits (the
+/// vertical strips' drag in four partial sums, the record means divided once, sin/cos of the
+/// pitch by its series), which moves these damages by at most 1.3e-11 relative (measured: the
+/// largest difference is printed); the rule allows 1e-4.
 const TOLERANCE: f64 = 1e-10;
 
 /// The case `file` of `cases/` with its record's output step set to `dt` [s] (the components

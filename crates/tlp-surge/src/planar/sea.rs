@@ -21,13 +21,35 @@
 //! linearised on the record's mean |u + U_c|, clamped to 5..40 surge periods. Statistics are
 //! over the record only.
 //!
+//! Accuracy of the step (`tests/planar_pins.rs`, `record_step_error_against_a_fine_reference`):
+//! the heave mode (2.1 s on the MIT/NREL case) is all but undamped (Haskind heave damping
+//! 7e-6 % of critical, no drag across a vertical column), so the heave ringing the tendons'
+//! snaps excite builds up over hours and its size rests on RK4's phase and amplitude errors at
+//! the heave period. Against a 0.025 s reference on the same seas (Hs 6 m, Tp 10 s, two
+//! 3-hour records), the fatigue damage at the issue's 0.1 s step is +9 % (up- and down-wave
+//! tendons) and +22 % (port, starboard); at 0.05 s within 6e-4; at 0.2 s −47 % and −87 %
+//! (the sign at 0.1 s follows the seas: four records of study seed 1 give −9 % and −23 %).
+//! So the surge model's speed-up, one RK4 step of 2Δt per two output samples, would move this
+//! model's damage by tens of per cent, far beyond the 1e-4 of issue 23, and is not offered; a
+//! finer `dt_s` is the more accurate record.
+//!
 //! Speed (`bench/planar/records-per-minute.sh`, `bench/planar/compare.sh` against an older
 //! binary): a 3-hour record at 0.1 s on the MIT/NREL case takes about 60 ms of CPU on a quiet
-//! machine (~1,000 records per CPU-minute). The wave transfer functions depend on the component
-//! set only and are computed once per simulator; a velocity channel outside a strip's normal
-//! plane (w of a vertical strip, u of a strip along x) is not synthesised; the record's buffers
-//! are reused by the next record; one sin/cos of the pitch per RK4 stage serves the body, the
-//! fairleads and the member ends. Every one of these keeps the results' bits.
+//! machine (~1,000 records per CPU-minute); issue 23's changes made it 1.08-1.09x faster (the
+//! same binaries interleaved on a loaded 2-core machine: 87-90 ms against 94-98 ms). The wave
+//! transfer functions depend on the component set only and are computed once per simulator; a
+//! velocity channel outside a strip's normal plane (w of a vertical strip, u of a strip along
+//! x) is not synthesised; the record's buffers are reused by the next record; one sin/cos of
+//! the pitch per RK4 stage serves the body, the fairleads and the member ends; tendon groups
+//! of one geometry (port and starboard) are evaluated once, and an output sample's tendon
+//! states serve the next step's first stage. These keep the results' bits. Three change the
+//! last bits only: the vertical strips' drag summed in four partial sums, the record means
+//! divided once, sin/cos of the pitch by its Taylor series below 0.1 rad (within 1 ulp of
+//! libm); together they move the damage per tendon by at most 3e-12 relative (3-hour records)
+//! and 1.3e-11 (the 30-minute records `tests/planar_pins.rs` pins to 1e-10 of the values
+//! before them). Where the time goes (`perf`, the same case): the stages' restoring, drag and
+//! solve about 70 %, the member's hydrostatics alone 12-17 %, the inverse FFTs of the 24
+//! synthesised series about 17 %.
 
 use super::body::Rotation;
 use super::linalg::{add, solve_adjugate, Mat3};
