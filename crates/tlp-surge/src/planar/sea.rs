@@ -35,8 +35,9 @@
 //!
 //! Speed (`bench/planar/records-per-minute.sh`, `bench/planar/compare.sh` against an older
 //! binary): a 3-hour record at 0.1 s on the MIT/NREL case takes about 60 ms of CPU on a quiet
-//! machine (~1,000 records per CPU-minute); issue 23's changes made it 1.08-1.09x faster (the
-//! same binaries interleaved on a loaded 2-core machine: 87-90 ms against 94-98 ms). The wave
+//! machine (~1,000 records per CPU-minute); issue 23's changes made it 1.08x faster
+//! (`bench/planar/compare.sh`, median of 9 interleaved rounds on a loaded 2-core machine: 83 ms
+//! against 90 ms, 721 against 670 records per CPU-minute). The wave
 //! transfer functions depend on the component set only and are computed once per simulator; a
 //! velocity channel outside a strip's normal plane (w of a vertical strip, u of a strip along
 //! x) is not synthesised; the record's buffers are reused by the next record; one sin/cos of
