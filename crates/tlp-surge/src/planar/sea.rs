@@ -21,13 +21,36 @@
 //! linearised on the record's mean |u + U_c|, clamped to 5..40 surge periods. Statistics are
 //! over the record only.
 //!
+//! Accuracy of the step (`tests/planar_pins.rs`, `record_step_error_against_a_fine_reference`):
+//! the heave mode (2.1 s on the MIT/NREL case) is all but undamped (Haskind heave damping
+//! 7e-6 % of critical, no drag across a vertical column), so the heave ringing the tendons'
+//! snaps excite builds up over hours and its size rests on RK4's phase and amplitude errors at
+//! the heave period. Against a 0.025 s reference on the same seas (Hs 6 m, Tp 10 s, two
+//! 3-hour records), the fatigue damage at the issue's 0.1 s step is +9 % (up- and down-wave
+//! tendons) and +22 % (port, starboard); at 0.05 s within 6e-4; at 0.2 s −47 % and −87 %
+//! (the sign at 0.1 s follows the seas: four records of study seed 1 give −9 % and −23 %).
+//! So the surge model's speed-up, one RK4 step of 2Δt per two output samples, would move this
+//! model's damage by tens of per cent, far beyond the 1e-4 of issue 23, and is not offered; a
+//! finer `dt_s` is the more accurate record.
+//!
 //! Speed (`bench/planar/records-per-minute.sh`, `bench/planar/compare.sh` against an older
 //! binary): a 3-hour record at 0.1 s on the MIT/NREL case takes about 60 ms of CPU on a quiet
-//! machine (~1,000 records per CPU-minute). The wave transfer functions depend on the component
-//! set only and are computed once per simulator; a velocity channel outside a strip's normal
-//! plane (w of a vertical strip, u of a strip along x) is not synthesised; the record's buffers
-//! are reused by the next record; one sin/cos of the pitch per RK4 stage serves the body, the
-//! fairleads and the member ends. Every one of these keeps the results' bits.
+//! machine (~1,000 records per CPU-minute); issue 23's changes made it 1.08x faster
+//! (`bench/planar/compare.sh`, median of 9 interleaved rounds on a loaded 2-core machine: 83 ms
+//! against 90 ms, 721 against 670 records per CPU-minute). The wave
+//! transfer functions depend on the component set only and are computed once per simulator; a
+//! velocity channel outside a strip's normal plane (w of a vertical strip, u of a strip along
+//! x) is not synthesised; the record's buffers are reused by the next record; one sin/cos of
+//! the pitch per RK4 stage serves the body, the fairleads and the member ends; tendon groups
+//! of one geometry (port and starboard) are evaluated once, and an output sample's tendon
+//! states serve the next step's first stage. These keep the results' bits. Three change the
+//! last bits only: the vertical strips' drag summed in four partial sums, the record means
+//! divided once, sin/cos of the pitch by its Taylor series below 0.1 rad (within 1 ulp of
+//! libm); together they move the damage per tendon by at most 3e-12 relative (3-hour records)
+//! and 1.3e-11 (the 30-minute records `tests/planar_pins.rs` pins to 1e-10 of the values
+//! before them). Where the time goes (`perf`, the same case): the stages' restoring, drag and
+//! solve about 70 %, the member's hydrostatics alone 12-17 %, the inverse FFTs of the 24
+//! synthesised series about 17 %.
 
 use super::body::Rotation;
 use super::linalg::{add, solve_adjugate, Mat3};
@@ -89,6 +112,137 @@ impl NormalPlane {
             }
             NormalPlane::Both => strip_drag_with(s, coefficient, v),
         }
+    }
+}
+
+/// Partial sums of the vertical strips' drag (the width of an AVX register of f64).
+const LANES: usize = 4;
+
+/// The most distinct tendon groups [`TendonTable`] evaluates on the stack (more: the model's
+/// own [`Planar::restoring_rotated`]).
+const MAX_DISTINCT_TENDONS: usize = 8;
+
+/// One distinct tendon group's geometry and stiffness, for [`Tendon::at_rotated`]'s arithmetic
+/// (its operations in its order, so the same bits) with the constants computed once.
+///
+/// [`Tendon::at_rotated`]: super::tendon::Tendon::at_rotated
+#[derive(Debug, Clone, Copy)]
+struct TendonGeometry {
+    /// Fairlead (x, z) in the body frame [m].
+    fairlead: [f64; 2],
+    /// Anchor (x, z) [m].
+    anchor: [f64; 2],
+    /// Anchor y − fairlead y [m].
+    dy: f64,
+    /// Unstretched length L0 [m].
+    l0: f64,
+    /// EA / L0 [N/m].
+    k: f64,
+    /// Lines in the group.
+    lines: f64,
+}
+
+/// A tendon group's state at a body position: tension per line [N], slack, generalised force
+/// of the group [N, N, N m].
+#[derive(Debug, Clone, Copy, Default)]
+struct TendonState {
+    tension: f64,
+    slack: bool,
+    q: [f64; 3],
+}
+
+impl TendonGeometry {
+    fn of(t: &super::tendon::Tendon) -> TendonGeometry {
+        TendonGeometry {
+            fairlead: [t.fairlead_m[0], t.fairlead_m[2]],
+            anchor: [t.anchor_m[0], t.anchor_m[2]],
+            dy: t.anchor_m[1] - t.fairlead_m[1],
+            l0: t.unstretched_length_m,
+            k: t.axial_stiffness_n_per_m(),
+            lines: f64::from(t.count),
+        }
+    }
+    #[allow(clippy::float_cmp)] // the same bits give the same arithmetic
+    fn same(&self, o: &TendonGeometry) -> bool {
+        self.fairlead == o.fairlead
+            && self.anchor == o.anchor
+            && self.dy == o.dy
+            && self.l0 == o.l0
+            && self.k == o.k
+            && self.lines == o.lines
+    }
+    #[inline]
+    fn at(&self, q: [f64; 3], rot: Rotation) -> TendonState {
+        let (rx, rz) = rot.apply(self.fairlead[0], self.fairlead[1]);
+        let d = [
+            self.anchor[0] - (q[0] + rx),
+            self.dy,
+            self.anchor[1] - (q[1] + rz),
+        ];
+        let l = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+        let slack = l <= self.l0;
+        let t = if slack { 0.0 } else { self.k * (l - self.l0) };
+        let (fx, fz) = (self.lines * t * d[0] / l, self.lines * t * d[2] / l);
+        TendonState {
+            tension: t,
+            slack,
+            q: [fx, fz, fx * rz - fz * rx],
+        }
+    }
+}
+
+/// The tendon groups of a model, each distinct geometry evaluated once: in the planar model
+/// the groups at x = 0 (port and starboard, y = ±27 m) have the same tension bit for bit.
+#[derive(Debug, Clone)]
+struct TendonTable {
+    distinct: Vec<TendonGeometry>,
+    /// Per group, its index in `distinct`.
+    group: Vec<usize>,
+}
+
+impl TendonTable {
+    /// The table of `p`'s groups (None with more than [`MAX_DISTINCT_TENDONS`] distinct).
+    fn new(p: &Planar) -> Option<TendonTable> {
+        let mut distinct: Vec<TendonGeometry> = Vec::new();
+        let group = p
+            .tendons()
+            .iter()
+            .map(|t| {
+                let g = TendonGeometry::of(t);
+                distinct.iter().position(|d| d.same(&g)).unwrap_or_else(|| {
+                    distinct.push(g);
+                    distinct.len() - 1
+                })
+            })
+            .collect();
+        (distinct.len() <= MAX_DISTINCT_TENDONS).then_some(TendonTable { distinct, group })
+    }
+    /// Every distinct group's state at (q, rot).
+    #[inline]
+    fn states(&self, q: [f64; 3], rot: Rotation) -> [TendonState; MAX_DISTINCT_TENDONS] {
+        let mut out = [TendonState::default(); MAX_DISTINCT_TENDONS];
+        for (o, d) in out.iter_mut().zip(&self.distinct) {
+            *o = d.at(q, rot);
+        }
+        out
+    }
+    /// [`Planar::restoring_rotated`] from the groups' `states` at (q, rot): gravity and
+    /// buoyancy plus every group's force, added in the groups' order (the same bits).
+    #[inline]
+    fn restoring(
+        &self,
+        p: &Planar,
+        q: [f64; 3],
+        rot: Rotation,
+        states: &[TendonState; MAX_DISTINCT_TENDONS],
+    ) -> [f64; 3] {
+        let mut r = p.gravity_and_buoyancy_rotated(q, rot);
+        for &g in &self.group {
+            for i in 0..3 {
+                r[i] += states[g].q[i];
+            }
+        }
+        r
     }
 }
 
@@ -613,6 +767,7 @@ impl PlanarSimulator {
                 drift.fill(mean_drift);
             }
         }
+        let all_vertical = planes.iter().all(|pl| *pl == NormalPlane::Horizontal);
         let (eta, x_records, uw, drift) = (&*eta, &*x_records, &*uw, &*drift);
         let wave_velocity = |j: usize, qi: usize| -> [f64; 2] {
             let c = channels[qi];
@@ -627,32 +782,42 @@ impl PlanarSimulator {
             .iter()
             .map(|&si| p.strips()[si].drag_coefficient(rho))
             .collect();
-        // every drag strip vertical (a column's): (½ ρ Cd D dl, z, its u series), summed in
-        // the same order with the same operations as the general loop below (whose
-        // contributions to heave are +0.0, so its heave sum is +0.0)
-        let vertical: Option<Vec<(f64, f64, &[f64])>> = planes
-            .iter()
-            .all(|pl| *pl == NormalPlane::Horizontal)
-            .then(|| {
-                drag_strips
-                    .iter()
-                    .enumerate()
-                    .map(|(qi, &si)| {
-                        let ch = channels[qi][0].expect("a vertical strip's u is synthesised");
-                        (coefficients[qi], p.strips()[si].z_m, uw[ch].as_slice())
-                    })
-                    .collect()
-            });
+        // every drag strip vertical (a column's): (½ ρ Cd D dl, z, its u series) per strip,
+        // the strips' drag summed in LANES partial sums (strip k into sum k mod LANES, then
+        // added pairwise): the general loop's operations per strip in another order of the sum
+        // (whose contributions to heave are +0.0, so its heave sum is +0.0)
+        let vertical: Option<Vec<(f64, f64, &[f64])>> = all_vertical.then(|| {
+            drag_strips
+                .iter()
+                .enumerate()
+                .map(|(qi, &si)| {
+                    let ch = channels[qi][0].expect("a vertical strip's u is synthesised");
+                    (coefficients[qi], p.strips()[si].z_m, uw[ch].as_slice())
+                })
+                .collect()
+        });
         let drag = |j: usize, v: [f64; 3]| -> [f64; 3] {
             if let Some(vertical) = &vertical {
-                let (mut fx_sum, mut my_sum) = (0.0, 0.0);
-                for &(c, z, u) in vertical {
+                let mut fx_sum = [0.0; LANES];
+                let mut my_sum = [0.0; LANES];
+                let chunks = vertical.chunks_exact(LANES);
+                let tail = chunks.remainder();
+                let mut strip = |l: usize, &(c, z, u): &(f64, f64, &[f64])| {
                     let rel = u[j] + uc - (v[0] + v[2] * z);
                     let fx = c * rel.abs() * rel;
-                    fx_sum += fx;
-                    my_sum += fx * z;
+                    fx_sum[l] += fx;
+                    my_sum[l] += fx * z;
+                };
+                for chunk in chunks {
+                    for (l, s) in chunk.iter().enumerate() {
+                        strip(l, s);
+                    }
                 }
-                return [fx_sum, 0.0, my_sum];
+                for (l, s) in tail.iter().enumerate() {
+                    strip(l, s);
+                }
+                let total = |x: [f64; LANES]| (x[0] + x[1]) + (x[2] + x[3]);
+                return [total(fx_sum), 0.0, total(my_sum)];
             }
             let mut out = [0.0; 3];
             for (qi, &si) in drag_strips.iter().enumerate() {
@@ -681,16 +846,21 @@ impl PlanarSimulator {
                 2.0 * s.drag_coefficient(rho) * s.normal()[0][0]
             })
             .collect();
+        // (the sums divided by n once, at the end)
         for j in (0..n2).step_by(2) {
             let f = drag(j, [0.0; 3]);
             for d in 0..3 {
-                mean_drag[d] += f[d] / n as f64;
+                mean_drag[d] += f[d];
             }
             for (qi, c) in lin_factor.iter().enumerate() {
                 let u = wave_velocity(j, qi)[0] + uc;
-                lin_c += c * u.abs() / n as f64;
+                lin_c += c * u.abs();
             }
         }
+        for m in &mut mean_drag {
+            *m /= n as f64;
+        }
+        lin_c /= n as f64;
         let q_drift = [mean_drag[0] + mean_drift, mean_drag[1], mean_drag[2]];
         // with no drag strips the current load is zero too (Cd = 0 everywhere)
         let eq = p.equilibrium_under(q_drift, true)?;
@@ -707,11 +877,23 @@ impl PlanarSimulator {
         let n_tr = (transient / dt - 1e-9).ceil().max(0.0) as usize;
         let a_mat = lin.added_mass;
         let body = *p.body();
+        let table = TendonTable::new(p);
+        // `tendons`: the groups' states at (q, rot) when the caller has them (an output
+        // sample's, for the next step's stage 1)
         let accel_with =
-            |j: usize, q: [f64; 3], v: [f64; 3], rad: Option<&[f64; 3]>, rot: Rotation| {
+            |j: usize,
+             q: [f64; 3],
+             v: [f64; 3],
+             rad: Option<&[f64; 3]>,
+             rot: Rotation,
+             tendons: Option<&[TendonState; MAX_DISTINCT_TENDONS]>| {
                 // one sin/cos of the pitch (`rot`, of q[2]) for the body, the fairleads and the
                 // member ends
-                let r = p.restoring_rotated(q, rot);
+                let r = match (&table, tendons) {
+                    (Some(tb), Some(st)) => tb.restoring(p, q, rot, st),
+                    (Some(tb), None) => tb.restoring(p, q, rot, &tb.states(q, rot)),
+                    (None, _) => p.restoring_rotated(q, rot),
+                };
                 let w = p.wind().load_rotated(rot);
                 let dr = drag(j, v);
                 let (rx, rz) = body.cg_offset_rotated(rot);
@@ -731,8 +913,9 @@ impl PlanarSimulator {
                 let m = add(&body.mass_matrix_rotated(rot), &a_mat);
                 solve_adjugate(&m, f)
             };
-        let accel =
-            |j: usize, q: [f64; 3], v: [f64; 3]| accel_with(j, q, v, None, Rotation::of(q[2]));
+        let accel = |j: usize, q: [f64; 3], v: [f64; 3]| {
+            accel_with(j, q, v, None, Rotation::of_series(q[2]), None)
+        };
         // radiation memory (potential flow): complex states z, ż = p z + q̇_col (module doc of
         // super::potential::retardation), stepped by the same RK4 stages
         let states: Vec<State> = self
@@ -755,7 +938,8 @@ impl PlanarSimulator {
                                q: &mut [f64; 3],
                                v: &mut [f64; 3],
                                z: &mut [Complex64],
-                               rot1: Rotation|
+                               rot1: Rotation,
+                               tendons1: Option<&[TendonState; MAX_DISTINCT_TENDONS]>|
          -> Option<()> {
             // the shared RK4 step (crate::sea::stepping), the memory states stepped by the same
             // stages: stage 1 reads z (its part is done before the step: it needs only the
@@ -774,9 +958,10 @@ impl PlanarSimulator {
                 dt,
                 q,
                 v,
-                |i, qs, vs| accel_with(i, *qs, *vs, Some(&rad1), rot1),
+                |i, qs, vs| accel_with(i, *qs, *vs, Some(&rad1), rot1, tendons1),
                 |stage, i, qs, vs| {
-                    let a = accel_with(i, *qs, *vs, Some(&rad_force(&zs)), Rotation::of(qs[2]))?;
+                    let rot = Rotation::of_series(qs[2]);
+                    let a = accel_with(i, *qs, *vs, Some(&rad_force(&zs)), rot, None)?;
                     for r in 0..ns {
                         let k = states[r].pole * zs[r] + vs[states[r].col];
                         match stage {
@@ -795,16 +980,21 @@ impl PlanarSimulator {
                 },
             )
         };
-        // `rot1`: the rotation of the step's starting pitch q[2] (an output sample's tensions
-        // have it already)
-        let step = |j: usize, q: &mut [f64; 3], v: &mut [f64; 3], rot1: Rotation| -> Option<()> {
+        // `rot1`: the rotation of the step's starting pitch q[2] and `tendons1` the groups'
+        // states there (an output sample's tensions have them already)
+        let step = |j: usize,
+                    q: &mut [f64; 3],
+                    v: &mut [f64; 3],
+                    rot1: Rotation,
+                    tendons1: Option<&[TendonState; MAX_DISTINCT_TENDONS]>|
+         -> Option<()> {
             rk4_step(
                 j,
                 n2,
                 dt,
                 q,
                 v,
-                |i, qs, vs| accel_with(i, *qs, *vs, None, rot1),
+                |i, qs, vs| accel_with(i, *qs, *vs, None, rot1, tendons1),
                 |_, i, qs, vs| accel(i, *qs, *vs),
             )
         };
@@ -816,16 +1006,22 @@ impl PlanarSimulator {
         let mut q = eq.q();
         let mut v = [0.0; 3];
         let mut j = startup_index(n_tr, n2);
-        let mut advance = |j: usize, q: &mut [f64; 3], v: &mut [f64; 3], rot1: Rotation| {
-            if ns == 0 {
-                step(j, q, v, rot1)
-            } else {
-                step_memory(j, q, v, &mut z, rot1)
-            }
-        };
+        let mut advance =
+            |j: usize,
+             q: &mut [f64; 3],
+             v: &mut [f64; 3],
+             rot1: Rotation,
+             tendons1: Option<&[TendonState; MAX_DISTINCT_TENDONS]>| {
+                if ns == 0 {
+                    step(j, q, v, rot1, tendons1)
+                } else {
+                    step_memory(j, q, v, &mut z, rot1, tendons1)
+                }
+            };
         for i in 0..n_tr {
-            let rot = Rotation::of(q[2]);
-            advance(j, &mut q, &mut v, rot).ok_or_else(|| diverged(-((n_tr - i) as f64) * dt))?;
+            let rot = Rotation::of_series(q[2]);
+            advance(j, &mut q, &mut v, rot, None)
+                .ok_or_else(|| diverged(-((n_tr - i) as f64) * dt))?;
             j = (j + 2) % n2;
         }
         let ng = p.tendons().len();
@@ -844,16 +1040,24 @@ impl PlanarSimulator {
             if !(q.iter().chain(v.iter()).all(|x| x.is_finite())) {
                 return Err(diverged(i as f64 * dt));
             }
-            let rot = Rotation::of(q[2]);
+            let rot = Rotation::of_series(q[2]);
             sample.t = i as f64 * dt;
             sample.eta = eta[jj];
             sample.q = q;
             sample.v = v;
+            // the groups' states here serve the sample and the next step's stage 1
+            let states = table.as_ref().map(|tb| tb.states(q, rot));
             for (g, t) in p.tendons().iter().enumerate() {
-                let f = t.at_rotated(q, rot);
-                sample.tension[g] = f.tension_n;
-                tacc[g].push(f.tension_n);
-                if f.slack {
+                let (tension, is_slack) = match (&table, &states) {
+                    (Some(tb), Some(st)) => (st[tb.group[g]].tension, st[tb.group[g]].slack),
+                    _ => {
+                        let f = t.at_rotated(q, rot);
+                        (f.tension_n, f.slack)
+                    }
+                };
+                sample.tension[g] = tension;
+                tacc[g].push(tension);
+                if is_slack {
                     slack[g] += 1;
                 }
             }
@@ -861,7 +1065,8 @@ impl PlanarSimulator {
                 acc[d].push(q[d]);
             }
             sink(&sample);
-            advance(jj, &mut q, &mut v, rot).ok_or_else(|| diverged(i as f64 * dt))?;
+            advance(jj, &mut q, &mut v, rot, states.as_ref())
+                .ok_or_else(|| diverged(i as f64 * dt))?;
         }
         let summary = PlanarSummary {
             static_position: eq.q(),
