@@ -434,6 +434,11 @@ fn to_dict(py: Python<'_>, c: Computed) -> PyResult<Bound<'_, PyDict>> {
             rd.set_item("zeta_effective", sm.zeta_effective)?;
             rd.set_item("mass_kg", c.mass_kg)?;
             rd.set_item("steps", sm.steps)?;
+            // the bindings' records step as `sea`'s default does
+            rd.set_item(
+                "stepping",
+                tlp_surge::sea::stepping::Stepping::OutputStep.name(),
+            )?;
             for (k, v) in c.planar.iter().flatten() {
                 rd.set_item(k, crate::documents::to_py(py, v)?)?;
             }

@@ -194,6 +194,9 @@ fn result_dict<'py>(py: Python<'py>, r: &StudyResult) -> PyResult<Bound<'py, PyD
     d.set_item("source", &r.config.source)?;
     d.set_item("fingerprint", r.config.fingerprint())?;
     d.set_item("tendon_model", &r.config.tendon_model)?;
+    if let Some(s) = &r.config.stepping {
+        d.set_item("stepping", s)?;
+    }
     d.set_item("sn_curve", &r.config.sn_curve)?;
     d.set_item("scf", r.config.scf)?;
     d.set_item("thickness_factor", r.config.thickness_factor)?;

@@ -246,7 +246,7 @@ pub fn run(a: FatigueArgs) -> Result<()> {
         let result = ps::aggregate_planar(&config, &tasks)?;
         let mut doc = planar_json(&result, core_seconds, Some(threads));
         add_wall_rate(&mut doc, result.records, wall_seconds);
-        let step_note = add_planar_step_note(&mut doc, &config);
+        let step_note = tlp_surge::fatigue::planar_study::step_note(&config);
         if let Some(dir) = out_dir {
             dir.write("result.json", super::json_text(&doc)? + "\n")?;
             dir.write("seeds.csv", seeds_csv(&result.worst().result))?;
@@ -546,46 +546,6 @@ fn result_json(r: &StudyResult, core_seconds: f64, threads: Option<usize>) -> Va
 /// The planar study's document: the surge study's keys for the worst tendon group (its damage
 /// per sea state and seed, its steel area, its design check) and the library's planar keys
 /// ([`tlp_surge::fatigue::planar_study::PlanarStudyResult::document_keys`]).
-/// A note for a planar study whose records step by more than 0.05 s: the heave mode is all
-/// but undamped, so the damage rests on the step (issue 23.2's measurement, pinned in the
-/// library's tests/planar_pins.rs).
-fn planar_step_note(dt_s: f64) -> Option<String> {
-    (dt_s > 0.05 + 1e-12).then(|| {
-        format!(
-            "the planar records step by dt_s = {dt_s} s: heave is all but undamped (Haskind \
-             damping only), and its ringing under the tendons' snaps makes the damage depend on \
-             the step: against 0.025 s, 0.1 s is off by +9 % (up-/down-wave tendons) and +22 % \
-             (port/starboard) on 3-hour records at Hs 6 m, 0.2 s by -47 % and -87 %, 0.05 s by \
-             less than 6e-4; set dt_s = 0.05 in [sea] for the damage to a per cent"
-        )
-    })
-}
-
-/// Adds [`planar_step_note`] for the study's record step (the case's `[sea] dt_s`, default
-/// 0.1 s) to the document's `warnings`, and returns it.
-fn add_planar_step_note(
-    doc: &mut Value,
-    config: &tlp_surge::fatigue::study::StudyConfig,
-) -> Option<String> {
-    let dt = config
-        .case
-        .sea
-        .sea
-        .as_ref()
-        .and_then(|s| s.dt_s)
-        .unwrap_or(0.1);
-    let note = planar_step_note(dt)?;
-    if let Value::Object(m) = doc {
-        match m.get_mut("warnings").and_then(Value::as_array_mut) {
-            Some(w) => w.push(json!(note)),
-            None => {
-                m.insert("warnings".into(), json!([note]));
-            }
-        }
-    }
-    Some(note)
-}
-
 fn planar_json(
     r: &tlp_surge::fatigue::planar_study::PlanarStudyResult,
     core_seconds: f64,
@@ -764,8 +724,8 @@ fn run_merge(m: MergeArgs) -> Result<()> {
     if shards.first().is_some_and(|s| s.config.planar.is_some()) {
         let (result, core_seconds) =
             tlp_surge::fatigue::planar_study::merge_planar_shards(&shards)?;
-        let mut doc = planar_json(&result, core_seconds, None);
-        let step_note = add_planar_step_note(&mut doc, &shards[0].config);
+        let doc = planar_json(&result, core_seconds, None);
+        let step_note = tlp_surge::fatigue::planar_study::step_note(&shards[0].config);
         if m.json {
             return print_json(&doc);
         }

@@ -60,6 +60,10 @@ class FatigueStudy:
     damage_mean_per_sea_state."""
     warnings: Optional[Tuple[str, ...]] = None
     """Planar: what the numbers rest on."""
+    stepping: Optional[str] = None
+    """The surge records' time stepping ("double-step": RK4 steps of 2 dt, the odd samples by
+    cubic Hermite interpolation; damage within 1.3e-5 per record of "output-step"); None for a
+    planar study."""
 
 
 def _args(

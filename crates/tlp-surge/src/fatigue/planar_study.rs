@@ -414,8 +414,36 @@ impl PlanarStudyResult {
                  the output step) are listed by `tlp-surge modes --case C --json` under warnings"
             ]),
         );
+        if let (Some(note), Some(Value::Array(w))) = (
+            step_note(&self.worst().result.config),
+            m.get_mut("warnings"),
+        ) {
+            w.push(json!(note));
+        }
         m
     }
+}
+
+/// A note for a planar study whose records step by more than 0.05 s (the case's `[sea] dt_s`,
+/// default 0.1 s): the heave mode is all but undamped, so the damage rests on the step (issue
+/// 23.2's measurement; `tests/planar_pins.rs` asserts its bands). None at 0.05 s or less.
+pub fn step_note(config: &StudyConfig) -> Option<String> {
+    let dt_s = config
+        .case
+        .sea
+        .sea
+        .as_ref()
+        .and_then(|s| s.dt_s)
+        .unwrap_or(0.1);
+    (dt_s > 0.05 + 1e-12).then(|| {
+        format!(
+            "the planar records step by dt_s = {dt_s} s: heave is all but undamped (Haskind \
+             damping only), and its ringing under the tendons' snaps makes the damage depend on \
+             the step: against 0.025 s, 0.1 s is off by +9 % (up-/down-wave tendons) and +22 % \
+             (port/starboard) on 3-hour records at Hs 6 m, 0.2 s by -47 % and -87 %, 0.05 s by \
+             less than 6e-4; set dt_s = 0.05 in [sea] for the damage to a per cent"
+        )
+    })
 }
 
 /// A planar shard file: the configuration of [`planar_config`], every owned record with each
