@@ -45,8 +45,8 @@ fn max_diff(a: &[f64], b: &[f64]) -> f64 {
 }
 
 /// Issue 23.1: `fatigue`'s records (double-step, the default) give the damage of today's
-/// (output-step) records on the same seeds within 1e-4; measured: at most 1.3e-5 per
-/// 3-hour record over 16 seeds, 8.6e-6 on their sum. Both start their window at the same time
+/// (output-step) records on the same seeds within 1e-4; measured: at most 1.9e-5 per
+/// 3-hour record over 64 seeds, 8.8e-6 on their sum. Both start their window at the same time
 /// (the default window, an odd number of steps for some seeds).
 #[test]
 fn double_step_damage_is_output_steps_within_1e_4() {

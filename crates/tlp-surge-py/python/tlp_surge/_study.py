@@ -62,7 +62,7 @@ class FatigueStudy:
     """Planar: what the numbers rest on."""
     stepping: Optional[str] = None
     """The surge records' time stepping ("double-step": RK4 steps of 2 dt, the odd samples by
-    cubic Hermite interpolation; damage within 1.3e-5 per record of "output-step"); None for a
+    cubic Hermite interpolation; damage within 1.9e-5 per record of "output-step"); None for a
     planar study."""
 
 

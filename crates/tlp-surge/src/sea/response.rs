@@ -36,8 +36,8 @@
 //!   case (8 seeds, `examples/stepping_accuracy.rs`, tests in `tests/stepping.rs`): surge
 //!   within 2.5e-5 m, tension within 0.11 N (of 3.8 MN), Miner damage within 1.1e-5
 //!   (output-step: 2.6e-6 m, 0.01 N, 2.7e-7); fourth order at the step ends and the midpoints
-//!   alike. Against output-step at Δt, the damage `fatigue` prints moves by at most 1.3e-5 per
-//!   record (16 seeds), 8.6e-6 on their sum. The start-up window is the same length
+//!   alike. Against output-step at Δt, the damage `fatigue` prints moves by at most 1.9e-5 per
+//!   record (64 seeds), 8.8e-6 on their sum. The start-up window is the same length
 //!   (n_tr Δt) for both: an odd n_tr begins with one Heun step of Δt.
 //!
 //! `fatigue` streams the tension alone ([`SeaSimulator::stream_tension`]: no η, no

@@ -129,37 +129,14 @@ impl ForceTable {
 
     #[inline]
     fn locate(&self, x: f64) -> Option<(usize, [f64; 4])> {
-        let u = (x - self.x0) / self.h;
-        if !(u >= 0.0 && u < Self::INTERVALS as f64) {
-            return None;
-        }
-        let i = u as usize;
-        let s = u - i as f64;
-        let s2 = s * s;
-        let s3 = s2 * s;
-        Some((
-            i,
-            [
-                2.0 * s3 - 3.0 * s2 + 1.0,
-                (s3 - 2.0 * s2 + s) * self.h,
-                -2.0 * s3 + 3.0 * s2,
-                (s3 - s2) * self.h,
-            ],
-        ))
+        let (i, w) = Self::unit_basis((x - self.x0) / self.h)?;
+        Some((i, [w[0], w[1] * self.h, w[2], w[3] * self.h]))
     }
 
-    #[inline]
-    pub(super) fn eval(&self, x: f64) -> Option<f64> {
-        let (i, w) = self.locate(x)?;
-        Some(w[0] * self.f[i] + w[2] * self.f[i + 1] + w[1] * self.k[i] + w[3] * self.k[i + 1])
-    }
-
-    /// The interval and the Hermite basis at `x` with the slopes' factor h left out (the
-    /// basis of [`ForceTable::fk`]), by a multiplication with 1/h: for the stepping of
-    /// [`super::stepping::Stepping::DoubleStep`] (within an ulp of [`ForceTable::locate`]).
+    /// The interval i and the cubic Hermite basis [h00, h10, h01, h11] at s = u − i (slopes per
+    /// unit of u) for a table coordinate `u` = (x − x0)/h; None off the table.
     #[inline(always)]
-    fn locate_unit(&self, x: f64) -> Option<(usize, [f64; 4])> {
-        let u = (x - self.x0) * self.inv_h;
+    fn unit_basis(u: f64) -> Option<(usize, [f64; 4])> {
         if !(u >= 0.0 && u < Self::INTERVALS as f64) {
             return None;
         }
@@ -176,6 +153,20 @@ impl ForceTable {
                 s3 - s2,
             ],
         ))
+    }
+
+    #[inline]
+    pub(super) fn eval(&self, x: f64) -> Option<f64> {
+        let (i, w) = self.locate(x)?;
+        Some(w[0] * self.f[i] + w[2] * self.f[i + 1] + w[1] * self.k[i] + w[3] * self.k[i + 1])
+    }
+
+    /// The interval and the Hermite basis at `x` with the slopes' factor h left out (the
+    /// basis of [`ForceTable::fk`]), by a multiplication with 1/h: for the stepping of
+    /// [`super::stepping::Stepping::DoubleStep`] (within an ulp of [`ForceTable::locate`]).
+    #[inline(always)]
+    fn locate_unit(&self, x: f64) -> Option<(usize, [f64; 4])> {
+        Self::unit_basis((x - self.x0) * self.inv_h)
     }
 
     /// The force [N] at `x` from the interleaved table (within rounding of
