@@ -53,8 +53,10 @@ fn double_step_damage_is_output_steps_within_1e_4() {
     let mut fine = simulator(10800.0, 0.1, Transient::Default, Stepping::OutputStep);
     let mut fast = simulator(10800.0, 0.1, Transient::Default, Stepping::DoubleStep);
     let (mut sum_a, mut sum_b, mut worst) = (0.0, 0.0, 0.0f64);
-    for seed in 1..=4 {
-        let p = Phases::Seed(seed);
+    // the records of `fatigue --hs 6 --tp 10` (study seed 1): with the window started Δt
+    // late on odd windows (the start-up residual then differs), records 0 and 5 move by 2e-3
+    for j in 0..8 {
+        let p = Phases::Seed(tlp_surge::sea::task_seed(1, 0, j));
         let a = fine.simulate(&p).unwrap();
         let b = fast.simulate(&p).unwrap();
         assert_eq!(
