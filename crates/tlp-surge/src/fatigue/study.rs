@@ -796,11 +796,7 @@ impl Study {
             dff: stress.dff,
             design_life_years: stress.design_life_years,
             planar: None,
-            stepping: Some(
-                crate::sea::stepping::Stepping::DoubleStep
-                    .name()
-                    .to_string(),
-            ),
+            stepping: Some(SeaTensionSource::DEFAULT_STEPPING.name().to_string()),
         };
         // Every sea state's settings once, before the workers start (a refusal, not a failure
         // of a record).
@@ -1531,13 +1527,17 @@ pub struct SeaTensionSource {
 }
 
 impl SeaTensionSource {
+    /// The records' stepping unless [`SeaTensionSource::with_stepping`] says otherwise.
+    pub const DEFAULT_STEPPING: crate::sea::stepping::Stepping =
+        crate::sea::stepping::Stepping::DoubleStep;
+
     /// A source for a validated sea case and tendon model, stepping its records by
-    /// [`crate::sea::stepping::Stepping::DoubleStep`] (see [`SeaTensionSource::with_stepping`]).
+    /// [`SeaTensionSource::DEFAULT_STEPPING`] (see [`SeaTensionSource::with_stepping`]).
     pub fn new(case: crate::sea::SeaCase, model: crate::model::TendonModel) -> Self {
         Self {
             case,
             model,
-            stepping: crate::sea::stepping::Stepping::DoubleStep,
+            stepping: Self::DEFAULT_STEPPING,
         }
     }
 

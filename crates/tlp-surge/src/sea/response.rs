@@ -654,21 +654,14 @@ impl SeaSimulator {
         let dt = self.sea.grid.dt();
         let r = &self.restoring;
         let table = self.table.as_ref();
-        let fast = self.stepping == Stepping::DoubleStep;
         let mut emit = |i: usize, jj: usize, x: f64, v: f64| {
-            let (_, setdown, mut tension) = match table.and_then(|t| t.eval_state(x)) {
+            let (_, setdown, tension) = match table.and_then(|t| t.eval_state(x)) {
                 Some(v) => v,
                 None => {
                     let st = r.state(x);
                     (st.force_n, st.setdown_m, st.tension_n)
                 }
             };
-            if fast {
-                // the tension of stream_tension, bit for bit
-                if let Some(t) = table.and_then(|t| t.eval_tension(x)) {
-                    tension = t;
-                }
-            }
             let force = self.inertia[jj] + self.drag(jj, v);
             let s = Sample {
                 t: i as f64 * dt,
@@ -720,15 +713,9 @@ impl SeaSimulator {
         let st = self.startup(&comps)?;
         let r = &self.restoring;
         let table = self.table.as_ref();
-        let fast = self.stepping == Stepping::DoubleStep;
+        // stream's tensions, bit for bit (ForceTable::eval_tension)
         let mut emit = |_: usize, _: usize, x: f64, _: f64| {
-            // OutputStep: stream's tensions bit for bit
-            let tabulated = match table {
-                Some(t) if fast => t.eval_tension(x),
-                Some(t) => t.eval_state(x).map(|s| s.2),
-                None => None,
-            };
-            let tension = match tabulated {
+            let tension = match table.and_then(|t| t.eval_tension(x)) {
                 Some(t) => t,
                 None => r.state(x).tension_n,
             };
@@ -874,7 +861,6 @@ impl SeaSimulator {
             table: self.table.as_ref(),
             restoring: &self.restoring,
         };
-        let accel = |j: usize, x: f64, v: f64| kernel.accel(j, x, v);
         let step = |j: usize, x: &mut f64, v: &mut f64, a1: f64| {
             let (mut q, mut u) = ([*x], [*v]);
             rk4_step(
@@ -896,14 +882,14 @@ impl SeaSimulator {
         let mut j = (n - st.n_tr % n) % n;
         if st.n_tr % 2 == 1 {
             let j1 = (j + 1) % n;
-            let a1 = accel(j, x, v);
+            let a1 = kernel.accel(j, x, v);
             let (xp, vp) = (x + dt * v, v + dt * a1);
-            let a2 = accel(j1, xp, vp);
+            let a2 = kernel.accel(j1, xp, vp);
             (x, v) = (x + 0.5 * dt * (v + vp), v + 0.5 * dt * (a1 + a2));
             j = j1;
         }
         for _ in 0..st.n_tr / 2 {
-            let a = accel(j, x, v);
+            let a = kernel.accel(j, x, v);
             step(j, &mut x, &mut v, a);
             j = (j + 2) % n;
         }
@@ -921,7 +907,7 @@ impl SeaSimulator {
                 });
             }
             let jj = (2 * k) % n;
-            let a = accel(jj, x, v);
+            let a = kernel.accel(jj, x, v);
             if k > 0 {
                 let xm = hermite_midpoint(x0, x, v0, v, h);
                 let vm = hermite_midpoint(v0, v, a0, a, h);

@@ -178,14 +178,12 @@ impl ForceTable {
         Some((w[0] * a[0] + w[2] * b[0]) + (w[1] * a[1] + w[3] * b[1]))
     }
 
-    /// The tension [N] at `x` (within rounding of [`ForceTable::eval_state`]).
-    #[inline(always)]
+    /// The tension [N] at `x`: [`ForceTable::eval_state`]'s, bit for bit (the same basis and
+    /// sum), without the force and set-down.
+    #[inline]
     pub(super) fn eval_tension(&self, x: f64) -> Option<f64> {
-        let (i, w) = self.locate_unit(x)?;
-        Some(
-            (w[0] * self.t[i] + w[2] * self.t[i + 1])
-                + self.h * (w[1] * self.dt[i] + w[3] * self.dt[i + 1]),
-        )
+        let (i, w) = self.locate(x)?;
+        Some(w[0] * self.t[i] + w[2] * self.t[i + 1] + w[1] * self.dt[i] + w[3] * self.dt[i + 1])
     }
 
     /// (force [N], set-down [m], tension [N]) at `x`.
