@@ -41,8 +41,9 @@
 //!   (n_tr Δt) for both: an odd n_tr begins with one Heun step of Δt.
 //!
 //! `fatigue` streams the tension alone ([`SeaSimulator::stream_tension`]: no η, no
-//! statistics); with double-step a 3-hour record at 0.1 s costs about 12 ms of CPU against
-//! 36 ms with output-step (`bench/fatigue/records-per-minute.sh`).
+//! statistics); with double-step a 3-hour record at 0.1 s costs 8 to 10 ms of CPU on a quiet
+//! machine, against 20 ms with output-step and 25 ms before either change
+//! (`bench/fatigue/records-per-minute.sh`).
 //!
 //! # Start-up
 //!
